@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.18)
+project(hoplab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HOPLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(HOPLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Libraries (Debian 12 packages; see scripts/setup)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
+pkg_check_modules(EDIT REQUIRED IMPORTED_TARGET libedit)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Our own code gets warnings; system headers are included as -isystem by the imported targets.
+set(HOPLAB_WARNINGS -Wall -Wextra -Wpedantic)
+
+configure_file(include/hoplab/core/version.hpp.in
+               ${CMAKE_BINARY_DIR}/generated/hoplab/core/version.hpp @ONLY)
+
+# One library per layer of DESIGN.md; data flows top to bottom.
+function(hoplab_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(hoplab_${name} STATIC ${L_SOURCES})
+  target_include_directories(hoplab_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include
+                                                   ${CMAKE_BINARY_DIR}/generated)
+  target_compile_options(hoplab_${name} PRIVATE ${HOPLAB_WARNINGS})
+  target_link_libraries(hoplab_${name} PUBLIC ${L_DEPS})
+endfunction()
+
+enable_testing()
+include(GoogleTest)
+function(hoplab_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${HOPLAB_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "HOPLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
+function(hoplab_bench name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${HOPLAB_WARNINGS})
+  target_link_libraries(${name} PRIVATE benchmark::benchmark)
+endfunction()
+
+# Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
+add_subdirectory(src/core)
+add_subdirectory(src/lua)
+add_subdirectory(src/cli)
+
+add_subdirectory(tests/core)
+add_subdirectory(tests/lua)
+add_subdirectory(tests/cli)
+add_subdirectory(bench)

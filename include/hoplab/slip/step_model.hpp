@@ -1,0 +1,89 @@
+#pragma once
+// The step interface: one apex-to-apex step of a hybrid hopping model (analytic flight ->
+// touchdown reset -> stance -> lift-off -> flight to the next apex). The analysis (apex map,
+// fixed points, stability, basins; slip/analysis.hpp) and the dead-beat planner are written once
+// against it, and SLIP, SLIPic and the simulated leg implement it.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "hoplab/core/terrain.hpp"
+#include "hoplab/core/trace.hpp"
+
+namespace hoplab {
+
+// Apex: top of the flight parabola (vy = 0); y is the absolute CoG height.
+struct Apex {
+  double x = 0.0;
+  double y = 0.0;
+  double vx = 0.0;
+};
+
+// Physical outcomes of a step that did not reach the next apex. Never errors.
+enum class Failure {
+  none,
+  fall,                  // CoG reached the ground during stance
+  no_touchdown,          // the foot never met the terrain within the flight horizon
+  no_liftoff,            // stance did not end within the stance horizon
+  reversal,              // forward speed turned negative during stance
+  apex_below_touchdown,  // the apex is too low for the leg to be placed at alpha
+  no_apex,               // lift-off with downward velocity: there is no next apex
+  diverged,              // a simulation went numerically unstable
+};
+const char* failure_name(Failure failure);
+
+// What the controller sets for one step.
+struct StepCommand {
+  double alpha = 0.0;           // angle of attack from the vertical, + with the foot ahead (rad)
+  std::optional<double> k;      // leg stiffness for this stance (N/m); the model's when unset
+  double dE = 0.0;              // commanded energy change through pre-compression (J, SLIPic)
+};
+
+// State of the CoG at an event, with the foot point.
+struct EventState {
+  double t = 0.0;  // time since the start apex (s)
+  double x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;
+  double foot_x = 0.0, foot_y = 0.0;
+};
+
+struct StepResult {
+  bool ok = false;
+  Failure failure = Failure::none;
+  std::string detail;  // human-readable reason when !ok
+  Apex apex;           // the next apex (valid when ok)
+  double stance_time = 0.0, flight_time = 0.0;  // flight_time: both flight phases together
+  EventState touchdown, liftoff;
+  // Impact compensation (SLIPic): rest-length change, impact loss, stance rest length.
+  double dl = 0.0, loss = 0.0, l0_stance = 0.0;
+};
+
+// Samples a step for trajectories: the model appends rows to `trace` every `dt` of time and
+// exactly at each event, with its own columns (slip: t, x, y, vx, vy, phase, ...). Time in the
+// rows is `t_offset` + time since the step's start apex.
+struct StepRecorder {
+  Trace* trace = nullptr;
+  double dt = 1e-3;
+  double t_offset = 0.0;
+};
+
+class StepModel {
+ public:
+  virtual ~StepModel() = default;
+  // One apex-to-apex step from `start` (vy = 0 there). Physical failures come back as !ok;
+  // bad input (alpha outside (-pi/2, pi/2), ...) throws InputError.
+  virtual StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
+                          StepRecorder* recorder = nullptr) = 0;
+  // An independent copy for another thread (own integrator workspace).
+  virtual std::unique_ptr<StepModel> clone() const = 0;
+
+  virtual double mass() const = 0;           // kg (whole body)
+  virtual double gravity() const = 0;        // m/s^2
+  virtual double stiffness() const = 0;      // N/m, the default k of a step
+  virtual double touchdown_length() const = 0;  // m, CoG-foot distance at touchdown (l0, l0-)
+  virtual std::string name() const = 0;      // "slip", "slipic", ...
+  // Column names a recorder's trace must have for this model.
+  virtual std::vector<std::string> trajectory_columns() const = 0;
+  virtual nlohmann::json parameters() const = 0;  // for CSV sidecars and leg:params()
+};
+
+}  // namespace hoplab

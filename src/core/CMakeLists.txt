@@ -1,0 +1,3 @@
+hoplab_layer(core
+  SOURCES errors.cpp interrupt.cpp trace.cpp units.cpp atomic_file.cpp csv.cpp terrain.cpp
+  DEPS nlohmann_json::nlohmann_json)

@@ -1,0 +1,60 @@
+#include "hoplab/core/csv.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "hoplab/core/atomic_file.hpp"
+#include "hoplab/core/interrupt.hpp"
+#include "hoplab/core/version.hpp"
+
+namespace hoplab {
+namespace {
+
+void write_number(std::FILE* out, double value) {
+  if (std::isnan(value))
+    std::fputs("nan", out);
+  else if (std::isinf(value))
+    std::fputs(value > 0 ? "inf" : "-inf", out);
+  else
+    std::fprintf(out, "%.17g", value);
+}
+
+void write_table(const Trace& trace, std::FILE* out) {
+  const auto& names = trace.names();
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (c) std::fputc(',', out);
+    std::fputs(names[c].c_str(), out);
+  }
+  std::fputc('\n', out);
+  for (std::size_t r = 0; r < trace.row_count(); ++r) {
+    if (r % 4096 == 0) poll_interrupt();
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      if (c) std::fputc(',', out);
+      write_number(out, trace.column(c)[r]);
+    }
+    std::fputc('\n', out);
+  }
+}
+
+}  // namespace
+
+nlohmann::json csv_sidecar(const Trace& trace, const CsvProvenance& provenance) {
+  nlohmann::json columns = nlohmann::json::array();
+  for (std::size_t c = 0; c < trace.column_count(); ++c)
+    columns.push_back({{"name", trace.names()[c]}, {"unit", trace.units()[c]}});
+  return {{"hoplab_version", kVersion},
+          {"command", provenance.command},
+          {"rows", trace.row_count()},
+          {"columns", columns},
+          {"parameters", trace.metadata()}};
+}
+
+void write_csv(const Trace& trace, const std::string& path, const CsvProvenance& provenance) {
+  const std::string sidecar = csv_sidecar(trace, provenance).dump(2) + "\n";
+  write_files_atomically({
+      {path, [&](std::FILE* out) { write_table(trace, out); }},
+      {path + ".json", [&](std::FILE* out) { std::fputs(sidecar.c_str(), out); }},
+  });
+}
+
+}  // namespace hoplab

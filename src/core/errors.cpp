@@ -1,0 +1,43 @@
+#include "hoplab/core/errors.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace hoplab {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+InputError::InputError(const std::string& function, const std::string& parameter,
+                       const std::string& rule, const std::string& got)
+    : std::invalid_argument(function + ": " + parameter + " must be " + rule + ", got " + got) {}
+
+InputError::InputError(const std::string& message) : std::invalid_argument(message) {}
+
+double require_finite(const char* function, const char* parameter, double value) {
+  if (!std::isfinite(value)) throw InputError(function, parameter, "finite", format_number(value));
+  return value;
+}
+
+double require_positive(const char* function, const char* parameter, double value) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw InputError(function, parameter, "> 0 and finite", format_number(value));
+  return value;
+}
+
+double require_nonnegative(const char* function, const char* parameter, double value) {
+  if (!(value >= 0) || !std::isfinite(value))
+    throw InputError(function, parameter, ">= 0 and finite", format_number(value));
+  return value;
+}
+
+}  // namespace hoplab

@@ -1,0 +1,85 @@
+#include "hoplab/core/csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "hoplab/core/version.hpp"
+
+namespace hoplab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+class CsvTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char pattern[] = "/tmp/hoplab-csv-XXXXXX";
+    dir_ = mkdtemp(pattern);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CsvTest, FullPrecisionRoundTripWithSidecar) {
+  Trace trace({"t", "E_total", "custom"});
+  const double third = 1.0 / 3.0;
+  trace.push({0.0, third, std::nan("")});
+  trace.push({1e-300, -2.5e17, INFINITY});
+  trace.metadata()["k"] = 4000;
+  auto path = (dir_ / "a.csv").string();
+  write_csv(trace, path, {"hoplab run x.lua"});
+
+  std::istringstream csv(slurp(path));
+  std::string header, row1, row2;
+  std::getline(csv, header);
+  std::getline(csv, row1);
+  std::getline(csv, row2);
+  EXPECT_EQ(header, "t,E_total,custom");
+  EXPECT_EQ(row1.substr(row1.find(',') + 1), "0.33333333333333331,nan");
+  EXPECT_EQ(std::strtod(row1.c_str() + row1.find(',') + 1, nullptr), third);
+  EXPECT_EQ(row2, "1e-300,-2.5e+17,inf");
+
+  auto sidecar = nlohmann::json::parse(slurp(path + ".json"));
+  EXPECT_EQ(sidecar["hoplab_version"], kVersion);
+  EXPECT_EQ(sidecar["command"], "hoplab run x.lua");
+  EXPECT_EQ(sidecar["rows"], 2);
+  EXPECT_EQ(sidecar["columns"][1]["unit"], "J");
+  EXPECT_EQ(sidecar["columns"][2]["unit"], "");
+  EXPECT_EQ(sidecar["parameters"]["k"], 4000);
+}
+
+TEST_F(CsvTest, FailureLeavesNoFileBehind) {
+  Trace trace({"t"});
+  trace.push({1.0});
+  EXPECT_THROW(write_csv(trace, (dir_ / "missing" / "a.csv").string(), {}), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(CsvTest, ReplacesAnOldFileWhole) {
+  auto path = (dir_ / "b.csv").string();
+  Trace big({"t"});
+  for (int i = 0; i < 1000; ++i) big.push({double(i)});
+  write_csv(big, path, {});
+  Trace small({"t"});
+  small.push({7.0});
+  write_csv(small, path, {});
+  EXPECT_EQ(slurp(path), "t\n7\n");
+  int files = 0;
+  for (auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2);  // b.csv and b.csv.json, no temporaries
+}
+
+}  // namespace
+}  // namespace hoplab

@@ -1,0 +1,31 @@
+#include "hoplab/core/errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace hoplab {
+namespace {
+
+TEST(FormatNumber, ShortestRoundTrip) {
+  EXPECT_EQ(format_number(-5), "-5");
+  EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(format_number(std::nan("")), "nan");
+  EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");
+  for (double v : {1e-300, 123456.789, -2.5e17, M_PI})
+    EXPECT_EQ(std::strtod(format_number(v).c_str(), nullptr), v);
+}
+
+TEST(InputError, NamesFunctionParameterRuleAndValue) {
+  InputError error("hop.slip", "k", "> 0", "-5");
+  EXPECT_STREQ(error.what(), "hop.slip: k must be > 0, got -5");
+  EXPECT_THROW(require_positive("hop.slip", "k", 0.0), InputError);
+  EXPECT_THROW(require_positive("hop.slip", "k", std::nan("")), InputError);
+  EXPECT_THROW(require_finite("f", "p", INFINITY), InputError);
+  EXPECT_EQ(require_nonnegative("f", "p", 0.0), 0.0);
+}
+
+}  // namespace
+}  // namespace hoplab
