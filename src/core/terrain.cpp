@@ -29,7 +29,9 @@ std::optional<double> Terrain::first_contact(const BallisticPath& path, double t
   return std::nullopt;
 }
 
-bool Terrain::flat(double*) const { return false; }
+bool Terrain::flat(double*) const {
+  return false;
+}
 
 FlatTerrain::FlatTerrain(double height) : height_(require_finite("terrain", "height", height)) {}
 

@@ -45,7 +45,8 @@ std::optional<std::size_t> Trace::find(const std::string& name) const {
 
 const std::vector<double>& Trace::column(const std::string& name) const {
   auto index = find(name);
-  if (!index) throw InputError("trace:column", "name", "a column of this trace", "\"" + name + "\"");
+  if (!index)
+    throw InputError("trace:column", "name", "a column of this trace", "\"" + name + "\"");
   return columns_[*index];
 }
 

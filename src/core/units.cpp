@@ -6,9 +6,9 @@ namespace hoplab {
 
 std::string unit_of_column(const std::string& name) {
   static const std::unordered_map<std::string, std::string> exact = {
-      {"t", "s"},          {"phase", ""},       {"hop", ""},          {"l", "m"},
-      {"F_leg", "N"},      {"dl", "m"},         {"loss", "J"},        {"alpha", "rad"},
-      {"k", "N/m"},        {"E", "J"},          {"slope", ""},        {"stable", ""},
+      {"t", "s"},           {"phase", ""},        {"hop", ""},        {"l", "m"},
+      {"F_leg", "N"},       {"dl", "m"},          {"loss", "J"},      {"alpha", "rad"},
+      {"k", "N/m"},         {"E", "J"},           {"slope", ""},      {"stable", ""},
       {"stance_time", "s"}, {"flight_time", "s"}, {"l0_stance", "m"}, {"knee_deflection", "rad"},
   };
   if (auto it = exact.find(name); it != exact.end()) return it->second;

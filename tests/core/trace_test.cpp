@@ -16,7 +16,7 @@ TEST(Trace, RowsKeepColumnsEqualLength) {
   EXPECT_EQ(trace.units()[0], "s");
   EXPECT_EQ(trace.units()[1], "m");
   EXPECT_THROW(trace.push({1.0}), InputError);  // missing column
-  EXPECT_EQ(trace.row_count(), 2u);              // a rejected row leaves the trace as it was
+  EXPECT_EQ(trace.row_count(), 2u);             // a rejected row leaves the trace as it was
   EXPECT_THROW(trace.column("nope"), InputError);
 }
 

@@ -1,0 +1,18 @@
+#pragma once
+// One binding file per object family; each adds its functions to the `hop` table at `hop`.
+#include <lua.hpp>
+
+#include "hoplab/core/trace.hpp"
+
+namespace hoplab::lua {
+
+void open_hop_basics(lua_State* L, int hop);  // hop.deg, hop.todeg, hop.version, help
+void open_trace(lua_State* L, int hop);       // hop.trace and the Trace class
+
+// Pushes a Trace object made by C++ (e.g. a model's trajectory).
+Trace& push_trace(lua_State* L, Trace trace);
+Trace& check_trace(lua_State* L, int index, const char* function, const char* parameter);
+
+inline constexpr const char* kTraceClass = "hop.Trace";
+
+}  // namespace hoplab::lua

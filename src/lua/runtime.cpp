@@ -1,0 +1,117 @@
+#include "hoplab/lua/runtime.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "hoplab/core/interrupt.hpp"
+#include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/interrupt_hook.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+// lua.c's message handler: the message plus a traceback.
+int traceback_handler(lua_State* L) {
+  const char* message = lua_tostring(L, 1);
+  if (!message) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
+    message = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  luaL_traceback(L, L, message, 1);
+  return 1;
+}
+
+void open_hop(lua_State* L) {
+  lua_newtable(L);
+  int hop = lua_gettop(L);
+  open_hop_basics(L, hop);
+  open_trace(L, hop);
+  lua_setglobal(L, "hop");
+  lua_newtable(L);
+  lua_setglobal(L, "params");
+}
+
+}  // namespace
+
+Runtime::Runtime(RunContext context) : L_(luaL_newstate()), context_(std::move(context)) {
+  if (!L_) throw std::runtime_error("hoplab: cannot create the Lua state (out of memory)");
+  luaL_openlibs(L_);
+  set_run_context(L_, &context_);
+  open_hop(L_);
+}
+
+Runtime::~Runtime() {
+  lua_close(L_);
+}
+
+void Runtime::set_params(const std::map<std::string, std::string>& params) {
+  lua_getglobal(L_, "params");
+  for (const auto& [name, value] : params) {
+    if (lua_stringtonumber(L_, value.c_str()) == 0) lua_pushstring(L_, value.c_str());
+    lua_setfield(L_, -2, name.c_str());
+  }
+  lua_pop(L_, 1);
+}
+
+void Runtime::set_args(const std::string& program, const std::string& script,
+                       const std::vector<std::string>& args) {
+  lua_createtable(L_, static_cast<int>(args.size()), 2);
+  lua_pushstring(L_, program.c_str());
+  lua_rawseti(L_, -2, -1);
+  lua_pushstring(L_, script.c_str());
+  lua_rawseti(L_, -2, 0);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    lua_pushstring(L_, args[i].c_str());
+    lua_rawseti(L_, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setglobal(L_, "arg");
+}
+
+int Runtime::call(int nargs, int nresults) {
+  int base = lua_gettop(L_) - nargs;
+  lua_pushcfunction(L_, traceback_handler);
+  lua_insert(L_, base);
+  int status;
+  {
+    InterruptScope interrupt(L_);
+    status = lua_pcall(L_, nargs, nresults, base);
+  }
+  lua_remove(L_, base);
+  return status;
+}
+
+RunStatus Runtime::status_of(int lua_status) const {
+  if (lua_status == LUA_OK) return RunStatus::ok;
+  return interrupt_requested() ? RunStatus::interrupted : RunStatus::error;
+}
+
+void Runtime::report_error(const char* prefix) {
+  const char* message = lua_tostring(L_, -1);
+  std::fflush(stdout);
+  std::fprintf(stderr, "%s%s\n", prefix, message ? message : "(error object is not a string)");
+  std::fflush(stderr);
+  lua_pop(L_, 1);
+}
+
+RunStatus Runtime::run_file(const std::string& path, const std::vector<std::string>& args) {
+  int status = luaL_loadfile(L_, path == "-" ? nullptr : path.c_str());
+  if (status == LUA_ERRFILE) {
+    report_error("hoplab: ");
+    return RunStatus::cannot_open;
+  }
+  if (status == LUA_OK) {
+    for (const auto& value : args) lua_pushstring(L_, value.c_str());
+    status = call(static_cast<int>(args.size()), 0);
+  }
+  if (status != LUA_OK) report_error("hoplab: ");
+  return status_of(status);
+}
+
+RunStatus Runtime::run_chunk(const std::string& chunk, const std::string& chunk_name) {
+  int status = luaL_loadbuffer(L_, chunk.data(), chunk.size(), chunk_name.c_str());
+  if (status == LUA_OK) status = call(0, 0);
+  if (status != LUA_OK) report_error("hoplab: ");
+  return status_of(status);
+}
+
+}  // namespace hoplab::lua
