@@ -62,10 +62,12 @@ endfunction()
 
 # Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
 add_subdirectory(src/core)
+add_subdirectory(src/slip)
 add_subdirectory(src/lua)
 add_subdirectory(src/cli)
 
 add_subdirectory(tests/core)
+add_subdirectory(tests/slip)
 add_subdirectory(tests/lua)
 add_subdirectory(tests/cli)
 add_subdirectory(bench)

@@ -4,8 +4,10 @@
 // fixed points, stability, basins; slip/analysis.hpp) and the dead-beat planner are written once
 // against it, and SLIP, SLIPic and the simulated leg implement it.
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
@@ -34,9 +36,9 @@ const char* failure_name(Failure failure);
 
 // What the controller sets for one step.
 struct StepCommand {
-  double alpha = 0.0;           // angle of attack from the vertical, + with the foot ahead (rad)
-  std::optional<double> k;      // leg stiffness for this stance (N/m); the model's when unset
-  double dE = 0.0;              // commanded energy change through pre-compression (J, SLIPic)
+  double alpha = 0.0;       // angle of attack from the vertical, + with the foot ahead (rad)
+  std::optional<double> k;  // leg stiffness for this stance (N/m); the model's when unset
+  double dE = 0.0;          // commanded energy change through pre-compression (J, SLIPic)
 };
 
 // State of the CoG at an event, with the foot point.
@@ -49,8 +51,8 @@ struct EventState {
 struct StepResult {
   bool ok = false;
   Failure failure = Failure::none;
-  std::string detail;  // human-readable reason when !ok
-  Apex apex;           // the next apex (valid when ok)
+  std::string detail;                           // human-readable reason when !ok
+  Apex apex;                                    // the next apex (valid when ok)
   double stance_time = 0.0, flight_time = 0.0;  // flight_time: both flight phases together
   EventState touchdown, liftoff;
   // Impact compensation (SLIPic): rest-length change, impact loss, stance rest length.
@@ -64,6 +66,7 @@ struct StepRecorder {
   Trace* trace = nullptr;
   double dt = 1e-3;
   double t_offset = 0.0;
+  bool include_start = true;  // false: the start apex row is already in the trace
 };
 
 class StepModel {
@@ -76,11 +79,11 @@ class StepModel {
   // An independent copy for another thread (own integrator workspace).
   virtual std::unique_ptr<StepModel> clone() const = 0;
 
-  virtual double mass() const = 0;           // kg (whole body)
-  virtual double gravity() const = 0;        // m/s^2
-  virtual double stiffness() const = 0;      // N/m, the default k of a step
+  virtual double mass() const = 0;              // kg (whole body)
+  virtual double gravity() const = 0;           // m/s^2
+  virtual double stiffness() const = 0;         // N/m, the default k of a step
   virtual double touchdown_length() const = 0;  // m, CoG-foot distance at touchdown (l0, l0-)
-  virtual std::string name() const = 0;      // "slip", "slipic", ...
+  virtual std::string name() const = 0;         // "slip", "slipic", ...
   // Column names a recorder's trace must have for this model.
   virtual std::vector<std::string> trajectory_columns() const = 0;
   virtual nlohmann::json parameters() const = 0;  // for CSV sidecars and leg:params()

@@ -1,0 +1,98 @@
+#pragma once
+// Step-to-step analysis of any StepModel (paper sec. II.B): the apex return map y_{i+1} = P(y_i)
+// at a fixed energy level, its fixed points and their stability (slope dy_{i+1}/dy_i), the
+// alpha or k that makes an apex periodic, basins of attraction, and (alpha, k) stability maps.
+// Energy level E = m g y + m vx^2 / 2 at apex (absolute y). Bad input throws InputError naming
+// "<model>:<function>"; failed steps are results.
+#include <string>
+#include <vector>
+
+#include "hoplab/core/terrain.hpp"
+#include "hoplab/slip/step_model.hpp"
+
+namespace hoplab {
+
+// Forward apex speed at height y on energy level E; InputError when E < m g y.
+double apex_speed(const StepModel& model, double y, double E);
+
+struct ApexMapResult {
+  bool ok = false;
+  double y = 0.0, vx = 0.0;  // the next apex (ok)
+  Failure failure = Failure::none;
+  std::string detail;
+};
+
+// P(y): next apex height from apex height y at energy E. InputError for an apex below the
+// touchdown height, an energy too low for the height, or non-finite input.
+ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& command,
+                       const Terrain& terrain);
+
+struct FixedPoint {
+  double y = 0.0, vx = 0.0;
+  double slope = 0.0;   // dy_{i+1}/dy_i (Richardson-extrapolated central differences)
+  bool stable = false;  // |slope| < 1
+};
+
+// Every fixed point of P in [y_min, y_max]: n heights scanned, sign changes of P(y) - y
+// refined with TOMS 748. Ascending y. y_max must not exceed E / (m g).
+std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& command, double E,
+                                     double y_min, double y_max, int n, const Terrain& terrain);
+
+// Slope dP/dy at y (Richardson extrapolation of central differences); NaN when P fails nearby.
+double map_slope(StepModel& model, double y, double E, const StepCommand& command,
+                 const Terrain& terrain);
+
+struct PeriodicSolution {
+  double value = 0.0;  // alpha (rad) or k (N/m)
+  double slope = 0.0;  // dy_{i+1}/dy_i of the apex map at that value
+  bool stable = false;
+};
+
+// The alphas in [alpha_min, alpha_max] for which `apex` is a fixed point (same y and vx after
+// one step), ascending; `n` values are scanned before refinement. command.k is used as is.
+std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex, double alpha_min,
+                                             double alpha_max, const Terrain& terrain, int n = 64,
+                                             const StepCommand& base = {});
+// Likewise over the leg stiffness k in [k_min, k_max] (log-spaced scan) at the given alpha.
+std::vector<PeriodicSolution> periodic_k(StepModel& model, const Apex& apex, double alpha,
+                                         double k_min, double k_max, const Terrain& terrain,
+                                         int n = 64);
+
+struct BasinInterval {
+  FixedPoint fixed_point;
+  double lower = 0.0, upper = 0.0;  // contiguous interval of apex heights around it
+  double measure = 0.0;             // total length of scanned heights that return (grid estimate)
+};
+
+// For each stable fixed point in [y_min, y_max], the apex heights whose iterates return to it
+// (n heights scanned, interval edges bisected to 1e-9 m). An iterate has returned when it stays
+// within capture radius of the fixed point; max_iterations bounds the iteration.
+std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
+                                 double y_min, double y_max, int n, const Terrain& terrain,
+                                 int max_iterations = 1000);
+
+struct StabilityMapSpec {
+  double alpha_min = 0.0, alpha_max = 0.0;
+  int n_alpha = 0;
+  double k_min = 0.0, k_max = 0.0;
+  int n_k = 0;
+  double E = 0.0;
+  double y_min = 0.0, y_max = 0.0;
+  int n_heights = 200;
+  int threads = 0;  // 0: every core; one thread when the terrain is not thread_safe()
+};
+
+struct StabilityMap {
+  std::vector<double> alpha, k;                // grid values (linear spacing)
+  std::vector<std::vector<FixedPoint>> cells;  // cell (i_alpha, i_k) at i_alpha * n_k + i_k
+  const std::vector<FixedPoint>& at(int i_alpha, int i_k) const {
+    return cells[static_cast<std::size_t>(i_alpha) * k.size() + i_k];
+  }
+};
+
+// Fixed points of every (alpha, k) cell; results are identical for any thread count. Polls
+// poll_interrupt() once per cell.
+StabilityMap stability_map(const StepModel& model, const StabilityMapSpec& spec,
+                           const Terrain& terrain);
+
+}  // namespace hoplab

@@ -1,0 +1,62 @@
+#pragma once
+// Leg spring laws along the CoG-foot line: the linear SLIP spring F = k (l0 - l) (eq. 1) and the
+// kinematically rectified law of a two-segment leg with a linear torsion spring c_rot in the
+// knee (eq. 13-14). Forces are compressive positive (pushing the CoG away from the foot).
+#include <cmath>
+
+namespace hoplab {
+
+enum class SpringKind { linear, rectified };
+
+class LegSpring {
+ public:
+  static LegSpring linear(double k, double l0) { return LegSpring(SpringKind::linear, k, l0, 0); }
+  // Segments of length s_seg; requires l0 < 2 s_seg (a bent knee at rest).
+  static LegSpring rectified(double c_rot, double s_seg, double l0) {
+    return LegSpring(SpringKind::rectified, c_rot, l0, s_seg);
+  }
+
+  SpringKind kind() const { return kind_; }
+  double rest_length() const { return l0_; }
+
+  // Eq. 13: knee flexion, 0 with the leg stretched (l = 2 s_seg).
+  double knee_flexion(double l) const { return 2 * std::acos(l / (2 * s_seg_)); }
+
+  double force(double l) const {
+    if (kind_ == SpringKind::linear) return stiffness_ * (l0_ - l);
+    // Eq. 14 times (l0 - l): F = c_rot (phi(l) - phi(l0)) / (s_seg sin(phi(l)/2)), with
+    // sin(phi/2) = sqrt(1 - (l / 2 s_seg)^2).
+    double half_chord = l / (2 * s_seg_);
+    return stiffness_ * (knee_flexion(l) - phi0_) /
+           (s_seg_ * std::sqrt(1 - half_chord * half_chord));
+  }
+
+  double energy(double l) const {
+    if (kind_ == SpringKind::linear) return 0.5 * stiffness_ * (l0_ - l) * (l0_ - l);
+    double deflection = knee_flexion(l) - phi0_;
+    return 0.5 * stiffness_ * deflection * deflection;
+  }
+
+  // -dF/dl at the rest length (N/m): k, or c_rot / (s_seg^2 sin^2(phi(l0)/2)) when rectified.
+  double stiffness_at_rest() const {
+    if (kind_ == SpringKind::linear) return stiffness_;
+    double half_chord = l0_ / (2 * s_seg_);
+    return stiffness_ / (s_seg_ * s_seg_ * (1 - half_chord * half_chord));
+  }
+
+ private:
+  LegSpring(SpringKind kind, double stiffness, double l0, double s_seg)
+      : kind_(kind),
+        stiffness_(stiffness),
+        l0_(l0),
+        s_seg_(s_seg),
+        phi0_(kind == SpringKind::rectified ? 2 * std::acos(l0 / (2 * s_seg)) : 0) {}
+
+  SpringKind kind_;
+  double stiffness_;  // k (N/m) or c_rot (N m/rad)
+  double l0_;
+  double s_seg_;
+  double phi0_;  // knee flexion at rest (rectified)
+};
+
+}  // namespace hoplab

@@ -1,0 +1,78 @@
+#include <cmath>
+
+#include "analysis_detail.hpp"
+#include "hoplab/core/errors.hpp"
+
+namespace hoplab {
+namespace analysis_detail {
+
+ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepCommand& command,
+                           const Terrain& terrain) {
+  ApexMapResult out;
+  double kinetic = E - model.mass() * model.gravity() * y;
+  if (!(kinetic >= 0)) {
+    out.failure = Failure::apex_below_touchdown;
+    out.detail = "energy level too low for the height";
+    return out;
+  }
+  StepResult step = model.step({0.0, y, std::sqrt(2 * kinetic / model.mass())}, command, terrain);
+  out.ok = step.ok;
+  out.failure = step.failure;
+  out.detail = step.detail;
+  out.y = step.apex.y;
+  out.vx = step.apex.vx;
+  return out;
+}
+
+void check_command(const std::string& fn, const StepCommand& command) {
+  require_finite(fn.c_str(), "alpha", command.alpha);
+  if (!(std::abs(command.alpha) < M_PI / 2))
+    throw InputError(fn, "alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
+  if (command.k) require_positive(fn.c_str(), "k", *command.k);
+  require_finite(fn.c_str(), "dE", command.dE);
+}
+
+void check_scan(const std::string& fn, double E, const char* lo_name, double lo,
+                const char* hi_name, double hi, int n) {
+  require_finite(fn.c_str(), "E", E);
+  require_finite(fn.c_str(), lo_name, lo);
+  require_finite(fn.c_str(), hi_name, hi);
+  if (!(hi > lo))
+    throw InputError(fn, hi_name, std::string("> ") + lo_name + " = " + format_number(lo),
+                     format_number(hi));
+  if (n < 2) throw InputError(fn, "n", ">= 2", std::to_string(n));
+}
+
+}  // namespace analysis_detail
+
+double apex_speed(const StepModel& model, double y, double E) {
+  const std::string fn = model.name() + ":apex_speed";
+  require_finite(fn.c_str(), "y", y);
+  require_finite(fn.c_str(), "E", E);
+  double potential = model.mass() * model.gravity() * y;
+  if (E < potential)
+    throw InputError(
+        fn, "E",
+        ">= m g y = " + format_number(potential) + " (energy level too low for the height)",
+        format_number(E));
+  return std::sqrt(2 * (E - potential) / model.mass());
+}
+
+ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& command,
+                       const Terrain& terrain) {
+  const std::string fn = model.name() + ":apex_map";
+  analysis_detail::check_command(fn, command);
+  double vx = apex_speed(model, y, E);
+  StepResult step = model.step({0.0, y, vx}, command, terrain);
+  if (step.failure == Failure::apex_below_touchdown)
+    throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)", format_number(y));
+  ApexMapResult out;
+  out.ok = step.ok;
+  out.failure = step.failure;
+  out.detail = step.detail;
+  out.y = step.apex.y;
+  out.vx = step.apex.vx;
+  return out;
+}
+
+}  // namespace hoplab

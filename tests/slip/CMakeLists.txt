@@ -1,0 +1,3 @@
+hoplab_gtest(slip_test
+  SOURCES placeholder_test.cpp
+  DEPS hoplab_slip)
