@@ -1,1 +1,15 @@
-# filled in below
+hoplab_gtest(cli_test
+  SOURCES cli_test.cpp batch_test.cpp repl_test.cpp process.cpp
+  DEPS hoplab_core)
+target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
+                                            HOPLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(cli_test hoplab)
+
+# Every example runs as a test, the way a user would run it.
+file(GLOB example_scripts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.lua)
+foreach(script ${example_scripts})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME example.${name}
+           COMMAND hoplab run ${script} --out ${CMAKE_BINARY_DIR}/example-out/${name}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()

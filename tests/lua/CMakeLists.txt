@@ -1,1 +1,3 @@
-# filled in below
+hoplab_gtest(lua_test
+  SOURCES runtime_test.cpp binding_test.cpp pretty_test.cpp completion_test.cpp
+  DEPS hoplab_lua)

@@ -1,0 +1,112 @@
+// Batch mode: hoplab run FILE.lua --out DIR --set name=value.
+#include <sys/stat.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_fixture.hpp"
+
+namespace hoplab::test {
+namespace {
+
+using BatchTest = CliTest;
+namespace fs = std::filesystem;
+
+const char* const kTraceScript = R"(
+local tr = hop.trace{columns = {"t", "y", "E_total"}}
+for i = 0, params.n - 1 do
+  local t = i * params.dt
+  tr:push{t = t, y = 1 - 0.5 * 9.81 * t * t, E_total = params.E}
+end
+tr:push{t = 1, y = 0/0, E_total = params.E}
+print(tr:csv(params.name .. ".csv"))
+)";
+
+TEST_F(BatchTest, WritesCsvUnderOutWithParams) {
+  auto script = write("fall.lua", kTraceScript);
+  auto out = dir_ / "out";
+  auto result = run_hoplab(
+      {"run", script, "--out", out.string(), "--set", "n=4", "--set", "dt=0.1", "--set", "E=35",
+       "--set", "name=sub/fall"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, (out / "sub" / "fall.csv").string() + "\n");
+  EXPECT_TRUE(Contains(result.err, "1 file written"));
+
+  std::istringstream csv(read(out / "sub" / "fall.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,y,E_total");
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(std::getline(csv, line));
+    double t, y, E;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &y, &E), 3) << line;
+    EXPECT_EQ(t, i * 0.1);  // full precision: bit-identical to the script's value
+    EXPECT_EQ(y, 1 - 0.5 * 9.81 * t * t);
+    EXPECT_EQ(E, 35.0);
+  }
+  std::getline(csv, line);
+  EXPECT_EQ(line, "1,nan,35");
+  EXPECT_FALSE(std::getline(csv, line));
+
+  auto sidecar = nlohmann::json::parse(read(out / "sub" / "fall.csv.json"));
+  EXPECT_EQ(sidecar["columns"][0]["unit"], "s");
+  EXPECT_EQ(sidecar["columns"][2]["unit"], "J");
+  EXPECT_EQ(sidecar["hoplab_version"], HOPLAB_VERSION);
+  EXPECT_TRUE(Contains(sidecar["command"].get<std::string>(), "run " + script));
+  EXPECT_TRUE(Contains(sidecar["command"].get<std::string>(), "--set name=sub/fall"));
+  // No temporary files are left behind.
+  int files = 0;
+  for (auto& entry : fs::recursive_directory_iterator(out)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2);
+}
+
+TEST_F(BatchTest, SetWithoutEqualsIsAUsageError) {
+  auto script = write("x.lua", "print(1)");
+  auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string(), "--set", "k4000"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(Contains(result.err, "--set expects name=value, got 'k4000'"));
+  EXPECT_EQ(result.out, "");  // the script did not run
+}
+
+TEST_F(BatchTest, UnwritableOutIsAUsageError) {
+  auto script = write("x.lua", "print(1)");
+  auto file = write("plain-file", "");
+  // A path through a regular file cannot be created, even by root.
+  auto result = run_hoplab({"run", script, "--out", file + "/out"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(Contains(result.err, "--out " + file + "/out cannot be written"));
+  EXPECT_EQ(result.out, "");
+}
+
+TEST_F(BatchTest, ScriptErrorFailsTheRunAndWritesNoHalfFile) {
+  auto script = write("half.lua", R"(
+local tr = hop.trace{columns = {"t"}}
+tr:push{t = 1}
+tr:csv("good.csv")
+tr:push{t = "oops"}
+)");
+  auto out = dir_ / "out";
+  auto result = run_hoplab({"run", script, "--out", out.string()});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_TRUE(Contains(result.err, "half.lua:5: trace:push: t must be a number, got \"oops\""));
+  EXPECT_EQ(read(out / "good.csv"), "t\n1\n");
+}
+
+TEST_F(BatchTest, CsvToAnUnwritablePathIsALuaError) {
+  auto file = write("plain-file", "");
+  auto script = write("w.lua", "local tr = hop.trace{columns = {'t'}} tr:csv('" + file +
+                                   "/x.csv')");
+  auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_TRUE(Contains(result.err, "cannot write " + file + "/x.csv"));
+}
+
+TEST_F(BatchTest, SigintStopsTheRunWith130) {
+  auto script = write("loop.lua", "while true do end");
+  ProcessOptions options;
+  options.sigint_after = 0.3;
+  auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()}, options);
+  EXPECT_EQ(result.exit_code, 130);
+}
+
+}  // namespace
+}  // namespace hoplab::test

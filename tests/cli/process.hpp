@@ -1,0 +1,22 @@
+#pragma once
+// Runs the built hoplab as a child process, feeding stdin and capturing stdout and stderr.
+#include <string>
+#include <vector>
+
+namespace hoplab::test {
+
+struct ProcessResult {
+  int exit_code = -1;  // exit status, or 128 + signal when killed
+  std::string out, err;
+};
+
+struct ProcessOptions {
+  std::string input;             // written to stdin, then stdin is closed
+  double sigint_after = -1;      // seconds after start to send SIGINT (< 0: never)
+  std::string working_directory;  // empty: the test's own
+  std::vector<std::string> env;   // extra NAME=VALUE entries
+};
+
+ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOptions& options = {});
+
+}  // namespace hoplab::test

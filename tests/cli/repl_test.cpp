@@ -1,0 +1,65 @@
+// The REPL driven through a pipe with -i (plain prompts, no line editing).
+#include "cli_fixture.hpp"
+
+namespace hoplab::test {
+namespace {
+
+using ReplTest = CliTest;
+
+ProcessResult session(const std::string& input, double sigint_after = -1) {
+  ProcessOptions options;
+  options.input = input;
+  options.sigint_after = sigint_after;
+  return run_hoplab({"-i"}, options);
+}
+
+TEST_F(ReplTest, PrintsExpressions) {
+  auto result = session("1+1\n");
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_EQ(result.out, "hop> 2\nhop> ");
+}
+
+TEST_F(ReplTest, MultiLineInputAndAnErrorInTheMiddle) {
+  auto result = session(
+      "function sq(x)\n"
+      "  return x * x\n"
+      "end\n"
+      "hop.deg('ninety')\n"
+      "sq(\n"
+      "3)\n"
+      "{a = 1, b = {2, 3}}\n");
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_EQ(result.out, "hop> .. .. hop> hop> .. 9\nhop> {a = 1, b = {2, 3}}\nhop> ");
+  EXPECT_TRUE(Contains(result.err, "stdin:1: hop.deg: degrees must be a number, got \"ninety\""));
+}
+
+TEST_F(ReplTest, SyntaxErrorIsReportedAndTheSessionGoesOn) {
+  auto result = session("x = = 1\nprint('still here')\n");
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_TRUE(Contains(result.err, "unexpected symbol near '='"));
+  EXPECT_TRUE(Contains(result.out, "still here"));
+}
+
+TEST_F(ReplTest, HelpListsHopFunctions) {
+  auto result = session("help()\nhelp(hop.trace{columns = {'t'}})\n");
+  EXPECT_TRUE(Contains(result.out, "hop.deg(degrees) -> radians"));
+  EXPECT_TRUE(Contains(result.out, "tr:csv(path) -> path"));
+}
+
+TEST_F(ReplTest, CtrlCStopsARunAndTheSessionGoesOn) {
+  // The loop is interrupted; the line after it still runs.
+  auto result = session("while true do end\nprint('after')\n", 0.5);
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_TRUE(Contains(result.err, "interrupted"));
+  EXPECT_TRUE(Contains(result.out, "after\n"));
+}
+
+TEST_F(ReplTest, RunsAfterAChunkWithDashI) {
+  ProcessOptions options;
+  options.input = "x * 2\n";
+  auto result = run_hoplab({"-e", "x = 21", "-i"}, options);
+  EXPECT_EQ(result.out, "hop> 42\nhop> ");
+}
+
+}  // namespace
+}  // namespace hoplab::test

@@ -1,0 +1,26 @@
+#include "hoplab/lua/completion.hpp"
+
+#include "lua_fixture.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+using CompletionTest = LuaTest;
+using Names = std::vector<std::string>;
+
+TEST_F(CompletionTest, GlobalsFieldsAndMethods) {
+  ASSERT_EQ(eval("tr = hop.trace{columns = {'a'}} return 1"), "1");
+  EXPECT_EQ(completions(L(), "hop.tr"), Names{"hop.trace"});
+  EXPECT_EQ(completions(L(), "tr:co"), (Names{"tr:column", "tr:columns"}));
+  EXPECT_EQ(completions(L(), "tr.cs"), Names{"tr.csv"});
+  auto globals = completions(L(), "he");
+  EXPECT_EQ(globals, Names{"help"});
+  auto keywords = completions(L(), "whi");
+  EXPECT_EQ(keywords, Names{"while"});
+  EXPECT_TRUE(completions(L(), "nosuch.x").empty());
+  EXPECT_TRUE(completions(L(), "hop.deg.x").empty());
+  EXPECT_EQ(lua_gettop(L()), 0);  // the stack is left as it was
+}
+
+}  // namespace
+}  // namespace hoplab::lua
