@@ -14,10 +14,10 @@ void check_tolerance(const char* name, const std::optional<double>& value) {
 }  // namespace
 
 double default_rtol(StanceIntegratorKind integrator) {
-  return integrator == StanceIntegratorKind::odeint ? 1e-10 : 1e-12;
+  return integrator == StanceIntegratorKind::odeint ? 1e-11 : 1e-13;
 }
 double default_atol(StanceIntegratorKind integrator) {
-  return integrator == StanceIntegratorKind::odeint ? 1e-10 : 1e-12;
+  return integrator == StanceIntegratorKind::odeint ? 1e-11 : 1e-13;
 }
 
 void validate(const SlipParams& p) {

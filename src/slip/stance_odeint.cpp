@@ -1,7 +1,9 @@
-// Fast stance path: Boost.Odeint dense-output Dormand-Prince 5(4) on std::array, events located
-// on the dense output (TOMS 748) and then refined by Newton iterations on single RK steps from
-// the last accepted state, so an event is as accurate as the integration itself.
-#include <boost/math/tools/roots.hpp>
+// Fast stance path: Boost.Odeint's Runge-Kutta-Fehlberg 7(8) on std::array with step-size
+// control. Events are detected at accepted steps and located by Newton iterations on single
+// RK78 steps from the last accepted state (no interpolant), so event times and states are as
+// accurate as the integration; trajectory samples are single steps to each sample time too.
+// Measured here: at the accuracy of the tests it needs about a quarter of the work of the
+// dense-output Dormand-Prince 5(4), whose tolerance must be ~30x tighter for 1e-12 s events.
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
@@ -13,7 +15,10 @@ std::unique_ptr<StanceIntegrator> make_cvode_stance();
 
 namespace {
 namespace odeint = boost::numeric::odeint;
-using Dopri5 = odeint::runge_kutta_dopri5<StanceState>;
+using Rkf78 = odeint::runge_kutta_fehlberg78<StanceState>;
+using Controlled = odeint::controlled_runge_kutta<Rkf78>;
+using ErrorChecker =
+    odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>;
 
 struct Rhs {
   const StanceProblem* p;
@@ -26,35 +31,43 @@ class OdeintStance final : public StanceIntegrator {
     for (StanceEnd e : stance_events::all)
       if (stance_events::at_start(e, p)) return {e, 0.0, p.start};
 
-    Rhs rhs{&p};
-    auto dense = odeint::make_dense_output(p.atol, p.rtol, Dopri5());
+    const Rhs rhs{&p};
+// GCC sees the stepper's scratch arrays copied before first use (a false positive in Boost).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+    Controlled controlled{ErrorChecker(p.atol, p.rtol)};
+#pragma GCC diagnostic pop
     double half_period = M_PI / std::sqrt(p.spring.stiffness_at_rest() / p.m);
-    dense.initialize(p.start, 0.0, 1e-3 * half_period);
+    double t = 0.0, dt = 1e-2 * half_period;
+    StanceState x = p.start;
     double next_sample = sampling ? sampling->first : INFINITY;
     int sample_index = 0;
-    StanceState x;
+    int rejections = 0;
     while (true) {
-      auto [t0, t1] = dense.do_step(rhs);
-      const StanceState& x1 = dense.current_state();
-      if (!stance_events::finite(x1)) return {StanceEnd::diverged, t0, dense.previous_state()};
+      const StanceState previous = x;
+      const double t_previous = t;
+      if (controlled.try_step(rhs, x, t, dt) != odeint::success) {
+        if (++rejections > 1000) return {StanceEnd::diverged, t, x};
+        continue;
+      }
+      if (!stance_events::finite(x)) return {StanceEnd::diverged, t_previous, previous};
 
       StanceEnd end = StanceEnd::horizon;
-      double t_end = p.horizon;
+      double t_end = std::min(t, p.horizon);
+      StanceState x_end = x;
       for (StanceEnd e : stance_events::all) {
-        if (!stance_events::crossed(e, stance_events::value(e, p, x1))) continue;
-        double t = locate_on_dense_output(dense, e, p, t0, t1);
-        if (t < t_end) end = e, t_end = t;
+        if (!stance_events::crossed(e, stance_events::value(e, p, x))) continue;
+        StanceState at;
+        double t_event = locate(p, e, t_previous, previous, t, x, at);
+        if (t_event < t_end || end == StanceEnd::horizon) end = e, t_end = t_event, x_end = at;
       }
-      while (next_sample < std::min(t1, t_end)) {
-        dense.calc_state(next_sample, x);
-        sampling->emit(next_sample, x);
+      if (end == StanceEnd::horizon && t >= p.horizon)
+        x_end = single_step(p, previous, t_previous, p.horizon);
+      while (next_sample < t_end) {
+        sampling->emit(next_sample, single_step(p, previous, t_previous, next_sample));
         next_sample = sampling->first + ++sample_index * sampling->dt;
       }
-      if (end != StanceEnd::horizon) return refine(p, end, t0, dense.previous_state(), t_end, t1);
-      if (t1 >= p.horizon) {
-        dense.calc_state(p.horizon, x);
-        return {StanceEnd::horizon, p.horizon, x};
-      }
+      if (end != StanceEnd::horizon || t >= p.horizon) return {end, t_end, x_end};
     }
   }
 
@@ -63,44 +76,32 @@ class OdeintStance final : public StanceIntegrator {
   }
 
  private:
-  template <class Dense>
-  static double locate_on_dense_output(Dense& dense, StanceEnd e, const StanceProblem& p, double t0,
-                                       double t1) {
-    StanceState x;
-    auto f = [&](double t) {
-      dense.calc_state(t, x);
-      return stance_events::value(e, p, x);
-    };
-    double f0 = stance_events::value(e, p, dense.previous_state());
-    double f1 = stance_events::value(e, p, dense.current_state());
-    if (stance_events::crossed(e, f0) || f0 == 0) return t0;
-    boost::uintmax_t iterations = 60;
-    auto bracket = boost::math::tools::toms748_solve(
-        f, t0, t1, f0, f1, boost::math::tools::eps_tolerance<double>(40), iterations);
-    return 0.5 * (bracket.first + bracket.second);
+  static StanceState single_step(const StanceProblem& p, const StanceState& x0, double t0,
+                                 double t) {
+    if (t <= t0) return x0;
+    StanceState out;
+    Rkf78().do_step(Rhs{&p}, x0, t0, out, t - t0);
+    return out;
   }
 
-  // Newton on the event function along single Dormand-Prince steps from (t0, x0).
-  static StanceOutcome refine(const StanceProblem& p, StanceEnd e, double t0, const StanceState& x0,
-                              double t, double t1) {
-    Rhs rhs{&p};
-    Dopri5 stepper;
-    StanceState dx0, x, dx;
-    rhs(x0, dx0, t0);
-    auto state_at = [&](double time) {
-      if (time <= t0) return x0;
-      stepper.do_step(rhs, x0, dx0, t0, x, dx, time - t0);
-      return x;
-    };
-    StanceState s = state_at(t);
-    for (int iteration = 0; iteration < 4; ++iteration) {
-      double correction = -stance_events::value(e, p, s) / stance_events::rate(e, p, s);
+  // Newton on the event function along single steps from (t0, x0); the secant through the
+  // step's end values starts it.
+  static double locate(const StanceProblem& p, StanceEnd e, double t0, const StanceState& x0,
+                       double t1, const StanceState& x1, StanceState& at) {
+    double v0 = stance_events::value(e, p, x0), v1 = stance_events::value(e, p, x1);
+    double t = v1 != v0 ? t0 + (t1 - t0) * v0 / (v0 - v1) : t1;
+    t = std::clamp(t, t0, t1);
+    at = single_step(p, x0, t0, t);
+    for (int iteration = 0; iteration < 8; ++iteration) {
+      double correction = -stance_events::value(e, p, at) / stance_events::rate(e, p, at);
       if (!std::isfinite(correction)) break;
-      t = std::clamp(t + correction, t0, t1);
-      s = state_at(t);
-      if (std::abs(correction) < 1e-15) break;
+      double next = std::clamp(t + correction, t0, t1);
+      if (next == t) break;
+      t = next;
+      at = single_step(p, x0, t0, t);
+      if (std::abs(correction) <= 1e-15 * (1 + t)) break;
     }
-    return {e, t, s};
+    return t;
   }
 };
 }  // namespace

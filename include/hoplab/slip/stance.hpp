@@ -3,7 +3,7 @@
 //   m r'' = F(l) r / l + m (0, -g),   r = CoG - foot, l = |r|,
 // integrated until an event: lift-off (l back at rest length while extending), fall (CoG at the
 // contact height), reversal (vx < 0) or the stance horizon. Two integrators: Boost.Odeint's
-// dense-output Dormand-Prince (the fast path) and SUNDIALS CVODE (the reference).
+// Runge-Kutta-Fehlberg 7(8) (the fast path) and SUNDIALS CVODE (the reference).
 #include <array>
 #include <functional>
 #include <memory>

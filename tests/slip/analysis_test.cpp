@@ -1,0 +1,195 @@
+#include "hoplab/slip/analysis.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/core/interrupt.hpp"
+#include "hoplab/slip/slip_model.hpp"
+#include "reference_slip.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr double deg = M_PI / 180;
+const FlatTerrain ground(0);
+// Fig. 2 apex: 0.5 m at 2.5 m/s.
+const double E_fig2 = 5.4 * (9.81 * 0.5 + 0.5 * 2.5 * 2.5);
+
+StepCommand at(double alpha) {
+  StepCommand c;
+  c.alpha = alpha;
+  return c;
+}
+
+TEST(Analysis, ApexSpeedFollowsTheEnergy) {
+  SlipModel model;
+  EXPECT_NEAR(apex_speed(model, 0.5, E_fig2), 2.5, 1e-14);
+  try {
+    apex_speed(model, 0.9, E_fig2);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("energy level too low for the height"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("E must be"), std::string::npos);
+  }
+}
+
+TEST(Analysis, ApexMapMatchesTheReference) {
+  SlipModel model;
+  auto leg = reference::linear_leg(5.4, 4000, 0.3);
+  for (double y : {0.35, 0.45, 0.55}) {
+    ApexMapResult r = apex_map(model, y, E_fig2, at(24 * deg), ground);
+    auto ref = reference::step(leg, y, apex_speed(model, y, E_fig2), 24 * deg);
+    ASSERT_EQ(r.ok, ref.ok);
+    if (r.ok) {
+      EXPECT_NEAR(r.y, ref.y, 1e-9);
+    }
+  }
+  ApexMapResult fail = apex_map(model, 0.5, E_fig2, at(70 * deg), ground);
+  EXPECT_FALSE(fail.ok);
+  EXPECT_NE(fail.failure, Failure::none);
+  EXPECT_THROW(apex_map(model, 0.2, E_fig2, at(0.3), ground), InputError);  // below touchdown
+  EXPECT_THROW(apex_map(model, 0.9, E_fig2, at(0.3), ground), InputError);  // energy too low
+  EXPECT_THROW(apex_map(model, NAN, E_fig2, at(0.3), ground), InputError);
+  EXPECT_THROW(apex_map(model, 0.5, INFINITY, at(0.3), ground), InputError);
+  EXPECT_THROW(apex_map(model, 0.5, E_fig2, at(1.6), ground), InputError);
+}
+
+// Paper Fig. 2: plain SLIP needs alpha ~ 24.3 deg for the apex 0.5 m at 2.5 m/s.
+TEST(Analysis, PeriodicAlphaReproducesFig2) {
+  SlipModel model;
+  auto roots = periodic_alpha(model, {0, 0.5, 2.5}, 15 * deg, 35 * deg, ground);
+  ASSERT_FALSE(roots.empty());
+  bool near_paper = false;
+  for (const auto& s : roots) {
+    near_paper |= std::abs(s.value - 24.3 * deg) < 0.5 * deg;
+    // Independent check: the reference step returns to the same apex.
+    auto ref = reference::step(reference::linear_leg(5.4, 4000, 0.3), 0.5, 2.5, s.value);
+    ASSERT_TRUE(ref.ok);
+    EXPECT_NEAR(ref.y, 0.5, 1e-9);
+    EXPECT_NEAR(ref.vx, 2.5, 1e-8);
+  }
+  EXPECT_TRUE(near_paper) << roots.front().value / deg;
+  // The stiffness search at that alpha finds k = 4000 back.
+  double alpha = roots.front().value;
+  auto ks = periodic_k(model, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
+  bool found = false;
+  for (const auto& s : ks) found |= std::abs(s.value - 4000) < 1e-4;
+  EXPECT_TRUE(found);
+  EXPECT_THROW(periodic_alpha(model, {0, 0.2, 2.5}, 10 * deg, 30 * deg, ground), InputError);
+  EXPECT_THROW(periodic_alpha(model, {0, 0.5, 2.5}, 30 * deg, 10 * deg, ground), InputError);
+  EXPECT_THROW(periodic_alpha(model, {0, 0.5, 2.5}, 10 * deg, 2.0, ground), InputError);
+  EXPECT_THROW(periodic_k(model, {0, 0.5, 2.5}, alpha, -1, 8000, ground), InputError);
+}
+
+TEST(Analysis, HumanScalePeriodicAlpha) {
+  SlipParams p;
+  p.m = 80;
+  p.k = 20000;
+  p.l0 = 1;
+  SlipModel model(p);
+  auto roots = periodic_alpha(model, {0, 1.0, 5.0}, 15 * deg, 35 * deg, ground);
+  ASSERT_FALSE(roots.empty());
+  for (const auto& s : roots) {
+    auto ref = reference::step(reference::linear_leg(80, 20000, 1), 1.0, 5.0, s.value);
+    ASSERT_TRUE(ref.ok);
+    EXPECT_NEAR(ref.y, 1.0, 1e-9);
+  }
+}
+
+TEST(Analysis, FixedPointsAndSlopes) {
+  SlipModel model;
+  auto leg = reference::linear_leg(5.4, 4000, 0.3);
+  auto fps = fixed_points(model, at(24.3 * deg), E_fig2, 0.28, 0.75, 80, ground);
+  ASSERT_FALSE(fps.empty());
+  for (const FixedPoint& p : fps) {
+    // Fixed point of the independent reference map.
+    auto ref = reference::step(leg, p.y, p.vx, 24.3 * deg, true);
+    ASSERT_TRUE(ref.ok);
+    EXPECT_NEAR(ref.y, p.y, 1e-9);
+    EXPECT_NEAR(p.vx, std::sqrt(2 * (E_fig2 - 5.4 * 9.81 * p.y) / 5.4), 1e-12);
+    // Slope: Richardson against the variational equation and a plain central difference.
+    EXPECT_NEAR(p.slope, ref.slope, 1e-6);
+    double h = 3e-5;
+    auto P = [&](double y) { return apex_map(model, y, E_fig2, at(24.3 * deg), ground).y; };
+    EXPECT_NEAR(p.slope, (P(p.y + h) - P(p.y - h)) / (2 * h), 1e-6);
+    EXPECT_EQ(p.stable, std::abs(p.slope) < 1);
+  }
+  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.3, 0.9, 50, ground), InputError);
+  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.5, 0.4, 50, ground), InputError);
+  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.3, 0.6, 1, ground), InputError);
+  EXPECT_THROW(fixed_points(model, at(0.4), NAN, 0.3, 0.6, 20, ground), InputError);
+}
+
+// Fig. 2 alpha at several stiffnesses: some stable fixed point with a basin around it.
+TEST(Analysis, BasinOfAStableFixedPoint) {
+  SlipModel model;
+  std::vector<BasinInterval> basins;
+  StepCommand command = at(24 * deg);
+  for (double k : {4000.0, 6000.0, 8000.0}) {
+    command.k = k;
+    basins = basin(model, command, 35, 0.26, 0.66, 60, ground);
+    if (!basins.empty()) break;
+  }
+  ASSERT_FALSE(basins.empty());
+  for (const BasinInterval& b : basins) {
+    EXPECT_TRUE(b.fixed_point.stable);
+    EXPECT_LE(b.lower, b.fixed_point.y);
+    EXPECT_GE(b.upper, b.fixed_point.y);
+    EXPECT_GE(b.measure, b.upper - b.lower - 1e-12);
+    // Heights inside return to the fixed point; iterate the map here.
+    for (double y : {b.lower + 0.1 * (b.upper - b.lower), b.upper - 0.1 * (b.upper - b.lower)}) {
+      for (int i = 0; i < 3000; ++i) {
+        ApexMapResult r = apex_map(model, y, 35, command, ground);
+        ASSERT_TRUE(r.ok);
+        y = r.y;
+      }
+      EXPECT_NEAR(y, b.fixed_point.y, 1e-6);
+    }
+  }
+}
+
+TEST(Analysis, StabilityMapIsIdenticalForAnyThreadCount) {
+  SlipModel model;
+  StabilityMapSpec spec;
+  spec.alpha_min = 20 * deg;
+  spec.alpha_max = 28 * deg;
+  spec.n_alpha = 3;
+  spec.k_min = 3000;
+  spec.k_max = 8000;
+  spec.n_k = 3;
+  spec.E = 35;
+  spec.y_min = 0.26;
+  spec.y_max = 0.64;
+  spec.n_heights = 30;
+  spec.threads = 1;
+  StabilityMap one = stability_map(model, spec, ground);
+  spec.threads = 2;
+  StabilityMap two = stability_map(model, spec, ground);
+  ASSERT_EQ(one.cells.size(), 9u);
+  int points = 0;
+  for (std::size_t c = 0; c < one.cells.size(); ++c) {
+    ASSERT_EQ(one.cells[c].size(), two.cells[c].size());
+    for (std::size_t i = 0; i < one.cells[c].size(); ++i) {
+      EXPECT_EQ(one.cells[c][i].y, two.cells[c][i].y);
+      EXPECT_EQ(one.cells[c][i].slope, two.cells[c][i].slope);
+      ++points;
+    }
+  }
+  EXPECT_GT(points, 0);
+  StepCommand command = at(one.alpha[1]);
+  command.k = one.k[2];
+  auto direct = fixed_points(model, command, 35, 0.26, 0.64, 30, ground);
+  ASSERT_EQ(direct.size(), one.at(1, 2).size());
+  for (std::size_t i = 0; i < direct.size(); ++i) EXPECT_EQ(direct[i].y, one.at(1, 2)[i].y);
+
+  request_interrupt();
+  EXPECT_THROW(stability_map(model, spec, ground), Interrupted);
+  clear_interrupt();
+  spec.k_min = -1;
+  EXPECT_THROW(stability_map(model, spec, ground), InputError);
+}
+
+}  // namespace
+}  // namespace hoplab
