@@ -1,0 +1,52 @@
+#include "hoplab/leg/params.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "hoplab/core/errors.hpp"
+
+namespace hoplab {
+
+namespace {
+
+constexpr const char* kFunction = "hop.leg";
+
+void validate_segment(const Segment& segment, const std::string& name) {
+  require_positive(kFunction, (name + ".mass").c_str(), segment.mass);
+  require_positive(kFunction, (name + ".length").c_str(), segment.length);
+  const std::string com = name + ".com";
+  require_finite(kFunction, com.c_str(), segment.com);
+  if (!(segment.com >= 0 && segment.com <= segment.length))
+    throw InputError(kFunction, com,
+                     "within [0, " + name + ".length = " + format_number(segment.length) + "]",
+                     format_number(segment.com));
+  const std::string inertia = name + ".inertia";
+  require_nonnegative(kFunction, inertia.c_str(), segment.inertia);
+  if (segment.com == 0 && segment.inertia == 0)
+    throw InputError(kFunction, inertia,
+                     "> 0 when " + com + " is 0 (the segment needs inertia about its joint)",
+                     format_number(segment.inertia));
+}
+
+}  // namespace
+
+const char* knee_name(Knee knee) {
+  return knee == Knee::forward ? "forward" : "backward";
+}
+
+Knee knee_from_name(const std::string& name) {
+  if (name == "forward") return Knee::forward;
+  if (name == "backward") return Knee::backward;
+  throw InputError(kFunction, "knee", "\"forward\" or \"backward\"", "\"" + name + "\"");
+}
+
+void validate(const LegParams& params) {
+  require_positive(kFunction, "body_mass", params.body_mass);
+  validate_segment(params.thigh, "thigh");
+  validate_segment(params.shank, "shank");
+  if (params.knee != Knee::forward && params.knee != Knee::backward)
+    throw InputError(kFunction, "knee", "\"forward\" or \"backward\"",
+                     std::to_string(static_cast<int>(params.knee)));
+}
+
+}  // namespace hoplab
