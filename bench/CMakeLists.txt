@@ -1,1 +1,2 @@
-# filled in below
+hoplab_bench(slip_bench slip_bench.cpp)
+target_link_libraries(slip_bench PRIVATE hoplab_slip)

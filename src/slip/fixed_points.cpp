@@ -41,7 +41,7 @@ std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& comman
     return r.ok ? r.y - y : NAN;
   };
   std::vector<FixedPoint> out;
-  for (double y : analysis_detail::grid_roots(excess, heights, 1e-12)) {
+  for (double y : analysis_detail::grid_roots(excess, heights, 1e-10)) {
     FixedPoint p;
     p.y = y;
     p.vx = apex_speed(model, y, E);

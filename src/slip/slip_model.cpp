@@ -213,7 +213,7 @@ StepResult SlipModel::step(const Apex& start, const StepCommand& command, const 
   result.flight_time = s0.t + apex.rise_time;
   result.l0_stance = l0;
   if (rows.active()) {
-    double t_apex = lo.t + apex.rise_time;
+    double t_apex = result.flight_time + result.stance_time;  // as the trajectory adds it up
     rows.ballistic(lo.t, lo.x, lo.y, lo.vx, lo.vy, t_apex);
     rows.flight(t_apex, apex.apex.x, apex.apex.y, apex.apex.vx, 0.0);
   }

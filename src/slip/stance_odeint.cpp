@@ -95,11 +95,17 @@ class OdeintStance final : public StanceIntegrator {
     for (int iteration = 0; iteration < 8; ++iteration) {
       double correction = -stance_events::value(e, p, at) / stance_events::rate(e, p, at);
       if (!std::isfinite(correction)) break;
+      if (std::abs(correction) < 1e-9 && t + correction >= t0 && t + correction <= t1) {
+        // A first-order update is exact to O(correction^2) here; no further RK step needed.
+        StanceState d;
+        stance_rhs(p, at, d);
+        for (int i = 0; i < 4; ++i) at[i] += correction * d[i];
+        return t + correction;
+      }
       double next = std::clamp(t + correction, t0, t1);
       if (next == t) break;
       t = next;
       at = single_step(p, x0, t0, t);
-      if (std::abs(correction) <= 1e-15 * (1 + t)) break;
     }
     return t;
   }
