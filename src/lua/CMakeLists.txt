@@ -1,4 +1,5 @@
 hoplab_layer(lua
   SOURCES binding.cpp args.cpp context.cpp runtime.cpp interrupt_hook.cpp pretty.cpp
           completion.cpp repl.cpp basics_binding.cpp trace_binding.cpp
-  DEPS hoplab_core PkgConfig::LUA PkgConfig::EDIT)
+          leg_binding.cpp
+  DEPS hoplab_core hoplab_leg PkgConfig::LUA PkgConfig::EDIT)

@@ -1,6 +1,7 @@
 // The binding framework and the Trace binding: options checking, userdata classes, docs.
-#include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
+
+#include "hoplab/lua/args.hpp"
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {

@@ -29,7 +29,8 @@ TEST_F(PrettyTest, TablesAreReadable) {
 }
 
 TEST_F(PrettyTest, LongTablesBreakLinesAndTruncate) {
-  std::string text = show("(function() local t = {} for i = 1, 100 do t[i] = i end return t end)()");
+  std::string text =
+      show("(function() local t = {} for i = 1, 100 do t[i] = i end return t end)()");
   EXPECT_NE(text.find("... (60 more)"), std::string::npos);
   EXPECT_NE(text.find('\n'), std::string::npos);
 }

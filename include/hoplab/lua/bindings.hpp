@@ -3,16 +3,23 @@
 #include <lua.hpp>
 
 #include "hoplab/core/trace.hpp"
+#include "hoplab/leg/params.hpp"
 
 namespace hoplab::lua {
 
 void open_hop_basics(lua_State* L, int hop);  // hop.deg, hop.todeg, hop.version, help
 void open_trace(lua_State* L, int hop);       // hop.trace and the Trace class
+void open_leg(lua_State* L, int hop);         // hop.leg and the Leg class
 
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);
 Trace& check_trace(lua_State* L, int index, const char* function, const char* parameter);
 
+LegParams& push_leg(lua_State* L, const LegParams& params);
+const LegParams& check_leg(lua_State* L, int index, const char* function,
+                           const char* parameter = "self");
+
 inline constexpr const char* kTraceClass = "hop.Trace";
+inline constexpr const char* kLegClass = "hop.Leg";
 
 }  // namespace hoplab::lua

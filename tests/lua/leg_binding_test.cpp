@@ -1,0 +1,68 @@
+// hop.leg from Lua: parameters in and out, and errors naming the parameter.
+#include "lua_fixture.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+using LegBindingTest = LuaTest;
+
+TEST_F(LegBindingTest, ParametersRoundTrip) {
+  EXPECT_EQ(eval("local p = hop.leg{body_mass = 4, thigh = {mass = 1}, knee = 'backward'}:params() "
+                 "return p.body_mass .. ' ' .. p.thigh.mass .. ' ' .. p.knee .. ' ' .. "
+                 "p.shank.length"),
+            "4.0 1.0 backward 0.2");
+}
+
+TEST_F(LegBindingTest, PostureFootIsAtAlphaAndLFromTheCog) {
+  // The foot is at the end of the shank: hip + thigh + shank, written out here.
+  EXPECT_EQ(eval(R"(
+    local leg = hop.leg{}
+    local p = leg:posture{alpha = hop.deg(17.8), l = 0.3, x = 1, y = 0.5}
+    local q = p.q
+    local foot_x = q[1] + 0.2 * math.sin(q[3]) + 0.2 * math.sin(q[3] + q[4])
+    local foot_y = q[2] - 0.2 * math.cos(q[3]) - 0.2 * math.cos(q[3] + q[4])
+    local cog = leg:cog(q)
+    local dx, dy = foot_x - cog.x, foot_y - cog.y
+    return math.abs(cog.x - 1) < 1e-12 and math.abs(cog.y - 0.5) < 1e-12 and
+           math.abs(math.sqrt(dx * dx + dy * dy) - 0.3) < 1e-12 and
+           math.abs(math.atan(dx, -dy) - hop.deg(17.8)) < 1e-12 and
+           math.abs(p.inner_knee - (math.pi - math.abs(q[4]))) < 1e-15)"),
+            "true");
+}
+
+TEST_F(LegBindingTest, ImpactLossMatchesTheImpactMap) {
+  // v+ = C v-, and dE = m/2 (|v-|^2 - |v+|^2) with m the leg's total mass.
+  EXPECT_EQ(eval(R"(
+    local leg = hop.leg{}
+    local C = leg:impact_map{alpha = 0.3, l = 0.3}
+    local loss = leg:impact_loss{alpha = 0.3, l = 0.3, vx = 2.5, vy = -2}
+    local vx = C[1][1] * 2.5 + C[1][2] * -2
+    local vy = C[2][1] * 2.5 + C[2][2] * -2
+    local m = leg:params().total_mass
+    local dE = 0.5 * m * (2.5^2 + 2^2 - vx^2 - vy^2)
+    return math.abs(loss.vx - vx) < 1e-12 and math.abs(loss.vy - vy) < 1e-12 and
+           math.abs(loss.dE - dE) < 1e-10 and loss.dE > 0)"),
+            "true");
+}
+
+TEST_F(LegBindingTest, BadInput) {
+  EXPECT_EQ(error_of("hop.leg{thigh = {mass = -1}}"),
+            "test:1: hop.leg: thigh.mass must be > 0 and finite, got -1");
+  EXPECT_EQ(error_of("hop.leg{thigh = 3}"),
+            "test:1: hop.leg: thigh must be a table of options, got 3");
+  EXPECT_EQ(error_of("hop.leg{shank = {lenght = 1}}"),
+            "test:1: hop.leg: unknown option shank.lenght (known: mass, length, com, inertia)");
+  EXPECT_EQ(error_of("hop.leg{knee = 'sideways'}"),
+            "test:1: hop.leg: knee must be \"forward\" or \"backward\", got \"sideways\"");
+  EXPECT_EQ(error_of("hop.leg{}:cog({1, 2, 3})"),
+            "test:1: leg:cog: q must be a list of 4 numbers, got a list of 3");
+  EXPECT_EQ(error_of("hop.leg{}:posture{alpha = 0}"),
+            "test:1: leg:posture: l must be given (a number), got nil");
+  EXPECT_EQ(error_of("hop.leg{}:osc_torque{q = {0, 0, 0.5, -1}, qd = {0, 0, 0, 0}}"),
+            "test:1: leg:osc_torque: F must be given (a list {Fx, Fy} in N), got nil");
+  EXPECT_EQ(error_of("local leg = hop.leg{} leg.cog(5, {0, 0, 0, 0})"),
+            "test:1: leg:cog: self must be a hop.Leg, got number");
+}
+
+}  // namespace
+}  // namespace hoplab::lua
