@@ -56,7 +56,8 @@ class CvodeStance final : public StanceIntegrator {
     int directions[3] = {+1, -1, -1};  // lift-off rising; fall and reversal falling
     check(CVodeSetRootDirection(memory_, directions), "CVodeSetRootDirection");
     check(CVodeSetMaxNumSteps(memory_, 1000000), "CVodeSetMaxNumSteps");
-    // Lift-off's l - l0 is zero at touchdown by construction; the direction filter handles it.
+    // Lift-off's l - l0 is zero at a SLIP touchdown (negative when SLIPic pre-compresses); the
+    // direction filter handles it.
     check(CVodeSetNoInactiveRootWarn(memory_), "CVodeSetNoInactiveRootWarn");
   }
   ~CvodeStance() override {

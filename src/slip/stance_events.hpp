@@ -46,11 +46,16 @@ inline bool finite(const StanceState& s) {
   return std::isfinite(s[0]) && std::isfinite(s[1]) && std::isfinite(s[2]) && std::isfinite(s[3]);
 }
 
-// An event already under way at touchdown (the leg extending, the CoG at or below the foot, or
-// moving backwards) ends the stance at t = 0.
+// Relative slack of "at rest length" at touchdown: the rounding of |CoG - foot|.
+constexpr double rest_length_slack = 1e-12;
+
+// An event already under way at touchdown (the leg extending from its rest length, the CoG at
+// or below the foot, or moving backwards) ends the stance at t = 0. A leg that starts shorter
+// than its rest length (SLIPic's pre-compression) pushes until it is back there.
 inline bool at_start(StanceEnd e, const StanceProblem& p) {
   const StanceState& s = p.start;
-  if (e == StanceEnd::liftoff) return rate(e, p, s) >= 0;
+  if (e == StanceEnd::liftoff)
+    return rate(e, p, s) >= 0 && value(e, p, s) >= -rest_length_slack * p.spring.rest_length();
   return value(e, p, s) < 0 || (e == StanceEnd::fall && s[1] == 0);
 }
 

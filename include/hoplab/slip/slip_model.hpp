@@ -1,7 +1,7 @@
 #pragma once
-// The SLIP model as a StepModel: closed-form flight, identity touchdown reset, stance integrated
-// with events (odeint or CVODE per SlipParams::integrator). Holds its integrator workspace, so
-// one object per thread (clone()).
+// The SLIP model as a StepModel: the hybrid step (hybrid_step.hpp) with the identity touchdown
+// reset; stance integrated with events (odeint or CVODE per SlipParams::integrator). Holds its
+// integrator workspace, so one object per thread (clone()).
 #include <memory>
 
 #include "hoplab/slip/slip_params.hpp"
@@ -32,8 +32,6 @@ class SlipModel final : public StepModel {
   nlohmann::json parameters() const override { return to_json(params_); }
 
   const SlipParams& params() const { return params_; }
-
-  static constexpr double flight_horizon = 10.0;  // s, longest descent before no_touchdown
 
  private:
   SlipParams params_;

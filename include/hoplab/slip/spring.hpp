@@ -18,6 +18,18 @@ class LegSpring {
 
   SpringKind kind() const { return kind_; }
   double rest_length() const { return l0_; }
+  // The same law (k, or c_rot and s_seg) with another rest length: SLIPic's l0+ (eq. 16).
+  LegSpring with_rest_length(double l0) const { return LegSpring(kind_, stiffness_, l0, s_seg_); }
+  // The rest length at which the spring, held at length l, stores `energy` >= 0 (J) with l at
+  // or below rest: l + sqrt(2 E / k) (eq. 16), or for the rectified law the rest flexion
+  // phi(l) - sqrt(2 E / c_rot) (eq. 13); NaN when that flexion is negative (a knee beyond
+  // stretched, rest length over 2 s_seg).
+  double rest_length_storing(double l, double energy) const {
+    double deflection = std::sqrt(2 * energy / stiffness_);
+    if (kind_ == SpringKind::linear) return l + deflection;
+    double rest_flexion = knee_flexion(l) - deflection;
+    return rest_flexion >= 0 ? 2 * s_seg_ * std::cos(rest_flexion / 2) : NAN;
+  }
 
   // Eq. 13: knee flexion, 0 with the leg stretched (l = 2 s_seg).
   double knee_flexion(double l) const { return 2 * std::acos(l / (2 * s_seg_)); }

@@ -1,0 +1,44 @@
+#pragma once
+// The hybrid step shared by SLIP and SLIPic (DESIGN.md): closed-form flight to touchdown ->
+// touchdown reset -> stance (eq. 1) -> lift-off at the stance rest length -> closed-form flight
+// to the next apex, with trajectory rows. The models differ only in the reset they plug in:
+// the identity (SLIP), or the leg's impact map and pre-compression (SLIPic, eq. 15-17).
+#include <functional>
+
+#include "hoplab/core/terrain.hpp"
+#include "hoplab/slip/spring.hpp"
+#include "hoplab/slip/stance.hpp"
+#include "hoplab/slip/step_model.hpp"
+
+namespace hoplab {
+
+inline constexpr double flight_horizon = 10.0;  // s, longest descent before no_touchdown
+
+// The start of stance that a touchdown reset makes from the touchdown state.
+struct StanceStart {
+  double vx = 0.0, vy = 0.0;                   // CoG velocity after the reset
+  LegSpring spring = LegSpring::linear(0, 0);  // stance spring; lift-off at its rest length
+  double dl = 0.0, loss = 0.0;                 // copied to StepResult (SLIPic)
+};
+using TouchdownReset = std::function<StanceStart(const EventState& touchdown)>;
+
+struct HybridSystem {
+  double m = 0.0, g = 0.0;        // mass of the CoG (kg), gravity (m/s^2)
+  double l0 = 0.0;                // touchdown length: the leg held in flight (m)
+  double rtol = 0.0, atol = 0.0;  // stance tolerances
+};
+
+// Checks shared by the models' step(): finite x and y, vx >= 0, alpha finite and in
+// (-pi/2, pi/2), k > 0 when set. Throws InputError(function, parameter, ...).
+void check_step_input(const char* function, const Apex& start, const StepCommand& command);
+
+// One apex-to-apex step. The reset runs before any row is written (it may throw InputError).
+// Rows: the SLIP columns (SlipModel::trajectory_columns); E_spring is the stance spring's energy,
+// so a pre-compressed spring holds energy from touchdown on. A reset that changes the state
+// (velocity or rest length) writes a pre-impact flight row and a post-impact stance row at the
+// touchdown time. StepResult::l0_stance is the stance spring's rest length.
+StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,
+                       double alpha, const Terrain& terrain, StepRecorder* recorder,
+                       const TouchdownReset& reset);
+
+}  // namespace hoplab
