@@ -1,5 +1,6 @@
 hoplab_layer(lua
   SOURCES binding.cpp args.cpp context.cpp runtime.cpp interrupt_hook.cpp pretty.cpp
           completion.cpp repl.cpp basics_binding.cpp trace_binding.cpp
-          leg_binding.cpp
-  DEPS hoplab_core hoplab_leg PkgConfig::LUA PkgConfig::EDIT)
+          leg_binding.cpp values.cpp
+          terrain_arg.cpp model_binding.cpp slip_binding.cpp
+  DEPS hoplab_core hoplab_leg hoplab_slip PkgConfig::LUA PkgConfig::EDIT)

@@ -10,6 +10,7 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -28,33 +29,10 @@ Segment read_segment(lua_State* L, Options& leg_options, const char* name, Segme
 }
 
 void push_segment(lua_State* L, const Segment& segment) {
-  lua_createtable(L, 0, 4);
-  for (auto [key, value] : {std::pair{"mass", segment.mass}, std::pair{"length", segment.length},
-                            std::pair{"com", segment.com}, std::pair{"inertia", segment.inertia}}) {
-    lua_pushnumber(L, value);
-    lua_setfield(L, -2, key);
-  }
-}
-
-void push_vector(lua_State* L, const double* values, int count) {
-  lua_createtable(L, count, 0);
-  for (int i = 0; i < count; ++i) {
-    lua_pushnumber(L, values[i]);
-    lua_rawseti(L, -2, i + 1);
-  }
-}
-
-template <int Rows, int Cols>
-void push_matrix(lua_State* L, const Eigen::Matrix<double, Rows, Cols>& matrix) {
-  lua_createtable(L, Rows, 0);
-  for (int r = 0; r < Rows; ++r) {
-    lua_createtable(L, Cols, 0);
-    for (int c = 0; c < Cols; ++c) {
-      lua_pushnumber(L, matrix(r, c));
-      lua_rawseti(L, -2, c + 1);
-    }
-    lua_rawseti(L, -2, r + 1);
-  }
+  push_record(L, {{"mass", segment.mass},
+                  {"length", segment.length},
+                  {"com", segment.com},
+                  {"inertia", segment.inertia}});
 }
 
 Vec4 read_vec4(lua_State* L, int index, const char* function, const char* parameter) {
@@ -102,11 +80,7 @@ int leg_params(lua_State* L) {
 int leg_cog(lua_State* L) {
   const LegParams& p = check_leg(L, 1, "leg:cog");
   Vec2 cog = cog_position(p, read_vec4(L, 2, "leg:cog", "q"));
-  lua_createtable(L, 0, 2);
-  lua_pushnumber(L, cog.x());
-  lua_setfield(L, -2, "x");
-  lua_pushnumber(L, cog.y());
-  lua_setfield(L, -2, "y");
+  push_record(L, {{"x", cog.x()}, {"y", cog.y()}});
   return 1;
 }
 
@@ -125,7 +99,7 @@ int leg_posture(lua_State* L) {
   options.finish();
   Posture posture = posture_at_cog(p, alpha, l, cog);
   lua_createtable(L, 0, 2);
-  push_vector(L, posture.q.data(), 4);
+  push_numbers(L, posture.q.data(), 4);
   lua_setfield(L, -2, "q");
   lua_pushnumber(L, posture.inner_knee);
   lua_setfield(L, -2, "inner_knee");
@@ -151,13 +125,11 @@ int leg_impact_loss(lua_State* L) {
   double vy = options.required_number("vy");
   options.finish();
   ImpactLoss loss = impact_loss(p, alpha, l, vx, vy);
-  lua_createtable(L, 0, 5);
-  for (auto [key, value] : {std::pair{"dE", loss.dE}, std::pair{"fraction", loss.fraction},
-                            std::pair{"vx", loss.v_plus.x()}, std::pair{"vy", loss.v_plus.y()},
-                            std::pair{"dissipated", loss.dissipated}}) {
-    lua_pushnumber(L, value);
-    lua_setfield(L, -2, key);
-  }
+  push_record(L, {{"dE", loss.dE},
+                  {"fraction", loss.fraction},
+                  {"vx", loss.v_plus.x()},
+                  {"vy", loss.v_plus.y()},
+                  {"dissipated", loss.dissipated}});
   return 1;
 }
 
@@ -173,11 +145,7 @@ int leg_osc_torque(lua_State* L) {
   double g = require_positive("leg:osc_torque", "g", options.number("g", kStandardGravity));
   options.finish();
   Vec2 tau = slip_control_torque(p, q, qd, Vec2(force[0], force[1]), g);
-  lua_createtable(L, 0, 2);
-  lua_pushnumber(L, tau[0]);
-  lua_setfield(L, -2, "tau_hip");
-  lua_pushnumber(L, tau[1]);
-  lua_setfield(L, -2, "tau_knee");
+  push_record(L, {{"tau_hip", tau[0]}, {"tau_knee", tau[1]}});
   return 1;
 }
 

@@ -7,6 +7,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
+#include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -113,14 +114,6 @@ int trace_push(lua_State* L) {
   trace.push(row);
   lua_settop(L, 1);
   return 1;
-}
-
-void push_numbers(lua_State* L, const std::vector<double>& values) {
-  lua_createtable(L, static_cast<int>(values.size()), 0);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    lua_pushnumber(L, values[i]);
-    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
-  }
 }
 
 int trace_column(lua_State* L) {

@@ -1,0 +1,393 @@
+#include "hoplab/lua/model_binding.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/lua/args.hpp"
+#include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/terrain_arg.hpp"
+#include "hoplab/lua/values.hpp"
+#include "hoplab/slip/analysis.hpp"
+#include "hoplab/slip/trajectory.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+constexpr const char* kModelMarker = "__hoplab_model";
+
+// The object at 1 and "<model>:<method>" for messages.
+struct Self {
+  StepModel& model;
+  std::string function;
+};
+
+Self self(lua_State* L, const char* method) {
+  StepModel& model = check_model(L, 1, (std::string("model:") + method).c_str(), "self");
+  return {model, model.name() + ":" + method};
+}
+
+StepCommand read_command(Options& options) {
+  StepCommand command;
+  command.alpha = options.required_number("alpha");
+  command.k = options.number("k");
+  command.dE = options.number("dE", 0.0);
+  return command;
+}
+
+std::unique_ptr<Terrain> read_terrain_option(Options& options) {
+  options.push("terrain");
+  auto terrain = read_terrain(options.state(), -1, options.function().c_str());
+  lua_pop(options.state(), 1);
+  return terrain;
+}
+
+void push_event(lua_State* L, const EventState& e) {
+  push_record(L, {{"t", e.t},
+                  {"x", e.x},
+                  {"y", e.y},
+                  {"vx", e.vx},
+                  {"vy", e.vy},
+                  {"foot_x", e.foot_x},
+                  {"foot_y", e.foot_y}});
+}
+
+// {ok=true, y=, vx=, x=, ...} or {ok=false, failure=, reason=}
+void push_step_result(lua_State* L, const StepResult& r) {
+  lua_createtable(L, 0, 12);
+  lua_pushboolean(L, r.ok);
+  lua_setfield(L, -2, "ok");
+  if (!r.ok) {
+    lua_pushstring(L, failure_name(r.failure));
+    lua_setfield(L, -2, "failure");
+    lua_pushstring(L, r.detail.c_str());
+    lua_setfield(L, -2, "reason");
+    return;
+  }
+  set_number(L, "x", r.apex.x);
+  set_number(L, "y", r.apex.y);
+  set_number(L, "vx", r.apex.vx);
+  set_number(L, "stance_time", r.stance_time);
+  set_number(L, "flight_time", r.flight_time);
+  set_number(L, "dl", r.dl);
+  set_number(L, "loss", r.loss);
+  set_number(L, "l0_stance", r.l0_stance);
+  push_event(L, r.touchdown);
+  lua_setfield(L, -2, "touchdown");
+  push_event(L, r.liftoff);
+  lua_setfield(L, -2, "liftoff");
+}
+
+void push_fixed_point(lua_State* L, const FixedPoint& p) {
+  push_record(L, {{"y", p.y}, {"vx", p.vx}, {"slope", p.slope}});
+  lua_pushboolean(L, p.stable);
+  lua_setfield(L, -2, "stable");
+}
+
+int model_step(lua_State* L) {
+  auto [model, fn] = self(L, "step");
+  Options options(L, 2, fn);
+  Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
+  StepCommand command = read_command(options);
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  push_step_result(L, model.step(start, command, *terrain));
+  return 1;
+}
+
+// Holds the value on top of the stack (popped) in the registry until destroyed.
+struct RegistryRef {
+  explicit RegistryRef(lua_State* state) : L(state), ref(luaL_ref(state, LUA_REGISTRYINDEX)) {}
+  ~RegistryRef() { luaL_unref(L, LUA_REGISTRYINDEX, ref); }
+  RegistryRef(const RegistryRef&) = delete;
+  RegistryRef& operator=(const RegistryRef&) = delete;
+  lua_State* L;
+  int ref;
+};
+
+// alpha = number, or function(hop, apex) -> number called before each touchdown.
+CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
+  lua_State* L = options.state();
+  const std::string fn = options.function();
+  int type = options.push("alpha");
+  if (type == LUA_TNUMBER) {
+    StepCommand command = fixed;
+    command.alpha = check_number(L, -1, fn.c_str(), "alpha");
+    lua_pop(L, 1);
+    return [command](int, const Apex&) { return command; };
+  }
+  if (type != LUA_TFUNCTION)
+    throw InputError(fn, "alpha", "a number (rad) or a function(hop, apex) returning one",
+                     describe_value(L, -1));
+  // The function stays referenced from the registry while the law exists.
+  auto function = std::make_shared<RegistryRef>(L);
+  return [L, function, fixed, fn](int hop, const Apex& apex) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
+    lua_pushinteger(L, hop);
+    push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
+    lua_call(L, 2, 1);
+    if (lua_type(L, -1) != LUA_TNUMBER)
+      throw InputError(fn, "alpha", "a function returning a number (rad)",
+                       describe_value(L, -1) + " at hop " + std::to_string(hop));
+    StepCommand command = fixed;
+    command.alpha = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    return command;
+  };
+}
+
+int model_trajectory(lua_State* L) {
+  auto [model, fn] = self(L, "trajectory");
+  Options options(L, 2, fn);
+  Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
+  StepCommand fixed;
+  fixed.k = options.number("k");
+  fixed.dE = options.number("dE", 0.0);
+  double steps = options.number("steps", 1);
+  if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
+    throw InputError(fn, "steps", "a whole number in [1, 1e6]", format_number(steps));
+  double dt = options.number("dt", 1e-3);
+  auto terrain = read_terrain_option(options);
+  CommandLaw law = read_command_law(options, fixed);
+  options.finish();
+  TrajectoryResult result =
+      run_trajectory(model, start, law, static_cast<int>(steps), *terrain, dt);
+  push_trace(L, std::move(result.trace));
+  lua_createtable(L, 0, 4);
+  lua_pushboolean(L, result.ok);
+  lua_setfield(L, -2, "ok");
+  if (!result.ok) {
+    lua_pushstring(L, failure_name(result.failure));
+    lua_setfield(L, -2, "failure");
+    lua_pushstring(L, result.detail.c_str());
+    lua_setfield(L, -2, "reason");
+  }
+  lua_createtable(L, static_cast<int>(result.steps.size()), 0);
+  for (std::size_t i = 0; i < result.steps.size(); ++i) {
+    push_step_result(L, result.steps[i]);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setfield(L, -2, "hops");
+  return 2;
+}
+
+int model_apex_map(lua_State* L) {
+  auto [model, fn] = self(L, "apex_map");
+  double y = check_number(L, 2, fn.c_str(), "y");
+  Options options(L, 3, fn);
+  StepCommand command = read_command(options);
+  double E = options.required_number("E");
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  ApexMapResult r = apex_map(model, y, E, command, *terrain);
+  if (!r.ok) {
+    lua_pushnil(L);
+    lua_pushstring(L, (std::string(failure_name(r.failure)) + ": " + r.detail).c_str());
+    return 2;
+  }
+  lua_pushnumber(L, r.y);
+  lua_pushnumber(L, r.vx);
+  return 2;
+}
+
+// y range of a scan at energy E: [l0 cos(alpha), E/(m g)] on flat ground unless given.
+std::pair<double, double> read_height_range(Options& options, const StepModel& model, double alpha,
+                                            double E) {
+  double touchdown_height = model.touchdown_length() * std::cos(alpha);
+  double top = E / (model.mass() * model.gravity());
+  return {options.number("y_min", touchdown_height), options.number("y_max", top)};
+}
+
+int read_count(Options& options, const char* key, int fallback) {
+  double n = options.number(key, fallback);
+  if (n != std::floor(n) || n < 2 || n > 1e6)
+    throw InputError(options.function(), key, "a whole number in [2, 1e6]", format_number(n));
+  return static_cast<int>(n);
+}
+
+int model_fixed_points(lua_State* L) {
+  auto [model, fn] = self(L, "fixed_points");
+  Options options(L, 2, fn);
+  StepCommand command = read_command(options);
+  double E = options.required_number("E");
+  auto [y_min, y_max] = read_height_range(options, model, command.alpha, E);
+  int n = read_count(options, "n", 200);
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  auto points = fixed_points(model, command, E, y_min, y_max, n, *terrain);
+  lua_createtable(L, static_cast<int>(points.size()), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    push_fixed_point(L, points[i]);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  return 1;
+}
+
+// {alpha|k = , slope =, stable =, solutions = {...}} for the first solution, or nil, reason.
+int push_periodic(lua_State* L, const std::vector<PeriodicSolution>& solutions, const char* key,
+                  const std::string& range) {
+  if (solutions.empty()) {
+    lua_pushnil(L);
+    lua_pushstring(L, ("no periodic " + std::string(key) + " in " + range).c_str());
+    return 2;
+  }
+  auto push_solution = [&](const PeriodicSolution& s) {
+    push_record(L, {{key, s.value}, {"slope", s.slope}});
+    lua_pushboolean(L, s.stable);
+    lua_setfield(L, -2, "stable");
+  };
+  push_solution(solutions.front());
+  lua_createtable(L, static_cast<int>(solutions.size()), 0);
+  for (std::size_t i = 0; i < solutions.size(); ++i) {
+    push_solution(solutions[i]);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setfield(L, -2, "solutions");
+  return 1;
+}
+
+std::string range_text(double lo, double hi) {
+  return "[" + format_number(lo) + ", " + format_number(hi) + "]";
+}
+
+int model_periodic_alpha(lua_State* L) {
+  auto [model, fn] = self(L, "periodic_alpha");
+  Options options(L, 2, fn);
+  Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
+  double alpha_min = options.number("alpha_min", M_PI / 180);
+  double alpha_max = options.number("alpha_max", M_PI / 3);
+  int n = read_count(options, "n", 64);
+  StepCommand base;
+  base.k = options.number("k");
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
+  return push_periodic(L, solutions, "alpha", range_text(alpha_min, alpha_max) + " rad");
+}
+
+int model_periodic_k(lua_State* L) {
+  auto [model, fn] = self(L, "periodic_k");
+  Options options(L, 2, fn);
+  Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
+  double alpha = options.required_number("alpha");
+  double k_min = options.number("k_min", model.stiffness() / 10);
+  double k_max = options.number("k_max", model.stiffness() * 10);
+  int n = read_count(options, "n", 64);
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  auto solutions = periodic_k(model, apex, alpha, k_min, k_max, *terrain, n);
+  return push_periodic(L, solutions, "k", range_text(k_min, k_max) + " N/m");
+}
+
+int model_basin(lua_State* L) {
+  auto [model, fn] = self(L, "basin");
+  Options options(L, 2, fn);
+  StepCommand command = read_command(options);
+  double E = options.required_number("E");
+  auto [y_min, y_max] = read_height_range(options, model, command.alpha, E);
+  int n = read_count(options, "n", 200);
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  auto basins = basin(model, command, E, y_min, y_max, n, *terrain);
+  lua_createtable(L, static_cast<int>(basins.size()), 0);
+  for (std::size_t i = 0; i < basins.size(); ++i) {
+    push_fixed_point(L, basins[i].fixed_point);
+    set_number(L, "lower", basins[i].lower);
+    set_number(L, "upper", basins[i].upper);
+    set_number(L, "measure", basins[i].measure);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  return 1;
+}
+
+int model_params(lua_State* L) {
+  auto [model, fn] = self(L, "params");
+  push_json(L, model.parameters());
+  return 1;
+}
+
+int model_tostring(lua_State* L) {
+  StepModel& model = check_model(L, 1, "tostring", "model");
+  std::string text = "hop." + model.name() + "(";
+  bool first = true;
+  const nlohmann::json parameters = model.parameters();
+  for (const auto& [key, value] : parameters.items()) {
+    if (value.is_structured() || value.is_null()) continue;
+    text += (first ? "" : ", ") + key + "=" +
+            (value.is_string() ? value.get<std::string>() : value.dump());
+    first = false;
+  }
+  lua_pushstring(L, (text + ")").c_str());
+  return 1;
+}
+
+const std::vector<Method>& model_methods() {
+  static const std::vector<Method> methods = {
+      {"step",
+       protected_function<model_step>,
+       {"m:step{y=, vx=, alpha=, x=0, k=, dE=0, terrain=0} -> {ok=, y=, vx=, x=, ...}",
+        "one apex-to-apex step; ok=false with failure= and reason= when it falls"}},
+      {"trajectory",
+       protected_function<model_trajectory>,
+       {"m:trajectory{y=, vx=, alpha=number|function(hop, apex), steps=1, dt=1e-3, k=, "
+        "terrain=0} -> trace, result",
+        "run steps hops, sampled every dt and at each event; result.hops has each apex"}},
+      {"apex_map",
+       protected_function<model_apex_map>,
+       {"m:apex_map(y, {alpha=, E=, k=, terrain=0}) -> y_next, vx_next | nil, reason",
+        "the apex return map P(y) at energy level E (J)"}},
+      {"fixed_points",
+       protected_function<model_fixed_points>,
+       {"m:fixed_points{alpha=, E=, y_min=l0 cos(alpha), y_max=E/(m g), n=200, k=} -> "
+        "{{y=, vx=, slope=, stable=}, ...}",
+        "every fixed point of the apex map in the range, with its slope dy_{i+1}/dy_i"}},
+      {"periodic_alpha",
+       protected_function<model_periodic_alpha>,
+       {"m:periodic_alpha{y=, vx=, alpha_min=1 deg, alpha_max=60 deg, k=} -> {alpha=, slope=, "
+        "stable=, solutions=} | nil, reason",
+        "the angle of attack that makes this apex a fixed point"}},
+      {"periodic_k",
+       protected_function<model_periodic_k>,
+       {"m:periodic_k{y=, vx=, alpha=, k_min=k/10, k_max=10 k} -> {k=, slope=, stable=, "
+        "solutions=} | nil, reason",
+        "the leg stiffness that makes this apex a fixed point"}},
+      {"basin",
+       protected_function<model_basin>,
+       {"m:basin{alpha=, E=, y_min=, y_max=, n=200, k=} -> {{y=, slope=, lower=, upper=, "
+        "measure=}, ...}",
+        "for each stable fixed point, the apex heights whose iterates return to it"}},
+      {"params",
+       protected_function<model_params>,
+       {"m:params() -> table", "the model's parameters"}},
+  };
+  return methods;
+}
+
+}  // namespace
+
+void define_model_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc) {
+  define_class<StepModel>(L, class_name, class_doc, model_methods(),
+                          protected_function<model_tostring>);
+  luaL_getmetatable(L, class_name);
+  lua_pushboolean(L, 1);
+  lua_setfield(L, -2, kModelMarker);
+  lua_pop(L, 1);
+}
+
+StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name) {
+  return push_object(L, std::move(model), class_name);
+}
+
+StepModel& check_model(lua_State* L, int index, const char* function, const char* parameter) {
+  bool is_model = false;
+  if (lua_type(L, index) == LUA_TUSERDATA && lua_getmetatable(L, index)) {
+    lua_getfield(L, -1, kModelMarker);
+    is_model = lua_toboolean(L, -1);
+    lua_pop(L, 2);
+  }
+  auto* box = is_model ? static_cast<detail::Box<StepModel>*>(lua_touserdata(L, index)) : nullptr;
+  if (!box || !box->object) detail::type_error(L, index, function, parameter, "hopping model");
+  return *box->object;
+}
+
+}  // namespace hoplab::lua

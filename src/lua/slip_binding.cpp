@@ -1,0 +1,47 @@
+// hop.slip: the SLIP model (src/slip) with the shared model methods (model_binding.hpp).
+#include "hoplab/lua/args.hpp"
+#include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/model_binding.hpp"
+#include "hoplab/slip/slip_model.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+constexpr const char* kSlipClass = "hop.Slip";
+
+int slip_new(lua_State* L) {
+  Options options(L, 1, "hop.slip", true);
+  SlipParams params;
+  params.m = options.number("m", params.m);
+  params.k = options.number("k", params.k);
+  params.l0 = options.number("l0", params.l0);
+  params.g = options.number("g", params.g);
+  params.spring = options.choice("spring", "linear", {"linear", "rectified"}) == "linear"
+                      ? SpringKind::linear
+                      : SpringKind::rectified;
+  params.s_seg = options.number("s_seg", params.s_seg);
+  params.c_rot = options.number("c_rot");
+  params.integrator = options.choice("integrator", "odeint", {"odeint", "cvode"}) == "odeint"
+                          ? StanceIntegratorKind::odeint
+                          : StanceIntegratorKind::cvode;
+  params.rtol = options.number("rtol");
+  params.atol = options.number("atol");
+  options.finish();
+  push_model(L, std::make_unique<SlipModel>(params), kSlipClass);
+  return 1;
+}
+
+}  // namespace
+
+void open_slip(lua_State* L, int hop) {
+  define_model_class(L, kSlipClass,
+                     {"hop.Slip",
+                      "spring-loaded inverted pendulum: point mass m on a massless "
+                      "spring leg (rest length l0, stiffness k)"});
+  set_function(L, hop, "slip", protected_function<slip_new>,
+               {"hop.slip{m=5.4, k=4000, l0=0.30, g=9.81, spring=\"linear\"|\"rectified\", "
+                "c_rot=, s_seg=0.2, integrator=\"odeint\"|\"cvode\", rtol=, atol=} -> model",
+                "the SLIP model (paper sec. II.A); rectified: knee torsion spring, eq. 13-14"});
+}
+
+}  // namespace hoplab::lua
