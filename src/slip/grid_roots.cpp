@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "analysis_detail.hpp"
+#include "hoplab/core/interrupt.hpp"
 
 namespace hoplab::analysis_detail {
 namespace {
@@ -11,7 +12,10 @@ struct FailedInside {};  // f failed inside a bracket: the bracket is dropped
 std::vector<double> grid_roots(const std::function<double(double)>& f,
                                const std::vector<double>& grid, double width) {
   std::vector<double> values(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i) values[i] = f(grid[i]);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    poll_interrupt();  // scans can be long: Ctrl-C stops them
+    values[i] = f(grid[i]);
+  }
   auto checked = [&](double x) {
     double v = f(x);
     if (!std::isfinite(v)) throw FailedInside{};

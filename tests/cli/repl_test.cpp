@@ -54,6 +54,16 @@ TEST_F(ReplTest, CtrlCStopsARunAndTheSessionGoesOn) {
   EXPECT_TRUE(Contains(result.out, "after\n"));
 }
 
+TEST_F(ReplTest, CtrlCStopsALongCppComputation) {
+  // A fixed-point scan over a million apex heights runs in C++ and polls the Ctrl-C flag.
+  auto result = session(
+      "s = hop.slip{}\ns:fixed_points{alpha = 0.45, E = 35, n = 1000000}\nprint('after')\n", 1.0);
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_TRUE(Contains(result.err, "interrupted"));
+  EXPECT_TRUE(Contains(result.err, "in method 'fixed_points'"));
+  EXPECT_TRUE(Contains(result.out, "after\n"));
+}
+
 TEST_F(ReplTest, RunsAfterAChunkWithDashI) {
   ProcessOptions options;
   options.input = "x * 2\n";
