@@ -300,6 +300,43 @@ int model_basin(lua_State* L) {
   return 1;
 }
 
+// One row per fixed point of each (alpha, k) cell; a cell without any gives one row of NaN.
+int model_stability_map(lua_State* L) {
+  auto [model, fn] = self(L, "stability_map");
+  Options options(L, 2, fn);
+  StabilityMapSpec spec;
+  spec.alpha_min = options.required_number("alpha_min");
+  spec.alpha_max = options.required_number("alpha_max");
+  spec.n_alpha = read_count(options, "n_alpha", 20);
+  spec.k_min = options.required_number("k_min");
+  spec.k_max = options.required_number("k_max");
+  spec.n_k = read_count(options, "n_k", 20);
+  spec.E = options.required_number("E");
+  spec.y_min = options.required_number("y_min");
+  spec.y_max = options.required_number("y_max");
+  spec.n_heights = read_count(options, "n", 200);
+  double threads = options.number("threads", 0);
+  if (threads != std::floor(threads) || threads < 0 || threads > 1024)
+    throw InputError(fn, "threads", "a whole number >= 0 (0: every core)", format_number(threads));
+  spec.threads = static_cast<int>(threads);
+  auto terrain = read_terrain_option(options);
+  options.finish();
+  StabilityMap map = stability_map(model, spec, *terrain);
+  Trace trace({"alpha", "k", "E", "y", "vx", "slope", "stable", "n_fixed"});
+  for (std::size_t i = 0; i < map.alpha.size(); ++i)
+    for (std::size_t j = 0; j < map.k.size(); ++j) {
+      const auto& points = map.at(static_cast<int>(i), static_cast<int>(j));
+      double count = static_cast<double>(points.size());
+      if (points.empty()) trace.push({map.alpha[i], map.k[j], spec.E, NAN, NAN, NAN, NAN, 0.0});
+      for (const auto& p : points)
+        trace.push(
+            {map.alpha[i], map.k[j], spec.E, p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0, count});
+    }
+  trace.metadata()["model"] = model.parameters();
+  push_trace(L, std::move(trace));
+  return 1;
+}
+
 int model_params(lua_State* L) {
   auto [model, fn] = self(L, "params");
   push_json(L, model.parameters());
@@ -356,6 +393,12 @@ const std::vector<Method>& model_methods() {
        {"m:basin{alpha=, E=, y_min=, y_max=, n=200, k=} -> {{y=, slope=, lower=, upper=, "
         "measure=}, ...}",
         "for each stable fixed point, the apex heights whose iterates return to it"}},
+      {"stability_map",
+       protected_function<model_stability_map>,
+       {"m:stability_map{alpha_min=, alpha_max=, n_alpha=20, k_min=, k_max=, n_k=20, E=, y_min=, "
+        "y_max=, n=200, threads=0} -> trace",
+        "fixed points of every (alpha, k) cell on every core (threads=0); one row per fixed "
+        "point: alpha, k, E, y, vx, slope, stable, n_fixed"}},
       {"params",
        protected_function<model_params>,
        {"m:params() -> table", "the model's parameters"}},
