@@ -102,6 +102,16 @@ const char* detail_of(Failure failure) {
 }
 }  // namespace
 
+HybridSystem hybrid_system(const SlipParams& params) {
+  return {params.m, params.g, params.l0, params.rtol.value_or(default_rtol(params.integrator)),
+          params.atol.value_or(default_atol(params.integrator))};
+}
+
+std::vector<std::string> hybrid_trajectory_columns() {
+  return {"t",      "x", "y",     "vx",    "vy",    "phase",    "foot_x",
+          "foot_y", "l", "F_leg", "E_kin", "E_pot", "E_spring", "E_total"};
+}
+
 void check_step_input(const char* function, const Apex& start, const StepCommand& command) {
   require_finite(function, "x", start.x);
   require_finite(function, "y", start.y);

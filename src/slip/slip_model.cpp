@@ -8,16 +8,14 @@ namespace hoplab {
 SlipModel::SlipModel(const SlipParams& params) : params_(params) {
   validate(params_);
   stiffness_ = model_stiffness(params_);
-  rtol_ = params_.rtol.value_or(default_rtol(params_.integrator));
-  atol_ = params_.atol.value_or(default_atol(params_.integrator));
+  system_ = hybrid_system(params_);
   stance_ = make_stance_integrator(params_.integrator);
 }
 
 SlipModel::SlipModel(const SlipModel& other)
     : params_(other.params_),
       stiffness_(other.stiffness_),
-      rtol_(other.rtol_),
-      atol_(other.atol_),
+      system_(other.system_),
       stance_(other.stance_->clone()) {}
 
 std::unique_ptr<StepModel> SlipModel::clone() const {
@@ -25,8 +23,7 @@ std::unique_ptr<StepModel> SlipModel::clone() const {
 }
 
 std::vector<std::string> SlipModel::trajectory_columns() const {
-  return {"t",      "x", "y",     "vx",    "vy",    "phase",    "foot_x",
-          "foot_y", "l", "F_leg", "E_kin", "E_pot", "E_spring", "E_total"};
+  return hybrid_trajectory_columns();
 }
 
 StepResult SlipModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
@@ -44,8 +41,7 @@ StepResult SlipModel::step(const Apex& start, const StepCommand& command, const 
     s.spring = spring;
     return s;
   };
-  return hybrid_step({params_.m, params_.g, params_.l0, rtol_, atol_}, *stance_, start,
-                     command.alpha, terrain, recorder, identity);
+  return hybrid_step(system_, *stance_, start, command.alpha, terrain, recorder, identity);
 }
 
 }  // namespace hoplab

@@ -4,9 +4,7 @@
 
 namespace hoplab {
 namespace {
-constexpr const char* fn = "hop.slip";
-
-void check_tolerance(const char* name, const std::optional<double>& value) {
+void check_tolerance(const char* fn, const char* name, const std::optional<double>& value) {
   if (!value) return;
   require_positive(fn, name, *value);
   if (*value >= 1e-2) throw InputError(fn, name, "< 0.01", format_number(*value));
@@ -20,7 +18,7 @@ double default_atol(StanceIntegratorKind integrator) {
   return integrator == StanceIntegratorKind::odeint ? 1e-11 : 1e-13;
 }
 
-void validate(const SlipParams& p) {
+void validate(const SlipParams& p, const char* fn) {
   require_positive(fn, "m", p.m);
   require_positive(fn, "k", p.k);
   require_positive(fn, "l0", p.l0);
@@ -32,8 +30,8 @@ void validate(const SlipParams& p) {
                        format_number(p.s_seg));
     if (p.c_rot) require_positive(fn, "c_rot", *p.c_rot);
   }
-  check_tolerance("rtol", p.rtol);
-  check_tolerance("atol", p.atol);
+  check_tolerance(fn, "rtol", p.rtol);
+  check_tolerance(fn, "atol", p.atol);
 }
 
 LegSpring make_spring(const SlipParams& p, double k) {

@@ -4,6 +4,8 @@
 // to the next apex, with trajectory rows. The models differ only in the reset they plug in:
 // the identity (SLIP), or the leg's impact map and pre-compression (SLIPic, eq. 15-17).
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/slip/spring.hpp"
@@ -28,12 +30,19 @@ struct HybridSystem {
   double rtol = 0.0, atol = 0.0;  // stance tolerances
 };
 
+// The system of a SLIP parameter set (tolerances defaulted per integrator).
+HybridSystem hybrid_system(const SlipParams& params);
+
+// Columns of the rows hybrid_step writes:
+// t, x, y, vx, vy, phase, foot_x, foot_y, l, F_leg, E_kin, E_pot, E_spring, E_total.
+std::vector<std::string> hybrid_trajectory_columns();
+
 // Checks shared by the models' step(): finite x and y, vx >= 0, alpha finite and in
 // (-pi/2, pi/2), k > 0 when set. Throws InputError(function, parameter, ...).
 void check_step_input(const char* function, const Apex& start, const StepCommand& command);
 
 // One apex-to-apex step. The reset runs before any row is written (it may throw InputError).
-// Rows: the SLIP columns (SlipModel::trajectory_columns); E_spring is the stance spring's energy,
+// Rows: hybrid_trajectory_columns(); E_spring is the stance spring's energy,
 // so a pre-compressed spring holds energy from touchdown on. A reset that changes the state
 // (velocity or rest length) writes a pre-impact flight row and a post-impact stance row at the
 // touchdown time. StepResult::l0_stance is the stance spring's rest length.

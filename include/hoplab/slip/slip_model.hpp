@@ -4,6 +4,7 @@
 // integrator workspace, so one object per thread (clone()).
 #include <memory>
 
+#include "hoplab/slip/hybrid_step.hpp"
 #include "hoplab/slip/slip_params.hpp"
 #include "hoplab/slip/stance.hpp"
 #include "hoplab/slip/step_model.hpp"
@@ -36,7 +37,7 @@ class SlipModel final : public StepModel {
  private:
   SlipParams params_;
   double stiffness_;
-  double rtol_, atol_;
+  HybridSystem system_;
   std::unique_ptr<StanceIntegrator> stance_;
 };
 

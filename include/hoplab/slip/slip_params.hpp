@@ -28,7 +28,8 @@ struct SlipParams {
 double default_rtol(StanceIntegratorKind integrator);
 double default_atol(StanceIntegratorKind integrator);
 
-void validate(const SlipParams& params);
+// `function` names the model in the errors (SLIPic validates its SLIP part as "hop.slipic").
+void validate(const SlipParams& params, const char* function = "hop.slip");
 // The leg spring of a stance with stiffness k (N/m; for the rectified law, the stiffness at
 // rest, which scales c_rot).
 LegSpring make_spring(const SlipParams& params, double k);

@@ -1,0 +1,38 @@
+#include "hoplab/slipic/impact_compensation.hpp"
+
+#include <cmath>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/leg/impact.hpp"
+
+namespace hoplab {
+
+ImpactCompensation impact_compensation(const SlipicParams& params, double alpha, double k,
+                                       const Vec2& v_minus, double dE, const char* function) {
+  require_finite(function, "alpha", alpha);
+  if (!(std::abs(alpha) < M_PI / 2))
+    throw InputError(function, "alpha", "in (-pi/2, pi/2)", format_number(alpha));
+  require_positive(function, "k", k);
+  require_finite(function, "dE", dE);
+  const ImpactLoss impact =
+      impact_loss(params.leg, alpha, params.l0, v_minus.x(), v_minus.y(), function);
+  if (!(dE >= -impact.dE))
+    throw InputError(function, "dE",
+                     ">= -loss (-" + format_number(impact.dE) +
+                         " J: the impact loss that the pre-compression returns)",
+                     format_number(dE));
+  // Eq. 16-17: the spring stores loss + dE at the touchdown length l0-.
+  const double stored = impact.dE + dE;
+  const LegSpring at_touchdown = make_spring(equivalent_slip(params), k);
+  const double l0_plus = at_touchdown.rest_length_storing(params.l0, stored);
+  if (params.spring == SpringKind::rectified && !(l0_plus < 2 * params.s_seg))
+    throw InputError(function, "l0+",
+                     "< 2 s_seg = " + format_number(2 * params.s_seg) + " (a bent knee at rest)",
+                     "none: loss + dE = " + format_number(stored) +
+                         " J needs more than the knee flexion at l0-, " +
+                         format_number(at_touchdown.knee_flexion(params.l0)) + " rad");
+  return {impact.v_plus,       impact.dE, impact.fraction,
+          l0_plus - params.l0, l0_plus,   at_touchdown.with_rest_length(l0_plus)};
+}
+
+}  // namespace hoplab

@@ -1,0 +1,51 @@
+#include "hoplab/slipic/slipic_params.hpp"
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/leg/inverse_kinematics.hpp"
+
+namespace hoplab {
+namespace {
+constexpr const char* fn = "hop.slipic";
+
+nlohmann::json segment_json(const Segment& s) {
+  return {{"mass", s.mass}, {"length", s.length}, {"com", s.com}, {"inertia", s.inertia}};
+}
+}  // namespace
+
+void validate(const SlipicParams& p) {
+  validate(p.leg);
+  validate(equivalent_slip(p), fn);
+  const LegLengthRange reach = leg_length_range(p.leg);
+  if (!(p.l0 > reach.l_min && p.l0 < reach.l_max))
+    throw InputError(fn, "l0",
+                     "within (" + format_number(reach.l_min) + ", " + format_number(reach.l_max) +
+                         ") (the leg's CoG-to-foot reach, knee bent)",
+                     format_number(p.l0));
+}
+
+SlipParams equivalent_slip(const SlipicParams& p) {
+  SlipParams s;
+  s.m = p.leg.total_mass();
+  s.k = p.k;
+  s.l0 = p.l0;
+  s.g = p.g;
+  s.spring = p.spring;
+  s.s_seg = p.s_seg;
+  s.c_rot = p.c_rot;
+  s.integrator = p.integrator;
+  s.rtol = p.rtol;
+  s.atol = p.atol;
+  return s;
+}
+
+nlohmann::json to_json(const SlipicParams& p) {
+  nlohmann::json j = to_json(equivalent_slip(p));
+  j["model"] = "slipic";
+  j["leg"] = {{"body_mass", p.leg.body_mass},
+              {"thigh", segment_json(p.leg.thigh)},
+              {"shank", segment_json(p.leg.shank)},
+              {"knee", knee_name(p.leg.knee)}};
+  return j;
+}
+
+}  // namespace hoplab

@@ -1,0 +1,221 @@
+#include "hoplab/slipic/slipic_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/leg/impact.hpp"
+#include "hoplab/slip/analysis.hpp"
+#include "hoplab/slip/slip_model.hpp"
+#include "hoplab/slip/trajectory.hpp"
+#include "input_error.hpp"
+#include "light_leg.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr double deg = M_PI / 180;
+const FlatTerrain ground(0);
+
+double apex_energy(const StepModel& model, const Apex& a) {
+  return model.mass() * (model.gravity() * a.y + 0.5 * a.vx * a.vx);
+}
+
+SlipicParams with_knee(Knee knee, StanceIntegratorKind integrator = StanceIntegratorKind::odeint) {
+  SlipicParams p;
+  p.leg.knee = knee;
+  p.integrator = integrator;
+  return p;
+}
+
+class KneeAndIntegrator : public ::testing::TestWithParam<std::tuple<Knee, StanceIntegratorKind>> {
+ protected:
+  SlipicModel model{with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()))};
+};
+
+TEST_P(KneeAndIntegrator, ApexEnergyIsConservedAndLiftOffIsAtTheStanceRestLength) {
+  for (double alpha : {12 * deg, 18 * deg, 24 * deg})
+    for (Apex start : {Apex{0, 0.5, 2.5}, Apex{0, 0.4, 1.5}, Apex{0, 0.6, 3.0}}) {
+      StepResult r = model.step(start, {alpha, {}, 0}, ground);
+      if (!r.ok) continue;
+      const double E0 = apex_energy(model, start);
+      EXPECT_LT(std::abs(apex_energy(model, r.apex) - E0) / E0, 1e-9);
+      EXPECT_GT(r.loss, 0);
+      EXPECT_NEAR(0.5 * model.stiffness() * r.dl * r.dl, r.loss, 1e-12 * r.loss);
+      EXPECT_DOUBLE_EQ(r.l0_stance, model.touchdown_length() + r.dl);
+      EXPECT_NEAR(std::hypot(r.liftoff.x - r.liftoff.foot_x, r.liftoff.y - r.liftoff.foot_y),
+                  r.l0_stance, 1e-12);
+    }
+}
+
+TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
+  const Apex start{0, 0.5, 2.5};
+  const double E0 = apex_energy(model, start);
+  for (double dE : {11.5, 2.0, -0.5}) {
+    StepResult r = model.step(start, {18 * deg, {}, dE}, ground);
+    ASSERT_TRUE(r.ok) << r.detail;
+    EXPECT_LT(std::abs(apex_energy(model, r.apex) - (E0 + dE)) / E0, 1e-9) << dE;
+    EXPECT_NEAR(0.5 * model.stiffness() * r.dl * r.dl, r.loss + dE, 1e-12 * (r.loss + 12));
+  }
+}
+
+TEST_P(KneeAndIntegrator, StanceStiffnessOfTheCommandSetsThePrecompression) {
+  StepResult r = model.step({0, 0.5, 2.5}, {18 * deg, 6000.0, 0}, ground);
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(0.5 * 6000 * r.dl * r.dl, r.loss, 1e-12 * r.loss);
+}
+
+INSTANTIATE_TEST_SUITE_P(Slipic, KneeAndIntegrator,
+                         ::testing::Combine(::testing::Values(Knee::forward, Knee::backward),
+                                            ::testing::Values(StanceIntegratorKind::odeint,
+                                                              StanceIntegratorKind::cvode)));
+
+TEST(SlipicModel, OdeintAndCvodeAgree) {
+  SlipicModel fast(with_knee(Knee::backward));
+  SlipicModel reference(with_knee(Knee::backward, StanceIntegratorKind::cvode));
+  for (double alpha : {12 * deg, 16 * deg, 20 * deg}) {
+    StepResult a = fast.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
+    StepResult b = reference.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
+    ASSERT_TRUE(a.ok && b.ok);
+    EXPECT_NEAR(a.apex.y, b.apex.y, 1e-9);
+    EXPECT_NEAR(a.apex.vx, b.apex.vx, 1e-9);
+    EXPECT_NEAR(a.liftoff.t, b.liftoff.t, 1e-12);
+  }
+}
+
+// The trajectory rows at touchdown: the pre-impact flight row (v-) and the post-impact stance row
+// (v+ = C(alpha, l0) v-, the lost kinetic energy now in E_spring), at the same time.
+TEST(SlipicModel, TrajectoryKeepsTheTotalEnergyAcrossTheImpact) {
+  for (Knee knee : {Knee::forward, Knee::backward}) {
+    SlipicModel model(with_knee(knee));
+    // The periodic alpha of the start apex keeps every hop at it.
+    auto periodic = periodic_alpha(model, {0, 0.5, 2.5}, 5 * deg, 40 * deg, ground);
+    ASSERT_FALSE(periodic.empty());
+    const double alpha = periodic.front().value;
+    TrajectoryResult run = run_trajectory(
+        model, {0, 0.5, 2.5}, [&](int, const Apex&) { return alpha; }, 3, ground, 1e-3);
+    ASSERT_TRUE(run.ok) << run.detail;
+    const Trace& tr = run.trace;
+    const auto &E = tr.column("E_total"), &t = tr.column("t"), &phase = tr.column("phase");
+    const auto &vx = tr.column("vx"), &vy = tr.column("vy"), &E_spring = tr.column("E_spring");
+    const double E0 = E.front();
+    EXPECT_NEAR(E0, apex_energy(model, {0, 0.5, 2.5}), 1e-12 * E0);
+    for (double e : E) EXPECT_LT(std::abs(e - E0) / E0, 1e-9);
+    const Mat2 C = cog_impact_map(model.params().leg, alpha, model.params().l0);
+    int impacts = 0;
+    for (std::size_t i = 1; i < tr.row_count(); ++i) {
+      if (!(phase[i - 1] == 0 && phase[i] == 1)) continue;
+      ++impacts;
+      ASSERT_EQ(t[i], t[i - 1]);
+      const StepResult& step = run.steps[impacts - 1];
+      const Vec2 v_minus(vx[i - 1], vy[i - 1]), v_plus(vx[i], vy[i]);
+      EXPECT_EQ(v_minus, Vec2(step.touchdown.vx, step.touchdown.vy));
+      EXPECT_LT((v_plus - C * v_minus).norm(), 1e-12);
+      EXPECT_EQ(E_spring[i - 1], 0);
+      EXPECT_NEAR(E_spring[i], step.loss, 1e-12 * step.loss);
+      EXPECT_GT(v_plus.y(), v_minus.y());  // the impact slows the descent
+    }
+    EXPECT_EQ(impacts, 3);
+  }
+}
+
+// Eq. 16-17: the loss scales with the segment masses, so dl (and the apex's offset from SLIP's)
+// with their square root; without the pre-compression (dE = -loss) the offset is the velocity
+// map's alone, linear in the masses.
+TEST(SlipicModel, MasslessSegmentsConvergeToSlip) {
+  const Apex start{0, 0.5, 2.5};
+  double previous = NAN;
+  for (double scale : {1e-3, 1e-5, 1e-7, 1e-9}) {
+    SlipicParams p;
+    p.leg = test::light_leg(scale);
+    SlipicModel slipic(p);
+    SlipModel slip(equivalent_slip(p));
+    ASSERT_DOUBLE_EQ(slip.mass(), slipic.mass());
+    double offset = 0, uncompensated = 0;
+    for (double alpha : {18 * deg, 22 * deg, 26 * deg}) {
+      StepResult a = slipic.step(start, {alpha, {}, 0}, ground);
+      StepResult b = slip.step(start, {alpha, {}, 0}, ground);
+      StepResult c = slipic.step(start, {alpha, {}, -a.loss}, ground);
+      ASSERT_TRUE(a.ok && b.ok && c.ok);
+      offset = std::max({offset, std::abs(a.apex.y - b.apex.y), std::abs(a.apex.vx - b.apex.vx),
+                         std::abs(a.apex.x - b.apex.x)});
+      uncompensated = std::max({uncompensated, std::abs(c.apex.y - b.apex.y),
+                                std::abs(c.apex.vx - b.apex.vx), std::abs(c.apex.x - b.apex.x)});
+    }
+    if (!std::isnan(previous)) {
+      EXPECT_NEAR(previous / offset, 10, 0.5) << scale;
+    }
+    EXPECT_LT(uncompensated, 10 * scale) << scale;
+    previous = offset;
+  }
+  EXPECT_LT(previous, 3e-5);
+}
+
+using test::input_error_message;
+
+bool names(const std::string& message, const std::string& part) {
+  return message.find(part) != std::string::npos;
+}
+
+TEST(SlipicModel, BadInputIsAnError) {
+  SlipicModel model;
+  const Apex start{0, 0.5, 2.5};
+  const double loss = model.step(start, {18 * deg, {}, 0}, ground).loss;
+  auto step = [&](Apex a, StepCommand c) {
+    return input_error_message([&] { model.step(a, c, ground); });
+  };
+  EXPECT_TRUE(names(step(start, {18 * deg, {}, -1.01 * loss}), "slipic:step: dE must be >= -loss"));
+  EXPECT_TRUE(names(step(start, {M_PI / 2, {}, 0}), "slipic:step: alpha must be in (-pi/2"));
+  EXPECT_TRUE(names(step(start, {-2.0, {}, 0}), "alpha"));
+  EXPECT_TRUE(names(step(start, {NAN, {}, 0}), "alpha"));
+  EXPECT_TRUE(names(step({0, NAN, 2.5}, {0.3, {}, 0}), "y"));
+  EXPECT_TRUE(names(step({0, 0.5, NAN}, {0.3, {}, 0}), "vx"));
+  EXPECT_TRUE(names(step(start, {0.3, {}, NAN}), "dE"));
+  EXPECT_TRUE(names(step(start, {0.3, -1.0, 0}), "k must be > 0"));
+  // A dE exactly cancelling the loss leaves the rest length at l0-: SLIP's stance.
+  StepResult r = model.step(start, {18 * deg, {}, -loss}, ground);
+  ASSERT_TRUE(r.ok);
+  EXPECT_NEAR(r.dl, 0, 1e-9);
+
+  SlipicParams p;
+  p.spring = SpringKind::rectified;
+  p.s_seg = 0.152;  // 0.32 rad of knee flexion at l0-: too little for the loss
+  SlipicModel rectified(p);
+  EXPECT_TRUE(names(input_error_message([&] {
+                      rectified.step(start, {18 * deg, {}, 0}, ground);
+                    }),
+                    "slipic:step: l0+ must be < 2 s_seg"));
+}
+
+TEST(SlipicParams, Validation) {
+  auto build = [](const std::function<void(SlipicParams&)>& change) {
+    SlipicParams p;
+    change(p);
+    return input_error_message([&] { SlipicModel model(p); });
+  };
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.k = -5; }), "hop.slipic: k must be > 0"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.g = NAN; }), "hop.slipic: g"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.l0 = 0.5; }), "hop.slipic: l0 must be within"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.leg.thigh.mass = 0; }), "thigh.mass"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.spring = SpringKind::rectified, p.s_seg = 0.1; }),
+                    "hop.slipic: s_seg"));
+  EXPECT_EQ(build([](SlipicParams&) {}), "no InputError");
+}
+
+TEST(SlipicModel, Parameters) {
+  SlipicModel model;
+  nlohmann::json j = model.parameters();
+  EXPECT_EQ(j["model"], "slipic");
+  EXPECT_EQ(j["leg"]["knee"], "forward");
+  EXPECT_DOUBLE_EQ(j["m"].get<double>(), LegParams{}.total_mass());
+  EXPECT_EQ(model.name(), "slipic");
+  EXPECT_EQ(model.trajectory_columns(), SlipModel().trajectory_columns());
+  std::unique_ptr<StepModel> copy = model.clone();
+  StepResult a = model.step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);
+  StepResult b = copy->step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);
+  EXPECT_EQ(a.apex.y, b.apex.y);
+}
+
+}  // namespace
+}  // namespace hoplab
