@@ -1,0 +1,3 @@
+hoplab_layer(plan
+  SOURCES polyline_terrain.cpp random_terrain.cpp terrain_csv.cpp commands.cpp deadbeat.cpp
+  DEPS hoplab_slip Boost::headers)

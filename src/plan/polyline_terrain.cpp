@@ -1,0 +1,118 @@
+#include "hoplab/plan/polyline_terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hoplab/core/errors.hpp"
+
+namespace hoplab {
+namespace {
+
+// Larger root of the concave clearance a t^2 + b t + c (a < 0): the descending crossing.
+std::optional<double> descending_root(double a, double b, double c) {
+  if (a == 0) return b < 0 ? std::optional<double>(-c / b) : std::nullopt;
+  double disc = b * b - 4 * a * c;
+  if (disc < 0) return std::nullopt;
+  // The larger root is (-b - sqrt(disc)) / (2a); for b <= 0 the same root as 2c / (-b + sqrt),
+  // which avoids the cancellation.
+  double sq = std::sqrt(disc);
+  if (b > 0) return (-b - sq) / (2 * a);
+  return -b + sq == 0 ? 0.0 : (2 * c) / (-b + sq);
+}
+
+}  // namespace
+
+PolylineTerrain::PolylineTerrain(std::vector<TerrainVertex> vertices, const char* function)
+    : vertices_(std::move(vertices)) {
+  if (vertices_.empty()) throw InputError(function, "profile", "at least one point", "none");
+  for (std::size_t i = 0; i < vertices_.size(); ++i) {
+    const std::string at = "[" + std::to_string(i + 1) + "]";
+    require_finite(function, ("x" + at).c_str(), vertices_[i].x);
+    require_finite(function, ("h" + at).c_str(), vertices_[i].h);
+    if (i > 0 && vertices_[i].x < vertices_[i - 1].x)
+      throw InputError(
+          function, "x" + at,
+          ">= the previous x = " + format_number(vertices_[i - 1].x) + " (points in increasing x)",
+          format_number(vertices_[i].x));
+    if (i > 1 && vertices_[i].x == vertices_[i - 2].x)
+      throw InputError(function, "x" + at, "shared by at most two points",
+                       format_number(vertices_[i].x));
+  }
+}
+
+double PolylineTerrain::height(double x) const {
+  // The first vertex with x_i > x; the segment before it holds x.
+  auto after = std::upper_bound(vertices_.begin(), vertices_.end(), x,
+                                [](double value, const TerrainVertex& v) { return value < v.x; });
+  if (after == vertices_.begin()) return vertices_.front().h;
+  if (after == vertices_.end()) return vertices_.back().h;
+  const TerrainVertex& a = *(after - 1);
+  const TerrainVertex& b = *after;
+  return a.h + (b.h - a.h) * (x - a.x) / (b.x - a.x);
+}
+
+std::optional<double> PolylineTerrain::first_contact(const BallisticPath& path, double t_begin,
+                                                     double t_end) const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (path.y(t_begin) <= height(path.x(t_begin))) return t_begin;
+  if (path.vx == 0) {
+    double h = height(path.x0);
+    auto t = descending_root(-0.5 * path.g, path.vy, path.y0 - h);
+    if (t && *t >= t_begin && *t <= t_end) return std::max(*t, t_begin);
+    return std::nullopt;
+  }
+  // Pieces in the direction of travel: sloped segments (xa, xb) and the risers between them.
+  const int n = static_cast<int>(vertices_.size());
+  const bool forward = path.vx > 0;
+  auto time_at = [&](double x) { return (x - path.x0) / path.vx; };
+  for (int step = 0; step <= n; ++step) {
+    int i = forward ? step : n - step;  // piece i lies between vertex i-1 and vertex i
+    double xa = i == 0 ? -inf : vertices_[i - 1].x;
+    double xb = i == n ? inf : vertices_[i].x;
+    double ha = i == 0 ? vertices_[0].h : vertices_[i - 1].h;
+    double hb = i == n ? vertices_[n - 1].h : vertices_[i].h;
+    double entry_x = forward ? xa : xb, exit_x = forward ? xb : xa;
+    double t0 = std::max(t_begin, std::isinf(entry_x) ? -inf : time_at(entry_x));
+    double t1 = std::min(t_end, std::isinf(exit_x) ? inf : time_at(exit_x));
+    if (t1 < t_begin) continue;
+    if (t0 > t_end) break;
+    if (xa == xb) {  // a riser: contact if the path meets its face on entering
+      if (path.y(t0) <= (forward ? hb : ha)) return t0;
+      continue;
+    }
+    if (t0 > t1) continue;
+    // Ground line h(x) = h_ref + s (x - x_ref) along this piece.
+    double s = std::isinf(xa) || std::isinf(xb) ? 0.0 : (hb - ha) / (xb - xa);
+    double x_ref = std::isinf(xa) ? xb : xa, h_ref = std::isinf(xa) ? hb : ha;
+    if (path.y(t0) <= h_ref + s * (path.x(t0) - x_ref)) return t0;
+    auto t = descending_root(-0.5 * path.g, path.vy - s * path.vx,
+                             path.y0 - h_ref - s * (path.x0 - x_ref));
+    if (t && *t >= t0 && *t <= t1) return *t;
+  }
+  return std::nullopt;
+}
+
+bool PolylineTerrain::flat(double* height_out) const {
+  for (const auto& v : vertices_)
+    if (v.h != vertices_.front().h) return false;
+  if (height_out) *height_out = vertices_.front().h;
+  return true;
+}
+
+PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps, const char* function) {
+  if (steps.empty()) throw InputError(function, "steps", "a non-empty list of {x=, h=}", "{}");
+  std::vector<TerrainVertex> vertices{{steps[0].x, steps[0].h}};
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    const std::string at = "[" + std::to_string(i + 1) + "].x";
+    if (!(steps[i].x > steps[i - 1].x))
+      throw InputError(function, "steps" + at,
+                       "> the previous x = " + format_number(steps[i - 1].x),
+                       format_number(steps[i].x));
+    vertices.push_back({steps[i].x, steps[i - 1].h});
+    vertices.push_back({steps[i].x, steps[i].h});
+  }
+  return PolylineTerrain(std::move(vertices), function);
+}
+
+}  // namespace hoplab
