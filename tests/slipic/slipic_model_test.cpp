@@ -71,6 +71,34 @@ INSTANTIATE_TEST_SUITE_P(Slipic, KneeAndIntegrator,
                                             ::testing::Values(StanceIntegratorKind::odeint,
                                                               StanceIntegratorKind::cvode)));
 
+TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
+  SlipicParams p;
+  p.spring = SpringKind::rectified;
+  SlipicModel model(p);
+  const Apex start{0, 0.5, 2.5};
+  const double E0 = apex_energy(model, start);
+  for (double dE : {0.0, 2.0}) {
+    TrajectoryResult run = run_trajectory(
+        model, start,
+        [&](int, const Apex&) {
+          return StepCommand{18 * deg, {}, dE};
+        },
+        1, ground, 1e-3);
+    ASSERT_TRUE(run.ok) << run.detail;
+    const StepResult& r = run.steps.front();
+    EXPECT_LT(std::abs(apex_energy(model, r.apex) - (E0 + dE)) / E0, 1e-9);
+    EXPECT_GT(r.l0_stance, p.l0);
+    EXPECT_LT(r.l0_stance, 2 * p.s_seg);
+    EXPECT_NEAR(std::hypot(r.liftoff.x - r.liftoff.foot_x, r.liftoff.y - r.liftoff.foot_y),
+                r.l0_stance, 1e-12);
+    // From the impact on (stance rows), the total includes dE.
+    const auto &E = run.trace.column("E_total"), &phase = run.trace.column("phase");
+    for (std::size_t i = 0; i < E.size(); ++i) {
+      if (phase[i] == 1) EXPECT_LT(std::abs(E[i] - (E0 + dE)) / E0, 1e-9);
+    }
+  }
+}
+
 TEST(SlipicModel, OdeintAndCvodeAgree) {
   SlipicModel fast(with_knee(Knee::backward));
   SlipicModel reference(with_knee(Knee::backward, StanceIntegratorKind::cvode));
