@@ -94,7 +94,9 @@ TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
     // From the impact on (stance rows), the total includes dE.
     const auto &E = run.trace.column("E_total"), &phase = run.trace.column("phase");
     for (std::size_t i = 0; i < E.size(); ++i) {
-      if (phase[i] == 1) EXPECT_LT(std::abs(E[i] - (E0 + dE)) / E0, 1e-9);
+      if (phase[i] == 1) {
+        EXPECT_LT(std::abs(E[i] - (E0 + dE)) / E0, 1e-9);
+      }
     }
   }
 }
