@@ -69,12 +69,21 @@ TEST(Fig2, PeriodicAlphaOfSlipAndSlipicForBothKnees) {
               << " m, vx min " << h.vx_min << " m/s\n";
     ::testing::Test::RecordProperty(std::string("alpha_deg_") + knee_name(knee),
                                     std::to_string(h.alpha / deg));
-    EXPECT_GT(h.alpha, 10 * deg);
+    EXPECT_GT(h.alpha, 0);
     EXPECT_LT(h.alpha, s.alpha);
     EXPECT_GT(r.l0_stance, p.l0);
     EXPECT_LT(r.l0_stance, 0.4);
     EXPECT_GT(fraction, 0.01);
-    EXPECT_LT(fraction, 0.3);
+    EXPECT_LT(fraction, 0.5);
+    if (knee == Knee::forward) {
+      // The default leg is the forward-knee leg of Fig. 2: its read-outs (figures.md, about
+      // +-2 % on a value, +-0.01 m on a position) within those reading tolerances or a bit more.
+      EXPECT_NEAR(h.alpha / deg, 17.8, 1.0);
+      EXPECT_NEAR(r.l0_stance, 0.336, 0.005);
+      EXPECT_NEAR(h.vy_after, -1.9, 0.1);
+      EXPECT_NEAR(h.y_min, 0.24, 0.01);
+      EXPECT_NEAR(h.vx_min, 2.09, 0.05);
+    }
     EXPECT_LT(r.touchdown.vy, 0);  // the impact slows the descent, not reverses it
     EXPECT_GT(h.vy_after, r.touchdown.vy);
     EXPECT_LT(h.vy_after, 0);

@@ -43,15 +43,17 @@ struct Segment {
 
 // Default: a 5.4 kg series-elastic robot leg with 0.2 m segments (figures.md). The paper does
 // not publish its mass distribution; this one follows the usual SEA leg layout: both motors,
-// gearboxes and springs sit on the main body (4.3 kg, 80 % of the mass). The thigh (0.8 kg)
-// carries the knee transmission (pulleys/belt, rod) whose weight is near the hip, so its CoM is at
-// 0.06 m of 0.2 m; the shank (0.3 kg) is a light tube with a knee pulley and a rubber foot, CoM at
-// 0.08 m. Inertias are those of the mass spread along the segment (m L^2 / 12 rounded up for
-// housings). With l0 = 0.30 m (CoG to foot) this gives an inner knee angle of about 108 deg.
+// gearboxes and springs sit on the main body (3.6 kg, two thirds of the mass). The thigh
+// (1.2 kg) carries the knee transmission (pulleys, belt, bearings) whose weight is near the hip,
+// so its CoM is at 0.06 m of 0.2 m; the shank (0.6 kg) is a tube with the knee pulley and a
+// rubber foot, CoM at 0.08 m from the knee. Inertias are those of the mass spread along the
+// segment, m L^2 / 12. With l0 = 0.30 m (CoG to foot) this gives an inner knee angle of about
+// 115 deg and, at the Fig. 2 touchdown with the forward knee, an impact loss of about 10 % of
+// the CoG's kinetic energy and l0+ = 0.337 m (paper: about 120 deg, 12 +- 4 %, 0.336 m).
 struct LegParams {
-  double body_mass = 4.3;
-  Segment thigh{0.8, 0.2, 0.06, 0.003};
-  Segment shank{0.3, 0.2, 0.08, 0.001};
+  double body_mass = 3.6;
+  Segment thigh{1.2, 0.2, 0.06, 0.004};
+  Segment shank{0.6, 0.2, 0.08, 0.002};
   Knee knee = Knee::forward;
 
   double total_mass() const { return body_mass + thigh.mass + shank.mass; }
