@@ -28,6 +28,7 @@ void open_hop(lua_State* L) {
   open_trace(L, hop);
   open_leg(L, hop);
   open_slip(L, hop);
+  open_slipic(L, hop);
   lua_setglobal(L, "hop");
   lua_newtable(L);
   lua_setglobal(L, "params");

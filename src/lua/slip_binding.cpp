@@ -2,6 +2,7 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/model_binding.hpp"
+#include "hoplab/lua/spring_options.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace hoplab::lua {
@@ -16,16 +17,7 @@ int slip_new(lua_State* L) {
   params.k = options.number("k", params.k);
   params.l0 = options.number("l0", params.l0);
   params.g = options.number("g", params.g);
-  params.spring = options.choice("spring", "linear", {"linear", "rectified"}) == "linear"
-                      ? SpringKind::linear
-                      : SpringKind::rectified;
-  params.s_seg = options.number("s_seg", params.s_seg);
-  params.c_rot = options.number("c_rot");
-  params.integrator = options.choice("integrator", "odeint", {"odeint", "cvode"}) == "odeint"
-                          ? StanceIntegratorKind::odeint
-                          : StanceIntegratorKind::cvode;
-  params.rtol = options.number("rtol");
-  params.atol = options.number("atol");
+  read_spring_options(options, params);
   options.finish();
   push_model(L, std::make_unique<SlipModel>(params), kSlipClass);
   return 1;

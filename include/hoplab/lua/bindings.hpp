@@ -11,6 +11,7 @@ void open_hop_basics(lua_State* L, int hop);  // hop.deg, hop.todeg, hop.version
 void open_trace(lua_State* L, int hop);       // hop.trace and the Trace class
 void open_leg(lua_State* L, int hop);         // hop.leg and the Leg class
 void open_slip(lua_State* L, int hop);        // hop.slip (model methods: model_binding.hpp)
+void open_slipic(lua_State* L, int hop);      // hop.slipic
 
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);

@@ -1,0 +1,23 @@
+#pragma once
+// The spring-law and integrator options that hop.slip and hop.slipic share:
+// spring="linear"|"rectified", c_rot=, s_seg=, integrator="odeint"|"cvode", rtol=, atol=.
+#include "hoplab/lua/args.hpp"
+#include "hoplab/slip/slip_params.hpp"
+
+namespace hoplab::lua {
+
+template <typename Params>
+void read_spring_options(Options& options, Params& params) {
+  params.spring = options.choice("spring", "linear", {"linear", "rectified"}) == "linear"
+                      ? SpringKind::linear
+                      : SpringKind::rectified;
+  params.s_seg = options.number("s_seg", params.s_seg);
+  params.c_rot = options.number("c_rot");
+  params.integrator = options.choice("integrator", "odeint", {"odeint", "cvode"}) == "odeint"
+                          ? StanceIntegratorKind::odeint
+                          : StanceIntegratorKind::cvode;
+  params.rtol = options.number("rtol");
+  params.atol = options.number("atol");
+}
+
+}  // namespace hoplab::lua
