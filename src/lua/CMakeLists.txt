@@ -3,5 +3,5 @@ hoplab_layer(lua
           completion.cpp repl.cpp basics_binding.cpp trace_binding.cpp
           leg_binding.cpp values.cpp
           terrain_arg.cpp model_binding.cpp slip_binding.cpp
-          slipic_binding.cpp
-  DEPS hoplab_core hoplab_leg hoplab_slip hoplab_slipic PkgConfig::LUA PkgConfig::EDIT)
+          slipic_binding.cpp terrain_binding.cpp deadbeat_binding.cpp
+  DEPS hoplab_core hoplab_leg hoplab_slip hoplab_slipic hoplab_plan PkgConfig::LUA PkgConfig::EDIT)

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/planner_arg.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/slip/analysis.hpp"
@@ -33,13 +35,6 @@ StepCommand read_command(Options& options) {
   command.k = options.number("k");
   command.dE = options.number("dE", 0.0);
   return command;
-}
-
-std::unique_ptr<Terrain> read_terrain_option(Options& options) {
-  options.push("terrain");
-  auto terrain = read_terrain(options.state(), -1, options.function().c_str());
-  lua_pop(options.state(), 1);
-  return terrain;
 }
 
 void push_event(lua_State* L, const EventState& e) {
@@ -140,18 +135,42 @@ int model_trajectory(lua_State* L) {
   auto [model, fn] = self(L, "trajectory");
   Options options(L, 2, fn);
   Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
-  StepCommand fixed;
-  fixed.k = options.number("k");
-  fixed.dE = options.number("dE", 0.0);
   double steps = options.number("steps", 1);
   if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
     throw InputError(fn, "steps", "a whole number in [1, 1e6]", format_number(steps));
   double dt = options.number("dt", 1e-3);
   auto terrain = read_terrain_option(options);
-  CommandLaw law = read_command_law(options, fixed);
+  // Either a fixed alpha / alpha law, or a planner with its command sequence.
+  DeadbeatPlanner* planner = nullptr;
+  if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1, fn.c_str());
+  lua_pop(L, 1);
+  std::vector<Plan> plans;
+  std::optional<CommandSequence> commands;
+  CommandLaw law;
+  if (planner) {
+    for (const char* fixed : {"alpha", "k", "dE"})
+      if (options.has(fixed))
+        throw InputError(fn, fixed, "left to the planner (it is given planner=)", "a value");
+    options.push("commands");
+    commands.emplace(read_commands(L, -1, fn.c_str(), start));
+    lua_pop(L, 1);
+    law = planned_command_law(*planner, *commands, *terrain, &plans);
+  } else {
+    if (options.has("commands"))
+      throw InputError(fn, "commands", "given with a planner (planner=)", "no planner");
+    StepCommand fixed;
+    fixed.k = options.number("k");
+    fixed.dE = options.number("dE", 0.0);
+    law = read_command_law(options, fixed);
+  }
   options.finish();
+  std::vector<StepCommand> used;  // the command of each hop, for the hop table
+  CommandLaw recorded = [&](int hop, const Apex& apex) {
+    used.push_back(law(hop, apex));
+    return used.back();
+  };
   TrajectoryResult result =
-      run_trajectory(model, start, law, static_cast<int>(steps), *terrain, dt);
+      run_trajectory(model, start, recorded, static_cast<int>(steps), *terrain, dt);
   push_trace(L, std::move(result.trace));
   lua_createtable(L, 0, 4);
   lua_pushboolean(L, result.ok);
@@ -165,6 +184,15 @@ int model_trajectory(lua_State* L) {
   lua_createtable(L, static_cast<int>(result.steps.size()), 0);
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     push_step_result(L, result.steps[i]);
+    if (i < used.size()) {
+      set_number(L, "alpha", used[i].alpha);
+      set_number(L, "dE", used[i].dE);
+      if (used[i].k) set_number(L, "k", *used[i].k);
+    }
+    if (i < plans.size()) {
+      push_plan(L, plans[i]);
+      lua_setfield(L, -2, "plan");
+    }
     lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
   }
   lua_setfield(L, -2, "hops");

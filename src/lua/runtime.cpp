@@ -29,6 +29,8 @@ void open_hop(lua_State* L) {
   open_leg(L, hop);
   open_slip(L, hop);
   open_slipic(L, hop);
+  open_terrain(L, hop);
+  open_deadbeat(L, hop);
   lua_setglobal(L, "hop");
   lua_newtable(L);
   lua_setglobal(L, "params");

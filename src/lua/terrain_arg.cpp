@@ -5,6 +5,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
+#include "hoplab/lua/binding.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -46,20 +47,41 @@ class LuaFunctionTerrain final : public Terrain {
 
 }  // namespace
 
-std::unique_ptr<Terrain> read_terrain(lua_State* L, int index, const char* function) {
+void push_terrain(lua_State* L, std::shared_ptr<const Terrain> terrain) {
+  push_object(L, std::make_unique<std::shared_ptr<const Terrain>>(std::move(terrain)),
+              kTerrainClass);
+}
+
+std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index, const char* function) {
   index = lua_absindex(L, index);
   switch (lua_type(L, index)) {
     case LUA_TNONE:
     case LUA_TNIL:
-      return std::make_unique<FlatTerrain>(0.0);
+      return std::make_shared<FlatTerrain>(0.0);
     case LUA_TNUMBER:
-      return std::make_unique<FlatTerrain>(check_number(L, index, function, "terrain"));
+      return std::make_shared<FlatTerrain>(check_number(L, index, function, "terrain"));
     case LUA_TFUNCTION:
-      return std::make_unique<LuaFunctionTerrain>(L, index, function);
+      return std::make_shared<LuaFunctionTerrain>(L, index, function);
+    case LUA_TUSERDATA:
+      if (auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass))
+        return *terrain;
+      [[fallthrough]];
     default:
-      throw InputError(function, "terrain", "a number (flat ground height) or a function h(x)",
+      throw InputError(function, "terrain",
+                       "a number (flat ground height), a hop.Terrain or a function h(x)",
                        describe_value(L, index));
   }
+}
+
+}  // namespace hoplab::lua
+
+namespace hoplab::lua {
+
+std::shared_ptr<const Terrain> read_terrain_option(Options& options) {
+  options.push("terrain");
+  auto terrain = read_terrain(options.state(), -1, options.function().c_str());
+  lua_pop(options.state(), 1);
+  return terrain;
 }
 
 }  // namespace hoplab::lua

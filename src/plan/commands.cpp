@@ -17,6 +17,9 @@ CommandSequence::CommandSequence(std::vector<CommandEntry> entries, const char* 
     if (e.hop <= previous)
       throw InputError(function, at + ".hop", "> " + std::to_string(previous) + " (ascending)",
                        std::to_string(e.hop));
+    if (i == 0 && e.hop != 1)
+      throw InputError(function, at + ".hop", "1 (the first command sets hop 1's target)",
+                       std::to_string(e.hop));
     if (i == 0 && !e.y)
       throw InputError(function, at + ".y", "given in the first command (the target height)",
                        "nil");

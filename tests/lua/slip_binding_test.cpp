@@ -123,8 +123,8 @@ TEST_F(SlipBindingTest, BadInputNamesTheParameter) {
             "test:1: slip:trajectory: alpha must be a number (rad) or a function(hop, apex) "
             "returning one, got \"steep\"");
   EXPECT_EQ(error_of("hop.slip{}:step{y = 0.5, vx = 2.5, alpha = 0.3, terrain = 'rocky'}"),
-            "test:1: slip:step: terrain must be a number (flat ground height) or a function "
-            "h(x), got \"rocky\"");
+            "test:1: slip:step: terrain must be a number (flat ground height), a hop.Terrain or "
+            "a function h(x), got \"rocky\"");
   EXPECT_NE(error_of("hop.slip{}:step{y = 0.5, vx = 2.5, alpha = 0.3, terrain = function() end}")
                 .find("test:1: slip:step: terrain must be a function returning a number (height "
                       "in m), got nil at x = "),

@@ -25,7 +25,9 @@ TEST(CommandSequence, HeightHoldsEnergyChangeAppliesOnce) {
 TEST(CommandSequence, BadInput) {
   EXPECT_THROW(CommandSequence({}, "t"), InputError);
   EXPECT_THROW(CommandSequence({{1, {}, 2.5, {}}}, "t"), InputError);  // no y first
-  EXPECT_THROW(CommandSequence({{2, 0.5, {}, {}}, {2, 0.4, {}, {}}}, "t"), InputError);
+  EXPECT_THROW(CommandSequence({{2, 0.5, {}, {}}}, "t"), InputError);  // must start at hop 1
+  EXPECT_THROW(CommandSequence({{1, 0.5, {}, {}}, {3, 0.4, {}, {}}, {3, 0.4, {}, {}}}, "t"),
+               InputError);
   EXPECT_THROW(CommandSequence({{1, 0.5, 2.5, 1.0}}, "t"), InputError);  // vx and dE
   EXPECT_THROW(CommandSequence({{1, -0.5, {}, {}}}, "t"), InputError);
   try {

@@ -1,13 +1,20 @@
 #pragma once
-// Terrain arguments: nil (flat ground at 0), a number (flat ground at that height) or a Lua
-// function h(x) returning the ground height (m) under x.
+// Terrain arguments: nil (flat ground at 0), a number (flat ground at that height), a hop.Terrain
+// (hop.terrain.steps, ...) or a Lua function h(x) returning the ground height (m) under x.
 #include <lua.hpp>
 #include <memory>
 
 #include "hoplab/core/terrain.hpp"
+#include "hoplab/lua/args.hpp"
 
 namespace hoplab::lua {
 
-std::unique_ptr<Terrain> read_terrain(lua_State* L, int index, const char* function);
+std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index, const char* function);
+// The `terrain` field of an options table.
+std::shared_ptr<const Terrain> read_terrain_option(Options& options);
+
+// The hop.Terrain class holds a shared_ptr so models and simulations can keep it.
+inline constexpr const char* kTerrainClass = "hop.Terrain";
+void push_terrain(lua_State* L, std::shared_ptr<const Terrain> terrain);
 
 }  // namespace hoplab::lua

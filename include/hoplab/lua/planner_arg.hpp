@@ -1,0 +1,20 @@
+#pragma once
+// Planner arguments shared by model:trajectory and sim:run: planner = hop.deadbeat{...},
+// commands = {{hop=, y=, vx= | dE=}, ...}, and the per-hop plans pushed into a result.
+#include <lua.hpp>
+#include <vector>
+
+#include "hoplab/plan/commands.hpp"
+#include "hoplab/plan/deadbeat.hpp"
+
+namespace hoplab::lua {
+
+inline constexpr const char* kDeadbeatClass = "hop.Deadbeat";
+
+DeadbeatPlanner& check_planner(lua_State* L, int index, const char* function);
+// A command list at `index`; nil holds the start apex: {{hop = 1, y = start.y, vx = start.vx}}.
+CommandSequence read_commands(lua_State* L, int index, const char* function, const Apex& start);
+// {alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}
+void push_plan(lua_State* L, const Plan& plan);
+
+}  // namespace hoplab::lua

@@ -1,0 +1,105 @@
+// hop.terrain and hop.deadbeat from Lua: terrain objects in models, planned trajectories,
+// infeasible targets, bad input.
+#include "lua_fixture.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+class PlannerBindingTest : public LuaTest {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(eval(R"(
+      fig4 = hop.terrain.steps{{x = 0, h = 0}, {x = 1.25, h = -0.08}, {x = 2.65, h = 0.08},
+        {x = 3.65, h = 0.02}, {x = 4.85, h = 0.05}, {x = 6.35, h = -0.08}}
+      return 1)"),
+              "1");
+  }
+};
+
+TEST_F(PlannerBindingTest, TerrainObjects) {
+  EXPECT_EQ(eval("return fig4:height(3) .. ' ' .. fig4:height(-1) .. ' ' .. fig4:height(7)"),
+            "0.08 0.0 -0.08");
+  EXPECT_EQ(eval("return hop.terrain.flat(0.1):height(5)"), "0.1");
+  EXPECT_EQ(eval("local a = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, "
+                 "max_height = 0.05} local b = hop.terrain.random_steps{seed = 3, length = 5, "
+                 "width = 0.5, max_height = 0.05} return a:height(2.2) == b:height(2.2) and "
+                 "math.abs(a:height(2.2)) <= 0.05"),
+            "true");
+  EXPECT_EQ(eval("return #fig4:profile{x_min = 0, x_max = 8}"), "12");
+  // A terrain object and a Lua function of the same profile give the same step.
+  EXPECT_EQ(eval(R"(
+    local s = hop.slip{}
+    local a = s:step{y = 0.55, vx = 2.5, x = 1.0, alpha = 0.4, terrain = fig4}
+    local b = s:step{y = 0.55, vx = 2.5, x = 1.0, alpha = 0.4,
+                     terrain = function(x) return fig4:height(x) end}
+    return a.ok and math.abs(a.y - b.y) < 1e-9 and math.abs(a.touchdown.foot_y + 0.08) < 1e-12)"),
+            "true");
+}
+
+TEST_F(PlannerBindingTest, PlannedSlipicHoldsTheApexAndTakesTheEnergyStep) {
+  EXPECT_EQ(eval(R"(
+    local model = hop.slipic{}
+    local planner = hop.deadbeat{model = model}
+    local tr, res = model:trajectory{y = 0.5, vx = 2.5, steps = 6, terrain = fig4,
+      planner = planner, commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 4, dE = 11.5}}}
+    local m, g = 5.4, 9.81
+    local E = m * g * 0.5 + 0.5 * m * 2.5^2 + 11.5
+    local vx_after = math.sqrt(2 * (E - m * g * 0.5) / m)
+    local ok = res.ok and #res.hops == 6
+    for i, h in ipairs(res.hops) do
+      ok = ok and math.abs(h.y - 0.5) < 1e-6 and h.plan.feasible
+      if i >= 4 then ok = ok and math.abs(h.vx - vx_after) < 1e-6 end
+      ok = ok and (i == 4) == (h.dE == 11.5)
+    end
+    return ok)"),
+            "true");
+}
+
+TEST_F(PlannerBindingTest, InfeasibleTargets) {
+  EXPECT_NE(error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+                     "target = {y = 0.15}}")
+                .find("deadbeat:plan: target.y must be reachable"),
+            std::string::npos);
+  EXPECT_EQ(eval("local p = hop.deadbeat{model = hop.slip{}, on_infeasible = 'closest'}:plan{"
+                 "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return tostring(p.feasible) "
+                 ".. ' ' .. tostring(p.miss > 0)"),
+            "false true");
+  // Plain SLIP cannot realise an energy change.
+  EXPECT_NE(error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+                     "target = {y = 0.5, dE = 3}}")
+                .find("dE must be 0"),
+            std::string::npos);
+  // A step higher than the apex can reach.
+  EXPECT_NE(error_of("hop.deadbeat{model = hop.slipic{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+                     "target = {y = 0.5}, terrain = hop.terrain.steps{{x = -1, h = 0}, {x = -0.5, "
+                     "h = 0.45}}}")
+                .find("completes the hop"),
+            std::string::npos);
+}
+
+TEST_F(PlannerBindingTest, BadInput) {
+  EXPECT_EQ(
+      error_of("hop.deadbeat{}"),
+      "test:1: hop.deadbeat: model must be given (hop.slip{...} or hop.slipic{...}), got nil");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, control = 'x'}"),
+            "test:1: hop.deadbeat: control must be one of \"alpha\", \"k\", got \"x\"");
+  EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4, planner = "
+                     "hop.deadbeat{model = hop.slip{}}}"),
+            "test:1: slip:trajectory: alpha must be left to the planner (it is given planner=), "
+            "got a value");
+  EXPECT_EQ(error_of("local m = hop.slip{} m:trajectory{y = 0.5, vx = 2.5, planner = "
+                     "hop.deadbeat{model = m}, commands = {{hop = 2, y = 0.5}}}"),
+            "test:1: slip:trajectory: commands[1].hop must be 1 (the first command sets hop 1's "
+            "target), got 2");
+  EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1}}"),
+            "test:1: hop.terrain.steps: steps[2].h must be given (a number), got nil");
+  EXPECT_EQ(error_of("hop.terrain.random_steps{seed = -1, length = 1, width = 0.1, "
+                     "max_height = 0.1}"),
+            "test:1: hop.terrain.random_steps: seed must be a whole number >= 0, got -1");
+  EXPECT_NE(error_of("hop.terrain.from_csv('/nonexistent.csv')")
+                .find("hop.terrain.from_csv: path must be a readable CSV file"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hoplab::lua
