@@ -1,0 +1,73 @@
+#pragma once
+// The articulated leg simulated in ODE under the SLIPic controller (paper sec. III.A): flight
+// with computed-torque posture tracking (flight_controller.hpp), touchdown when the foot sphere
+// meets the terrain geoms, stance under eq. 12 with the pre-compressed virtual spring
+// (stance_controller.hpp), lift-off when the spring is back at l0+ or the ground stops pushing.
+// A run goes apex to apex for a number of hops and records a Trace; physical outcomes (a fall,
+// no touchdown, divergence) come back as ok = false with the trace up to them.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hoplab/core/terrain.hpp"
+#include "hoplab/core/trace.hpp"
+#include "hoplab/sim/leg_world.hpp"
+#include "hoplab/sim/sim_params.hpp"
+#include "hoplab/slip/step_model.hpp"
+#include "hoplab/slip/trajectory.hpp"
+
+namespace hoplab {
+
+// Columns of a run's trace: t, hop, phase (0 flight, 1 stance), x_body, y_body, phi_hip, phi_knee,
+// phi_hip_rate, phi_knee_rate, cog_x, cog_y, cog_vx, cog_vy, tau_hip, tau_knee, knee_deflection
+// (phi_knee minus its value at the last touchdown; in flight minus the commanded touchdown
+// posture), foot_x, foot_y, foot_fx, foot_fy (ground force on the foot over the step before the
+// row), slipping (1 when |F_t| > mu F_n), E_kin (all bodies), E_kin_cog (m |v_CoG|^2 / 2), E_pot (m
+// g y_CoG), E_spring (virtual spring), E_total = E_kin_cog + E_pot + E_spring (SLIPic's energy),
+// cog_ref_x, cog_ref_y (the SLIPic CoG of the same hop from its start apex).
+std::vector<std::string> legsim_trace_columns();
+std::vector<std::string> legsim_trace_units();  // SI unit of each column
+
+// One hop: apex -> touchdown -> stance -> lift-off -> next apex.
+struct HopRecord {
+  StepCommand command;  // alpha (and k, dE) of the hop
+  // step.apex is the apex at the end of the hop, extrapolated from the first step past it;
+  // step.dl, step.loss (eq. 16-17 from the measured pre-impact state), step.l0_stance = l0+.
+  StepResult step;
+  int slipping_steps = 0;         // stance steps with |F_t| > mu F_n (the impact step included)
+  double max_friction_ratio = 0;  // largest |F_t| / F_n of the stance
+};
+
+struct LegSimResult {
+  bool ok = true;
+  Failure failure = Failure::none;
+  std::string detail;
+  std::vector<HopRecord> hops;  // completed hops, then the failed one when !ok
+  Trace trace{legsim_trace_columns(), legsim_trace_units()};
+  long ode_steps = 0;
+};
+
+// A run starts at `start` (vy = 0) with the leg already in the touchdown posture of hop 1
+// (zero joint velocity, CoG at (start.x, start.y) moving at start.vx).
+class LegSim {
+ public:
+  explicit LegSim(const LegSimParams& params);  // validates; throws InputError
+  ~LegSim();
+
+  // `command(hop, apex)` is asked at the start apex for hop 1 and at each lift-off for the next
+  // hop, with the apex predicted from the ballistic lift-off state. Throws InputError for
+  // steps < 1, non-finite start, vx < 0 or alpha outside (-pi/2, pi/2).
+  LegSimResult run(const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain);
+  LegSimResult run(const Apex& start, const AlphaLaw& alpha, int steps, const Terrain& terrain);
+  LegSimResult run(const Apex& start, double alpha, int steps, const Terrain& terrain);
+
+  const LegSimParams& params() const { return params_; }
+
+ private:
+  struct Run;
+  LegSimParams params_;
+  std::unique_ptr<LegWorld> world_;
+  std::unique_ptr<StepModel> reference_;
+};
+
+}  // namespace hoplab

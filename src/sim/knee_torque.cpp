@@ -1,0 +1,89 @@
+#include "hoplab/sim/knee_torque.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "hoplab/core/errors.hpp"
+
+namespace hoplab {
+namespace {
+
+using Branch = std::vector<std::pair<double, double>>;  // (deflection, torque), sorted
+
+double interpolate(const Branch& b, double x) {
+  auto it =
+      std::lower_bound(b.begin(), b.end(), x,
+                       [](const std::pair<double, double>& p, double v) { return p.first < v; });
+  if (it == b.begin()) return it->second;
+  if (it == b.end()) return b.back().second;
+  const auto& [x1, y1] = *it;
+  const auto& [x0, y0] = *(it - 1);
+  return x1 > x0 ? y0 + (y1 - y0) * (x - x0) / (x1 - x0) : y1;
+}
+
+}  // namespace
+
+KneeTorqueCurve knee_torque_curve(const Trace& trace, int hop) {
+  const auto &hops = trace.column("hop"), &phase = trace.column("phase");
+  const auto &deflection = trace.column("knee_deflection"), &torque = trace.column("tau_knee");
+  std::vector<double> d, tau;
+  for (std::size_t i = 0; i < hops.size(); ++i)
+    if (hops[i] == hop && phase[i] == 1) {
+      d.push_back(deflection[i]);
+      tau.push_back(torque[i]);
+    }
+  KneeTorqueCurve c;
+  c.rows = static_cast<int>(d.size());
+  if (c.rows < 3)
+    throw InputError("legsim:knee_torque", "hop", "a hop with at least 3 stance rows",
+                     std::to_string(hop));
+  // Loading runs to the extreme deflection on the side where the knee is at mid-stance (the
+  // extension past the touchdown angle near lift-off is part of unloading).
+  const double side = d[d.size() / 2] < 0 ? -1.0 : 1.0;
+  std::size_t turn = 0;
+  for (std::size_t i = 1; i < d.size(); ++i)
+    if (side * d[i] > side * d[turn]) turn = i;
+  for (std::size_t i = 0; i < turn; ++i)
+    c.stored_work += 0.5 * (tau[i] + tau[i + 1]) * (d[i + 1] - d[i]);
+  c.stored_work = std::abs(c.stored_work);
+
+  Branch load, unload;
+  for (std::size_t i = 0; i <= turn; ++i) load.emplace_back(d[i], tau[i]);
+  for (std::size_t i = turn; i < d.size(); ++i) unload.emplace_back(d[i], tau[i]);
+  std::sort(load.begin(), load.end());
+  std::sort(unload.begin(), unload.end());
+  const double lo = std::max(load.front().first, unload.front().first);
+  const double hi = std::min(load.back().first, unload.back().first);
+  constexpr int kGrid = 400;
+  double area = 0;
+  for (int j = 0; j < kGrid && hi > lo; ++j) {
+    const double x = lo + (hi - lo) * (j + 0.5) / kGrid;
+    area += (interpolate(load, x) - interpolate(unload, x)) * (hi - lo) / kGrid;
+  }
+  c.enclosed_area = std::abs(area);
+  c.hysteresis = c.stored_work > 0 ? c.enclosed_area / c.stored_work : 0.0;
+
+  // Least squares tau = c d + b.
+  const double n = c.rows;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < c.rows; ++i) {
+    sx += d[i];
+    sy += tau[i];
+    sxx += d[i] * d[i];
+    sxy += d[i] * tau[i];
+  }
+  c.stiffness = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  c.offset = (sy - c.stiffness * sx) / n;
+  double ss_res = 0, ss_tot = 0;
+  for (int i = 0; i < c.rows; ++i) {
+    const double r = tau[i] - (c.stiffness * d[i] + c.offset), m = tau[i] - sy / n;
+    ss_res += r * r;
+    ss_tot += m * m;
+  }
+  c.r_squared = ss_tot > 0 ? 1 - ss_res / ss_tot : 1.0;
+  return c;
+}
+
+}  // namespace hoplab

@@ -1,0 +1,252 @@
+#include "hoplab/sim/leg_world.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "hoplab/sim/ode_init.hpp"
+
+namespace hoplab {
+namespace {
+
+// ODE needs a positive definite inertia tensor; a segment whose inertia about its CoM is 0 (a
+// point mass, allowed by LegParams) gets this instead (kg m^2).
+constexpr double kSmallestInertia = 1e-9;
+constexpr double kConstraintForceMixing = 1e-10;  // ODE's double-precision default
+
+Vec2 direction(double a) {
+  return {std::sin(a), -std::cos(a)};  // e(a), down the segment
+}
+Vec2 direction_rate(double a) {
+  return {std::cos(a), std::sin(a)};  // de/da
+}
+// Rotation angle about +z of a body whose rotation is planar.
+double planar_angle(dBodyID body) {
+  const dReal* R = dBodyGetRotation(body);
+  return std::atan2(R[4], R[0]);
+}
+
+}  // namespace
+
+struct LegWorld::Impl {
+  LegParams leg;
+  dWorldID world;
+  dBodyID body, thigh, shank;
+  std::array<double, 3> mass, inertia_z;  // body, thigh, shank
+  dJointID hip, knee, attitude;
+  dJointID foot_pin = nullptr;
+  dJointFeedback foot_feedback{};
+  dGeomID foot;
+
+  dBodyID make_body(int index, double m, double inertia) {
+    dBodyID b = dBodyCreate(world);
+    dMass mass_props;
+    const double I = std::max(inertia, kSmallestInertia);
+    dMassSetParameters(&mass_props, m, 0, 0, 0, I, I, I, 0, 0, 0);
+    dBodySetMass(b, &mass_props);
+    mass[index] = m;
+    inertia_z[index] = I;
+    return b;
+  }
+
+  static void place(dBodyID b, const Vec2& p, const Vec2& v, double angle, double rate) {
+    dMatrix3 R;
+    dRFromAxisAndAngle(R, 0, 0, 1, angle);
+    dBodySetPosition(b, p.x(), p.y(), 0);
+    dBodySetRotation(b, R);
+    dBodySetLinearVel(b, v.x(), v.y(), 0);
+    dBodySetAngularVel(b, 0, 0, rate);
+  }
+};
+
+LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
+    : impl_(std::make_unique<Impl>()) {
+  ensure_ode_ready();
+  Impl& w = *impl_;
+  w.leg = leg;
+  w.world = dWorldCreate();
+  dWorldSetGravity(w.world, 0, -g, 0);
+  dWorldSetERP(w.world, 0.2);
+  dWorldSetCFM(w.world, kConstraintForceMixing);
+  // The main body's pitch is fixed, so its own inertia never enters the planar dynamics.
+  w.body = w.make_body(0, leg.body_mass, 0.01 * leg.body_mass);
+  w.thigh = w.make_body(1, leg.thigh.mass, leg.thigh.inertia);
+  w.shank = w.make_body(2, leg.shank.mass, leg.shank.inertia);
+
+  // Joints are made in the stretched, hanging posture q = 0, then the bodies are moved.
+  w.place(w.body, Vec2(0, 0), Vec2::Zero(), 0, 0);
+  w.place(w.thigh, Vec2(0, -leg.thigh.com), Vec2::Zero(), 0, 0);
+  w.place(w.shank, Vec2(0, -leg.thigh.length - leg.shank.com), Vec2::Zero(), 0, 0);
+  w.hip = dJointCreateHinge(w.world, nullptr);
+  dJointAttach(w.hip, w.thigh, w.body);  // body 1 is the distal body: + torque turns it CCW
+  dJointSetHingeAnchor(w.hip, 0, 0, 0);
+  dJointSetHingeAxis(w.hip, 0, 0, 1);
+  w.knee = dJointCreateHinge(w.world, nullptr);
+  dJointAttach(w.knee, w.shank, w.thigh);
+  dJointSetHingeAnchor(w.knee, 0, -leg.thigh.length, 0);
+  dJointSetHingeAxis(w.knee, 0, 0, 1);
+  w.attitude = dJointCreateAMotor(w.world, nullptr);
+  dJointAttach(w.attitude, w.body, nullptr);
+  dJointSetAMotorMode(w.attitude, dAMotorUser);
+  dJointSetAMotorNumAxes(w.attitude, 3);
+  dJointSetAMotorAxis(w.attitude, 0, 0, 1, 0, 0);
+  dJointSetAMotorAxis(w.attitude, 1, 0, 0, 1, 0);
+  dJointSetAMotorAxis(w.attitude, 2, 0, 0, 0, 1);
+  for (int param : {dParamFMax, dParamFMax2, dParamFMax3})
+    dJointSetAMotorParam(w.attitude, param, dInfinity);  // zero rate, unbounded torque
+
+  w.foot = dCreateSphere(nullptr, foot_radius);
+  dGeomSetBody(w.foot, w.shank);
+  dGeomSetOffsetPosition(w.foot, 0, -(leg.shank.length - leg.shank.com), 0);
+}
+
+LegWorld::~LegWorld() {
+  dGeomDestroy(impl_->foot);
+  dWorldDestroy(impl_->world);  // destroys bodies and joints
+}
+
+void LegWorld::set_state(const Vec4& q, const Vec4& qd) {
+  release_foot();
+  Impl& w = *impl_;
+  const double a1 = q[2], a2 = q[2] + q[3], w1 = qd[2], w2 = qd[2] + qd[3];
+  const Vec2 hip = q.head<2>(), hip_v = qd.head<2>();
+  const Vec2 knee = hip + w.leg.thigh.length * direction(a1);
+  const Vec2 knee_v = hip_v + w.leg.thigh.length * w1 * direction_rate(a1);
+  w.place(w.body, hip, hip_v, 0, 0);
+  w.place(w.thigh, hip + w.leg.thigh.com * direction(a1),
+          hip_v + w.leg.thigh.com * w1 * direction_rate(a1), a1, w1);
+  w.place(w.shank, knee + w.leg.shank.com * direction(a2),
+          knee_v + w.leg.shank.com * w2 * direction_rate(a2), a2, w2);
+}
+
+LegState LegWorld::state() const {
+  const Impl& w = *impl_;
+  const dReal* p = dBodyGetPosition(w.body);
+  const dReal* v = dBodyGetLinearVel(w.body);
+  const double a1 = planar_angle(w.thigh), a2 = planar_angle(w.shank);
+  const double w1 = dBodyGetAngularVel(w.thigh)[2], w2 = dBodyGetAngularVel(w.shank)[2];
+  LegState s;
+  s.q << p[0], p[1], a1, std::remainder(a2 - a1, 2 * M_PI);
+  s.qd << v[0], v[1], w1, w2 - w1;
+  return s;
+}
+
+Vec2 LegWorld::cog_position() const {
+  const Impl& w = *impl_;
+  const dBodyID bodies[3] = {w.body, w.thigh, w.shank};
+  Vec2 sum = Vec2::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const dReal* p = dBodyGetPosition(bodies[i]);
+    sum += w.mass[i] * Vec2(p[0], p[1]);
+  }
+  return sum / (w.mass[0] + w.mass[1] + w.mass[2]);
+}
+
+Vec2 LegWorld::cog_velocity() const {
+  const Impl& w = *impl_;
+  const dBodyID bodies[3] = {w.body, w.thigh, w.shank};
+  Vec2 sum = Vec2::Zero();
+  for (int i = 0; i < 3; ++i) {
+    const dReal* v = dBodyGetLinearVel(bodies[i]);
+    sum += w.mass[i] * Vec2(v[0], v[1]);
+  }
+  return sum / (w.mass[0] + w.mass[1] + w.mass[2]);
+}
+
+Vec2 LegWorld::foot_position() const {
+  dVector3 p;
+  dBodyGetRelPointPos(impl_->shank, 0, -(impl_->leg.shank.length - impl_->leg.shank.com), 0, p);
+  return {p[0], p[1]};
+}
+
+Vec2 LegWorld::foot_velocity() const {
+  dVector3 v;
+  dBodyGetRelPointVel(impl_->shank, 0, -(impl_->leg.shank.length - impl_->leg.shank.com), 0, v);
+  return {v[0], v[1]};
+}
+
+double LegWorld::kinetic_energy() const {
+  const Impl& w = *impl_;
+  double T = 0;
+  const dBodyID bodies[3] = {w.body, w.thigh, w.shank};
+  for (int i = 0; i < 3; ++i) {
+    const dReal* v = dBodyGetLinearVel(bodies[i]);
+    const dReal* omega = dBodyGetAngularVel(bodies[i]);
+    T += 0.5 * w.mass[i] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+         0.5 * w.inertia_z[i] * omega[2] * omega[2];
+  }
+  return T;
+}
+
+void LegWorld::apply_torques(const Vec2& tau) {
+  dJointAddHingeTorque(impl_->hip, tau[0]);
+  dJointAddHingeTorque(impl_->knee, tau[1]);
+}
+
+void LegWorld::step(double dt) {
+  Impl& w = *impl_;
+  dWorldStep(w.world, dt);
+  // Pitch correction: the angular motor keeps the body's rate at zero; rounding is removed here.
+  const dQuaternion identity = {1, 0, 0, 0};
+  dBodySetQuaternion(w.body, identity);
+  dBodySetAngularVel(w.body, 0, 0, 0);
+}
+
+BodySnapshot LegWorld::snapshot() const {
+  BodySnapshot snap;
+  const dBodyID bodies[3] = {impl_->body, impl_->thigh, impl_->shank};
+  for (int i = 0; i < 3; ++i) {
+    double* out = snap.values[i];
+    std::copy_n(dBodyGetPosition(bodies[i]), 3, out);
+    std::copy_n(dBodyGetQuaternion(bodies[i]), 4, out + 3);
+    std::copy_n(dBodyGetLinearVel(bodies[i]), 3, out + 7);
+    std::copy_n(dBodyGetAngularVel(bodies[i]), 3, out + 10);
+  }
+  return snap;
+}
+
+void LegWorld::restore(const BodySnapshot& snap) {
+  const dBodyID bodies[3] = {impl_->body, impl_->thigh, impl_->shank};
+  for (int i = 0; i < 3; ++i) {
+    const double* in = snap.values[i];
+    dBodySetPosition(bodies[i], in[0], in[1], in[2]);
+    dBodySetQuaternion(bodies[i], in + 3);
+    dBodySetLinearVel(bodies[i], in[7], in[8], in[9]);
+    dBodySetAngularVel(bodies[i], in[10], in[11], in[12]);
+  }
+}
+
+std::optional<FootContact> LegWorld::foot_contact(const TerrainGeoms& ground) const {
+  return ground.collide(impl_->foot);
+}
+
+void LegWorld::pin_foot() {
+  Impl& w = *impl_;
+  if (w.foot_pin) return;
+  const Vec2 foot = foot_position();
+  w.foot_pin = dJointCreateBall(w.world, nullptr);
+  dJointAttach(w.foot_pin, w.shank, nullptr);  // body 1 = shank: f1 is the ground's force on it
+  dJointSetBallAnchor(w.foot_pin, foot.x(), foot.y(), 0);
+  w.foot_feedback = dJointFeedback{};
+  dJointSetFeedback(w.foot_pin, &w.foot_feedback);
+}
+
+void LegWorld::release_foot() {
+  Impl& w = *impl_;
+  if (!w.foot_pin) return;
+  dJointDestroy(w.foot_pin);
+  w.foot_pin = nullptr;
+  w.foot_feedback = dJointFeedback{};
+}
+
+bool LegWorld::foot_pinned() const {
+  return impl_->foot_pin != nullptr;
+}
+
+Vec2 LegWorld::foot_force() const {
+  return {impl_->foot_feedback.f1[0], impl_->foot_feedback.f1[1]};
+}
+
+}  // namespace hoplab

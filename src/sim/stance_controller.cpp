@@ -1,0 +1,55 @@
+#include "hoplab/sim/stance_controller.hpp"
+
+#include <cmath>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/leg/dynamics.hpp"
+#include "hoplab/leg/kinematics.hpp"
+#include "hoplab/leg/operational_space.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr const char* kFunction = "legsim:stance";
+
+}  // namespace
+
+StanceController::StanceController(const LegSimParams& params) : params_(params) {}
+
+Precompression StanceController::touchdown(const LegState& s, const Vec2& foot, double k,
+                                           double extra_energy) {
+  foot_ = foot;
+  const LegParams& leg = params_.leg;
+  const Mat24 J = cog_jacobian(leg, s.q);
+  Precompression pc;
+  pc.v_minus = J * s.qd;
+  pc.v_plus = J * (support_terms(leg, s.q).N_s * s.qd);  // eq. 5 and 15
+  const double m = leg.total_mass();
+  pc.loss = 0.5 * m * (pc.v_minus.squaredNorm() - pc.v_plus.squaredNorm());  // eq. 17
+  const double energy = pc.loss + extra_energy;
+  if (!(energy >= 0))
+    throw InputError(kFunction, "dE", ">= -(impact loss) = " + format_number(-pc.loss),
+                     format_number(extra_energy));
+  const LegSpring at_touchdown = make_stance_spring(params_, params_.l0, k);
+  pc.rest = at_touchdown.rest_length_storing(params_.l0, energy);  // eq. 16 (eq. 13 rectified)
+  pc.dl = pc.rest - params_.l0;
+  spring_ = std::isfinite(pc.rest) ? at_touchdown.with_rest_length(pc.rest) : at_touchdown;
+  return pc;
+}
+
+double StanceController::leg_length(const Vec4& q) const {
+  return (cog_position(params_.leg, q) - foot_).norm();
+}
+
+double StanceController::spring_energy(const Vec4& q) const {
+  return spring_.energy(leg_length(q));
+}
+
+Vec2 StanceController::torque(const LegState& s) const {
+  const Vec2 r = cog_position(params_.leg, s.q) - foot_;
+  const double l = r.norm();
+  const Vec2 F_leg = spring_.force(l) * r / l;                                      // eq. 1
+  return slip_control_torque(params_.leg, s.q, s.qd, F_leg, params_.g, kFunction);  // eq. 12
+}
+
+}  // namespace hoplab

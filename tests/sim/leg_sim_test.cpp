@@ -1,0 +1,198 @@
+// The simulated leg under the SLIPic controller (paper sec. III.A, Fig. 2): equivalence with
+// SLIPic, energy, bad input and divergence.
+#include "hoplab/sim/leg_sim.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/slip/analysis.hpp"
+#include "hoplab/slip/trajectory.hpp"
+#include "hoplab/slipic/slipic_model.hpp"
+
+namespace hoplab {
+namespace {
+
+const Apex kFig2Apex{0, 0.5, 2.5};
+
+// SLIPic's periodic alpha at the Fig. 2 apex for the default leg (its smallest solution).
+double periodic_alpha_fig2() {
+  static const double alpha = [] {
+    SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+    return periodic_alpha(slipic, kFig2Apex, 0.05, 0.6, FlatTerrain(0)).at(0).value;
+  }();
+  return alpha;
+}
+
+LegSimResult fig2_run(double dt) {
+  LegSimParams params;
+  params.dt = dt;
+  LegSim sim(params);
+  return sim.run(kFig2Apex, periodic_alpha_fig2(), 5, FlatTerrain(0));
+}
+
+// Largest distance between the simulated CoG and a SLIPic trajectory interpolated in time.
+double distance_to(const Trace& sim, const std::vector<double>& rt, const std::vector<double>& rx,
+                   const std::vector<double>& ry) {
+  const auto &t = sim.column("t"), &x = sim.column("cog_x"), &y = sim.column("cog_y");
+  double worst = 0;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    while (j + 2 < rt.size() && rt[j + 1] < t[i]) ++j;
+    const double w = rt[j + 1] > rt[j] ? (t[i] - rt[j]) / (rt[j + 1] - rt[j]) : 1.0;
+    worst = std::max(worst, std::hypot(x[i] - (rx[j] + w * (rx[j + 1] - rx[j])),
+                                       y[i] - (ry[j] + w * (ry[j + 1] - ry[j]))));
+  }
+  return worst;
+}
+
+// Each hop against SLIPic from the same apex: the trace's own reference columns are checked
+// against a SLIPic step run here.
+double per_hop_deviation(const LegSimResult& r) {
+  SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+  double worst = 0;
+  Apex apex = kFig2Apex;
+  double t0 = 0;
+  for (const HopRecord& hop : r.hops) {
+    Trace ref(slipic.trajectory_columns());
+    StepRecorder recorder{&ref, 1e-4, t0, true};
+    const StepResult s = slipic.step(apex, hop.command, FlatTerrain(0), &recorder);
+    EXPECT_TRUE(s.ok);
+    Trace rows(legsim_trace_columns(), legsim_trace_units());
+    const auto& hops = r.trace.column("hop");
+    for (std::size_t i = 0; i < hops.size(); ++i) {
+      if (hops[i] != &hop - r.hops.data() + 1) continue;
+      std::vector<double> row;
+      for (std::size_t c = 0; c < r.trace.column_count(); ++c) row.push_back(r.trace.column(c)[i]);
+      rows.push(row);
+    }
+    worst = std::max(worst, distance_to(rows, ref.column("t"), ref.column("x"), ref.column("y")));
+    t0 += hop.step.stance_time + hop.step.flight_time;
+    apex = hop.step.apex;
+  }
+  return worst;
+}
+
+TEST(LegSim, EachHopFollowsSlipicWithin2mmAtFirstOrderInDt) {
+  const LegSimResult fine = fig2_run(1e-4), coarse = fig2_run(2e-4);
+  ASSERT_TRUE(fine.ok) << fine.detail;
+  ASSERT_TRUE(coarse.ok) << coarse.detail;
+  ASSERT_EQ(fine.hops.size(), 5u);
+  const double d_fine = per_hop_deviation(fine), d_coarse = per_hop_deviation(coarse);
+  std::printf("per-hop CoG deviation from SLIPic: %.3g m at dt 1e-4, %.3g m at dt 2e-4\n", d_fine,
+              d_coarse);
+  EXPECT_LT(d_fine, 2e-3);
+  const double order = std::log2(d_coarse / d_fine);
+  EXPECT_GT(order, 0.7);
+  EXPECT_LT(order, 1.4);
+  // The trace's reference columns are the same SLIPic hops.
+  const auto &x = fine.trace.column("cog_x"), &rx = fine.trace.column("cog_ref_x");
+  const auto &y = fine.trace.column("cog_y"), &ry = fine.trace.column("cog_ref_y");
+  double column_deviation = 0;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    column_deviation = std::max(column_deviation, std::hypot(x[i] - rx[i], y[i] - ry[i]));
+  EXPECT_NEAR(column_deviation, d_fine, 1e-4);
+}
+
+TEST(LegSim, FiveHopTrajectoryConvergesToSlipicAtFirstOrder) {
+  // The whole 5-hop path against one SLIPic trajectory from the same start: the periodic orbit
+  // is unstable (slope > 1), so per-hop errors grow from hop to hop; the deviation still falls
+  // linearly with dt.
+  SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+  const double alpha = periodic_alpha_fig2();
+  const TrajectoryResult ref = run_trajectory(
+      slipic, kFig2Apex, [alpha](int, const Apex&) { return alpha; }, 5, FlatTerrain(0), 1e-4);
+  ASSERT_TRUE(ref.ok);
+  const auto &rt = ref.trace.column("t"), &rx = ref.trace.column("x"), &ry = ref.trace.column("y");
+  const double d1 = distance_to(fig2_run(2e-4).trace, rt, rx, ry);
+  const double d2 = distance_to(fig2_run(1e-4).trace, rt, rx, ry);
+  const double d3 = distance_to(fig2_run(5e-5).trace, rt, rx, ry);
+  std::printf("5-hop CoG deviation from SLIPic: %.3g m (dt 2e-4), %.3g m (1e-4), %.3g m (5e-5)\n",
+              d1, d2, d3);
+  EXPECT_NEAR(std::log2(d1 / d2), 1.0, 0.3);
+  EXPECT_NEAR(std::log2(d2 / d3), 1.0, 0.3);
+}
+
+TEST(LegSim, SlipicEnergyStaysWithinOnePercentOverFiveHops) {
+  const LegSimResult r = fig2_run(1e-4);
+  ASSERT_TRUE(r.ok) << r.detail;
+  const auto &Ek = r.trace.column("E_kin_cog"), &Ep = r.trace.column("E_pot");
+  const auto& Es = r.trace.column("E_spring");
+  const double E0 = Ek[0] + Ep[0] + Es[0];
+  double lo = E0, hi = E0;
+  for (std::size_t i = 0; i < Ek.size(); ++i) {
+    lo = std::min(lo, Ek[i] + Ep[i] + Es[i]);
+    hi = std::max(hi, Ek[i] + Ep[i] + Es[i]);
+  }
+  std::printf("E_kin_cog + E_pot + E_spring in [%.4f, %.4f] J (band %.3g %%)\n", lo, hi,
+              100 * (hi - lo) / E0);
+  EXPECT_LT((hi - lo) / E0, 0.01);
+  // The pre-compression replaces the impact loss at each touchdown.
+  for (const HopRecord& hop : r.hops) {
+    EXPECT_GT(hop.step.loss, 0);
+    EXPECT_NEAR(0.5 * 4000 * hop.step.dl * hop.step.dl, hop.step.loss, 1e-9);
+  }
+}
+
+TEST(LegSim, StepTerrainIsMetThroughTheHeightfield) {
+  // A profile that is not flat becomes an ODE heightfield: a 5 cm platform under the first
+  // touchdown is met 5 cm higher.
+  class Platform final : public Terrain {
+   public:
+    double height(double x) const override { return x > 0.3 && x < 1.0 ? 0.05 : 0.0; }
+  } platform;
+  LegSimParams params;
+  LegSim sim(params);
+  const LegSimResult r = sim.run(kFig2Apex, periodic_alpha_fig2(), 1, platform);
+  ASSERT_FALSE(r.hops.empty());
+  EXPECT_NEAR(r.hops[0].step.touchdown.foot_y, 0.05, 2e-4);
+}
+
+TEST(LegSim, BadInputIsAnError) {
+  for (double dt : {0.0, -1e-4, 0.02, double(NAN)}) {
+    LegSimParams params;
+    params.dt = dt;
+    EXPECT_THROW(LegSim{params}, InputError) << dt;
+  }
+  LegSimParams unreachable;
+  unreachable.l0 = 0.5;
+  EXPECT_THROW(LegSim{unreachable}, InputError);
+  LegSim sim(LegSimParams{});
+  EXPECT_THROW(sim.run(kFig2Apex, 2.0, 1, FlatTerrain(0)), InputError);
+  EXPECT_THROW(sim.run(kFig2Apex, 0.3, 0, FlatTerrain(0)), InputError);
+  EXPECT_THROW(sim.run({0, 0.5, -1}, 0.3, 1, FlatTerrain(0)), InputError);
+}
+
+TEST(LegSim, TerrainNeverMetAndLowApexAreFailures) {
+  LegSimParams params;
+  params.flight_horizon = 0.5;
+  LegSim sim(params);
+  const LegSimResult never = sim.run(kFig2Apex, 0.3, 1, FlatTerrain(-100));
+  EXPECT_FALSE(never.ok);
+  EXPECT_EQ(never.failure, Failure::no_touchdown);
+  EXPECT_GT(never.trace.row_count(), 100u);
+  const LegSimResult low = sim.run({0, 0.1, 2.5}, 0.3, 1, FlatTerrain(0));
+  EXPECT_FALSE(low.ok);
+  EXPECT_EQ(low.failure, Failure::apex_below_touchdown);
+}
+
+TEST(LegSim, AnUnstableSimulationStopsAsDivergedAndKeepsItsTrace) {
+  // Flight tracking far beyond what the step resolves (bandwidth 1e4 rad/s at dt = 10 ms): the
+  // round-off in the joint error grows a hundredfold a step.
+  LegSimParams params;
+  params.dt = 1e-2;
+  params.flight_bandwidth = 1e4;
+  params.trace_dt = 0;
+  LegSim sim(params);
+  const LegSimResult r = sim.run(kFig2Apex, 0.3, 3, FlatTerrain(0));
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failure, Failure::diverged) << r.detail;
+  EXPECT_GT(r.trace.row_count(), 0u);
+  for (double v : r.trace.column("cog_y")) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace hoplab

@@ -1,0 +1,89 @@
+// The ODE leg against the analytic model (leg/): unforced flight against the CVODE integrator,
+// and the stance operational space controller (eq. 12) against its commanded CoG acceleration.
+#include "hoplab/sim/leg_world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hoplab/leg/dynamics.hpp"
+#include "hoplab/leg/integrator.hpp"
+#include "hoplab/leg/inverse_kinematics.hpp"
+#include "hoplab/leg/kinematics.hpp"
+#include "hoplab/leg/operational_space.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr double kG = 9.81;
+
+// Largest joint-angle and body-position error of the ODE leg against CVODE after 0.3 s of
+// unforced, tumbling flight at step dt.
+double free_flight_error(double dt) {
+  const LegParams leg;
+  const Vec4 q0(0.1, 1.0, 0.4, -1.1), qd0(1.5, 2.0, 6.0, -9.0);
+  LegWorld world(leg, kG, 1e-3);
+  world.set_state(q0, qd0);
+  LegIntegrator reference(leg, kG);
+  reference.reset(LegPhase::flight, 0.0, q0, qd0);
+  const int steps = static_cast<int>(std::lround(0.3 / dt));
+  for (int i = 0; i < steps; ++i) world.step(dt);
+  reference.advance_to(steps * dt);
+  const LegState s = world.state();
+  return (s.q - reference.q()).cwiseAbs().maxCoeff();
+}
+
+TEST(LegWorld, UnforcedFlightMatchesTheCvodeLegIntegratorAtFirstOrder) {
+  const double coarse = free_flight_error(2e-4), fine = free_flight_error(1e-4);
+  EXPECT_LT(fine, 2e-3);
+  const double order = std::log2(coarse / fine);
+  EXPECT_GT(order, 0.8);
+  EXPECT_LT(order, 1.3);
+}
+
+TEST(LegWorld, ReadsBackTheStateItWasGiven) {
+  LegParams leg;
+  leg.knee = Knee::backward;
+  LegWorld world(leg, kG, 1e-3);
+  const Vec4 q(0.3, 0.6, -0.2, 1.3), qd(1.0, -2.0, 4.0, -3.0);
+  world.set_state(q, qd);
+  const LegState s = world.state();
+  EXPECT_LT((s.q - q).norm(), 1e-12);
+  EXPECT_LT((s.qd - qd).norm(), 1e-12);
+  EXPECT_LT((world.cog_position() - cog_position(leg, q)).norm(), 1e-12);
+  EXPECT_LT((world.cog_velocity() - cog_jacobian(leg, q) * qd).norm(), 1e-12);
+  EXPECT_LT((world.foot_position() - foot_position(leg, q)).norm(), 1e-12);
+  EXPECT_NEAR(world.kinetic_energy(), kinetic_energy(leg, q, qd), 1e-12);
+}
+
+TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
+  // Pinned foot, foot at rest; the eq. 12 torque for a leg force F, recomputed from ODE's state
+  // each step, should make ODE's CoG accelerate at (F + m g) / m and the ground push with F
+  // (joint feedback). ODE holds the foot at velocity level, which sees the centripetal term of
+  // eq. 3 through the previous step, so the check is on the last of 20 steps.
+  const LegParams leg;
+  const double m = leg.total_mass();
+  const Posture posture = posture_at_cog(leg, 0.2, 0.27, Vec2(0, 0.27 * std::cos(0.2)));
+  const Vec4 qd = support_terms(leg, posture.q).N_s * Vec4(2.2, -0.8, 0, 0);
+  const Vec2 F(40, 150);
+  const double dt = 1e-5;
+  LegWorld world(leg, kG, 1e-3);
+  world.set_state(posture.q, qd);
+  world.pin_foot();
+  const Vec2 anchor = world.foot_position();
+  Vec2 v_before = Vec2::Zero();
+  for (int i = 0; i < 20; ++i) {
+    const LegState s = world.state();
+    v_before = world.cog_velocity();
+    world.apply_torques(slip_control_torque(leg, s.q, s.qd, F, kG));
+    world.step(dt);
+  }
+  const Vec2 acceleration = (world.cog_velocity() - v_before) / dt;
+  const Vec2 commanded = (F + m * Vec2(0, -kG)) / m;
+  EXPECT_LT((acceleration - commanded).norm(), 2e-3 * commanded.norm());
+  EXPECT_LT((world.foot_force() - F).norm(), 2e-3 * F.norm());
+  EXPECT_LT((world.foot_position() - anchor).norm(), 1e-8);
+}
+
+}  // namespace
+}  // namespace hoplab
