@@ -29,6 +29,9 @@ void open_hop(lua_State* L) {
   open_leg(L, hop);
   open_slip(L, hop);
   open_slipic(L, hop);
+  open_range(L, hop);
+  open_sweep(L, hop);
+  open_plot(L, hop);
   open_terrain(L, hop);
   open_deadbeat(L, hop);
   lua_setglobal(L, "hop");

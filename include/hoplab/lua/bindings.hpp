@@ -12,6 +12,9 @@ void open_trace(lua_State* L, int hop);       // hop.trace and the Trace class
 void open_leg(lua_State* L, int hop);         // hop.leg and the Leg class
 void open_slip(lua_State* L, int hop);        // hop.slip (model methods: model_binding.hpp)
 void open_slipic(lua_State* L, int hop);      // hop.slipic
+void open_range(lua_State* L, int hop);       // hop.range
+void open_sweep(lua_State* L, int hop);       // hop.sweep
+void open_plot(lua_State* L, int hop);        // hop.plot
 void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain class
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class
 

@@ -70,6 +70,12 @@ struct BasinInterval {
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  double y_min, double y_max, int n, const Terrain& terrain,
                                  int max_iterations = 1000);
+// The same from the fixed points that fixed_points(model, command, E, y_min, y_max, n, terrain)
+// returned (so a caller that needs them all computes them once).
+std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
+                                 const std::vector<FixedPoint>& all_fixed_points, double y_min,
+                                 double y_max, int n, const Terrain& terrain,
+                                 int max_iterations = 1000);
 
 struct StabilityMapSpec {
   double alpha_min = 0.0, alpha_max = 0.0;

@@ -1,0 +1,52 @@
+#pragma once
+// Plots of Traces rendered by gnuplot (Debian gnuplot-nox) to PNG or SVG: lines of columns
+// against t or each other, scatter plots colored by a column (a heat map of a sweep grid), and
+// bands between two columns (basins of attraction). Axes are labelled with the columns' units;
+// angles (unit rad) are shown in degrees unless asked otherwise.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hoplab/core/trace.hpp"
+
+namespace hoplab {
+
+enum class PlotKind { lines, points, linespoints, band };
+// "lines", "points", "linespoints", "band"; InputError(function, "kind", ...) otherwise.
+PlotKind plot_kind_from_name(const std::string& function, const std::string& name);
+
+// One thing drawn from one trace. Rows where a value is NaN, or where the `where` column is 0 or
+// NaN, are left out (and break a line or band there).
+struct PlotSeries {
+  const Trace* trace = nullptr;
+  std::string x;
+  std::vector<std::string> y;  // one curve per column; a band needs exactly {lower, upper}
+  PlotKind kind = PlotKind::lines;
+  std::string label;  // legend text; default: the y column (with group: prefix of each entry)
+  bool legend = true;
+  std::string group;  // column: one curve per distinct value, "label group = value unit"
+  std::string color;  // column: points and lines colored by its value (palette and color bar)
+  std::string where;  // column: keep rows where it is nonzero (e.g. "stable")
+};
+
+struct PlotSpec {
+  std::vector<PlotSeries> series;
+  std::string title;
+  std::string xlabel, ylabel;  // default: the columns' names with their units
+  std::optional<std::array<double, 2>> xrange, yrange;
+  bool degrees = true;            // columns in rad are drawn in deg
+  int width = 900, height = 600;  // pixels
+};
+
+// The gnuplot script that draws `spec` into `output` (its terminal from the extension, .png or
+// .svg). InputError("hop.plot", ...) for unknown columns, a band without two columns, an empty
+// spec, or no finite point at all.
+std::string gnuplot_script(const PlotSpec& spec, const std::string& output);
+
+// Renders to `path` (.png or .svg) through a gnuplot subprocess. The image is written under a
+// temporary name in the same folder and renamed, so a failure leaves no file behind.
+// std::runtime_error naming "hop.plot" when gnuplot is missing or fails (with its message).
+void render_plot(const PlotSpec& spec, const std::string& path);
+
+}  // namespace hoplab

@@ -1,0 +1,138 @@
+// Runs gnuplot on a plot's script and moves the finished image into place.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/core/plot.hpp"
+
+extern char** environ;
+
+namespace hoplab {
+namespace {
+
+constexpr const char* kFunction = "hop.plot";
+
+bool ends_with(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A file created by mkstemp from `pattern` (ending XXXXXX), removed when this goes out of scope
+// unless released.
+class TemporaryFile {
+ public:
+  explicit TemporaryFile(const std::string& pattern) {
+    std::vector<char> name(pattern.begin(), pattern.end());
+    name.push_back('\0');
+    int fd = mkstemp(name.data());
+    if (fd < 0)
+      throw std::runtime_error(std::string(kFunction) + ": cannot create " + pattern + ": " +
+                               std::strerror(errno));
+    close(fd);
+    path_ = name.data();
+  }
+  ~TemporaryFile() {
+    if (!path_.empty()) unlink(path_.c_str());
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+  const std::string& path() const { return path_; }
+  void release() { path_.clear(); }
+
+ private:
+  std::string path_;
+};
+
+std::string temporary_folder() {
+  const char* folder = std::getenv("TMPDIR");
+  return folder && *folder ? folder : "/tmp";
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// gnuplot's complaint, trimmed to a few lines.
+std::string gnuplot_message(const std::string& log) {
+  std::string text = log;
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  constexpr std::size_t kLimit = 600;
+  if (text.size() > kLimit) text = "..." + text.substr(text.size() - kLimit);
+  return text.empty() ? "(no message)" : text;
+}
+
+// Runs `gnuplot script` with stdout and stderr into `log`; returns its exit status.
+int run_gnuplot(const std::string& script, const std::string& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_TRUNC, 0);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::string program = "gnuplot";
+  std::vector<char*> argv = {program.data(), const_cast<char*>(script.c_str()), nullptr};
+  pid_t pid = 0;
+  int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error == ENOENT)
+    throw std::runtime_error(std::string(kFunction) +
+                             ": gnuplot not found on PATH (install the Debian package "
+                             "gnuplot-nox, e.g. with scripts/setup)");
+  if (error != 0)
+    throw std::runtime_error(std::string(kFunction) +
+                             ": cannot run gnuplot: " + std::strerror(error));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR)
+      throw std::runtime_error(std::string(kFunction) +
+                               ": waiting for gnuplot: " + std::strerror(errno));
+  return status;
+}
+
+}  // namespace
+
+void render_plot(const PlotSpec& spec, const std::string& path) {
+  if (!ends_with(path, ".png") && !ends_with(path, ".svg"))
+    throw InputError(kFunction, "out", "a file name ending in .png or .svg", "\"" + path + "\"");
+  std::filesystem::path target(path);
+  std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+  // The image is drawn into a temporary next to the target, so the rename is atomic.
+  TemporaryFile image((folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string());
+  const std::string script_text = gnuplot_script(spec, image.path());
+  TemporaryFile script(temporary_folder() + "/hoplab-plot-XXXXXX");
+  TemporaryFile log(temporary_folder() + "/hoplab-gnuplot-XXXXXX");
+  {
+    std::ofstream out(script.path());
+    out << script_text;
+    if (!out.flush())
+      throw std::runtime_error(std::string(kFunction) + ": cannot write " + script.path());
+  }
+  int status = run_gnuplot(script.path(), log.path());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(std::string(kFunction) + ": gnuplot failed on " + path + ": " +
+                             gnuplot_message(read_text(log.path())));
+  struct stat info {};
+  if (stat(image.path().c_str(), &info) != 0 || info.st_size == 0)
+    throw std::runtime_error(std::string(kFunction) + ": gnuplot wrote no image for " + path +
+                             ": " + gnuplot_message(read_text(log.path())));
+  chmod(image.path().c_str(), 0644);  // mkstemp made it private
+  if (std::rename(image.path().c_str(), path.c_str()) != 0)
+    throw std::runtime_error(std::string(kFunction) + ": cannot write " + path + ": " +
+                             std::strerror(errno));
+  image.release();
+}
+
+}  // namespace hoplab
