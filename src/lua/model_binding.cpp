@@ -7,7 +7,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/planner_arg.hpp"
+#include "hoplab/lua/run_commands.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/slip/analysis.hpp"
@@ -37,42 +37,6 @@ StepCommand read_command(Options& options) {
   return command;
 }
 
-void push_event(lua_State* L, const EventState& e) {
-  push_record(L, {{"t", e.t},
-                  {"x", e.x},
-                  {"y", e.y},
-                  {"vx", e.vx},
-                  {"vy", e.vy},
-                  {"foot_x", e.foot_x},
-                  {"foot_y", e.foot_y}});
-}
-
-// {ok=true, y=, vx=, x=, ...} or {ok=false, failure=, reason=}
-void push_step_result(lua_State* L, const StepResult& r) {
-  lua_createtable(L, 0, 12);
-  lua_pushboolean(L, r.ok);
-  lua_setfield(L, -2, "ok");
-  if (!r.ok) {
-    lua_pushstring(L, failure_name(r.failure));
-    lua_setfield(L, -2, "failure");
-    lua_pushstring(L, r.detail.c_str());
-    lua_setfield(L, -2, "reason");
-    return;
-  }
-  set_number(L, "x", r.apex.x);
-  set_number(L, "y", r.apex.y);
-  set_number(L, "vx", r.apex.vx);
-  set_number(L, "stance_time", r.stance_time);
-  set_number(L, "flight_time", r.flight_time);
-  set_number(L, "dl", r.dl);
-  set_number(L, "loss", r.loss);
-  set_number(L, "l0_stance", r.l0_stance);
-  push_event(L, r.touchdown);
-  lua_setfield(L, -2, "touchdown");
-  push_event(L, r.liftoff);
-  lua_setfield(L, -2, "liftoff");
-}
-
 void push_fixed_point(lua_State* L, const FixedPoint& p) {
   push_record(L, {{"y", p.y}, {"vx", p.vx}, {"slope", p.slope}});
   lua_pushboolean(L, p.stable);
@@ -90,47 +54,6 @@ int model_step(lua_State* L) {
   return 1;
 }
 
-// Holds the value on top of the stack (popped) in the registry until destroyed.
-struct RegistryRef {
-  explicit RegistryRef(lua_State* state) : L(state), ref(luaL_ref(state, LUA_REGISTRYINDEX)) {}
-  ~RegistryRef() { luaL_unref(L, LUA_REGISTRYINDEX, ref); }
-  RegistryRef(const RegistryRef&) = delete;
-  RegistryRef& operator=(const RegistryRef&) = delete;
-  lua_State* L;
-  int ref;
-};
-
-// alpha = number, or function(hop, apex) -> number called before each touchdown.
-CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
-  lua_State* L = options.state();
-  const std::string fn = options.function();
-  int type = options.push("alpha");
-  if (type == LUA_TNUMBER) {
-    StepCommand command = fixed;
-    command.alpha = check_number(L, -1, fn.c_str(), "alpha");
-    lua_pop(L, 1);
-    return [command](int, const Apex&) { return command; };
-  }
-  if (type != LUA_TFUNCTION)
-    throw InputError(fn, "alpha", "a number (rad) or a function(hop, apex) returning one",
-                     describe_value(L, -1));
-  // The function stays referenced from the registry while the law exists.
-  auto function = std::make_shared<RegistryRef>(L);
-  return [L, function, fixed, fn](int hop, const Apex& apex) {
-    lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
-    lua_pushinteger(L, hop);
-    push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
-    lua_call(L, 2, 1);
-    if (lua_type(L, -1) != LUA_TNUMBER)
-      throw InputError(fn, "alpha", "a function returning a number (rad)",
-                       describe_value(L, -1) + " at hop " + std::to_string(hop));
-    StepCommand command = fixed;
-    command.alpha = lua_tonumber(L, -1);
-    lua_pop(L, 1);
-    return command;
-  };
-}
-
 int model_trajectory(lua_State* L) {
   auto [model, fn] = self(L, "trajectory");
   Options options(L, 2, fn);
@@ -140,59 +63,16 @@ int model_trajectory(lua_State* L) {
     throw InputError(fn, "steps", "a whole number in [1, 1e6]", format_number(steps));
   double dt = options.number("dt", 1e-3);
   auto terrain = read_terrain_option(options);
-  // Either a fixed alpha / alpha law, or a planner with its command sequence.
-  DeadbeatPlanner* planner = nullptr;
-  if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1, fn.c_str());
-  lua_pop(L, 1);
-  std::vector<Plan> plans;
-  std::optional<CommandSequence> commands;
-  CommandLaw law;
-  if (planner) {
-    for (const char* fixed : {"alpha", "k", "dE"})
-      if (options.has(fixed))
-        throw InputError(fn, fixed, "left to the planner (it is given planner=)", "a value");
-    options.push("commands");
-    commands.emplace(read_commands(L, -1, fn.c_str(), start));
-    lua_pop(L, 1);
-    law = planned_command_law(*planner, *commands, *terrain, &plans);
-  } else {
-    if (options.has("commands"))
-      throw InputError(fn, "commands", "given with a planner (planner=)", "no planner");
-    StepCommand fixed;
-    fixed.k = options.number("k");
-    fixed.dE = options.number("dE", 0.0);
-    law = read_command_law(options, fixed);
-  }
+  RunCommands commands(options, start, *terrain);
   options.finish();
-  std::vector<StepCommand> used;  // the command of each hop, for the hop table
-  CommandLaw recorded = [&](int hop, const Apex& apex) {
-    used.push_back(law(hop, apex));
-    return used.back();
-  };
   TrajectoryResult result =
-      run_trajectory(model, start, recorded, static_cast<int>(steps), *terrain, dt);
+      run_trajectory(model, start, commands.law(), static_cast<int>(steps), *terrain, dt);
   push_trace(L, std::move(result.trace));
-  lua_createtable(L, 0, 4);
-  lua_pushboolean(L, result.ok);
-  lua_setfield(L, -2, "ok");
-  if (!result.ok) {
-    lua_pushstring(L, failure_name(result.failure));
-    lua_setfield(L, -2, "failure");
-    lua_pushstring(L, result.detail.c_str());
-    lua_setfield(L, -2, "reason");
-  }
+  push_run_outcome(L, result.ok, result.failure, result.detail);
   lua_createtable(L, static_cast<int>(result.steps.size()), 0);
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     push_step_result(L, result.steps[i]);
-    if (i < used.size()) {
-      set_number(L, "alpha", used[i].alpha);
-      set_number(L, "dE", used[i].dE);
-      if (used[i].k) set_number(L, "k", *used[i].k);
-    }
-    if (i < plans.size()) {
-      push_plan(L, plans[i]);
-      lua_setfield(L, -2, "plan");
-    }
+    commands.set_hop_fields(L, i);
     lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
   }
   lua_setfield(L, -2, "hops");
@@ -435,6 +315,42 @@ const std::vector<Method>& model_methods() {
 }
 
 }  // namespace
+
+void push_event(lua_State* L, const EventState& e) {
+  push_record(L, {{"t", e.t},
+                  {"x", e.x},
+                  {"y", e.y},
+                  {"vx", e.vx},
+                  {"vy", e.vy},
+                  {"foot_x", e.foot_x},
+                  {"foot_y", e.foot_y}});
+}
+
+// {ok=true, y=, vx=, x=, ...} or {ok=false, failure=, reason=}
+void push_step_result(lua_State* L, const StepResult& r) {
+  lua_createtable(L, 0, 12);
+  lua_pushboolean(L, r.ok);
+  lua_setfield(L, -2, "ok");
+  if (!r.ok) {
+    lua_pushstring(L, failure_name(r.failure));
+    lua_setfield(L, -2, "failure");
+    lua_pushstring(L, r.detail.c_str());
+    lua_setfield(L, -2, "reason");
+    return;
+  }
+  set_number(L, "x", r.apex.x);
+  set_number(L, "y", r.apex.y);
+  set_number(L, "vx", r.apex.vx);
+  set_number(L, "stance_time", r.stance_time);
+  set_number(L, "flight_time", r.flight_time);
+  set_number(L, "dl", r.dl);
+  set_number(L, "loss", r.loss);
+  set_number(L, "l0_stance", r.l0_stance);
+  push_event(L, r.touchdown);
+  lua_setfield(L, -2, "touchdown");
+  push_event(L, r.liftoff);
+  lua_setfield(L, -2, "liftoff");
+}
 
 void define_model_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc) {
   define_class<StepModel>(L, class_name, class_doc, model_methods(),

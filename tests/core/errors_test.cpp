@@ -11,6 +11,8 @@ namespace {
 TEST(FormatNumber, ShortestRoundTrip) {
   EXPECT_EQ(format_number(-5), "-5");
   EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(4000), "4000");
+  EXPECT_EQ(format_number(1e-300), "1e-300");
   EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(format_number(std::nan("")), "nan");
   EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");

@@ -1,0 +1,38 @@
+#pragma once
+// The hop commands of a run (model:trajectory, sim:run): alpha as a number or a
+// function(hop, apex), with optional k and dE; or planner = hop.deadbeat{...} with its
+// commands = {{hop=, y=, vx= | dE=}, ...}. Records each hop's command and plan for the result.
+#include <lua.hpp>
+#include <optional>
+#include <vector>
+
+#include "hoplab/lua/args.hpp"
+#include "hoplab/plan/commands.hpp"
+#include "hoplab/plan/deadbeat.hpp"
+#include "hoplab/slip/trajectory.hpp"
+
+namespace hoplab::lua {
+
+class RunCommands {
+ public:
+  // Reads alpha/k/dE or planner/commands from `options`; `terrain` must outlive the run.
+  RunCommands(Options& options, const Apex& start, const Terrain& terrain);
+  RunCommands(const RunCommands&) = delete;
+  RunCommands& operator=(const RunCommands&) = delete;
+
+  const CommandLaw& law() const { return recorded_; }
+  // Sets alpha, dE (and k, plan) of hop `index` (0-based) on the table on top of the stack.
+  void set_hop_fields(lua_State* L, std::size_t index) const;
+
+ private:
+  std::optional<CommandSequence> commands_;
+  std::vector<Plan> plans_;
+  std::vector<StepCommand> used_;
+  CommandLaw law_;
+  CommandLaw recorded_;  // law_, recording each command in used_
+};
+
+// {ok=} and, when not ok, failure= and reason=, as a new table on the stack.
+void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail);
+
+}  // namespace hoplab::lua

@@ -1,0 +1,107 @@
+#include "hoplab/lua/run_commands.hpp"
+
+#include <memory>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/lua/planner_arg.hpp"
+#include "hoplab/lua/values.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+// Holds the value on top of the stack (popped) in the registry until destroyed.
+struct RegistryRef {
+  explicit RegistryRef(lua_State* state) : L(state), ref(luaL_ref(state, LUA_REGISTRYINDEX)) {}
+  ~RegistryRef() { luaL_unref(L, LUA_REGISTRYINDEX, ref); }
+  RegistryRef(const RegistryRef&) = delete;
+  RegistryRef& operator=(const RegistryRef&) = delete;
+  lua_State* L;
+  int ref;
+};
+
+// alpha = number, or function(hop, apex) -> number called before each touchdown.
+CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
+  lua_State* L = options.state();
+  const std::string fn = options.function();
+  int type = options.push("alpha");
+  if (type == LUA_TNUMBER) {
+    StepCommand command = fixed;
+    command.alpha = check_number(L, -1, fn.c_str(), "alpha");
+    lua_pop(L, 1);
+    return [command](int, const Apex&) { return command; };
+  }
+  if (type != LUA_TFUNCTION)
+    throw InputError(fn, "alpha", "a number (rad) or a function(hop, apex) returning one",
+                     describe_value(L, -1));
+  // The function stays referenced from the registry while the law exists.
+  auto function = std::make_shared<RegistryRef>(L);
+  return [L, function, fixed, fn](int hop, const Apex& apex) {
+    lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
+    lua_pushinteger(L, hop);
+    push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
+    lua_call(L, 2, 1);
+    if (lua_type(L, -1) != LUA_TNUMBER)
+      throw InputError(fn, "alpha", "a function returning a number (rad)",
+                       describe_value(L, -1) + " at hop " + std::to_string(hop));
+    StepCommand command = fixed;
+    command.alpha = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    return command;
+  };
+}
+
+}  // namespace
+
+RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain) {
+  lua_State* L = options.state();
+  const std::string fn = options.function();
+  DeadbeatPlanner* planner = nullptr;
+  if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1, fn.c_str());
+  lua_pop(L, 1);
+  if (planner) {
+    for (const char* fixed : {"alpha", "k", "dE"})
+      if (options.has(fixed))
+        throw InputError(fn, fixed, "left to the planner (it is given planner=)", "a value");
+    options.push("commands");
+    commands_.emplace(read_commands(L, -1, fn.c_str(), start));
+    lua_pop(L, 1);
+    law_ = planned_command_law(*planner, *commands_, terrain, &plans_);
+  } else {
+    if (options.has("commands"))
+      throw InputError(fn, "commands", "given with a planner (planner=)", "no planner");
+    StepCommand fixed;
+    fixed.k = options.number("k");
+    fixed.dE = options.number("dE", 0.0);
+    law_ = read_command_law(options, fixed);
+  }
+  recorded_ = [this](int hop, const Apex& apex) {
+    used_.push_back(law_(hop, apex));
+    return used_.back();
+  };
+}
+
+void RunCommands::set_hop_fields(lua_State* L, std::size_t index) const {
+  if (index < used_.size()) {
+    set_number(L, "alpha", used_[index].alpha);
+    set_number(L, "dE", used_[index].dE);
+    if (used_[index].k) set_number(L, "k", *used_[index].k);
+  }
+  if (index < plans_.size()) {
+    push_plan(L, plans_[index]);
+    lua_setfield(L, -2, "plan");
+  }
+}
+
+void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail) {
+  lua_createtable(L, 0, 4);
+  lua_pushboolean(L, ok);
+  lua_setfield(L, -2, "ok");
+  if (!ok) {
+    lua_pushstring(L, failure_name(failure));
+    lua_setfield(L, -2, "failure");
+    lua_pushstring(L, detail.c_str());
+    lua_setfield(L, -2, "reason");
+  }
+}
+
+}  // namespace hoplab::lua
