@@ -4,5 +4,6 @@ hoplab_layer(lua
           leg_binding.cpp values.cpp
           terrain_arg.cpp model_binding.cpp slip_binding.cpp
           slipic_binding.cpp terrain_binding.cpp deadbeat_binding.cpp
+          run_commands.cpp legsim_binding.cpp
           range_binding.cpp sweep_binding.cpp plot_binding.cpp
-  DEPS hoplab_core hoplab_leg hoplab_slip hoplab_slipic hoplab_plan PkgConfig::LUA PkgConfig::EDIT)
+  DEPS hoplab_core hoplab_leg hoplab_slip hoplab_slipic hoplab_plan hoplab_sim PkgConfig::LUA PkgConfig::EDIT)

@@ -34,6 +34,7 @@ void open_hop(lua_State* L) {
   open_plot(L, hop);
   open_terrain(L, hop);
   open_deadbeat(L, hop);
+  open_legsim(L, hop);
   lua_setglobal(L, "hop");
   lua_newtable(L);
   lua_setglobal(L, "params");

@@ -17,6 +17,7 @@ void open_sweep(lua_State* L, int hop);       // hop.sweep
 void open_plot(lua_State* L, int hop);        // hop.plot
 void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain class
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class
+void open_legsim(lua_State* L, int hop);      // hop.legsim, hop.knee_torque
 
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);
