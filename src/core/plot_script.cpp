@@ -14,11 +14,18 @@ namespace {
 
 constexpr const char* kFunction = "hop.plot";
 
-// A gnuplot single-quoted string ('' stands for ').
+// A gnuplot double-quoted string: backslash escapes, a line break as \n.
 std::string quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '"' || c == '\\')
+      out += std::string("\\") + c;
+    else
+      out += c;
+  }
+  return out + "\"";
 }
 
 std::string number_text(double value) {
@@ -93,7 +100,7 @@ class ScriptBuilder {
       << (svg ? " background rgb 'white'" : "") << "\n";
     s << "set output " << quoted(output) << "\n";
     s << "set encoding utf8\nset grid\nset border lw 1.2\nset tics out nomirror\n";
-    s << (colored_ ? "set key below\n" : "set key outside right top\n");
+    s << key_command() << "\n";
     if (!spec_.title.empty()) s << "set title " << quoted(spec_.title) << "\n";
     s << "set xlabel " << quoted(spec_.xlabel.empty() ? x_label_ : spec_.xlabel) << "\n";
     s << "set ylabel " << quoted(spec_.ylabel.empty() ? y_label() : spec_.ylabel) << "\n";
@@ -239,6 +246,18 @@ class ScriptBuilder {
     if (group_text.empty()) return title;
     if (series.label.empty() && !band && ys.size() == 1) return group_text;
     return title + ", " + group_text;
+  }
+
+  std::string key_command() const {
+    const std::string& key = spec_.key;
+    if (key == "off") return "unset key";
+    if (key == "outside") return "set key outside right top";
+    if (key == "below" || (colored_ && key == "top right")) return "set key below";
+    for (const char* corner : {"top right", "top left", "bottom right", "bottom left"})
+      if (key == corner) return "set key inside " + key + " box opaque";
+    throw InputError(kFunction, "key",
+                     "one of top right, top left, bottom right, bottom left, outside, below, off",
+                     "\"" + key + "\"");
   }
 
   int color_index(const std::string& key) {

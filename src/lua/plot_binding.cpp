@@ -105,6 +105,7 @@ int plot(lua_State* L) {
   spec.ylabel = options.string("ylabel").value_or("");
   if (options.has("xrange")) spec.xrange = read_range(options, "xrange");
   if (options.has("yrange")) spec.yrange = read_range(options, "yrange");
+  spec.key = options.string("key").value_or(spec.key);
   spec.degrees = read_flag(options, "degrees", true);
   for (const char* key : {"width", "height"}) {
     double pixels = options.number(key, key[0] == 'w' ? spec.width : spec.height);
@@ -130,7 +131,9 @@ void open_plot(lua_State* L, int hop) {
       L, hop, "plot", protected_function<plot>,
       {"hop.plot{trace=, x=\"t\", y=name|{names}, kind=\"lines\"|\"points\"|\"linespoints\"|"
        "\"band\", label=, group=, color=, where=, legend=true, series={{trace=, x=, y=, ...}}, "
-       "out=\"file.png\"|\"file.svg\", title=, xlabel=, ylabel=, xrange=, yrange=, degrees=true, "
+       "out=\"file.png\"|\"file.svg\", title=, xlabel=, ylabel=, xrange=, yrange=, key=\"top "
+       "right\", "
+       "degrees=true, "
        "width=900, height=600} -> path",
        "draw columns with gnuplot (lines, scatter colored by a column, bands lower..upper); "
        "one curve per value of group=, rows where where= is nonzero; angles in deg"});

@@ -35,6 +35,9 @@ struct PlotSpec {
   std::string title;
   std::string xlabel, ylabel;  // default: the columns' names with their units
   std::optional<std::array<double, 2>> xrange, yrange;
+  // Legend: "top right" (inside, boxed), "top left", "bottom right", "bottom left", "outside"
+  // (right of the plot), "below" or "off". A color bar moves the default "top right" below.
+  std::string key = "top right";
   bool degrees = true;            // columns in rad are drawn in deg
   int width = 900, height = 600;  // pixels
 };

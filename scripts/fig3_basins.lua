@@ -1,0 +1,153 @@
+-- Fig. 3 of Hutter et al. (IROS 2010): basins of attraction of the apex return map, SLIPic (the
+-- articulated leg with impact compensation) against SLIP.
+--   (a) E = 35 J, k = 1000 .. 8000 N/m: SLIPic, forward knee, alpha = 9, 11, 13, 15 deg, against
+--       SLIP at alpha = 19, 21, 23, 25 deg.
+--   (b) backward knee, k = 4000 N/m, E = 25, 35, 50 J, alpha = 0 .. 35 deg (SLIP alongside).
+--   (c) apex speed of the stable fixed points of (b) against alpha.
+-- Run: hoplab run scripts/fig3_basins.lua --out out/fig3_basins
+-- Grid sizes (params.n_k, params.n_alpha, params.n_y) set the run time; the defaults take a few
+-- seconds on two cores.
+local n_k = params.n_k or 71          -- (a): k every 100 N/m
+local n_alpha = params.n_alpha or 71  -- (b): alpha every 0.5 deg
+local n_y = params.n_y or 200         -- apex heights scanned per cell
+
+local deg = hop.deg
+local slipic = hop.slipic{}
+local m = slipic:params().m
+local slip = hop.slip{m = m, k = 4000, l0 = 0.30}
+
+local function degrees(list)
+  local out = {}
+  for i, a in ipairs(list) do out[i] = deg(a) end
+  return out
+end
+
+-- Rows of a sweep trace as records.
+local function rows(trace)
+  local names, columns, out = trace:columns(), {}, {}
+  for _, name in ipairs(names) do columns[name] = trace:column(name) end
+  for i = 1, #trace do
+    local row = {}
+    for _, name in ipairs(names) do row[name] = columns[name][i] end
+    out[i] = row
+  end
+  return out
+end
+
+local function stable_rows(trace)
+  local out = {}
+  for _, r in ipairs(rows(trace)) do
+    if r.stable == 1 then out[#out + 1] = r end
+  end
+  return out
+end
+
+-- Over the stable rows matching `keep`: cells with a stable fixed point, the largest basin, the
+-- mean basin, the lowest and highest apex speed.
+local function summary(trace, keep)
+  local s = {cells = 0, largest = 0, sum = 0, v_min = math.huge, v_max = -math.huge}
+  local seen = {}
+  for _, r in ipairs(stable_rows(trace)) do
+    if not keep or keep(r) then
+      local cell = table.concat({r.alpha, r.k, r.E}, ":")
+      if not seen[cell] then
+        seen[cell] = true
+        s.cells = s.cells + 1
+      end
+      if r.basin_measure > s.largest then s.largest, s.at = r.basin_measure, r end
+      s.sum = s.sum + r.basin_measure
+      s.v_min = math.min(s.v_min, r.vx)
+      s.v_max = math.max(s.v_max, r.vx)
+    end
+  end
+  s.mean = s.cells > 0 and s.sum / s.cells or 0
+  return s
+end
+
+local start = os.clock()
+local wall = os.time()
+
+-- (a) E = 35 J over k ------------------------------------------------------------------------
+local E_a = 35
+local k_a = hop.range(1000, 8000, n_k)
+local y_a = hop.range(0.25, 0.65, n_y)
+local a_slipic = hop.sweep{model = slipic, knee = {"forward"}, alpha = degrees{9, 11, 13, 15},
+                           k = k_a, E = E_a, y = y_a}
+local a_slip = hop.sweep{model = slip, alpha = degrees{19, 21, 23, 25}, k = k_a, E = E_a, y = y_a}
+a_slipic:csv("fig3a_slipic_forward.csv")
+a_slip:csv("fig3a_slip.csv")
+
+local function basin_plot(trace, x, out, title, xrange, yrange, group, label, key)
+  hop.plot{
+    series = {
+      {trace = trace, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", group = group,
+       where = "stable", legend = false},
+      {trace = trace, x = x, y = "y", kind = "linespoints", group = group, where = "stable",
+       label = label},
+    },
+    out = out, title = title .. "\nlines: stable fixed points, shaded: their basins of attraction",
+    xrange = xrange, yrange = yrange, ylabel = "apex height y (m)", key = key,
+  }
+end
+basin_plot(a_slipic, "k", "fig3a_slipic_forward.png",
+           "Fig. 3a: SLIPic, forward knee, E = 35 J", {1000, 8000}, {0.25, 0.65}, "alpha",
+           "SLIPic fwd", "top left")
+basin_plot(a_slip, "k", "fig3a_slip.png", "Fig. 3a: SLIP, E = 35 J", {1000, 8000}, {0.25, 0.65},
+           "alpha", "SLIP", "top left")
+
+-- (b) k = 4000 N/m over alpha and E -----------------------------------------------------------
+local E_b = {25, 35, 50}
+local alpha_b = hop.range(0, deg(35), n_alpha)
+local y_b = hop.range(0.2, 1.0, n_y)
+local b_slipic = hop.sweep{model = slipic, knee = {"backward"}, alpha = alpha_b, k = 4000,
+                           E = E_b, y = y_b}
+local b_slip = hop.sweep{model = slip, alpha = alpha_b, k = 4000, E = E_b, y = y_b}
+b_slipic:csv("fig3b_slipic_backward.csv")
+b_slip:csv("fig3b_slip.csv")
+basin_plot(b_slipic, "alpha", "fig3b_slipic_backward.png",
+           "Fig. 3b: SLIPic, backward knee, k = 4000 N/m", {0, 35}, {0.2, 1.0}, "E",
+           "SLIPic bwd")
+basin_plot(b_slip, "alpha", "fig3b_slip.png", "Fig. 3b: SLIP, k = 4000 N/m", {0, 35}, {0.2, 1.0},
+           "E", "SLIP")
+
+-- (c) apex speed of the stable fixed points ---------------------------------------------------
+hop.plot{
+  series = {
+    {trace = b_slipic, x = "alpha", y = "vx", kind = "linespoints", group = "E",
+     where = "stable", label = "SLIPic bwd"},
+    {trace = b_slip, x = "alpha", y = "vx", kind = "points", group = "E", where = "stable",
+     label = "SLIP"},
+  },
+  out = "fig3c_apex_speed.png", title = "Fig. 3c: apex speed of the stable fixed points, k = 4000 N/m",
+  xrange = {0, 35}, yrange = {1.4, 4.0}, ylabel = "apex speed vx (m/s)", key = "bottom right",
+}
+
+-- The paper's claims as measured numbers ------------------------------------------------------
+local cells_a = #k_a * 4
+local sa_ic, sa_slip = summary(a_slipic), summary(a_slip)
+print("Fig. 3 (grids: (a) 4 alpha x " .. n_k .. " k per model, (b) " .. n_alpha ..
+      " alpha x 3 E per model, " .. n_y .. " apex heights per cell)")
+print("(a) E = 35 J, k = 1000..8000 N/m: basin = total range of apex heights that return")
+local function report_a(name, s)
+  print(string.format(
+    "  %-22s stable in %3d of %d cells; largest basin %.3f m (alpha %.0f deg, k %.0f N/m);" ..
+    " mean %.3f m; lowest stable speed %.2f m/s", name, s.cells, cells_a, s.largest,
+    s.at and hop.todeg(s.at.alpha) or 0 / 0, s.at and s.at.k or 0 / 0, s.mean, s.v_min))
+end
+report_a("SLIPic forward knee", sa_ic)
+report_a("SLIP", sa_slip)
+print("(b, c) k = 4000 N/m, alpha = 0..35 deg   paper: largest apex speed 1.8 / 2.62 / 3.52 m/s")
+local paper_speed = {[25] = 1.8, [35] = 2.62, [50] = 3.52}
+for _, E in ipairs(E_b) do
+  local at_E = function(r) return r.E == E end
+  local ic, sl = summary(b_slipic, at_E), summary(b_slip, at_E)
+  local function speeds(s)
+    if s.cells == 0 then return "no stable fixed point" end
+    return string.format("stable %.2f..%.2f m/s in %2d cells, largest basin %.3f m", s.v_min,
+                         s.v_max, s.cells, s.largest)
+  end
+  print(string.format("  E = %2d J  SLIPic backward: %s (paper max %.2f)", E, speeds(ic),
+                      paper_speed[E]))
+  print(string.format("            SLIP:            %s", speeds(sl)))
+end
+print(string.format("fig3_basins: %.1f s CPU, %d s wall", os.clock() - start, os.time() - wall))
