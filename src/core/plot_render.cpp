@@ -28,14 +28,15 @@ bool ends_with(const std::string& text, const std::string& suffix) {
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// A file created by mkstemp from `pattern` (ending XXXXXX), removed when this goes out of scope
-// unless released.
+// A file created by mkstemps from `pattern` (XXXXXX, then `suffix`), removed when this goes out
+// of scope unless released.
 class TemporaryFile {
  public:
-  explicit TemporaryFile(const std::string& pattern) {
+  explicit TemporaryFile(const std::string& pattern, const std::string& suffix = "") {
     std::vector<char> name(pattern.begin(), pattern.end());
+    name.insert(name.end(), suffix.begin(), suffix.end());
     name.push_back('\0');
-    int fd = mkstemp(name.data());
+    int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
     if (fd < 0)
       throw std::runtime_error(std::string(kFunction) + ": cannot create " + pattern + ": " +
                                std::strerror(errno));
@@ -109,8 +110,10 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
     throw InputError(kFunction, "out", "a file name ending in .png or .svg", "\"" + path + "\"");
   std::filesystem::path target(path);
   std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  // The image is drawn into a temporary next to the target, so the rename is atomic.
-  TemporaryFile image((folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string());
+  // The image is drawn into a temporary next to the target, so the rename is atomic; it keeps
+  // the extension, which selects gnuplot's terminal.
+  TemporaryFile image((folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string(),
+                      target.extension().string());
   const std::string script_text = gnuplot_script(spec, image.path());
   TemporaryFile script(temporary_folder() + "/hoplab-plot-XXXXXX");
   TemporaryFile log(temporary_folder() + "/hoplab-gnuplot-XXXXXX");
