@@ -1,9 +1,11 @@
 #include "hoplab/slipic/impact_compensation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/impact.hpp"
+#include "hoplab/leg/inverse_kinematics.hpp"
 
 namespace hoplab {
 
@@ -25,6 +27,15 @@ ImpactCompensation impact_compensation(const SlipicParams& params, double alpha,
   const double stored = impact.dE + dE;
   const LegSpring at_touchdown = make_spring(equivalent_slip(params), k);
   const double l0_plus = at_touchdown.rest_length_storing(params.l0, stored);
+  // A commanded energy the leg cannot store: the rest length would lie beyond the stretched leg.
+  const double reach = leg_length_range(params.leg).l_max;
+  if (dE > 0 && !(l0_plus <= reach)) {
+    const double most = at_touchdown.with_rest_length(reach).energy(params.l0) - impact.dE;
+    throw InputError(function, "dE",
+                     "<= " + format_number(std::max(most, 0.0)) +
+                         " J (l0+ = l0 + dl within the leg's reach " + format_number(reach) + " m)",
+                     format_number(dE) + " (l0+ = " + format_number(l0_plus) + " m)");
+  }
   if (params.spring == SpringKind::rectified && !(l0_plus < 2 * params.s_seg))
     throw InputError(function, "l0+",
                      "< 2 s_seg = " + format_number(2 * params.s_seg) + " (a bent knee at rest)",

@@ -38,7 +38,8 @@ TEST_F(PlannerBindingTest, TerrainObjects) {
 
 TEST_F(PlannerBindingTest, PlannedSlipicHoldsTheApexAndTakesTheEnergyStep) {
   EXPECT_EQ(eval(R"(
-    local model = hop.slipic{}
+    -- 0.25 m segments reach far enough to store the 11.5 J step.
+    local model = hop.slipic{leg = hop.leg{thigh = {length = 0.25}, shank = {length = 0.25}}}
     local planner = hop.deadbeat{model = model}
     local tr, res = model:trajectory{y = 0.5, vx = 2.5, steps = 6, terrain = fig4,
       planner = planner, commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 4, dE = 11.5}}}
@@ -64,6 +65,11 @@ TEST_F(PlannerBindingTest, InfeasibleTargets) {
                  "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return tostring(p.feasible) "
                  ".. ' ' .. tostring(p.miss > 0)"),
             "false true");
+  // More energy than the leg's reach can store as pre-compression.
+  EXPECT_NE(error_of("hop.deadbeat{model = hop.slipic{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+                     "target = {y = 0.5, dE = 11.5}}")
+                .find("dE must be <= "),
+            std::string::npos);
   // Plain SLIP cannot realise an energy change.
   EXPECT_NE(error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
                      "target = {y = 0.5, dE = 3}}")

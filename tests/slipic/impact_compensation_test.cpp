@@ -54,6 +54,8 @@ TEST_P(KneeOfTheLeg, VelocityMapAndPrecompressionOfTheLinearSpring) {
 TEST_P(KneeOfTheLeg, CommandedEnergyAddsToThePrecompression) {
   SlipicParams p;
   p.leg.knee = GetParam();
+  // 0.25 m segments reach far enough to store the Fig. 4 energy step of 11.5 J.
+  p.leg.thigh.length = p.leg.shank.length = 0.25;
   const Vec2 v_minus(2.5, -2.05);
   const double alpha = 17.8 * deg;
   const double loss = impact_compensation(p, alpha, p.k, v_minus).loss;
@@ -119,6 +121,15 @@ TEST(ImpactCompensation, BadInput) {
   EXPECT_NE(input_error_message([&] { impact_compensation(p, 0.3, -5, v); }).find("k must be > 0"),
             std::string::npos);
   EXPECT_NE(input_error_message([&] { impact_compensation(p, 0.3, p.k, v, NAN); }).find("dE"),
+            std::string::npos);
+  // A commanded energy whose rest length lies beyond the stretched leg: the largest one that
+  // fits puts l0+ exactly at the reach, k (reach - l0)^2 / 2 = loss + dE_max (eq. 16).
+  const double reach = leg_length_range(p.leg).l_max;
+  const double dE_max = 0.5 * p.k * (reach - p.l0) * (reach - p.l0) - loss;
+  EXPECT_NEAR(impact_compensation(p, 0.3, p.k, v, 0.999 * dE_max).l0_stance, reach, 1e-4);
+  EXPECT_NE(input_error_message([&] {
+              impact_compensation(p, 0.3, p.k, v, 1.001 * dE_max);
+            }).find("dE must be <= " + format_number(dE_max)),
             std::string::npos);
   // Rectified: segments of 0.152 m leave the knee 0.32 rad of flexion at l0- = 0.30 m, less
   // than the loss needs from this soft torsion spring.

@@ -50,6 +50,10 @@ TEST_P(KneeAndIntegrator, ApexEnergyIsConservedAndLiftOffIsAtTheStanceRestLength
 }
 
 TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
+  // 0.25 m segments reach far enough to store the Fig. 4 energy step of 11.5 J.
+  SlipicParams long_leg = with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()));
+  long_leg.leg.thigh.length = long_leg.leg.shank.length = 0.25;
+  SlipicModel model(long_leg);
   const Apex start{0, 0.5, 2.5};
   const double E0 = apex_energy(model, start);
   for (double dE : {11.5, 2.0, -0.5}) {

@@ -1,0 +1,78 @@
+-- Fig. 2: model equivalence (paper sec. III.A). The articulated leg simulated in ODE under the
+-- SLIPic operational space controller against its SLIPic model, and plain SLIP at its own
+-- periodic angle, from the apex 0.5 m at 2.5 m/s (k = 4000 N/m, l0 = 0.30 m).
+-- Run: hoplab run scripts/fig2_equivalence.lua --out out/fig2_equivalence
+local y0, vx0, hops = 0.5, 2.5, params.hops or 5
+local leg = hop.leg{knee = "forward"}
+local slipic = hop.slipic{leg = leg}
+local slip = hop.slip{m = leg:params().total_mass}
+local alpha = assert(slipic:periodic_alpha{y = y0, vx = vx0}).alpha
+local alpha_slip = assert(slip:periodic_alpha{y = y0, vx = vx0}).alpha
+
+-- The largest distance between the leg's CoG and the SLIPic CoG of the same hop (cog_ref,
+-- SLIPic restarted from each hop's apex), and the energy band of SLIPic's energy measured on
+-- the leg (E_kin_cog + E_pot + E_spring).
+local function compare(trace)
+  local x, y = trace:column("cog_x"), trace:column("cog_y")
+  local rx, ry = trace:column("cog_ref_x"), trace:column("cog_ref_y")
+  local E = trace:column("E_total")
+  local deviation, lo, hi = 0, math.huge, -math.huge
+  for i = 1, #x do
+    deviation = math.max(deviation, math.sqrt((x[i] - rx[i]) ^ 2 + (y[i] - ry[i]) ^ 2))
+    lo, hi = math.min(lo, E[i]), math.max(hi, E[i])
+  end
+  return deviation, (hi - lo) / E[1]
+end
+
+print(string.format("Fig. 2: SLIPic alpha %.2f deg (paper 17.8), SLIP alpha %.2f deg (paper 24.3)",
+                    hop.todeg(alpha), hop.todeg(alpha_slip)))
+local deviations, legsim = {}, nil
+for _, dt in ipairs{2e-4, 1e-4, 5e-5} do
+  local run = hop.legsim{leg = leg, dt = dt}:run{y = y0, vx = vx0, alpha = alpha, steps = hops}
+  assert(run.ok, run.reason)
+  local deviation, band = compare(run.trace)
+  deviations[#deviations + 1] = deviation
+  print(string.format("  dt %.0e s: CoG within %.3f mm of SLIPic (each hop from its apex) over %d hops, energy band " ..
+                      "%.3f %%, last apex %.4f m at %.4f m/s", dt, 1e3 * deviation, hops,
+                      100 * band, run.hops[hops].y, run.hops[hops].vx))
+  if dt == 1e-4 then
+    legsim = run
+    assert(deviation < 2e-3, "the leg left its SLIPic model by more than 2 mm")
+    assert(band < 0.01, "the SLIPic energy of the leg moved by more than 1 %")
+  end
+end
+local order = math.log(deviations[1] / deviations[3]) / math.log(4)
+print(string.format("  deviation falls with dt at order %.2f (2e-4 -> 5e-5 s)", order))
+
+local slipic_trace = slipic:trajectory{y = y0, vx = vx0, alpha = alpha, steps = hops}
+local slip_trace = slip:trajectory{y = y0, vx = vx0, alpha = alpha_slip, steps = hops}
+-- Without restarting SLIPic at each apex the two drift apart: this periodic orbit is unstable
+-- (slope > 1), so each hop's small error grows in the next.
+local function continuous_deviation(run, reference)
+  local t, x, y = run.trace:column("t"), run.trace:column("cog_x"), run.trace:column("cog_y")
+  local rt, rx, ry = reference:column("t"), reference:column("x"), reference:column("y")
+  local worst, j = 0, 1
+  for i = 1, #t do
+    while j < #rt - 1 and rt[j + 1] < t[i] do j = j + 1 end
+    local w = rt[j + 1] > rt[j] and (t[i] - rt[j]) / (rt[j + 1] - rt[j]) or 0
+    local ex, ey = rx[j] + w * (rx[j + 1] - rx[j]) - x[i], ry[j] + w * (ry[j + 1] - ry[j]) - y[i]
+    worst = math.max(worst, math.sqrt(ex * ex + ey * ey))
+  end
+  return worst
+end
+print(string.format("  one continuous SLIPic run against the whole leg run: %.1f mm apart after " ..
+                    "%d hops (the orbit's slope is %.2f)", 1e3 * continuous_deviation(legsim,
+                    slipic_trace), hops, slipic:periodic_alpha{y = y0, vx = vx0}.slope))
+local td = legsim.hops[1].touchdown
+print(string.format("  first touchdown at x = %.3f m (paper 0.53), next apex at x = %.3f m " ..
+                    "(paper 1.22)", td.x, legsim.hops[1].x))
+legsim.trace:csv("fig2_legsim.csv")
+slipic_trace:csv("fig2_slipic.csv")
+slip_trace:csv("fig2_slip.csv")
+hop.plot{out = "fig2_cog.png", title = "Fig. 2: CoG of the articulated leg, SLIPic and SLIP",
+         xlabel = "x (m)", ylabel = "y (m)",
+         series = {
+           {trace = slipic_trace, x = "x", y = "y", label = "SLIPic"},
+           {trace = legsim.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)"},
+           {trace = slip_trace, x = "x", y = "y", label = "SLIP"},
+         }}
