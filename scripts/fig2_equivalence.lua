@@ -66,6 +66,21 @@ print(string.format("  one continuous SLIPic run against the whole leg run: %.1f
 local td = legsim.hops[1].touchdown
 print(string.format("  first touchdown at x = %.3f m (paper 0.53), next apex at x = %.3f m " ..
                     "(paper 1.22)", td.x, legsim.hops[1].x))
+local function lowest(trace, column)
+  local low = math.huge
+  for _, v in ipairs(trace:column(column)) do low = math.min(low, v) end
+  return low
+end
+local function headline(quantity, paper, measured)
+  print(string.format("headline: | Fig. 2 | %s | %s | %s |", quantity, paper, measured))
+end
+headline("SLIP periodic alpha (deg)", "24.3", string.format("%.2f", hop.todeg(alpha_slip)))
+headline("SLIPic periodic alpha, forward knee (deg)", "17.8", string.format("%.2f", hop.todeg(alpha)))
+headline("stance rest length l0+ (m)", "0.336", string.format("%.4f", legsim.hops[1].l0_stance))
+headline("CoG minimum SLIPic / SLIP (m)", "0.24 / 0.19",
+         string.format("%.3f / %.3f", lowest(slipic_trace, "y"), lowest(slip_trace, "y")))
+headline("leg CoG from SLIPic, each hop from its apex, dt 1e-4 (mm)", "same path (< 2 mm)",
+         string.format("%.2f", 1e3 * deviations[2]))
 legsim.trace:csv("fig2_legsim.csv")
 slipic_trace:csv("fig2_slipic.csv")
 slip_trace:csv("fig2_slip.csv")

@@ -76,6 +76,16 @@ run.trace:csv("fig4_legsim_trace.csv")
 assert(leg_height < 5e-3, "the articulated leg's apex left 0.5 m by more than 5 mm")
 assert(leg_speed < 0.01, "the articulated leg's apex speed after the energy step is off")
 
+local function headline(quantity, paper, measured)
+  print(string.format("headline: | Fig. 4 | %s | %s | %s |", quantity, paper, measured))
+end
+headline("apex height held, SLIPic / ODE leg (m)", "0.5",
+         string.format("0.5 +- %.0e / 0.5 +- %.4f", worst_height, leg_height))
+headline("energy before -> after the 4th stance (J)", "43.5 -> 55",
+         string.format("%.1f -> %.1f", E0, E0 + dE))
+headline("apex speed after the energy step (m/s)", "3.27",
+         string.format("%.3f / %.3f (SLIPic / ODE)", result.hops[hops].vx, run.hops[hops].vx))
+
 local profile = terrain:profile{x_min = 0, x_max = 9}
 hop.plot{out = "fig4_energy.png", trace = trace, x = "t",
          y = {"E_kin", "E_pot", "E_spring", "E_total"},

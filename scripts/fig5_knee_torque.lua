@@ -26,6 +26,7 @@ end
 print("Fig. 5a: linear SLIPic (paper: up to about 72 N m over -0.6 .. 0.45 rad, no hysteresis)")
 local linear = hop.legsim{trace_dt = 0}
 local series = {}
+local worst_hysteresis, peak_torque = 0, 0
 for _, level in ipairs{{E = 50, alpha = 10, y = 0.7}, {E = 35, alpha = 8, y = 0.5},
                        {E = 25, alpha = 5, y = 0.4}} do
   local trace, curve, tau_max, lo, hi = stance(linear, level.E, level.y, hop.deg(level.alpha))
@@ -34,6 +35,8 @@ for _, level in ipairs{{E = 50, alpha = 10, y = 0.7}, {E = 35, alpha = 8, y = 0.
                       level.E, level.alpha, level.y, tau_max, lo, hi, 100 * curve.hysteresis,
                       curve.stored_work))
   assert(curve.hysteresis < 0.05, "knee torque-deflection hysteresis above 5 %")
+  worst_hysteresis = math.max(worst_hysteresis, curve.hysteresis)
+  peak_torque = math.max(peak_torque, tau_max)
   trace:csv(string.format("fig5a_E%d.csv", level.E))
   series[#series + 1] = {trace = trace, x = "knee_deflection", y = "tau_knee",
                          where = "phase", label = string.format("E = %d J", level.E)}
@@ -45,6 +48,7 @@ hop.plot{out = "fig5a_knee_torque.png", series = series, degrees = false,
 print("Fig. 5b: rectified spring (paper: nearly linear, about 45 N m/rad, energy level alone)")
 local rectified = hop.legsim{spring = "rectified", trace_dt = 0}
 series = {}
+local stiffness_low, stiffness_high = math.huge, 0
 for _, E in ipairs{25, 30, 40} do
   local y_nominal, alpha = 0.45, hop.deg(8)
   local v0 = apex_speed(E, y_nominal)
@@ -56,6 +60,8 @@ for _, E in ipairs{25, 30, 40} do
     fits[#fits + 1] = string.format("vx %.2f: %.1f N m/rad (R^2 %.4f)", vx, curve.stiffness,
                                     curve.r_squared)
     assert(curve.r_squared > 0.95, "rectified knee torque is not nearly linear")
+    stiffness_low = math.min(stiffness_low, math.abs(curve.stiffness))
+    stiffness_high = math.max(stiffness_high, math.abs(curve.stiffness))
     if dv == 0 then
       trace:csv(string.format("fig5b_E%d.csv", E))
       series[#series + 1] = {trace = trace, x = "knee_deflection", y = "tau_knee",
@@ -67,3 +73,12 @@ end
 hop.plot{out = "fig5b_knee_torque_rectified.png", series = series, degrees = false,
          title = "Fig. 5b: knee torque against deflection, rectified spring",
          xlabel = "knee deflection (rad)", ylabel = "knee torque (N m)"}
+
+local function headline(quantity, paper, measured)
+  print(string.format("headline: | Fig. 5 | %s | %s | %s |", quantity, paper, measured))
+end
+headline("knee torque hysteresis, linear SLIPic", "virtually none",
+         string.format("<= %.1f %% of the stored work", 100 * worst_hysteresis))
+headline("peak knee torque at 50 J (N m)", "about 72", string.format("%.0f", peak_torque))
+headline("rectified knee stiffness (N m/rad)", "about 45",
+         string.format("%.1f .. %.1f", stiffness_low, stiffness_high))
