@@ -167,8 +167,10 @@ int sweep(lua_State* L) {
   }
   Trace trace = sweep_trace(spec, result);
   if (!result.complete) {
-    // The Lua interrupt hook raises at the next instruction, so the rows done cannot be returned;
-    // they are kept where the user can pick them up.
+    // Ctrl-C: the interrupt hook would raise "interrupted" at the next call (a finalizer run by
+    // the allocations below, or the return) and lose the rows done. This raises it instead, as
+    // the hook does (once, then removed), after keeping the rows where the user can get them.
+    lua_sethook(L, nullptr, 0, 0);
     lua_getglobal(L, "hop");
     if (lua_istable(L, -1)) {
       push_trace(L, std::move(trace));

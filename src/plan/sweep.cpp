@@ -57,10 +57,13 @@ void compute_cell(StepModel& model, const SweepSpec& spec, const Terrain& terrai
   const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
   const double y_top = E / (model.mass() * model.gravity());
   int n = spec.n_heights;
-  if (y_top < spec.y_max)
-    n = std::min(n, static_cast<int>(std::floor((y_top - spec.y_min) / spacing)) + 1);
+  double y_max = spec.y_max;
+  if (y_top < spec.y_max) {
+    n = static_cast<int>(std::floor((y_top - spec.y_min) / spacing)) + 1;
+    while (n >= 2 && spec.y_min + spacing * (n - 1) > y_top) --n;
+    y_max = spec.y_min + spacing * (n - 1);
+  }
   if (n >= 2) {
-    const double y_max = spec.y_min + spacing * (n - 1);
     cell.fixed_points = fixed_points(model, command, E, spec.y_min, y_max, n, terrain);
     cell.basins = basin(model, command, E, cell.fixed_points, spec.y_min, y_max, n, terrain,
                         spec.max_iterations);

@@ -63,7 +63,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
     const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
     int n = spec.n_heights;
     while (spec.y_min + spacing * (n - 1) > E / (fresh.mass() * fresh.gravity())) --n;
-    const double y_max = spec.y_min + spacing * (n - 1);
+    const double y_max = n == spec.n_heights ? spec.y_max : spec.y_min + spacing * (n - 1);
     auto points = fixed_points(fresh, command, E, spec.y_min, y_max, n, ground);
     auto basins = basin(fresh, command, E, spec.y_min, y_max, n, ground);
     ASSERT_EQ(cell.fixed_points.size(), points.size());

@@ -1,0 +1,149 @@
+// hop.range, hop.sweep and hop.plot from Lua: results, Ctrl-C, and errors naming the parameter.
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "hoplab/core/interrupt.hpp"
+#include "lua_fixture.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+using SweepBindingTest = LuaTest;
+
+TEST_F(SweepBindingTest, RangeHasEvenlySpacedValuesWithExactEnds) {
+  EXPECT_EQ(eval("local r = hop.range(0, 1, 5) return #r .. ' ' .. r[2] .. ' ' .. r[5]"),
+            "5 0.25 1.0");
+  EXPECT_EQ(eval("local r = hop.range(0.1, 0.7, 7) return r[7] == 0.7 and r[1] == 0.1"), "true");
+  EXPECT_EQ(eval("local r = hop.range(3, 1, 3) return r[2]"), "2.0");
+  EXPECT_EQ(error_of("hop.range(0, 1, 1)"),
+            "test:1: hop.range: n must be a whole number in [2, 1e7], got 1");
+  EXPECT_EQ(error_of("hop.range(0, 1, 2.5)"),
+            "test:1: hop.range: n must be a whole number in [2, 1e7], got 2.5");
+  EXPECT_EQ(error_of("hop.range(0, 0/0, 3)"), "test:1: hop.range: b must be finite, got nan");
+}
+
+// The Lua result against the model methods called cell by cell.
+TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
+  EXPECT_EQ(eval(R"(
+    local m = hop.slipic{}
+    local y = hop.range(0.25, 0.6, 71)
+    local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
+                         k = {4000, 6000}, E = 35, y = y, threads = 2}
+    local knee, k, stable, lower = tr:column("knee"), tr:column("k"), tr:column("stable"),
+                                   tr:column("basin_lower")
+    local checked = 0
+    for _, name in ipairs{"forward", "backward"} do
+      local single = hop.slipic{leg = hop.leg{knee = name}}
+      for _, kk in ipairs{4000, 6000} do
+        local basins = single:basin{alpha = hop.deg(11), k = kk, E = 35, y_min = 0.25,
+                                    y_max = 0.6, n = 71}
+        local rows = {}
+        for r = 1, #tr do
+          if knee[r] == (name == "forward" and 0 or 1) and k[r] == kk and stable[r] == 1 then
+            rows[#rows + 1] = lower[r]
+          end
+        end
+        assert(#rows == #basins, name .. " " .. kk .. ": " .. #rows .. " vs " .. #basins)
+        for i, b in ipairs(basins) do
+          assert(rows[i] == b.lower, name .. " " .. kk)
+          checked = checked + 1
+        end
+      end
+    end
+    return checked > 0
+  )"),
+            "true");
+}
+
+TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
+  const std::string base = "hop.sweep{model = hop.slip{}, alpha = hop.range(0.2, 0.3, 3), E = 35";
+  EXPECT_EQ(error_of(base + ", knee = {'forward'}}"),
+            "test:1: hop.sweep: knee must be used with a SLIPic model (hop.slipic), got a slip "
+            "model");
+  EXPECT_EQ(error_of("hop.sweep{model = hop.slipic{}, alpha = 0.2, E = 35, knee = {'sideways'}}"),
+            "test:1: hop.sweep: knee[1] must be \"forward\" or \"backward\", got \"sideways\"");
+  EXPECT_NE(error_of(base + ", kk = {1, 2}}").find("hop.sweep: unknown option kk"),
+            std::string::npos);
+  EXPECT_EQ(error_of(base + ", k = {4000, 'x'}}"),
+            "test:1: hop.sweep: k[2] must be a number, got \"x\"");
+  EXPECT_EQ(error_of(base + ", k = {}}"),
+            "test:1: hop.sweep: k must be a non-empty list, got an empty one");
+  EXPECT_EQ(error_of(base + ", y = {0.3, 0.35, 0.5}}"),
+            "test:1: hop.sweep: y must be evenly spaced ascending heights (hop.range(y_min, "
+            "y_max, n)), got {0.3, ..., 0.5} (3 values)");
+  EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
+            "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
+  EXPECT_EQ(error_of(base + ", threads = -1}"),
+            "test:1: hop.sweep: threads must be a whole number >= 0 (0: every core), got -1");
+  EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
+            "test:1: hop.sweep: model must be a model, got nil");
+}
+
+TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
+  testing::internal::CaptureStderr();
+  std::string result = eval(
+      "return #hop.sweep{model = hop.slip{}, alpha = hop.range(0.3, 0.4, 40), E = 35, "
+      "progress = true}");
+  std::string drawn = testing::internal::GetCapturedStderr();
+  EXPECT_GE(std::stoi(result), 40);  // a row per cell at least
+  EXPECT_NE(drawn.find("hop.sweep ["), std::string::npos) << drawn;
+  EXPECT_NE(drawn.find("100%  40/40"), std::string::npos) << drawn;
+
+  testing::internal::CaptureStderr();
+  eval("hop.sweep{model = hop.slip{}, alpha = 0.3, E = 35}");
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // not a terminal, not asked
+}
+
+TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
+  clear_interrupt();
+  std::thread sender([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::raise(SIGINT);
+  });
+  auto start = std::chrono::steady_clock::now();
+  std::string error = error_of(
+      "hop.sweep{model = hop.slipic{}, alpha = hop.range(0.05, 0.3, 400), "
+      "k = hop.range(2000, 8000, 10), E = 35, threads = 2}");
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sender.join();
+  EXPECT_NE(error.find("hop.sweep: interrupted after "), std::string::npos) << error;
+  EXPECT_NE(error.find(" of 4000 cells; their rows are in hop.interrupted_sweep"),
+            std::string::npos)
+      << error;
+  EXPECT_LT(seconds, 3.0);
+  clear_interrupt();
+  EXPECT_EQ(eval("local t = hop.interrupted_sweep return #t > 0 and #t < 4000"), "true");
+}
+
+TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
+  std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("hoplab-plot-lua-" + std::to_string(getpid()));
+  std::filesystem::create_directories(folder);
+  const std::string png = (folder / "sweep.png").string();
+  EXPECT_EQ(eval("local tr = hop.sweep{model = hop.slipic{}, alpha = hop.range(0.15, 0.25, 3), "
+                 "k = hop.range(3000, 6000, 4), E = 35} "
+                 "return hop.plot{trace = tr, x = 'k', y = {'basin_lower', 'basin_upper'}, "
+                 "kind = 'band', group = 'alpha', where = 'stable', out = '" +
+                 png + "', title = 'basins'}"),
+            png);
+  std::ifstream in(png, std::ios::binary);
+  char header[4] = {};
+  in.read(header, 4);
+  EXPECT_EQ(std::string(header, 4), "\x89PNG");
+  EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', out = 'a.jpg'}"),
+            "test:1: hop.plot: out must be a file name ending in .png or .svg, got \"a.jpg\"");
+  EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', kind = 'pie', "
+                     "out = 'a.png'}"),
+            "test:1: hop.plot: kind must be one of lines, points, linespoints, band, got \"pie\"");
+  EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'vz', out = 'a.png'}"),
+            "test:1: hop.plot: y must be a column of the trace (t, y), got \"vz\"");
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace hoplab::lua
