@@ -1,5 +1,6 @@
 #include "hoplab/core/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -24,6 +25,10 @@ std::string write_temporary(const FileContent& file) {
   int fd = mkstemp(pattern.data());
   if (fd < 0) throw file_error(file.path, errno);
   std::string temporary(pattern.data());
+  // mkstemp creates the file 0600; give it the mode a plain fopen would (0666 less umask).
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
   std::FILE* stream = fdopen(fd, "w");
   if (!stream) {
     int error = errno;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -76,6 +78,13 @@ TEST_F(CsvTest, ReplacesAnOldFileWhole) {
   small.push({7.0});
   write_csv(small, path, {});
   EXPECT_EQ(slurp(path), "t\n7\n");
+  // Readable by others, as a file written with fopen would be under the usual umask 022.
+  const mode_t mask = umask(022);
+  write_csv(small, path, {});
+  umask(mask);
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                fs::perms::others_read);
   int files = 0;
   for (auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file();
   EXPECT_EQ(files, 2);  // b.csv and b.csv.json, no temporaries
