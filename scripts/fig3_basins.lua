@@ -150,4 +150,20 @@ for _, E in ipairs(E_b) do
                       paper_speed[E]))
   print(string.format("            SLIP:            %s", speeds(sl)))
 end
+local function headline(quantity, paper, measured)
+  print(string.format("headline: | Fig. 3 | %s | %s | %s |", quantity, paper, measured))
+end
+headline("largest basin at E = 35 J, SLIPic fwd / SLIP (m)", "SLIPic much larger",
+         string.format("%.3f / %.3f", sa_ic.largest, sa_slip.largest))
+headline("cells with a stable fixed point, SLIPic fwd / SLIP", "SLIPic many more",
+         string.format("%d / %d of %d", sa_ic.cells, sa_slip.cells, cells_a))
+headline("lowest stable apex speed at 35 J, SLIPic fwd / SLIP (m/s)", "SLIPic lower",
+         string.format("%.2f / %.2f", sa_ic.v_min, sa_slip.v_min))
+local largest = {}
+for _, E in ipairs(E_b) do
+  largest[#largest + 1] =
+      string.format("%.2f", summary(b_slipic, function(r) return r.E == E end).v_max)
+end
+headline("largest stable apex speed at 25 / 35 / 50 J, SLIPic bwd (m/s)", "1.8 / 2.62 / 3.52",
+         table.concat(largest, " / "))
 print(string.format("fig3_basins: %.1f s CPU, %d s wall", os.clock() - start, os.time() - wall))
