@@ -49,4 +49,16 @@ void validate(const LegParams& params) {
                      std::to_string(static_cast<int>(params.knee)));
 }
 
+nlohmann::json to_json(const LegParams& p) {
+  auto segment = [](const Segment& s) {
+    return nlohmann::json{
+        {"mass", s.mass}, {"length", s.length}, {"com", s.com}, {"inertia", s.inertia}};
+  };
+  return {{"body_mass", p.body_mass},
+          {"thigh", segment(p.thigh)},
+          {"shank", segment(p.shank)},
+          {"knee", knee_name(p.knee)},
+          {"total_mass", p.total_mass()}};
+}
+
 }  // namespace hoplab

@@ -7,38 +7,16 @@
 
 namespace hoplab {
 namespace {
-
 constexpr const char* kFunction = "hop.legsim";
-
-nlohmann::json segment_json(const Segment& s) {
-  return {{"mass", s.mass}, {"length", s.length}, {"com", s.com}, {"inertia", s.inertia}};
-}
-
 }  // namespace
 
 void validate(const LegSimParams& p) {
-  validate(p.leg);
-  require_positive(kFunction, "k", p.k);
-  require_positive(kFunction, "g", p.g);
+  // The leg, k, l0 within reach, g and the spring law: those of its SLIPic model.
+  validate(equivalent_slipic(p), kFunction);
   require_finite(kFunction, "dt", p.dt);
   if (!(p.dt > 0 && p.dt <= 1e-2))
     throw InputError(kFunction, "dt", "in (0, 0.01]", format_number(p.dt));
-  require_positive(kFunction, "l0", p.l0);
-  const LegLengthRange range = leg_length_range(p.leg);
-  if (!(p.l0 > range.l_min && p.l0 < range.l_max))
-    throw InputError(kFunction, "l0",
-                     "within (" + format_number(range.l_min) + ", " + format_number(range.l_max) +
-                         ") (reachable by the leg, knee bent)",
-                     format_number(p.l0));
   require_nonnegative(kFunction, "mu", p.mu);
-  if (p.spring == SpringKind::rectified) {
-    require_positive(kFunction, "s_seg", p.s_seg);
-    if (!(p.l0 < 2 * p.s_seg))
-      throw InputError(kFunction, "s_seg",
-                       "> l0 / 2 = " + format_number(p.l0 / 2) + " (a bent knee)",
-                       format_number(p.s_seg));
-    if (p.c_rot) require_positive(kFunction, "c_rot", *p.c_rot);
-  }
   require_positive(kFunction, "foot_radius", p.foot_radius);
   if (!(p.foot_radius <= 0.05))
     throw InputError(kFunction, "foot_radius", "<= 0.05", format_number(p.foot_radius));
@@ -71,12 +49,7 @@ SlipicParams equivalent_slipic(const LegSimParams& p) {
 
 nlohmann::json to_json(const LegSimParams& p) {
   nlohmann::json j = {{"model", "legsim"},
-                      {"leg",
-                       {{"body_mass", p.leg.body_mass},
-                        {"thigh", segment_json(p.leg.thigh)},
-                        {"shank", segment_json(p.leg.shank)},
-                        {"knee", knee_name(p.leg.knee)},
-                        {"total_mass", p.leg.total_mass()}}},
+                      {"leg", to_json(p.leg)},
                       {"k", p.k},
                       {"l0", p.l0},
                       {"g", p.g},

@@ -4,15 +4,8 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 
 namespace hoplab {
-namespace {
-constexpr const char* fn = "hop.slipic";
 
-nlohmann::json segment_json(const Segment& s) {
-  return {{"mass", s.mass}, {"length", s.length}, {"com", s.com}, {"inertia", s.inertia}};
-}
-}  // namespace
-
-void validate(const SlipicParams& p) {
+void validate(const SlipicParams& p, const char* fn) {
   validate(p.leg);
   validate(equivalent_slip(p), fn);
   const LegLengthRange reach = leg_length_range(p.leg);
@@ -41,10 +34,7 @@ SlipParams equivalent_slip(const SlipicParams& p) {
 nlohmann::json to_json(const SlipicParams& p) {
   nlohmann::json j = to_json(equivalent_slip(p));
   j["model"] = "slipic";
-  j["leg"] = {{"body_mass", p.leg.body_mass},
-              {"thigh", segment_json(p.leg.thigh)},
-              {"shank", segment_json(p.leg.shank)},
-              {"knee", knee_name(p.leg.knee)}};
+  j["leg"] = to_json(p.leg);
   return j;
 }
 

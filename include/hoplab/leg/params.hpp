@@ -16,6 +16,7 @@
 // Actuated joints: tau = [tau_hip, tau_knee]; tau_hip acts between body and thigh, tau_knee
 // between thigh and shank (both positive counter-clockwise on the distal body).
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace hoplab {
@@ -64,5 +65,8 @@ struct LegParams {
 // rotational inertia about its proximal joint (mass com^2 + inertia > 0), which keeps M
 // positive definite at every posture.
 void validate(const LegParams& params);
+
+// {body_mass, thigh {mass, length, com, inertia}, shank {...}, knee, total_mass}
+nlohmann::json to_json(const LegParams& params);
 
 }  // namespace hoplab

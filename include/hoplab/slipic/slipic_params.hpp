@@ -25,7 +25,7 @@ struct SlipicParams {
 };
 
 // The leg (hop.leg errors), the SLIP part, and l0 strictly inside the leg's reach.
-void validate(const SlipicParams& params);
+void validate(const SlipicParams& params, const char* function = "hop.slipic");
 // The SLIP of the same mass, spring and touchdown length: SLIPic's stance before the
 // pre-compression, and the model that SLIPic equals when the segments are massless.
 SlipParams equivalent_slip(const SlipicParams& params);
