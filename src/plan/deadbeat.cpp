@@ -1,16 +1,14 @@
 #include "hoplab/plan/deadbeat.hpp"
 
 #include <boost/math/tools/minima.hpp>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <limits>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/grid_roots.hpp"
 
 namespace hoplab {
 namespace {
-
-struct FailedInside {};  // a step failed inside a bracket: the bracket is dropped
 
 std::string apex_text(const Apex& apex) {
   return "(y = " + format_number(apex.y) + ", vx = " + format_number(apex.vx) + ")";
@@ -101,28 +99,8 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
                      last_failure.detail);
 
   // Roots of the miss between grid neighbours, refined with TOMS 748.
-  std::vector<double> roots;
-  auto checked = [&](double u) {
-    double v = miss(u);
-    if (!std::isfinite(v)) throw FailedInside{};
-    return v;
-  };
-  auto narrow = [](double a, double b) {
-    return std::abs(b - a) <= 1e-13 * std::max(1.0, std::abs(a));
-  };
-  for (int i = 0; i + 1 < n; ++i) {
-    if (misses[i] == 0) roots.push_back(grid[i]);
-    if (!std::isfinite(misses[i]) || !std::isfinite(misses[i + 1]) ||
-        (misses[i] < 0) == (misses[i + 1] < 0) || misses[i + 1] == 0)
-      continue;
-    try {
-      boost::uintmax_t iterations = 100;
-      auto bracket = boost::math::tools::toms748_solve(checked, grid[i], grid[i + 1], misses[i],
-                                                       misses[i + 1], narrow, iterations);
-      roots.push_back(0.5 * (bracket.first + bracket.second));
-    } catch (const FailedInside&) {
-    }
-  }
+  const double width = 1e-13 * std::max(1.0, std::abs(value_at(hi)));
+  std::vector<double> roots = grid_roots(miss, grid, misses, width);
 
   Plan plan;
   double chosen;

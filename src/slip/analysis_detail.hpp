@@ -1,6 +1,5 @@
 #pragma once
 // Helpers shared by the analysis sources (private to src/slip).
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,10 +17,5 @@ void check_command(const std::string& fn, const StepCommand& command);
 // Throws InputError(fn, ...) unless E is finite, lo < hi are finite and n >= 2.
 void check_scan(const std::string& fn, double E, const char* lo_name, double lo,
                 const char* hi_name, double hi, int n);
-
-// Roots of f over a grid: sign changes between finite neighbours refined with TOMS 748 until
-// the bracket is narrower than `width`; exact zeros at grid points count once. Ascending.
-std::vector<double> grid_roots(const std::function<double(double)>& f,
-                               const std::vector<double>& grid, double width);
 
 }  // namespace hoplab::analysis_detail

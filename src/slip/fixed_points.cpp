@@ -2,6 +2,7 @@
 
 #include "analysis_detail.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/grid_roots.hpp"
 
 namespace hoplab {
 using analysis_detail::try_apex_map;
@@ -41,7 +42,7 @@ std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& comman
     return r.ok ? r.y - y : NAN;
   };
   std::vector<FixedPoint> out;
-  for (double y : analysis_detail::grid_roots(excess, heights, 1e-10)) {
+  for (double y : grid_roots(excess, heights, 1e-10)) {
     FixedPoint p;
     p.y = y;
     p.vx = apex_speed(model, y, E);

@@ -2,6 +2,7 @@
 
 #include "analysis_detail.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/grid_roots.hpp"
 
 namespace hoplab {
 namespace {
@@ -20,7 +21,7 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const std::string
     below_touchdown += r.failure == Failure::apex_below_touchdown;
     return r.ok ? r.y - apex.y : NAN;
   };
-  std::vector<double> roots = analysis_detail::grid_roots(excess, grid, width);
+  std::vector<double> roots = grid_roots(excess, grid, width);
   if (below_touchdown >= static_cast<int>(grid.size()))
     throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)",
                      format_number(apex.y));

@@ -1,10 +1,11 @@
+#include "hoplab/core/grid_roots.hpp"
+
 #include <boost/math/tools/roots.hpp>
 #include <cmath>
 
-#include "analysis_detail.hpp"
 #include "hoplab/core/interrupt.hpp"
 
-namespace hoplab::analysis_detail {
+namespace hoplab {
 namespace {
 struct FailedInside {};  // f failed inside a bracket: the bracket is dropped
 }  // namespace
@@ -16,6 +17,12 @@ std::vector<double> grid_roots(const std::function<double(double)>& f,
     poll_interrupt();  // scans can be long: Ctrl-C stops them
     values[i] = f(grid[i]);
   }
+  return grid_roots(f, grid, values, width);
+}
+
+std::vector<double> grid_roots(const std::function<double(double)>& f,
+                               const std::vector<double>& grid, const std::vector<double>& values,
+                               double width) {
   auto checked = [&](double x) {
     double v = f(x);
     if (!std::isfinite(v)) throw FailedInside{};
@@ -42,4 +49,4 @@ std::vector<double> grid_roots(const std::function<double(double)>& f,
   return roots;
 }
 
-}  // namespace hoplab::analysis_detail
+}  // namespace hoplab
