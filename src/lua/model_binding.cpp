@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
@@ -113,16 +114,30 @@ int read_count(Options& options, const char* key, int fallback) {
   return static_cast<int>(n);
 }
 
+// The options of a scan over apex heights (fixed points, basins).
+struct HeightScan {
+  StepCommand command;
+  double E, y_min, y_max;
+  int n;
+  std::shared_ptr<const Terrain> terrain;
+};
+
+HeightScan read_height_scan(Options& options, const StepModel& model) {
+  HeightScan scan;
+  scan.command = read_command(options);
+  scan.E = options.required_number("E");
+  std::tie(scan.y_min, scan.y_max) = read_height_range(options, model, scan.command.alpha, scan.E);
+  scan.n = read_count(options, "n", 200);
+  scan.terrain = read_terrain_option(options);
+  options.finish();
+  return scan;
+}
+
 int model_fixed_points(lua_State* L) {
   auto [model, fn] = self(L, "fixed_points");
   Options options(L, 2, fn);
-  StepCommand command = read_command(options);
-  double E = options.required_number("E");
-  auto [y_min, y_max] = read_height_range(options, model, command.alpha, E);
-  int n = read_count(options, "n", 200);
-  auto terrain = read_terrain_option(options);
-  options.finish();
-  auto points = fixed_points(model, command, E, y_min, y_max, n, *terrain);
+  HeightScan s = read_height_scan(options, model);
+  auto points = fixed_points(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(points.size()), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     push_fixed_point(L, points[i]);
@@ -190,13 +205,8 @@ int model_periodic_k(lua_State* L) {
 int model_basin(lua_State* L) {
   auto [model, fn] = self(L, "basin");
   Options options(L, 2, fn);
-  StepCommand command = read_command(options);
-  double E = options.required_number("E");
-  auto [y_min, y_max] = read_height_range(options, model, command.alpha, E);
-  int n = read_count(options, "n", 200);
-  auto terrain = read_terrain_option(options);
-  options.finish();
-  auto basins = basin(model, command, E, y_min, y_max, n, *terrain);
+  HeightScan s = read_height_scan(options, model);
+  auto basins = basin(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(basins.size()), 0);
   for (std::size_t i = 0; i < basins.size(); ++i) {
     push_fixed_point(L, basins[i].fixed_point);
