@@ -5,11 +5,15 @@ target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_test hoplab)
 
-# Every example runs as a test, the way a user would run it.
-file(GLOB example_scripts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.lua)
+# Every example and every figure script runs as a test, the way a user (or scripts/reproduce)
+# runs it; the figure scripts assert the paper's claims.
+file(GLOB example_scripts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.lua
+                                           ${CMAKE_SOURCE_DIR}/scripts/*.lua)
 foreach(script ${example_scripts})
   get_filename_component(name ${script} NAME_WE)
-  add_test(NAME example.${name}
+  get_filename_component(folder ${script} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  add_test(NAME ${folder}.${name}
            COMMAND hoplab run ${script} --out ${CMAKE_BINARY_DIR}/example-out/${name}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
