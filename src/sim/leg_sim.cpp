@@ -57,7 +57,8 @@ class ReferenceTrack {
   // Linear interpolation at t (times ascending; NaN outside the recorded hop).
   Vec2 at(double t) {
     const std::vector<double>& time = trace_.column(0);
-    if (time.empty() || t < time.front() || t > time.back()) return Vec2(NAN, NAN);
+    // A reference step that failed at once may have a single row: nothing to interpolate.
+    if (time.size() < 2 || t < time.front() || t > time.back()) return Vec2(NAN, NAN);
     while (index_ + 2 < time.size() && time[index_ + 1] < t) ++index_;
     const double t0 = time[index_], t1 = time[index_ + 1];
     const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
