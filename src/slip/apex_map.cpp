@@ -62,16 +62,10 @@ ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& 
                        const Terrain& terrain) {
   const std::string fn = model.name() + ":apex_map";
   analysis_detail::check_command(fn, command);
-  double vx = apex_speed(model, y, E);
-  StepResult step = model.step({0.0, y, vx}, command, terrain);
-  if (step.failure == Failure::apex_below_touchdown)
+  apex_speed(model, y, E);  // InputError when the energy level is too low for the height
+  ApexMapResult out = analysis_detail::try_apex_map(model, y, E, command, terrain);
+  if (out.failure == Failure::apex_below_touchdown)
     throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)", format_number(y));
-  ApexMapResult out;
-  out.ok = step.ok;
-  out.failure = step.failure;
-  out.detail = step.detail;
-  out.y = step.apex.y;
-  out.vx = step.apex.vx;
   return out;
 }
 
