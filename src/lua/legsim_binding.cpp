@@ -13,11 +13,13 @@
 #include "hoplab/lua/values.hpp"
 #include "hoplab/sim/knee_torque.hpp"
 #include "hoplab/sim/leg_sim.hpp"
+#include "hoplab/sim/legsim_step_model.hpp"
 
 namespace hoplab::lua {
 namespace {
 
 constexpr const char* kLegSimClass = "hop.LegSim";
+constexpr const char* kLegSimModelClass = "hop.LegSimModel";
 
 struct LegSimObject {
   explicit LegSimObject(const LegSimParams& params, std::shared_ptr<const Terrain> ground)
@@ -82,6 +84,12 @@ int legsim_run(lua_State* L) {
   return 1;
 }
 
+int legsim_model(lua_State* L) {
+  const LegSimParams& params = check_sim(L, 1, "sim:model").sim.params();
+  push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass);
+  return 1;
+}
+
 int legsim_params(lua_State* L) {
   push_json(L, to_json(check_sim(L, 1, "sim:params").sim.params()));
   return 1;
@@ -129,11 +137,20 @@ void open_legsim(lua_State* L, int hop) {
            {"sim:run{y=, vx=, x=0, alpha=number|function(hop, apex), steps=1, terrain=, "
             "planner=, commands=} -> {ok=, failure=, reason=, hops={...}, trace=, ode_steps=}",
             "simulate apex to apex; hops[i] has y, vx, alpha, dl, loss, l0_stance, ..."}},
+          {"model",
+           protected_function<legsim_model>,
+           {"sim:model() -> model",
+            "the simulated leg as a hopping model: step, apex_map, fixed_points, "
+            "periodic_alpha, basin, ... run in ODE, and a planner model"}},
           {"params",
            protected_function<legsim_params>,
            {"sim:params() -> table", "the simulation's parameters"}},
       },
       protected_function<legsim_tostring>);
+  define_model_class(L, kLegSimModelClass,
+                     {"hop.LegSimModel",
+                      "the articulated leg in ODE as a hopping model, one "
+                      "simulated apex-to-apex run per step"});
   set_function(L, hop, "legsim", protected_function<legsim_new>,
                {"hop.legsim{leg=hop.leg{}, k=4000, l0=0.30, g=9.81, dt=1e-4, mu=1, terrain=0, "
                 "spring=, s_seg=, c_rot=, trace_dt=1e-3, flight_bandwidth=40} -> sim",
