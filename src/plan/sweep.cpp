@@ -124,7 +124,10 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
 
   unsigned threads = spec.threads > 0 ? static_cast<unsigned>(spec.threads)
                                       : std::max(1u, std::thread::hardware_concurrency());
-  if (!terrain.thread_safe()) threads = 1;
+  bool models_thread_safe = true;
+  for (const SweepVariant& variant : spec.variants)
+    models_thread_safe = models_thread_safe && variant.model->thread_safe();
+  if (!terrain.thread_safe() || !models_thread_safe) threads = 1;
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
   std::vector<std::thread> pool;
   {

@@ -57,7 +57,7 @@ StabilityMap stability_map(const StepModel& model, const StabilityMapSpec& spec,
     }
   };
   unsigned threads = spec.threads > 0 ? spec.threads : std::thread::hardware_concurrency();
-  if (!terrain.thread_safe() || threads == 0) threads = 1;
+  if (!terrain.thread_safe() || !model.thread_safe() || threads == 0) threads = 1;
   threads = std::min<unsigned>(threads, cells);
   std::vector<std::thread> pool;
   for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);

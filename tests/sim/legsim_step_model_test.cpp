@@ -59,5 +59,26 @@ TEST(LegSimStepModel, FailuresComeBackAsResultsAndTrajectoriesRecordRows) {
   EXPECT_EQ(trace.column("t").front(), 2.0);  // rows shifted by the recorder's offset
 }
 
+TEST(LegSimStepModel, SweepsRunItOnOneThread) {
+  // Debian's ODE has no thread support (two simulating threads abort the process): the model
+  // says so, and a stability map asked for two threads still completes.
+  LegSimStepModel leg{LegSimParams{}};
+  EXPECT_FALSE(leg.thread_safe());
+  StabilityMapSpec spec;
+  spec.alpha_min = 18 * deg;
+  spec.alpha_max = 19 * deg;
+  spec.n_alpha = 2;
+  spec.k_min = 3900;
+  spec.k_max = 4100;
+  spec.n_k = 2;
+  spec.E = 5.4 * 9.81 * 0.5 + 0.5 * 5.4 * 2.5 * 2.5;
+  spec.y_min = 0.45;
+  spec.y_max = 0.6;
+  spec.n_heights = 4;
+  spec.threads = 2;
+  StabilityMap map = stability_map(leg, spec, FlatTerrain(0));
+  EXPECT_EQ(map.cells.size(), 4u);
+}
+
 }  // namespace
 }  // namespace hoplab

@@ -35,7 +35,7 @@ struct SweepSpec {
   double y_min = 0.0, y_max = 0.0;
   int n_heights = 200;
   int max_iterations = 1000;  // basin: iterations for an apex to return
-  int threads = 0;            // 0: every core; one thread when the terrain is not thread_safe()
+  int threads = 0;  // 0: every core; one thread when the terrain or a model is not thread_safe()
 };
 
 // A cell: indices into the spec's lists.

@@ -25,6 +25,8 @@ class LegSimStepModel final : public StepModel {
   std::string name() const override { return "legsim"; }
   std::vector<std::string> trajectory_columns() const override { return legsim_trace_columns(); }
   nlohmann::json parameters() const override { return to_json(sim_.params()); }
+  // Debian's ODE is built without thread support: one simulating thread at a time.
+  bool thread_safe() const override { return false; }
 
  private:
   LegSim sim_;

@@ -85,7 +85,7 @@ struct StabilityMapSpec {
   double E = 0.0;
   double y_min = 0.0, y_max = 0.0;
   int n_heights = 200;
-  int threads = 0;  // 0: every core; one thread when the terrain is not thread_safe()
+  int threads = 0;  // 0: every core; one thread when the terrain or model is not thread_safe()
 };
 
 struct StabilityMap {

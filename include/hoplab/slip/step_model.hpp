@@ -87,6 +87,9 @@ class StepModel {
   // Column names a recorder's trace must have for this model.
   virtual std::vector<std::string> trajectory_columns() const = 0;
   virtual nlohmann::json parameters() const = 0;  // for CSV sidecars and leg:params()
+  // False when copies of the model must not step on several threads at once (the ODE build of
+  // Debian has no thread support); sweeps then use one thread.
+  virtual bool thread_safe() const { return true; }
 };
 
 }  // namespace hoplab
