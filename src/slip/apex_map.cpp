@@ -45,8 +45,8 @@ void check_scan(const std::string& fn, double E, const char* lo_name, double lo,
 
 }  // namespace analysis_detail
 
-double apex_speed(const StepModel& model, double y, double E) {
-  const std::string fn = model.name() + ":apex_speed";
+double apex_speed(const StepModel& model, double y, double E, const std::string& function) {
+  const std::string fn = function.empty() ? model.name() + ":apex_speed" : function;
   require_finite(fn.c_str(), "y", y);
   require_finite(fn.c_str(), "E", E);
   double potential = model.mass() * model.gravity() * y;
@@ -62,7 +62,7 @@ ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& 
                        const Terrain& terrain) {
   const std::string fn = model.name() + ":apex_map";
   analysis_detail::check_command(fn, command);
-  apex_speed(model, y, E);  // InputError when the energy level is too low for the height
+  apex_speed(model, y, E, fn);  // InputError when the energy level is too low for the height
   ApexMapResult out = analysis_detail::try_apex_map(model, y, E, command, terrain);
   if (out.failure == Failure::apex_below_touchdown)
     throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)", format_number(y));

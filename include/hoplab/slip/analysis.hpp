@@ -13,7 +13,8 @@
 namespace hoplab {
 
 // Forward apex speed at height y on energy level E; InputError when E < m g y.
-double apex_speed(const StepModel& model, double y, double E);
+// `function` names the caller in errors (default "<model>:apex_speed").
+double apex_speed(const StepModel& model, double y, double E, const std::string& function = "");
 
 struct ApexMapResult {
   bool ok = false;
