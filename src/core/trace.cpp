@@ -57,15 +57,4 @@ void Trace::push(const double* values, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) columns_[i].push_back(values[i]);
 }
 
-void Trace::append(const Trace& other) {
-  if (other.names_ != names_)
-    throw InputError("trace:append", "other", "a trace with the same columns", "other columns");
-  for (std::size_t i = 0; i < columns_.size(); ++i)
-    columns_[i].insert(columns_[i].end(), other.columns_[i].begin(), other.columns_[i].end());
-}
-
-void Trace::reserve(std::size_t rows) {
-  for (auto& column : columns_) column.reserve(rows);
-}
-
 }  // namespace hoplab

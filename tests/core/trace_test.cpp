@@ -33,14 +33,5 @@ TEST(Trace, RejectsDuplicateAndEmptyNames) {
   EXPECT_THROW(Trace({"a", "b"}, {"s"}), InputError);
 }
 
-TEST(Trace, AppendNeedsSameColumns) {
-  Trace a({"t"}), b({"t"}), c({"x"});
-  a.push({1});
-  b.push({2});
-  a.append(b);
-  EXPECT_EQ(a.column(0), (std::vector<double>{1, 2}));
-  EXPECT_THROW(a.append(c), InputError);
-}
-
 }  // namespace
 }  // namespace hoplab

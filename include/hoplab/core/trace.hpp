@@ -30,9 +30,6 @@ class Trace {
   void push(const double* values, std::size_t count);
   void push(std::initializer_list<double> values) { push(values.begin(), values.size()); }
   void push(const std::vector<double>& values) { push(values.data(), values.size()); }
-  // Appends all rows of `other`, which must have the same column names.
-  void append(const Trace& other);
-  void reserve(std::size_t rows);
 
   nlohmann::json& metadata() { return metadata_; }
   const nlohmann::json& metadata() const { return metadata_; }
