@@ -31,8 +31,6 @@ class CommandSequence {
   // becomes the energy change that reaches m g y + m vx^2 / 2.
   HopTarget target(int hop, double E_start, double m, double g) const;
 
-  const std::vector<CommandEntry>& entries() const { return entries_; }
-
  private:
   std::vector<CommandEntry> entries_;
 };
