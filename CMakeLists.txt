@@ -32,14 +32,14 @@ find_package(benchmark REQUIRED)
 set(HOPLAB_WARNINGS -Wall -Wextra -Wpedantic)
 
 configure_file(include/hoplab/core/version.hpp.in
-               ${CMAKE_BINARY_DIR}/generated/hoplab/core/version.hpp @ONLY)
+               ${PROJECT_BINARY_DIR}/generated/hoplab/core/version.hpp @ONLY)
 
-# One library per layer of DESIGN.md; data flows top to bottom.
+# One library per layer (docs/ARCHITECTURE.md); data flows top to bottom.
 function(hoplab_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
   add_library(hoplab_${name} STATIC ${L_SOURCES})
-  target_include_directories(hoplab_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include
-                                                   ${CMAKE_BINARY_DIR}/generated)
+  target_include_directories(hoplab_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                                   ${PROJECT_BINARY_DIR}/generated)
   target_compile_options(hoplab_${name} PRIVATE ${HOPLAB_WARNINGS})
   target_link_libraries(hoplab_${name} PUBLIC ${L_DEPS})
 endfunction()
@@ -50,10 +50,11 @@ function(hoplab_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_compile_options(${name} PRIVATE ${HOPLAB_WARNINGS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HOPLAB_VERSION="${PROJECT_VERSION}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "HOPLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "HOPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 function(hoplab_bench name)
   add_executable(${name} ${ARGN})
@@ -62,21 +63,15 @@ function(hoplab_bench name)
 endfunction()
 
 # Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
-add_subdirectory(src/core)
-add_subdirectory(src/slip)
-add_subdirectory(src/leg)
-add_subdirectory(src/slipic)
-add_subdirectory(src/plan)
-add_subdirectory(src/sim)
-add_subdirectory(src/lua)
-add_subdirectory(src/cli)
-
-add_subdirectory(tests/core)
-add_subdirectory(tests/slip)
-add_subdirectory(tests/leg)
-add_subdirectory(tests/slipic)
-add_subdirectory(tests/plan)
-add_subdirectory(tests/sim)
-add_subdirectory(tests/lua)
-add_subdirectory(tests/cli)
+set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis view lua cli)
+foreach(layer ${HOPLAB_LAYERS})
+  add_subdirectory(src/${layer})
+endforeach()
+foreach(layer ${HOPLAB_LAYERS})
+  add_subdirectory(tests/${layer})
+endforeach()
+# A lower layer never includes a higher one (the order above).
+add_test(NAME layers.include_graph
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_subdirectory(bench)

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace {

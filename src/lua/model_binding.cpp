@@ -5,14 +5,14 @@
 #include <optional>
 #include <tuple>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/run_commands.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
-#include "hoplab/slip/analysis.hpp"
-#include "hoplab/slip/trajectory.hpp"
+#include "hoplab/model/trajectory.hpp"
 
 namespace hoplab::lua {
 namespace {

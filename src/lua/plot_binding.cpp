@@ -1,10 +1,10 @@
 // hop.plot: Traces drawn by gnuplot into PNG or SVG files (core/plot.hpp).
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/plot.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
+#include "hoplab/view/plot.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -3,16 +3,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/progress_bar.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
-#include "hoplab/plan/sweep.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "hoplab/view/progress_bar.hpp"
 
 namespace hoplab::lua {
 namespace {

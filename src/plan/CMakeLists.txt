@@ -1,4 +1,3 @@
 hoplab_layer(plan
   SOURCES polyline_terrain.cpp random_terrain.cpp terrain_csv.cpp commands.cpp deadbeat.cpp
-          sweep.cpp
-  DEPS hoplab_slip Boost::headers)
+  DEPS hoplab_model hoplab_core Boost::headers)

@@ -2,18 +2,18 @@ hoplab_gtest(cli_test
   SOURCES cli_test.cpp batch_test.cpp repl_test.cpp process.cpp
   DEPS hoplab_core)
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
-                                            HOPLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                            HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test hoplab)
 
 # Every example and every figure script runs as a test, the way a user (or scripts/reproduce)
 # runs it; the figure scripts assert the paper's claims.
-file(GLOB example_scripts CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.lua
-                                           ${CMAKE_SOURCE_DIR}/scripts/*.lua)
+file(GLOB example_scripts CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.lua
+                                           ${PROJECT_SOURCE_DIR}/scripts/*.lua)
 foreach(script ${example_scripts})
   get_filename_component(name ${script} NAME_WE)
   get_filename_component(folder ${script} DIRECTORY)
   get_filename_component(folder ${folder} NAME)
   add_test(NAME ${folder}.${name}
-           COMMAND hoplab run ${script} --out ${CMAKE_BINARY_DIR}/example-out/${name}
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+           COMMAND hoplab run ${script} --out ${PROJECT_BINARY_DIR}/example-out/${name}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
-#include "hoplab/slip/analysis.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace hoplab {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/slip/analysis.hpp"
-#include "hoplab/slip/trajectory.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {

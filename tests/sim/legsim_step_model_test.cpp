@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
-#include "reference_slip.hpp"
+#include "support/reference_slip.hpp"
 
 namespace hoplab {
 namespace {

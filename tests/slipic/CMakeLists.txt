@@ -1,3 +1,3 @@
 hoplab_gtest(slipic_test
   SOURCES impact_compensation_test.cpp slipic_model_test.cpp analysis_test.cpp fig2_test.cpp
-  DEPS hoplab_slipic)
+  DEPS hoplab_slipic hoplab_analysis)

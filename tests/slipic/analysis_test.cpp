@@ -1,10 +1,9 @@
 // The generic analysis (slip/analysis.hpp) applied to SLIPic through the step interface.
-#include "hoplab/slip/analysis.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 #include "light_leg.hpp"

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/analysis/return_map.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/slip/slip_model.hpp"
-#include "hoplab/slip/trajectory.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {

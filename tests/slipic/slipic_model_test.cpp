@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/impact.hpp"
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/slip/slip_model.hpp"
-#include "hoplab/slip/trajectory.hpp"
 #include "input_error.hpp"
 #include "light_leg.hpp"
 

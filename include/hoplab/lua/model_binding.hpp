@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab::lua {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "hoplab/lua/args.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/commands.hpp"
 #include "hoplab/plan/deadbeat.hpp"
-#include "hoplab/slip/trajectory.hpp"
 
 namespace hoplab::lua {
 

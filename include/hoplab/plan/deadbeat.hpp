@@ -7,9 +7,9 @@
 #include <string>
 
 #include "hoplab/core/terrain.hpp"
+#include "hoplab/model/step_model.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/commands.hpp"
-#include "hoplab/slip/step_model.hpp"
-#include "hoplab/slip/trajectory.hpp"
 
 namespace hoplab {
 

@@ -11,10 +11,10 @@
 
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
+#include "hoplab/model/step_model.hpp"
+#include "hoplab/model/trajectory.hpp"
 #include "hoplab/sim/leg_world.hpp"
 #include "hoplab/sim/sim_params.hpp"
-#include "hoplab/slip/step_model.hpp"
-#include "hoplab/slip/trajectory.hpp"
 
 namespace hoplab {
 

@@ -2,7 +2,7 @@
 // Closed-form flight phases: apex -> touchdown with the leg held at alpha, and lift-off -> next
 // apex. Ballistic motion under gravity (0, -g).
 #include "hoplab/core/terrain.hpp"
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "hoplab/core/terrain.hpp"
+#include "hoplab/model/step_model.hpp"
 #include "hoplab/slip/spring.hpp"
 #include "hoplab/slip/stance.hpp"
-#include "hoplab/slip/step_model.hpp"
 
 namespace hoplab {
 

@@ -4,10 +4,10 @@
 // integrator workspace, so one object per thread (clone()).
 #include <memory>
 
+#include "hoplab/model/step_model.hpp"
 #include "hoplab/slip/hybrid_step.hpp"
 #include "hoplab/slip/slip_params.hpp"
 #include "hoplab/slip/stance.hpp"
-#include "hoplab/slip/step_model.hpp"
 
 namespace hoplab {
 

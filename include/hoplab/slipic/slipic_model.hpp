@@ -5,8 +5,8 @@
 // energy changes by the commanded dE alone. Holds its integrator workspace (clone() per thread).
 #include <memory>
 
+#include "hoplab/model/step_model.hpp"
 #include "hoplab/slip/hybrid_step.hpp"
-#include "hoplab/slip/step_model.hpp"
 #include "hoplab/slipic/slipic_params.hpp"
 
 namespace hoplab {

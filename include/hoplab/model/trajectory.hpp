@@ -6,7 +6,7 @@
 
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 

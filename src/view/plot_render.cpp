@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/plot.hpp"
+#include "hoplab/view/plot.hpp"
 
 extern char** environ;
 

@@ -1,6 +1,6 @@
 // Sweeps (plan/sweep.hpp) against independent per-cell analysis calls, thread-count
 // independence, interruption and bad input.
-#include "hoplab/plan/sweep.hpp"
+#include "hoplab/analysis/sweep.hpp"
 
 #include <gtest/gtest.h>
 

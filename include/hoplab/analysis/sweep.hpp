@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
-#include "hoplab/slip/analysis.hpp"
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The step interface: one apex-to-apex step of a hybrid hopping model (analytic flight ->
 // touchdown reset -> stance -> lift-off -> flight to the next apex). The analysis (apex map,
-// fixed points, stability, basins; slip/analysis.hpp) and the dead-beat planner are written once
+// fixed points, stability, basins; analysis/return_map.hpp) and the dead-beat planner are written once
 // against it, and SLIP, SLIPic and the simulated leg implement it.
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/analysis/return_map.hpp"
 
 namespace hoplab::analysis_detail {
 

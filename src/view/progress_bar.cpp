@@ -1,4 +1,4 @@
-#include "hoplab/core/progress_bar.hpp"
+#include "hoplab/view/progress_bar.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "hoplab/slip/analysis.hpp"
+#include "hoplab/analysis/return_map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/slip/slip_model.hpp"
-#include "reference_slip.hpp"
+#include "support/reference_slip.hpp"
 
 namespace hoplab {
 namespace {

@@ -1,4 +1,4 @@
-#include "hoplab/plan/sweep.hpp"
+#include "hoplab/analysis/sweep.hpp"
 
 #include <algorithm>
 #include <atomic>

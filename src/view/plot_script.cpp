@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/plot.hpp"
+#include "hoplab/view/plot.hpp"
 
 namespace hoplab {
 namespace {

@@ -1,4 +1,4 @@
-#include "hoplab/slip/trajectory.hpp"
+#include "hoplab/model/trajectory.hpp"
 
 #include <gtest/gtest.h>
 

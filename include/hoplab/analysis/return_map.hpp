@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "hoplab/core/terrain.hpp"
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 

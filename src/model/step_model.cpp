@@ -1,4 +1,4 @@
-#include "hoplab/slip/step_model.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 

@@ -1,6 +1,6 @@
 // Plots (core/plot.hpp): the gnuplot script's labels and data, and rendering through gnuplot
 // with atomic output.
-#include "hoplab/core/plot.hpp"
+#include "hoplab/view/plot.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

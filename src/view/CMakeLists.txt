@@ -1,0 +1,3 @@
+hoplab_layer(view
+  SOURCES plot_script.cpp plot_render.cpp progress_bar.cpp
+  DEPS hoplab_core)
