@@ -12,10 +12,9 @@ namespace hoplab::analysis_detail {
 ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepCommand& command,
                            const Terrain& terrain);
 
-// Throws InputError(fn, ...) for a non-finite or out-of-range alpha, or a bad k.
-void check_command(const std::string& fn, const StepCommand& command);
-// Throws InputError(fn, ...) unless E is finite, lo < hi are finite and n >= 2.
-void check_scan(const std::string& fn, double E, const char* lo_name, double lo,
-                const char* hi_name, double hi, int n);
+// Throws InputError for a non-finite or out-of-range alpha, or a bad k.
+void check_command(const StepCommand& command);
+// Throws InputError unless E is finite, lo < hi are finite and n >= 2.
+void check_scan(double E, const char* lo_name, double lo, const char* hi_name, double hi, int n);
 
 }  // namespace hoplab::analysis_detail

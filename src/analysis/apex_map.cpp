@@ -24,48 +24,44 @@ ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepComma
   return out;
 }
 
-void check_command(const std::string& fn, const StepCommand& command) {
-  require_finite(fn.c_str(), "alpha", command.alpha);
+void check_command(const StepCommand& command) {
+  require_finite("alpha", command.alpha);
   if (!(std::abs(command.alpha) < M_PI / 2))
-    throw InputError(fn, "alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
-  if (command.k) require_positive(fn.c_str(), "k", *command.k);
-  require_finite(fn.c_str(), "dE", command.dE);
+    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
+  if (command.k) require_positive("k", *command.k);
+  require_finite("dE", command.dE);
 }
 
-void check_scan(const std::string& fn, double E, const char* lo_name, double lo,
-                const char* hi_name, double hi, int n) {
-  require_finite(fn.c_str(), "E", E);
-  require_finite(fn.c_str(), lo_name, lo);
-  require_finite(fn.c_str(), hi_name, hi);
+void check_scan(double E, const char* lo_name, double lo, const char* hi_name, double hi, int n) {
+  require_finite("E", E);
+  require_finite(lo_name, lo);
+  require_finite(hi_name, hi);
   if (!(hi > lo))
-    throw InputError(fn, hi_name, std::string("> ") + lo_name + " = " + format_number(lo),
+    throw InputError(hi_name, std::string("> ") + lo_name + " = " + format_number(lo),
                      format_number(hi));
-  if (n < 2) throw InputError(fn, "n", ">= 2", std::to_string(n));
+  if (n < 2) throw InputError("n", ">= 2", std::to_string(n));
 }
 
 }  // namespace analysis_detail
 
-double apex_speed(const StepModel& model, double y, double E, const std::string& function) {
-  const std::string fn = function.empty() ? model.name() + ":apex_speed" : function;
-  require_finite(fn.c_str(), "y", y);
-  require_finite(fn.c_str(), "E", E);
+double apex_speed(const StepModel& model, double y, double E) {
+  require_finite("y", y);
+  require_finite("E", E);
   double potential = model.mass() * model.gravity() * y;
   if (E < potential)
     throw InputError(
-        fn, "E",
-        ">= m g y = " + format_number(potential) + " (energy level too low for the height)",
+        "E", ">= m g y = " + format_number(potential) + " (energy level too low for the height)",
         format_number(E));
   return std::sqrt(2 * (E - potential) / model.mass());
 }
 
 ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& command,
                        const Terrain& terrain) {
-  const std::string fn = model.name() + ":apex_map";
-  analysis_detail::check_command(fn, command);
-  apex_speed(model, y, E, fn);  // InputError when the energy level is too low for the height
+  analysis_detail::check_command(command);
+  apex_speed(model, y, E);  // InputError when the energy level is too low for the height
   ApexMapResult out = analysis_detail::try_apex_map(model, y, E, command, terrain);
   if (out.failure == Failure::apex_below_touchdown)
-    throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)", format_number(y));
+    throw InputError("y", "above the touchdown height (leg placed at alpha)", format_number(y));
   return out;
 }
 

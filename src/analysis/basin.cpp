@@ -17,9 +17,8 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  const std::vector<FixedPoint>& all, double y_min, double y_max,
                                  int n, const Terrain& terrain, int max_iterations) {
-  const std::string fn = model.name() + ":basin";
   if (max_iterations < 1)
-    throw InputError(fn, "max_iterations", ">= 1", std::to_string(max_iterations));
+    throw InputError("max_iterations", ">= 1", std::to_string(max_iterations));
   std::vector<FixedPoint> stable;
   std::copy_if(all.begin(), all.end(), std::back_inserter(stable),
                [](const FixedPoint& p) { return p.stable; });

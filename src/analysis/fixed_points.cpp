@@ -25,13 +25,12 @@ double map_slope(StepModel& model, double y, double E, const StepCommand& comman
 
 std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& command, double E,
                                      double y_min, double y_max, int n, const Terrain& terrain) {
-  const std::string fn = model.name() + ":fixed_points";
-  analysis_detail::check_command(fn, command);
-  analysis_detail::check_scan(fn, E, "y_min", y_min, "y_max", y_max, n);
+  analysis_detail::check_command(command);
+  analysis_detail::check_scan(E, "y_min", y_min, "y_max", y_max, n);
   double y_top = E / (model.mass() * model.gravity());
   if (y_max > y_top)
     throw InputError(
-        fn, "y_max",
+        "y_max",
         "<= E / (m g) = " + format_number(y_top) + " (energy level too low for the height)",
         format_number(y_max));
 

@@ -8,12 +8,12 @@ namespace hoplab {
 namespace {
 
 // Roots over `grid` of P(y) - y, where the command at each value comes from `command_at`.
-std::vector<PeriodicSolution> periodic_roots(StepModel& model, const std::string& fn,
-                                             const Apex& apex, const Terrain& terrain,
+std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
+                                             const Terrain& terrain,
                                              const std::vector<double>& grid, double width,
                                              const std::function<StepCommand(double)>& command_at) {
-  require_finite(fn.c_str(), "y", apex.y);
-  require_nonnegative(fn.c_str(), "vx", apex.vx);
+  require_finite("y", apex.y);
+  require_nonnegative("vx", apex.vx);
   double E = model.mass() * (model.gravity() * apex.y + 0.5 * apex.vx * apex.vx);
   int below_touchdown = 0;
   auto excess = [&](double value) {
@@ -23,7 +23,7 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const std::string
   };
   std::vector<double> roots = grid_roots(excess, grid, width);
   if (below_touchdown >= static_cast<int>(grid.size()))
-    throw InputError(fn, "y", "above the touchdown height (leg placed at alpha)",
+    throw InputError("y", "above the touchdown height (leg placed at alpha)",
                      format_number(apex.y));
   std::vector<PeriodicSolution> out;
   for (double value : roots) {
@@ -41,16 +41,15 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const std::string
 std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex, double alpha_min,
                                              double alpha_max, const Terrain& terrain, int n,
                                              const StepCommand& base) {
-  const std::string fn = model.name() + ":periodic_alpha";
-  analysis_detail::check_scan(fn, 0.0, "alpha_min", alpha_min, "alpha_max", alpha_max, n);
+  analysis_detail::check_scan(0.0, "alpha_min", alpha_min, "alpha_max", alpha_max, n);
   StepCommand probe = base;
   for (double alpha : {alpha_min, alpha_max}) {
     probe.alpha = alpha;
-    analysis_detail::check_command(fn, probe);
+    analysis_detail::check_command(probe);
   }
   std::vector<double> grid(n);
   for (int i = 0; i < n; ++i) grid[i] = alpha_min + (alpha_max - alpha_min) * i / (n - 1);
-  return periodic_roots(model, fn, apex, terrain, grid, 1e-13, [&](double alpha) {
+  return periodic_roots(model, apex, terrain, grid, 1e-13, [&](double alpha) {
     StepCommand c = base;
     c.alpha = alpha;
     return c;
@@ -60,15 +59,14 @@ std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex,
 std::vector<PeriodicSolution> periodic_k(StepModel& model, const Apex& apex, double alpha,
                                          double k_min, double k_max, const Terrain& terrain,
                                          int n) {
-  const std::string fn = model.name() + ":periodic_k";
-  analysis_detail::check_scan(fn, 0.0, "k_min", k_min, "k_max", k_max, n);
-  require_positive(fn.c_str(), "k_min", k_min);
+  analysis_detail::check_scan(0.0, "k_min", k_min, "k_max", k_max, n);
+  require_positive("k_min", k_min);
   StepCommand base;
   base.alpha = alpha;
-  analysis_detail::check_command(fn, base);
+  analysis_detail::check_command(base);
   std::vector<double> grid(n);
   for (int i = 0; i < n; ++i) grid[i] = k_min * std::pow(k_max / k_min, double(i) / (n - 1));
-  return periodic_roots(model, fn, apex, terrain, grid, 1e-12 * k_max, [&](double k) {
+  return periodic_roots(model, apex, terrain, grid, 1e-12 * k_max, [&](double k) {
     StepCommand c = base;
     c.k = k;
     return c;

@@ -12,17 +12,16 @@ namespace hoplab {
 
 StabilityMap stability_map(const StepModel& model, const StabilityMapSpec& spec,
                            const Terrain& terrain) {
-  const std::string fn = model.name() + ":stability_map";
-  analysis_detail::check_scan(fn, spec.E, "alpha_min", spec.alpha_min, "alpha_max", spec.alpha_max,
+  analysis_detail::check_scan(spec.E, "alpha_min", spec.alpha_min, "alpha_max", spec.alpha_max,
                               spec.n_alpha);
-  analysis_detail::check_scan(fn, spec.E, "k_min", spec.k_min, "k_max", spec.k_max, spec.n_k);
-  require_positive(fn.c_str(), "k_min", spec.k_min);
+  analysis_detail::check_scan(spec.E, "k_min", spec.k_min, "k_max", spec.k_max, spec.n_k);
+  require_positive("k_min", spec.k_min);
   for (double alpha : {spec.alpha_min, spec.alpha_max}) {
     StepCommand probe;
     probe.alpha = alpha;
-    analysis_detail::check_command(fn, probe);
+    analysis_detail::check_command(probe);
   }
-  if (spec.threads < 0) throw InputError(fn, "threads", ">= 0", std::to_string(spec.threads));
+  if (spec.threads < 0) throw InputError("threads", ">= 0", std::to_string(spec.threads));
 
   StabilityMap map;
   for (int i = 0; i < spec.n_alpha; ++i)

@@ -15,36 +15,33 @@
 namespace hoplab {
 namespace {
 
-constexpr const char* kFunction = "hop.sweep";
-
 void check_list(const char* name, const std::vector<double>& values, double lower, bool open_lower,
                 double upper, const std::string& rule) {
-  if (values.empty()) throw InputError(kFunction, name, "a non-empty list", "an empty one");
+  if (values.empty()) throw InputError(name, "a non-empty list", "an empty one");
   for (std::size_t i = 0; i < values.size(); ++i) {
     double v = values[i];
     bool inside = std::isfinite(v) && (open_lower ? v > lower : v >= lower) && v < upper;
     if (!inside)
-      throw InputError(kFunction, std::string(name) + "[" + std::to_string(i + 1) + "]", rule,
+      throw InputError(std::string(name) + "[" + std::to_string(i + 1) + "]", rule,
                        format_number(v));
   }
 }
 
 void check_spec(const SweepSpec& spec) {
-  if (spec.variants.empty()) throw InputError(kFunction, "model", "a hopping model", "none");
+  if (spec.variants.empty()) throw InputError("model", "a hopping model", "none");
   for (const SweepVariant& variant : spec.variants)
-    if (!variant.model) throw InputError(kFunction, "model", "a hopping model", "null");
+    if (!variant.model) throw InputError("model", "a hopping model", "null");
   check_list("alpha", spec.alpha, -M_PI / 2, true, M_PI / 2, "in (-pi/2, pi/2) rad");
   check_list("k", spec.k, 0.0, true, INFINITY, "a finite number > 0 (N/m)");
   check_list("E", spec.E, 0.0, true, INFINITY, "a finite number > 0 (J)");
   if (!std::isfinite(spec.y_min) || !std::isfinite(spec.y_max) || spec.y_min >= spec.y_max)
-    throw InputError(kFunction, "y", "an ascending range of finite heights (m)",
+    throw InputError("y", "an ascending range of finite heights (m)",
                      "[" + format_number(spec.y_min) + ", " + format_number(spec.y_max) + "]");
   if (spec.n_heights < 2)
-    throw InputError(kFunction, "y", "at least 2 heights", std::to_string(spec.n_heights));
+    throw InputError("y", "at least 2 heights", std::to_string(spec.n_heights));
   if (spec.max_iterations < 1)
-    throw InputError(kFunction, "max_iterations", ">= 1", std::to_string(spec.max_iterations));
-  if (spec.threads < 0)
-    throw InputError(kFunction, "threads", ">= 0", std::to_string(spec.threads));
+    throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
+  if (spec.threads < 0) throw InputError("threads", ">= 0", std::to_string(spec.threads));
 }
 
 // Fixed points and basins of one cell; heights above the energy level are not scanned.

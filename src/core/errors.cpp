@@ -14,26 +14,32 @@ std::string format_number(double value) {
   return std::string(buffer, end);
 }
 
-InputError::InputError(const std::string& function, const std::string& parameter,
-                       const std::string& rule, const std::string& got)
-    : std::invalid_argument(function + ": " + parameter + " must be " + rule + ", got " + got) {}
+namespace {
+std::string shown(const std::string& value) {
+  return value.size() <= kMaxShownValue ? value : value.substr(0, kMaxShownValue - 3) + "...";
+}
+}  // namespace
+
+InputError::InputError(const std::string& parameter, const std::string& rule,
+                       const std::string& got)
+    : std::invalid_argument(parameter + " must be " + rule + ", got " + shown(got)) {}
 
 InputError::InputError(const std::string& message) : std::invalid_argument(message) {}
 
-double require_finite(const char* function, const char* parameter, double value) {
-  if (!std::isfinite(value)) throw InputError(function, parameter, "finite", format_number(value));
+double require_finite(const std::string& parameter, double value) {
+  if (!std::isfinite(value)) throw InputError(parameter, "finite", format_number(value));
   return value;
 }
 
-double require_positive(const char* function, const char* parameter, double value) {
+double require_positive(const std::string& parameter, double value) {
   if (!(value > 0) || !std::isfinite(value))
-    throw InputError(function, parameter, "> 0 and finite", format_number(value));
+    throw InputError(parameter, "> 0 and finite", format_number(value));
   return value;
 }
 
-double require_nonnegative(const char* function, const char* parameter, double value) {
+double require_nonnegative(const std::string& parameter, double value) {
   if (!(value >= 0) || !std::isfinite(value))
-    throw InputError(function, parameter, ">= 0 and finite", format_number(value));
+    throw InputError(parameter, ">= 0 and finite", format_number(value));
   return value;
 }
 

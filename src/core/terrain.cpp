@@ -33,7 +33,7 @@ bool Terrain::flat(double*) const {
   return false;
 }
 
-FlatTerrain::FlatTerrain(double height) : height_(require_finite("terrain", "height", height)) {}
+FlatTerrain::FlatTerrain(double height) : height_(require_finite("height", height)) {}
 
 std::optional<double> FlatTerrain::first_contact(const BallisticPath& path, double t_begin,
                                                  double t_end) const {

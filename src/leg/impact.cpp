@@ -11,18 +11,17 @@ Vec4 impact_velocity(const LegParams& p, const Vec4& q, const Vec4& qd_minus) {
   return support_terms(p, q).N_s * qd_minus;  // eq. 5
 }
 
-Mat2 cog_impact_map(const LegParams& p, double alpha, double l, const char* function) {
-  const Vec4 q = posture_at_cog(p, alpha, l, Vec2::Zero(), function).q;
+Mat2 cog_impact_map(const LegParams& p, double alpha, double l) {
+  const Vec4 q = posture_at_cog(p, alpha, l, Vec2::Zero()).q;
   // Eq. 15; J_CoG^# = [I; 0], so N_s J_CoG^# is the first two columns of N_s.
   return cog_jacobian(p, q) * support_terms(p, q).N_s.leftCols<2>();
 }
 
-ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy,
-                       const char* function) {
-  require_finite(function, "vx", vx);
-  require_finite(function, "vy", vy);
+ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy) {
+  require_finite("vx", vx);
+  require_finite("vy", vy);
   ImpactLoss result;
-  result.q = posture_at_cog(p, alpha, l, Vec2::Zero(), function).q;
+  result.q = posture_at_cog(p, alpha, l, Vec2::Zero()).q;
   const Vec2 v_minus(vx, vy);
   Vec4 qd_minus;
   qd_minus << v_minus, 0, 0;

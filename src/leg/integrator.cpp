@@ -89,10 +89,10 @@ struct LegIntegrator::Impl {
 
 LegIntegrator::LegIntegrator(const LegParams& params, double g, LegIntegratorOptions options) {
   validate(params);
-  require_positive("leg integrator", "rtol", options.rtol);
-  require_positive("leg integrator", "atol", options.atol);
-  require_positive("leg integrator", "max_steps", static_cast<double>(options.max_steps));
-  require_finite("leg integrator", "g", g);
+  require_positive("rtol", options.rtol);
+  require_positive("atol", options.atol);
+  require_positive("max_steps", static_cast<double>(options.max_steps));
+  require_finite("g", g);
   impl_ = std::make_unique<Impl>(params, g, options);
 }
 
@@ -121,8 +121,7 @@ void LegIntegrator::advance_to(double t_out) {
   Impl& s = *impl_;
   if (!s.cvode) throw std::logic_error("leg integrator: advance_to before reset");
   if (!(t_out >= s.t))
-    throw InputError("leg integrator", "t_out", ">= the current time " + format_number(s.t),
-                     format_number(t_out));
+    throw InputError("t_out", ">= the current time " + format_number(s.t), format_number(t_out));
   if (t_out == s.t) return;
   double t_reached = s.t;
   const int flag = CVode(s.cvode, t_out, s.state, &t_reached, CV_NORMAL);

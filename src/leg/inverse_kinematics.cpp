@@ -29,12 +29,11 @@ LegLengthRange leg_length_range(const LegParams& p) {
   return {std::abs(c.d1 - c.d2), c.d1 + c.d2};
 }
 
-Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog,
-                       const char* function) {
-  require_finite(function, "alpha", alpha);
+Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog) {
+  require_finite("alpha", alpha);
   const LegLengthRange range = leg_length_range(p);
   if (!(l >= range.l_min && l <= range.l_max))
-    throw InputError(function, "l",
+    throw InputError("l",
                      "within [" + format_number(range.l_min) + ", " + format_number(range.l_max) +
                          "] (reachable CoG-to-foot distance)",
                      format_number(l));
@@ -54,9 +53,8 @@ Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& c
   return posture;
 }
 
-Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body,
-                        const char* function) {
-  Posture posture = posture_at_cog(p, alpha, l, Vec2::Zero(), function);
+Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body) {
+  Posture posture = posture_at_cog(p, alpha, l, Vec2::Zero());
   posture.q.head<2>() = body;
   return posture;
 }

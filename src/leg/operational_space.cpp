@@ -9,8 +9,7 @@
 
 namespace hoplab {
 
-OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g,
-                   const char* function) {
+OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g) {
   const SupportTerms s = support_terms(p, q);
   const Mat24 J_cog = cog_jacobian(p, q);
   const Mat24 SN = selection_matrix() * s.N_s;
@@ -18,7 +17,7 @@ OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g,
   const Mat2 torque_to_cog = J_cog * s.M_inv * SN.transpose();
   const double det = torque_to_cog.determinant();
   if (!(std::abs(det) > 1e-10 * torque_to_cog.squaredNorm()))
-    throw InputError(function, "q",
+    throw InputError("q",
                      "a posture where the joints move the CoG (knee neither stretched nor folded)",
                      "phi_knee = " + format_number(q[3]));
   OscTerms t;
@@ -39,8 +38,8 @@ OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g,
 }
 
 Vec2 slip_control_torque(const LegParams& p, const Vec4& q, const Vec4& qd, const Vec2& F_leg,
-                         double g, const char* function) {
-  const OscTerms t = osc_terms(p, q, qd, g, function);
+                         double g) {
+  const OscTerms t = osc_terms(p, q, qd, g);
   const double m = p.total_mass();
   const Vec2 cog_acceleration = (F_leg + m * Vec2(0, -g)) / m;  // eq. 1
   return t.J_star.transpose() * (t.Lambda_star * cog_acceleration + t.mu_star + t.p_star);

@@ -9,21 +9,18 @@ namespace hoplab {
 
 namespace {
 
-constexpr const char* kFunction = "hop.leg";
-
 void validate_segment(const Segment& segment, const std::string& name) {
-  require_positive(kFunction, (name + ".mass").c_str(), segment.mass);
-  require_positive(kFunction, (name + ".length").c_str(), segment.length);
+  require_positive((name + ".mass").c_str(), segment.mass);
+  require_positive((name + ".length").c_str(), segment.length);
   const std::string com = name + ".com";
-  require_finite(kFunction, com.c_str(), segment.com);
+  require_finite(com.c_str(), segment.com);
   if (!(segment.com >= 0 && segment.com <= segment.length))
-    throw InputError(kFunction, com,
-                     "within [0, " + name + ".length = " + format_number(segment.length) + "]",
+    throw InputError(com, "within [0, " + name + ".length = " + format_number(segment.length) + "]",
                      format_number(segment.com));
   const std::string inertia = name + ".inertia";
-  require_nonnegative(kFunction, inertia.c_str(), segment.inertia);
+  require_nonnegative(inertia.c_str(), segment.inertia);
   if (segment.com == 0 && segment.inertia == 0)
-    throw InputError(kFunction, inertia,
+    throw InputError(inertia,
                      "> 0 when " + com + " is 0 (the segment needs inertia about its joint)",
                      format_number(segment.inertia));
 }
@@ -37,15 +34,15 @@ const char* knee_name(Knee knee) {
 Knee knee_from_name(const std::string& name) {
   if (name == "forward") return Knee::forward;
   if (name == "backward") return Knee::backward;
-  throw InputError(kFunction, "knee", "\"forward\" or \"backward\"", "\"" + name + "\"");
+  throw InputError("knee", "\"forward\" or \"backward\"", "\"" + name + "\"");
 }
 
 void validate(const LegParams& params) {
-  require_positive(kFunction, "body_mass", params.body_mass);
+  require_positive("body_mass", params.body_mass);
   validate_segment(params.thigh, "thigh");
   validate_segment(params.shank, "shank");
   if (params.knee != Knee::forward && params.knee != Knee::backward)
-    throw InputError(kFunction, "knee", "\"forward\" or \"backward\"",
+    throw InputError("knee", "\"forward\" or \"backward\"",
                      std::to_string(static_cast<int>(params.knee)));
 }
 

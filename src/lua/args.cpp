@@ -22,37 +22,34 @@ std::string describe_value(lua_State* L, int index) {
   }
 }
 
-double check_number(lua_State* L, int index, const char* function, const char* parameter) {
+double check_number(lua_State* L, int index, const char* parameter) {
   if (lua_type(L, index) != LUA_TNUMBER)
-    throw InputError(function, parameter, "a number", describe_value(L, index));
+    throw InputError(parameter, "a number", describe_value(L, index));
   double value = lua_tonumber(L, index);
-  if (!std::isfinite(value)) throw InputError(function, parameter, "finite", format_number(value));
+  if (!std::isfinite(value)) throw InputError(parameter, "finite", format_number(value));
   return value;
 }
 
-std::vector<double> check_number_list(lua_State* L, int index, const char* function,
-                                      const char* parameter, std::size_t count) {
+std::vector<double> check_number_list(lua_State* L, int index, const char* parameter,
+                                      std::size_t count) {
   index = lua_absindex(L, index);
   std::string rule = "a list of " + std::to_string(count) + " numbers";
   if (!lua_istable(L, index) || lua_rawlen(L, index) != count)
-    throw InputError(function, parameter, rule,
+    throw InputError(parameter, rule,
                      lua_istable(L, index) ? "a list of " + std::to_string(lua_rawlen(L, index))
                                            : describe_value(L, index));
   std::vector<double> values(count);
   for (std::size_t i = 0; i < count; ++i) {
     lua_rawgeti(L, index, static_cast<lua_Integer>(i) + 1);
     std::string element = std::string(parameter) + "[" + std::to_string(i + 1) + "]";
-    values[i] = check_number(L, -1, function, element.c_str());
+    values[i] = check_number(L, -1, element.c_str());
     lua_pop(L, 1);
   }
   return values;
 }
 
-Options::Options(lua_State* L, int index, std::string function, bool optional, std::string prefix)
-    : L_(L),
-      index_(lua_absindex(L, index)),
-      function_(std::move(function)),
-      prefix_(std::move(prefix)) {
+Options::Options(lua_State* L, int index, bool optional, std::string prefix)
+    : L_(L), index_(lua_absindex(L, index)), prefix_(std::move(prefix)) {
   if (lua_istable(L, index_)) return;
   if (optional && lua_isnoneornil(L, index_)) {
     index_ = 0;
@@ -60,7 +57,7 @@ Options::Options(lua_State* L, int index, std::string function, bool optional, s
   }
   std::string what = prefix_.empty() ? "argument #" + std::to_string(index) : prefix_;
   if (!prefix_.empty()) what.pop_back();  // "thigh." -> "thigh"
-  throw InputError(function_, what, "a table of options", describe_value(L, index_));
+  throw InputError(what, "a table of options", describe_value(L, index_));
 }
 
 int Options::push(const char* key) {
@@ -83,7 +80,7 @@ std::optional<double> Options::number(const char* key) {
     lua_pop(L_, 1);
     return std::nullopt;
   }
-  double value = check_number(L_, -1, function_.c_str(), (prefix_ + key).c_str());
+  double value = check_number(L_, -1, (prefix_ + key).c_str());
   lua_pop(L_, 1);
   return value;
 }
@@ -94,7 +91,7 @@ double Options::number(const char* key, double fallback) {
 
 double Options::required_number(const char* key) {
   auto value = number(key);
-  if (!value) throw InputError(function_, prefix_ + key, "given (a number)", "nil");
+  if (!value) throw InputError(prefix_ + key, "given (a number)", "nil");
   return *value;
 }
 
@@ -104,8 +101,7 @@ std::optional<std::string> Options::string(const char* key) {
     lua_pop(L_, 1);
     return std::nullopt;
   }
-  if (type != LUA_TSTRING)
-    throw InputError(function_, prefix_ + key, "a string", describe_value(L_, -1));
+  if (type != LUA_TSTRING) throw InputError(prefix_ + key, "a string", describe_value(L_, -1));
   std::string value = lua_tostring(L_, -1);
   lua_pop(L_, 1);
   return value;
@@ -119,7 +115,7 @@ std::string Options::choice(const char* key, const std::string& fallback,
     if (value == option) return value;
     rule += std::string(rule.back() == 'f' ? " \"" : ", \"") + option + "\"";
   }
-  throw InputError(function_, prefix_ + key, rule, "\"" + value + "\"");
+  throw InputError(prefix_ + key, rule, "\"" + value + "\"");
 }
 
 void Options::finish() {
@@ -135,7 +131,7 @@ void Options::finish() {
       if (!known.empty()) known.pop_back();
       std::string shown = key.empty() ? describe_value(L_, -1) : prefix_ + key;
       lua_pop(L_, 1);
-      throw InputError(function_ + ": unknown option " + shown + " (known:" + known + ")");
+      throw InputError("unknown option " + shown + " (known:" + known + ")");
     }
   }
 }

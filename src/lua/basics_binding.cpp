@@ -12,12 +12,12 @@ namespace hoplab::lua {
 namespace {
 
 int deg(lua_State* L) {
-  lua_pushnumber(L, check_number(L, 1, "hop.deg", "degrees") * M_PI / 180.0);
+  lua_pushnumber(L, check_number(L, 1, "degrees") * M_PI / 180.0);
   return 1;
 }
 
 int todeg(lua_State* L) {
-  lua_pushnumber(L, check_number(L, 1, "hop.todeg", "radians") * 180.0 / M_PI);
+  lua_pushnumber(L, check_number(L, 1, "radians") * 180.0 / M_PI);
   return 1;
 }
 

@@ -58,26 +58,48 @@ int call_protected(lua_State* L, int (*body)(lua_State*)) {
   std::string message;
   try {
     return body(L);
+  } catch (const std::bad_alloc&) {
+    message = "out of memory";
   } catch (const std::exception& error) {  // Lua's own errors are not std::exceptions
     message = error.what();
   }
+  // The name the function was registered under (set_function, define_class): the function the
+  // user called, whatever layer threw.
+  if (lua_type(L, lua_upvalueindex(1)) == LUA_TSTRING)
+    message = std::string(lua_tostring(L, lua_upvalueindex(1))) + ": " + message;
   luaL_where(L, 1);
   lua_pushstring(L, message.c_str());
   lua_concat(L, 2);
   return lua_error(L);
 }
 
+namespace {
+
+// "hop.slip" from "hop.slip{m=, ...} -> slip": the qualified name a signature starts with.
+std::string signature_name(const std::string& signature) {
+  return signature.substr(0, signature.find_first_of("{( "));
+}
+
+// Pushes `function` as a closure whose upvalue is its user-facing name, with its doc.
+void push_named_function(lua_State* L, const std::string& qualified_name, lua_CFunction function,
+                         const FunctionDoc& doc) {
+  lua_pushstring(L, qualified_name.c_str());
+  lua_pushcclosure(L, function, 1);
+  register_doc(L, doc);
+}
+
+}  // namespace
+
 void set_function(lua_State* L, int table_index, const char* name, lua_CFunction function,
                   FunctionDoc doc) {
   table_index = lua_absindex(L, table_index);
-  lua_pushcfunction(L, function);
-  register_doc(L, doc);
+  push_named_function(L, signature_name(doc.signature), function, doc);
   lua_setfield(L, table_index, name);
 }
 
-void detail::define_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc,
-                          const std::vector<Method>& methods, lua_CFunction to_string,
-                          lua_CFunction gc) {
+void detail::define_class(lua_State* L, const char* class_name, const char* prefix,
+                          const FunctionDoc& class_doc, const std::vector<Method>& methods,
+                          lua_CFunction to_string, lua_CFunction gc) {
   luaL_newmetatable(L, class_name);  // sets __name
   int meta = lua_gettop(L);
   lua_newtable(L);  // __index: the methods
@@ -86,7 +108,8 @@ void detail::define_class(lua_State* L, const char* class_name, const FunctionDo
   int order = lua_gettop(L);
   for (const auto& method : methods) {
     bool metamethod = method.name[0] == '_' && method.name[1] == '_';
-    set_function(L, metamethod ? meta : index, method.name, method.function, method.doc);
+    push_named_function(L, std::string(prefix) + ":" + method.name, method.function, method.doc);
+    lua_setfield(L, metamethod ? meta : index, method.name);
     if (!metamethod) {
       lua_pushstring(L, method.name);
       lua_rawseti(L, order, static_cast<lua_Integer>(lua_rawlen(L, order)) + 1);
@@ -142,14 +165,13 @@ FunctionDoc class_doc(lua_State* L, int index) {
   return doc;
 }
 
-void detail::type_error(lua_State* L, int index, const char* function, const char* parameter,
-                        const char* expected) {
+void detail::type_error(lua_State* L, int index, const char* parameter, const char* expected) {
   std::string got = luaL_typename(L, index);
   if (luaL_getmetafield(L, index, "__name") == LUA_TSTRING) {
     got = lua_tostring(L, -1);
     lua_pop(L, 1);
   }
-  throw InputError(function, parameter, std::string("a ") + expected, got);
+  throw InputError(parameter, std::string("a ") + expected, got);
 }
 
 }  // namespace hoplab::lua

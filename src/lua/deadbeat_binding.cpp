@@ -14,11 +14,10 @@ namespace hoplab::lua {
 namespace {
 
 int deadbeat_new(lua_State* L) {
-  const char* fn = "hop.deadbeat";
-  Options options(L, 1, fn);
+  Options options(L, 1);
   if (options.push("model") == LUA_TNIL)
-    throw InputError(fn, "model", "given (hop.slip{...} or hop.slipic{...})", "nil");
-  const StepModel& model = check_model(L, -1, fn, "model");
+    throw InputError("model", "given (hop.slip{...} or hop.slipic{...})", "nil");
+  const StepModel& model = check_model(L, -1, "model");
   lua_pop(L, 1);
   PlannerOptions planner;
   planner.control = options.choice("control", "alpha", {"alpha", "k"}) == "alpha"
@@ -31,7 +30,7 @@ int deadbeat_new(lua_State* L) {
   if (planner.control == PlannerControl::k) planner.alpha = options.required_number("alpha");
   double scan = options.number("scan", planner.scan);
   if (scan != std::floor(scan) || scan < 4 || scan > 10000)
-    throw InputError(fn, "scan", "a whole number in [4, 10000]", format_number(scan));
+    throw InputError("scan", "a whole number in [4, 10000]", format_number(scan));
   planner.scan = static_cast<int>(scan);
   planner.closest_when_infeasible =
       options.choice("on_infeasible", "error", {"error", "closest"}) == "closest";
@@ -41,9 +40,8 @@ int deadbeat_new(lua_State* L) {
 }
 
 Apex read_apex(lua_State* L, Options& options, const char* key) {
-  if (options.push(key) == LUA_TNIL)
-    throw InputError(options.function(), key, "given ({y=, vx=, x=0})", "nil");
-  Options apex(L, -1, options.function(), false, std::string(key) + ".");
+  if (options.push(key) == LUA_TNIL) throw InputError(key, "given ({y=, vx=, x=0})", "nil");
+  Options apex(L, -1, false, std::string(key) + ".");
   Apex value{apex.number("x", 0.0), apex.required_number("y"), apex.required_number("vx")};
   apex.finish();
   lua_pop(L, 1);
@@ -51,13 +49,12 @@ Apex read_apex(lua_State* L, Options& options, const char* key) {
 }
 
 int deadbeat_plan(lua_State* L) {
-  const char* fn = "deadbeat:plan";
-  DeadbeatPlanner& planner = check_planner(L, 1, fn);
-  Options options(L, 2, fn);
+  DeadbeatPlanner& planner = check_planner(L, 1);
+  Options options(L, 2);
   Apex apex = read_apex(L, options, "apex");
   if (options.push("target") == LUA_TNIL)
-    throw InputError(fn, "target", "given ({y=, vx= | dE=})", "nil");
-  Options target_options(L, -1, fn, false, "target.");
+    throw InputError("target", "given ({y=, vx= | dE=})", "nil");
+  Options target_options(L, -1, false, "target.");
   CommandEntry entry;
   entry.y = target_options.required_number("y");
   entry.vx = target_options.number("vx");
@@ -67,14 +64,14 @@ int deadbeat_plan(lua_State* L) {
   auto terrain = read_terrain_option(options);
   options.finish();
   const double m = planner.model().mass(), g = planner.model().gravity();
-  CommandSequence single({entry}, fn);
+  CommandSequence single({entry});
   HopTarget target = single.target(1, m * g * apex.y + 0.5 * m * apex.vx * apex.vx, m, g);
   push_plan(L, planner.plan(apex, target, *terrain));
   return 1;
 }
 
 int deadbeat_tostring(lua_State* L) {
-  DeadbeatPlanner& planner = check_planner(L, 1, "tostring");
+  DeadbeatPlanner& planner = check_planner(L, 1);
   bool by_alpha = planner.options().control == PlannerControl::alpha;
   lua_pushfstring(L, "hop.Deadbeat(%s model, control %s)", planner.model().name().c_str(),
                   by_alpha ? "alpha" : "k");
@@ -83,24 +80,23 @@ int deadbeat_tostring(lua_State* L) {
 
 }  // namespace
 
-DeadbeatPlanner& check_planner(lua_State* L, int index, const char* function) {
-  return check_object<DeadbeatPlanner>(L, index, kDeadbeatClass, function, "planner");
+DeadbeatPlanner& check_planner(lua_State* L, int index) {
+  return check_object<DeadbeatPlanner>(L, index, kDeadbeatClass, "planner");
 }
 
-CommandSequence read_commands(lua_State* L, int index, const char* function, const Apex& start) {
+CommandSequence read_commands(lua_State* L, int index, const Apex& start) {
   index = lua_absindex(L, index);
-  if (lua_isnil(L, index)) return CommandSequence({{1, start.y, start.vx, {}}}, function);
+  if (lua_isnil(L, index)) return CommandSequence({{1, start.y, start.vx, {}}});
   if (!lua_istable(L, index))
-    throw InputError(function, "commands", "a list of {hop=, y=, vx= | dE=}",
-                     describe_value(L, index));
+    throw InputError("commands", "a list of {hop=, y=, vx= | dE=}", describe_value(L, index));
   std::vector<CommandEntry> entries;
   lua_Integer count = luaL_len(L, index);
   for (lua_Integer i = 1; i <= count; ++i) {
     lua_geti(L, index, i);
-    Options options(L, -1, function, false, "commands[" + std::to_string(i) + "].");
+    Options options(L, -1, false, "commands[" + std::to_string(i) + "].");
     double hop = options.required_number("hop");
     if (hop != std::floor(hop) || hop < 1 || hop > 1e6)
-      throw InputError(function, "commands[" + std::to_string(i) + "].hop", "a whole number >= 1",
+      throw InputError("commands[" + std::to_string(i) + "].hop", "a whole number >= 1",
                        format_number(hop));
     CommandEntry entry;
     entry.hop = static_cast<int>(hop);
@@ -111,7 +107,7 @@ CommandSequence read_commands(lua_State* L, int index, const char* function, con
     entries.push_back(entry);
     lua_pop(L, 1);
   }
-  return CommandSequence(std::move(entries), function);
+  return CommandSequence(std::move(entries));
 }
 
 void push_plan(lua_State* L, const Plan& plan) {
@@ -125,7 +121,7 @@ void push_plan(lua_State* L, const Plan& plan) {
 
 void open_deadbeat(lua_State* L, int hop) {
   define_class<DeadbeatPlanner>(
-      L, kDeadbeatClass,
+      L, kDeadbeatClass, "deadbeat",
       {"hop.Deadbeat",
        "dead-beat planner: before each touchdown, the alpha (or k) that brings "
        "the next apex to its target (eq. 18)"},

@@ -17,7 +17,7 @@ namespace {
 
 Segment read_segment(lua_State* L, Options& leg_options, const char* name, Segment segment) {
   if (leg_options.push(name) != LUA_TNIL) {
-    Options options(L, -1, leg_options.function(), false, std::string(name) + ".");
+    Options options(L, -1, false, std::string(name) + ".");
     segment.mass = options.number("mass", segment.mass);
     segment.length = options.number("length", segment.length);
     segment.com = options.number("com", segment.com);
@@ -35,22 +35,21 @@ void push_segment(lua_State* L, const Segment& segment) {
                   {"inertia", segment.inertia}});
 }
 
-Vec4 read_vec4(lua_State* L, int index, const char* function, const char* parameter) {
-  auto values = check_number_list(L, index, function, parameter, 4);
+Vec4 read_vec4(lua_State* L, int index, const char* parameter) {
+  auto values = check_number_list(L, index, parameter, 4);
   return Vec4(values[0], values[1], values[2], values[3]);
 }
 
 Vec4 read_vec4_field(Options& options, const char* key) {
-  if (options.push(key) == LUA_TNIL)
-    throw InputError(options.function(), key, "given (a list of 4 numbers)", "nil");
-  Vec4 value = read_vec4(options.state(), -1, options.function().c_str(), key);
+  if (options.push(key) == LUA_TNIL) throw InputError(key, "given (a list of 4 numbers)", "nil");
+  Vec4 value = read_vec4(options.state(), -1, key);
   lua_pop(options.state(), 1);
   return value;
 }
 
 int leg_new(lua_State* L) {
   LegParams params;
-  Options options(L, 1, "hop.leg", true);
+  Options options(L, 1, true);
   params.body_mass = options.number("body_mass", params.body_mass);
   params.thigh = read_segment(L, options, "thigh", params.thigh);
   params.shank = read_segment(L, options, "shank", params.shank);
@@ -62,7 +61,7 @@ int leg_new(lua_State* L) {
 }
 
 int leg_params(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:params");
+  const LegParams& p = check_leg(L, 1);
   lua_createtable(L, 0, 5);
   lua_pushnumber(L, p.body_mass);
   lua_setfield(L, -2, "body_mass");
@@ -78,21 +77,21 @@ int leg_params(lua_State* L) {
 }
 
 int leg_cog(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:cog");
-  Vec2 cog = cog_position(p, read_vec4(L, 2, "leg:cog", "q"));
+  const LegParams& p = check_leg(L, 1);
+  Vec2 cog = cog_position(p, read_vec4(L, 2, "q"));
   push_record(L, {{"x", cog.x()}, {"y", cog.y()}});
   return 1;
 }
 
 int leg_mass_matrix(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:mass_matrix");
-  push_matrix(L, mass_matrix(p, read_vec4(L, 2, "leg:mass_matrix", "q")));
+  const LegParams& p = check_leg(L, 1);
+  push_matrix(L, mass_matrix(p, read_vec4(L, 2, "q")));
   return 1;
 }
 
 int leg_posture(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:posture");
-  Options options(L, 2, "leg:posture");
+  const LegParams& p = check_leg(L, 1);
+  Options options(L, 2);
   double alpha = options.required_number("alpha");
   double l = options.required_number("l");
   Vec2 cog(options.number("x", 0.0), options.number("y", 0.0));
@@ -107,8 +106,8 @@ int leg_posture(lua_State* L) {
 }
 
 int leg_impact_map(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:impact_map");
-  Options options(L, 2, "leg:impact_map");
+  const LegParams& p = check_leg(L, 1);
+  Options options(L, 2);
   double alpha = options.required_number("alpha");
   double l = options.required_number("l");
   options.finish();
@@ -117,8 +116,8 @@ int leg_impact_map(lua_State* L) {
 }
 
 int leg_impact_loss(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:impact_loss");
-  Options options(L, 2, "leg:impact_loss");
+  const LegParams& p = check_leg(L, 1);
+  Options options(L, 2);
   double alpha = options.required_number("alpha");
   double l = options.required_number("l");
   double vx = options.required_number("vx");
@@ -134,15 +133,14 @@ int leg_impact_loss(lua_State* L) {
 }
 
 int leg_osc_torque(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "leg:osc_torque");
-  Options options(L, 2, "leg:osc_torque");
+  const LegParams& p = check_leg(L, 1);
+  Options options(L, 2);
   Vec4 q = read_vec4_field(options, "q");
   Vec4 qd = read_vec4_field(options, "qd");
-  if (options.push("F") == LUA_TNIL)
-    throw InputError("leg:osc_torque", "F", "given (a list {Fx, Fy} in N)", "nil");
-  auto force = check_number_list(L, -1, "leg:osc_torque", "F", 2);
+  if (options.push("F") == LUA_TNIL) throw InputError("F", "given (a list {Fx, Fy} in N)", "nil");
+  auto force = check_number_list(L, -1, "F", 2);
   lua_pop(L, 1);
-  double g = require_positive("leg:osc_torque", "g", options.number("g", kStandardGravity));
+  double g = require_positive("g", options.number("g", kStandardGravity));
   options.finish();
   Vec2 tau = slip_control_torque(p, q, qd, Vec2(force[0], force[1]), g);
   push_record(L, {{"tau_hip", tau[0]}, {"tau_knee", tau[1]}});
@@ -150,7 +148,7 @@ int leg_osc_torque(lua_State* L) {
 }
 
 int leg_tostring(lua_State* L) {
-  const LegParams& p = check_leg(L, 1, "tostring");
+  const LegParams& p = check_leg(L, 1);
   lua_pushfstring(L, "hop.Leg(%s knee, %f kg, thigh %f m, shank %f m)", knee_name(p.knee),
                   p.total_mass(), p.thigh.length, p.shank.length);
   return 1;
@@ -162,13 +160,13 @@ LegParams& push_leg(lua_State* L, const LegParams& params) {
   return push_object(L, std::make_unique<LegParams>(params), kLegClass);
 }
 
-const LegParams& check_leg(lua_State* L, int index, const char* function, const char* parameter) {
-  return check_object<LegParams>(L, index, kLegClass, function, parameter);
+const LegParams& check_leg(lua_State* L, int index, const char* parameter) {
+  return check_object<LegParams>(L, index, kLegClass, parameter);
 }
 
 void open_leg(lua_State* L, int hop) {
   define_class<LegParams>(
-      L, kLegClass,
+      L, kLegClass, "leg",
       {"hop.Leg",
        "planar articulated leg: body (fixed pitch), thigh, shank, point foot; "
        "q = {x_body, y_body, phi_hip, phi_knee}"},

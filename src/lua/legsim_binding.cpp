@@ -28,15 +28,14 @@ struct LegSimObject {
   std::shared_ptr<const Terrain> terrain;  // the default terrain of sim:run
 };
 
-LegSimObject& check_sim(lua_State* L, int index, const char* function) {
-  return check_object<LegSimObject>(L, index, kLegSimClass, function, "self");
+LegSimObject& check_sim(lua_State* L, int index) {
+  return check_object<LegSimObject>(L, index, kLegSimClass, "self");
 }
 
 int legsim_new(lua_State* L) {
-  const char* fn = "hop.legsim";
-  Options options(L, 1, fn, true);
+  Options options(L, 1, true);
   LegSimParams params;
-  if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, fn, "leg");
+  if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
   params.k = options.number("k", params.k);
   params.l0 = options.number("l0", params.l0);
@@ -55,13 +54,12 @@ int legsim_new(lua_State* L) {
 }
 
 int legsim_run(lua_State* L) {
-  const char* fn = "sim:run";
-  LegSimObject& object = check_sim(L, 1, fn);
-  Options options(L, 2, fn);
+  LegSimObject& object = check_sim(L, 1);
+  Options options(L, 2);
   Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
   double steps = options.number("steps", 1);
   if (steps != std::floor(steps) || steps < 1 || steps > 1e5)
-    throw InputError(fn, "steps", "a whole number in [1, 1e5]", format_number(steps));
+    throw InputError("steps", "a whole number in [1, 1e5]", format_number(steps));
   std::shared_ptr<const Terrain> terrain = object.terrain;
   if (options.has("terrain")) terrain = read_terrain_option(options);
   RunCommands commands(options, start, *terrain);
@@ -85,18 +83,18 @@ int legsim_run(lua_State* L) {
 }
 
 int legsim_model(lua_State* L) {
-  const LegSimParams& params = check_sim(L, 1, "sim:model").sim.params();
+  const LegSimParams& params = check_sim(L, 1).sim.params();
   push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass);
   return 1;
 }
 
 int legsim_params(lua_State* L) {
-  push_json(L, to_json(check_sim(L, 1, "sim:params").sim.params()));
+  push_json(L, to_json(check_sim(L, 1).sim.params()));
   return 1;
 }
 
 int legsim_tostring(lua_State* L) {
-  const LegSimParams& p = check_sim(L, 1, "tostring").sim.params();
+  const LegSimParams& p = check_sim(L, 1).sim.params();
   std::string text = "hop.LegSim(" + std::string(knee_name(p.leg.knee)) +
                      " knee, k=" + format_number(p.k) + ", l0=" + format_number(p.l0) +
                      ", dt=" + format_number(p.dt) + ")";
@@ -105,14 +103,13 @@ int legsim_tostring(lua_State* L) {
 }
 
 int knee_torque(lua_State* L) {
-  const char* fn = "hop.knee_torque";
-  Options options(L, 1, fn);
-  if (options.push("trace") == LUA_TNIL) throw InputError(fn, "trace", "given", "nil");
-  const Trace& trace = check_trace(L, -1, fn, "trace");
+  Options options(L, 1);
+  if (options.push("trace") == LUA_TNIL) throw InputError("trace", "given", "nil");
+  const Trace& trace = check_trace(L, -1, "trace");
   lua_pop(L, 1);
   double hop = options.number("hop", 1);
   if (hop != std::floor(hop) || hop < 1)
-    throw InputError(fn, "hop", "a whole number >= 1", format_number(hop));
+    throw InputError("hop", "a whole number >= 1", format_number(hop));
   options.finish();
   KneeTorqueCurve curve = knee_torque_curve(trace, static_cast<int>(hop));
   push_record(L, {{"rows", static_cast<double>(curve.rows)},
@@ -129,7 +126,7 @@ int knee_torque(lua_State* L) {
 
 void open_legsim(lua_State* L, int hop) {
   define_class<LegSimObject>(
-      L, kLegSimClass,
+      L, kLegSimClass, "legsim",
       {"hop.LegSim", "the articulated leg in ODE under the SLIPic operational space controller"},
       {
           {"run",
@@ -147,7 +144,7 @@ void open_legsim(lua_State* L, int hop) {
            {"sim:params() -> table", "the simulation's parameters"}},
       },
       protected_function<legsim_tostring>);
-  define_model_class(L, kLegSimModelClass,
+  define_model_class(L, kLegSimModelClass, "legsim_model",
                      {"hop.LegSimModel",
                       "the articulated leg in ODE as a hopping model, one "
                       "simulated apex-to-apex run per step"});

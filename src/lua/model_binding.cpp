@@ -26,7 +26,7 @@ struct Self {
 };
 
 Self self(lua_State* L, const char* method) {
-  StepModel& model = check_model(L, 1, (std::string("model:") + method).c_str(), "self");
+  StepModel& model = check_model(L, 1, "self");
   return {model, model.name() + ":" + method};
 }
 
@@ -46,7 +46,7 @@ void push_fixed_point(lua_State* L, const FixedPoint& p) {
 
 int model_step(lua_State* L) {
   auto [model, fn] = self(L, "step");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
   StepCommand command = read_command(options);
   auto terrain = read_terrain_option(options);
@@ -57,11 +57,11 @@ int model_step(lua_State* L) {
 
 int model_trajectory(lua_State* L) {
   auto [model, fn] = self(L, "trajectory");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
   double steps = options.number("steps", 1);
   if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
-    throw InputError(fn, "steps", "a whole number in [1, 1e6]", format_number(steps));
+    throw InputError("steps", "a whole number in [1, 1e6]", format_number(steps));
   double dt = options.number("dt", 1e-3);
   auto terrain = read_terrain_option(options);
   RunCommands commands(options, start, *terrain);
@@ -82,8 +82,8 @@ int model_trajectory(lua_State* L) {
 
 int model_apex_map(lua_State* L) {
   auto [model, fn] = self(L, "apex_map");
-  double y = check_number(L, 2, fn.c_str(), "y");
-  Options options(L, 3, fn);
+  double y = check_number(L, 2, "y");
+  Options options(L, 3);
   StepCommand command = read_command(options);
   double E = options.required_number("E");
   auto terrain = read_terrain_option(options);
@@ -110,7 +110,7 @@ std::pair<double, double> read_height_range(Options& options, const StepModel& m
 int read_count(Options& options, const char* key, int fallback) {
   double n = options.number(key, fallback);
   if (n != std::floor(n) || n < 2 || n > 1e6)
-    throw InputError(options.function(), key, "a whole number in [2, 1e6]", format_number(n));
+    throw InputError(key, "a whole number in [2, 1e6]", format_number(n));
   return static_cast<int>(n);
 }
 
@@ -135,7 +135,7 @@ HeightScan read_height_scan(Options& options, const StepModel& model) {
 
 int model_fixed_points(lua_State* L) {
   auto [model, fn] = self(L, "fixed_points");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   HeightScan s = read_height_scan(options, model);
   auto points = fixed_points(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(points.size()), 0);
@@ -175,7 +175,7 @@ std::string range_text(double lo, double hi) {
 
 int model_periodic_alpha(lua_State* L) {
   auto [model, fn] = self(L, "periodic_alpha");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
   double alpha_min = options.number("alpha_min", M_PI / 180);
   double alpha_max = options.number("alpha_max", M_PI / 3);
@@ -190,7 +190,7 @@ int model_periodic_alpha(lua_State* L) {
 
 int model_periodic_k(lua_State* L) {
   auto [model, fn] = self(L, "periodic_k");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
   double alpha = options.required_number("alpha");
   double k_min = options.number("k_min", model.stiffness() / 10);
@@ -204,7 +204,7 @@ int model_periodic_k(lua_State* L) {
 
 int model_basin(lua_State* L) {
   auto [model, fn] = self(L, "basin");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   HeightScan s = read_height_scan(options, model);
   auto basins = basin(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(basins.size()), 0);
@@ -221,7 +221,7 @@ int model_basin(lua_State* L) {
 // One row per fixed point of each (alpha, k) cell; a cell without any gives one row of NaN.
 int model_stability_map(lua_State* L) {
   auto [model, fn] = self(L, "stability_map");
-  Options options(L, 2, fn);
+  Options options(L, 2);
   StabilityMapSpec spec;
   spec.alpha_min = options.required_number("alpha_min");
   spec.alpha_max = options.required_number("alpha_max");
@@ -235,7 +235,7 @@ int model_stability_map(lua_State* L) {
   spec.n_heights = read_count(options, "n", 200);
   double threads = options.number("threads", 0);
   if (threads != std::floor(threads) || threads < 0 || threads > 1024)
-    throw InputError(fn, "threads", "a whole number >= 0 (0: every core)", format_number(threads));
+    throw InputError("threads", "a whole number >= 0 (0: every core)", format_number(threads));
   spec.threads = static_cast<int>(threads);
   auto terrain = read_terrain_option(options);
   options.finish();
@@ -262,7 +262,7 @@ int model_params(lua_State* L) {
 }
 
 int model_tostring(lua_State* L) {
-  StepModel& model = check_model(L, 1, "tostring", "model");
+  StepModel& model = check_model(L, 1, "model");
   std::string text = "hop." + model.name() + "(";
   bool first = true;
   const nlohmann::json parameters = model.parameters();
@@ -362,8 +362,9 @@ void push_step_result(lua_State* L, const StepResult& r) {
   lua_setfield(L, -2, "liftoff");
 }
 
-void define_model_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc) {
-  define_class<StepModel>(L, class_name, class_doc, model_methods(),
+void define_model_class(lua_State* L, const char* class_name, const char* prefix,
+                        const FunctionDoc& class_doc) {
+  define_class<StepModel>(L, class_name, prefix, class_doc, model_methods(),
                           protected_function<model_tostring>);
   luaL_getmetatable(L, class_name);
   lua_pushboolean(L, 1);
@@ -375,7 +376,7 @@ StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char
   return push_object(L, std::move(model), class_name);
 }
 
-StepModel& check_model(lua_State* L, int index, const char* function, const char* parameter) {
+StepModel& check_model(lua_State* L, int index, const char* parameter) {
   bool is_model = false;
   if (lua_type(L, index) == LUA_TUSERDATA && lua_getmetatable(L, index)) {
     lua_getfield(L, -1, kModelMarker);
@@ -383,7 +384,7 @@ StepModel& check_model(lua_State* L, int index, const char* function, const char
     lua_pop(L, 2);
   }
   auto* box = is_model ? static_cast<detail::Box<StepModel>*>(lua_touserdata(L, index)) : nullptr;
-  if (!box || !box->object) detail::type_error(L, index, function, parameter, "hopping model");
+  if (!box || !box->object) detail::type_error(L, index, parameter, "hopping model");
   return *box->object;
 }
 

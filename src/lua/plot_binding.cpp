@@ -22,13 +22,13 @@ std::vector<std::string> read_names(Options& options, const char* key) {
     lua_Integer count = luaL_len(L, -1);
     for (lua_Integer i = 1; i <= count; ++i) {
       if (lua_geti(L, -1, i) != LUA_TSTRING)
-        throw InputError(kFunction, std::string(key) + "[" + std::to_string(i) + "]",
-                         "a column name", describe_value(L, -1));
+        throw InputError(std::string(key) + "[" + std::to_string(i) + "]", "a column name",
+                         describe_value(L, -1));
       names.emplace_back(lua_tostring(L, -1));
       lua_pop(L, 1);
     }
   } else {
-    throw InputError(kFunction, key, "a column name or a list of them", describe_value(L, -1));
+    throw InputError(key, "a column name or a list of them", describe_value(L, -1));
   }
   lua_pop(L, 1);
   return names;
@@ -37,10 +37,10 @@ std::vector<std::string> read_names(Options& options, const char* key) {
 std::array<double, 2> read_range(Options& options, const char* key) {
   lua_State* L = options.state();
   options.push(key);
-  std::vector<double> range = check_number_list(L, -1, kFunction, key, 2);
+  std::vector<double> range = check_number_list(L, -1, key, 2);
   lua_pop(L, 1);
   if (!(range[0] < range[1]))
-    throw InputError(kFunction, key, "{low, high} with low < high",
+    throw InputError(key, "{low, high} with low < high",
                      "{" + format_number(range[0]) + ", " + format_number(range[1]) + "}");
   return {range[0], range[1]};
 }
@@ -52,7 +52,7 @@ bool read_flag(Options& options, const char* key, bool fallback) {
   if (type == LUA_TBOOLEAN)
     value = lua_toboolean(L, -1);
   else if (type != LUA_TNIL)
-    throw InputError(kFunction, key, "true or false", describe_value(L, -1));
+    throw InputError(key, "true or false", describe_value(L, -1));
   lua_pop(L, 1);
   return value;
 }
@@ -61,14 +61,13 @@ bool read_flag(Options& options, const char* key, bool fallback) {
 PlotSeries read_series(Options& options) {
   lua_State* L = options.state();
   PlotSeries series;
-  if (options.push("trace") == LUA_TNIL)
-    throw InputError(options.function(), "trace", "a trace", "nil");
-  series.trace = &check_trace(L, -1, options.function().c_str(), "trace");
+  if (options.push("trace") == LUA_TNIL) throw InputError("trace", "a trace", "nil");
+  series.trace = &check_trace(L, -1, "trace");
   lua_pop(L, 1);
   series.x = options.string("x").value_or("t");
-  if (!options.has("y")) throw InputError(options.function(), "y", "a column name", "nil");
+  if (!options.has("y")) throw InputError("y", "a column name", "nil");
   series.y = read_names(options, "y");
-  series.kind = plot_kind_from_name(options.function(), options.string("kind").value_or("lines"));
+  series.kind = plot_kind_from_name(options.string("kind").value_or("lines"));
   series.label = options.string("label").value_or("");
   series.legend = read_flag(options, "legend", true);
   series.group = options.string("group").value_or("");
@@ -78,18 +77,17 @@ PlotSeries read_series(Options& options) {
 }
 
 int plot(lua_State* L) {
-  Options options(L, 1, kFunction);
+  Options options(L, 1);
   PlotSpec spec;
   // Traces stay referenced by the options table (and its series) during the call.
   if (options.has("trace")) spec.series.push_back(read_series(options));
   if (options.push("series") != LUA_TNIL) {
     if (!lua_istable(L, -1))
-      throw InputError(kFunction, "series", "a list of {trace=, x=, y=, ...}",
-                       describe_value(L, -1));
+      throw InputError("series", "a list of {trace=, x=, y=, ...}", describe_value(L, -1));
     lua_Integer count = luaL_len(L, -1);
     for (lua_Integer i = 1; i <= count; ++i) {
       lua_geti(L, -1, i);
-      Options entry(L, lua_gettop(L), kFunction, false, "series[" + std::to_string(i) + "].");
+      Options entry(L, lua_gettop(L), false, "series[" + std::to_string(i) + "].");
       spec.series.push_back(read_series(entry));
       entry.finish();
       lua_pop(L, 1);
@@ -97,9 +95,9 @@ int plot(lua_State* L) {
   }
   lua_pop(L, 1);
   if (spec.series.empty())
-    throw InputError(kFunction, "trace", "a trace (or series = {{trace=, ...}, ...})", "nil");
+    throw InputError("trace", "a trace (or series = {{trace=, ...}, ...})", "nil");
   std::optional<std::string> out = options.string("out");
-  if (!out || out->empty()) throw InputError(kFunction, "out", "a file name (.png or .svg)", "nil");
+  if (!out || out->empty()) throw InputError("out", "a file name (.png or .svg)", "nil");
   spec.title = options.string("title").value_or("");
   spec.xlabel = options.string("xlabel").value_or("");
   spec.ylabel = options.string("ylabel").value_or("");
@@ -110,8 +108,7 @@ int plot(lua_State* L) {
   for (const char* key : {"width", "height"}) {
     double pixels = options.number(key, key[0] == 'w' ? spec.width : spec.height);
     if (pixels != static_cast<int>(pixels) || pixels < 100 || pixels > 10000)
-      throw InputError(kFunction, key, "a whole number of pixels in [100, 10000]",
-                       format_number(pixels));
+      throw InputError(key, "a whole number of pixels in [100, 10000]", format_number(pixels));
     (key[0] == 'w' ? spec.width : spec.height) = static_cast<int>(pixels);
   }
   options.finish();

@@ -10,11 +10,11 @@ namespace hoplab::lua {
 namespace {
 
 int range(lua_State* L) {
-  const double a = check_number(L, 1, "hop.range", "a");
-  const double b = check_number(L, 2, "hop.range", "b");
-  const double n = check_number(L, 3, "hop.range", "n");
+  const double a = check_number(L, 1, "a");
+  const double b = check_number(L, 2, "b");
+  const double n = check_number(L, 3, "n");
   if (n != std::floor(n) || n < 2 || n > 1e7)
-    throw InputError("hop.range", "n", "a whole number in [2, 1e7]", format_number(n));
+    throw InputError("n", "a whole number in [2, 1e7]", format_number(n));
   const auto count = static_cast<lua_Integer>(n);
   lua_createtable(L, static_cast<int>(count), 0);
   for (lua_Integer i = 0; i < count; ++i) {

@@ -22,26 +22,25 @@ struct RegistryRef {
 // alpha = number, or function(hop, apex) -> number called before each touchdown.
 CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
   lua_State* L = options.state();
-  const std::string fn = options.function();
   int type = options.push("alpha");
   if (type == LUA_TNUMBER) {
     StepCommand command = fixed;
-    command.alpha = check_number(L, -1, fn.c_str(), "alpha");
+    command.alpha = check_number(L, -1, "alpha");
     lua_pop(L, 1);
     return [command](int, const Apex&) { return command; };
   }
   if (type != LUA_TFUNCTION)
-    throw InputError(fn, "alpha", "a number (rad) or a function(hop, apex) returning one",
+    throw InputError("alpha", "a number (rad) or a function(hop, apex) returning one",
                      describe_value(L, -1));
   // The function stays referenced from the registry while the law exists.
   auto function = std::make_shared<RegistryRef>(L);
-  return [L, function, fixed, fn](int hop, const Apex& apex) {
+  return [L, fixed, function](int hop, const Apex& apex) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
     lua_pushinteger(L, hop);
     push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
     lua_call(L, 2, 1);
     if (lua_type(L, -1) != LUA_TNUMBER)
-      throw InputError(fn, "alpha", "a function returning a number (rad)",
+      throw InputError("alpha", "a function returning a number (rad)",
                        describe_value(L, -1) + " at hop " + std::to_string(hop));
     StepCommand command = fixed;
     command.alpha = lua_tonumber(L, -1);
@@ -54,21 +53,20 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
 
 RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain) {
   lua_State* L = options.state();
-  const std::string fn = options.function();
   DeadbeatPlanner* planner = nullptr;
-  if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1, fn.c_str());
+  if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1);
   lua_pop(L, 1);
   if (planner) {
     for (const char* fixed : {"alpha", "k", "dE"})
       if (options.has(fixed))
-        throw InputError(fn, fixed, "left to the planner (it is given planner=)", "a value");
+        throw InputError(fixed, "left to the planner (it is given planner=)", "a value");
     options.push("commands");
-    commands_.emplace(read_commands(L, -1, fn.c_str(), start));
+    commands_.emplace(read_commands(L, -1, start));
     lua_pop(L, 1);
     law_ = planned_command_law(*planner, *commands_, terrain, &plans_);
   } else {
     if (options.has("commands"))
-      throw InputError(fn, "commands", "given with a planner (planner=)", "no planner");
+      throw InputError("commands", "given with a planner (planner=)", "no planner");
     StepCommand fixed;
     fixed.k = options.number("k");
     fixed.dE = options.number("dE", 0.0);

@@ -11,7 +11,7 @@ namespace {
 constexpr const char* kSlipClass = "hop.Slip";
 
 int slip_new(lua_State* L) {
-  Options options(L, 1, "hop.slip", true);
+  Options options(L, 1, true);
   SlipParams params;
   params.m = options.number("m", params.m);
   params.k = options.number("k", params.k);
@@ -26,7 +26,7 @@ int slip_new(lua_State* L) {
 }  // namespace
 
 void open_slip(lua_State* L, int hop) {
-  define_model_class(L, kSlipClass,
+  define_model_class(L, kSlipClass, "slip",
                      {"hop.Slip",
                       "spring-loaded inverted pendulum: point mass m on a massless "
                       "spring leg (rest length l0, stiffness k)"});

@@ -11,9 +11,9 @@ namespace {
 constexpr const char* kSlipicClass = "hop.Slipic";
 
 int slipic_new(lua_State* L) {
-  Options options(L, 1, "hop.slipic", true);
+  Options options(L, 1, true);
   SlipicParams params;
-  if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "hop.slipic", "leg");
+  if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
   params.k = options.number("k", params.k);
   params.l0 = options.number("l0", params.l0);
@@ -27,7 +27,7 @@ int slipic_new(lua_State* L) {
 }  // namespace
 
 void open_slipic(lua_State* L, int hop) {
-  define_model_class(L, kSlipicClass,
+  define_model_class(L, kSlipicClass, "slipic",
                      {"hop.Slipic",
                       "SLIP with impact compensation: the leg's impact map at "
                       "touchdown (eq. 15), the loss put back as pre-compression "

@@ -28,18 +28,18 @@ std::vector<double> read_axis(Options& options, const char* key,
   if (type == LUA_TNIL && fallback) {
     values.push_back(*fallback);
   } else if (type == LUA_TNUMBER) {
-    values.push_back(check_number(L, -1, kFunction, key));
+    values.push_back(check_number(L, -1, key));
   } else if (type == LUA_TTABLE) {
     lua_Integer count = luaL_len(L, -1);
     for (lua_Integer i = 1; i <= count; ++i) {
       lua_geti(L, -1, i);
       std::string parameter = std::string(key) + "[" + std::to_string(i) + "]";
-      values.push_back(check_number(L, -1, kFunction, parameter.c_str()));
+      values.push_back(check_number(L, -1, parameter.c_str()));
       lua_pop(L, 1);
     }
-    if (values.empty()) throw InputError(kFunction, key, "a non-empty list", "an empty one");
+    if (values.empty()) throw InputError(key, "a non-empty list", "an empty one");
   } else {
-    throw InputError(kFunction, key, "a number or a list of numbers (hop.range(a, b, n))",
+    throw InputError(key, "a number or a list of numbers (hop.range(a, b, n))",
                      describe_value(L, -1));
   }
   lua_pop(L, 1);
@@ -52,13 +52,11 @@ void read_heights(Options& options, SweepSpec& spec) {
   const std::string shown = "{" + format_number(y.front()) + ", ..., " + format_number(y.back()) +
                             "} (" + std::to_string(y.size()) + " values)";
   if (y.size() < 2 || !(y.back() > y.front()))
-    throw InputError(kFunction, "y", "at least 2 ascending heights (hop.range(y_min, y_max, n))",
-                     shown);
+    throw InputError("y", "at least 2 ascending heights (hop.range(y_min, y_max, n))", shown);
   const double spacing = (y.back() - y.front()) / static_cast<double>(y.size() - 1);
   for (std::size_t i = 0; i < y.size(); ++i)
     if (std::abs(y[i] - (y.front() + spacing * static_cast<double>(i))) > 1e-9 * spacing)
-      throw InputError(kFunction, "y",
-                       "evenly spaced ascending heights (hop.range(y_min, y_max, n))", shown);
+      throw InputError("y", "evenly spaced ascending heights (hop.range(y_min, y_max, n))", shown);
   spec.y_min = y.front();
   spec.y_max = y.back();
   spec.n_heights = static_cast<int>(y.size());
@@ -67,7 +65,7 @@ void read_heights(Options& options, SweepSpec& spec) {
 int read_whole(Options& options, const char* key, int fallback, int lowest, const char* rule) {
   double value = options.number(key, fallback);
   if (value != std::floor(value) || value < lowest || value > 1e6)
-    throw InputError(kFunction, key, rule, format_number(value));
+    throw InputError(key, rule, format_number(value));
   return static_cast<int>(value);
 }
 
@@ -82,23 +80,22 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
   }
   const auto* slipic = dynamic_cast<const SlipicModel*>(&model);
   if (!slipic)
-    throw InputError(kFunction, "knee", "used with a SLIPic model (hop.slipic)",
+    throw InputError("knee", "used with a SLIPic model (hop.slipic)",
                      "a " + model.name() + " model");
   if (type == LUA_TSTRING) {
     lua_createtable(L, 1, 0);
     lua_insert(L, -2);
     lua_rawseti(L, -2, 1);
   } else if (type != LUA_TTABLE) {
-    throw InputError(kFunction, "knee", "a list of \"forward\" and \"backward\"",
-                     describe_value(L, -1));
+    throw InputError("knee", "a list of \"forward\" and \"backward\"", describe_value(L, -1));
   }
   lua_Integer count = luaL_len(L, -1);
-  if (count == 0) throw InputError(kFunction, "knee", "a non-empty list", "an empty one");
+  if (count == 0) throw InputError("knee", "a non-empty list", "an empty one");
   for (lua_Integer i = 1; i <= count; ++i) {
     lua_geti(L, -1, i);
     std::string name = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
     if (name != "forward" && name != "backward")
-      throw InputError(kFunction, "knee[" + std::to_string(i) + "]", "\"forward\" or \"backward\"",
+      throw InputError("knee[" + std::to_string(i) + "]", "\"forward\" or \"backward\"",
                        describe_value(L, -1));
     lua_pop(L, 1);
     SlipicParams params = slipic->params();
@@ -116,7 +113,7 @@ ProgressBar::Mode read_progress(Options& options) {
   if (type == LUA_TBOOLEAN)
     mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
   else if (type != LUA_TNIL)
-    throw InputError(kFunction, "progress", "true or false", describe_value(L, -1));
+    throw InputError("progress", "true or false", describe_value(L, -1));
   lua_pop(L, 1);
   // Batch mode (hoplab run, which sets an output folder) draws no bar unless asked.
   if (mode == ProgressBar::Mode::automatic && !run_context(L).out_dir.empty())
@@ -125,9 +122,9 @@ ProgressBar::Mode read_progress(Options& options) {
 }
 
 int sweep(lua_State* L) {
-  Options options(L, 1, kFunction);
-  if (options.push("model") == LUA_TNIL) throw InputError(kFunction, "model", "a model", "nil");
-  const StepModel& model = check_model(L, -1, kFunction, "model");
+  Options options(L, 1);
+  if (options.push("model") == LUA_TNIL) throw InputError("model", "a model", "nil");
+  const StepModel& model = check_model(L, -1, "model");
   lua_pop(L, 1);
   SweepSpec spec;
   spec.alpha = read_axis(options, "alpha");

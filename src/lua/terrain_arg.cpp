@@ -13,8 +13,7 @@ namespace {
 // h(x) evaluated by calling back into Lua; only usable on the thread that runs the script.
 class LuaFunctionTerrain final : public Terrain {
  public:
-  LuaFunctionTerrain(lua_State* L, int index, std::string function)
-      : L_(L), function_(std::move(function)) {
+  LuaFunctionTerrain(lua_State* L, int index) : L_(L) {
     lua_pushvalue(L, index);
     ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
   }
@@ -27,13 +26,13 @@ class LuaFunctionTerrain final : public Terrain {
     if (lua_type(L_, -1) != LUA_TNUMBER) {
       std::string got = describe_value(L_, -1);
       lua_pop(L_, 1);
-      throw InputError(function_, "terrain", "a function returning a number (height in m)",
+      throw InputError("terrain", "a function returning a number (height in m)",
                        got + " at x = " + format_number(x));
     }
     double h = lua_tonumber(L_, -1);
     lua_pop(L_, 1);
     if (!std::isfinite(h))
-      throw InputError(function_, "terrain", "a function returning a finite height",
+      throw InputError("terrain", "a function returning a finite height",
                        format_number(h) + " at x = " + format_number(x));
     return h;
   }
@@ -41,7 +40,6 @@ class LuaFunctionTerrain final : public Terrain {
 
  private:
   lua_State* L_;
-  std::string function_;
   int ref_;
 };
 
@@ -52,23 +50,22 @@ void push_terrain(lua_State* L, std::shared_ptr<const Terrain> terrain) {
               kTerrainClass);
 }
 
-std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index, const char* function) {
+std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index) {
   index = lua_absindex(L, index);
   switch (lua_type(L, index)) {
     case LUA_TNONE:
     case LUA_TNIL:
       return std::make_shared<FlatTerrain>(0.0);
     case LUA_TNUMBER:
-      return std::make_shared<FlatTerrain>(check_number(L, index, function, "terrain"));
+      return std::make_shared<FlatTerrain>(check_number(L, index, "terrain"));
     case LUA_TFUNCTION:
-      return std::make_shared<LuaFunctionTerrain>(L, index, function);
+      return std::make_shared<LuaFunctionTerrain>(L, index);
     case LUA_TUSERDATA:
       if (auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass))
         return *terrain;
       [[fallthrough]];
     default:
-      throw InputError(function, "terrain",
-                       "a number (flat ground height), a hop.Terrain or a function h(x)",
+      throw InputError("terrain", "a number (flat ground height), a hop.Terrain or a function h(x)",
                        describe_value(L, index));
   }
 }
@@ -79,7 +76,7 @@ namespace hoplab::lua {
 
 std::shared_ptr<const Terrain> read_terrain_option(Options& options) {
   options.push("terrain");
-  auto terrain = read_terrain(options.state(), -1, options.function().c_str());
+  auto terrain = read_terrain(options.state(), -1);
   lua_pop(options.state(), 1);
   return terrain;
 }

@@ -12,45 +12,42 @@
 namespace hoplab::lua {
 namespace {
 
-const Terrain& check_terrain(lua_State* L, int index, const char* function) {
-  return *check_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass, function, "self");
+const Terrain& check_terrain(lua_State* L, int index) {
+  return *check_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass, "self");
 }
 
 int terrain_flat(lua_State* L) {
-  double h = lua_isnoneornil(L, 1) ? 0.0 : check_number(L, 1, "hop.terrain.flat", "h");
+  double h = lua_isnoneornil(L, 1) ? 0.0 : check_number(L, 1, "h");
   push_terrain(L, std::make_shared<FlatTerrain>(h));
   return 1;
 }
 
 int terrain_steps(lua_State* L) {
-  const char* fn = "hop.terrain.steps";
-  if (!lua_istable(L, 1)) throw InputError(fn, "steps", "a list of {x=, h=}", describe_value(L, 1));
+  if (!lua_istable(L, 1)) throw InputError("steps", "a list of {x=, h=}", describe_value(L, 1));
   std::vector<TerrainStep> steps;
   lua_Integer count = luaL_len(L, 1);
   for (lua_Integer i = 1; i <= count; ++i) {
     lua_geti(L, 1, i);
-    Options step(L, -1, fn, false, "steps[" + std::to_string(i) + "].");
+    Options step(L, -1, false, "steps[" + std::to_string(i) + "].");
     steps.push_back({step.required_number("x"), step.required_number("h")});
     step.finish();
     lua_pop(L, 1);
   }
-  push_terrain(L, std::make_shared<PolylineTerrain>(step_terrain(steps, fn)));
+  push_terrain(L, std::make_shared<PolylineTerrain>(step_terrain(steps)));
   return 1;
 }
 
 int terrain_from_csv(lua_State* L) {
-  if (lua_type(L, 1) != LUA_TSTRING)
-    throw InputError("hop.terrain.from_csv", "path", "a file name", describe_value(L, 1));
+  if (lua_type(L, 1) != LUA_TSTRING) throw InputError("path", "a file name", describe_value(L, 1));
   push_terrain(L, std::make_shared<PolylineTerrain>(read_terrain_csv(lua_tostring(L, 1))));
   return 1;
 }
 
 int terrain_random_steps(lua_State* L) {
-  const char* fn = "hop.terrain.random_steps";
-  Options options(L, 1, fn);
+  Options options(L, 1);
   double seed = options.number("seed", 1);
   if (seed != std::floor(seed) || seed < 0 || seed > 9007199254740992.0)
-    throw InputError(fn, "seed", "a whole number >= 0", format_number(seed));
+    throw InputError("seed", "a whole number >= 0", format_number(seed));
   double length = options.required_number("length");
   double width = options.required_number("width");
   double max_height = options.required_number("max_height");
@@ -61,21 +58,20 @@ int terrain_random_steps(lua_State* L) {
 }
 
 int terrain_height(lua_State* L) {
-  const Terrain& terrain = check_terrain(L, 1, "terrain:height");
-  lua_pushnumber(L, terrain.height(check_number(L, 2, "terrain:height", "x")));
+  const Terrain& terrain = check_terrain(L, 1);
+  lua_pushnumber(L, terrain.height(check_number(L, 2, "x")));
   return 1;
 }
 
 // Vertices (x, h) between x_min and x_max: exact corners for polylines, samples otherwise.
 int terrain_profile(lua_State* L) {
-  const Terrain& terrain = check_terrain(L, 1, "terrain:profile");
-  Options options(L, 2, "terrain:profile");
+  const Terrain& terrain = check_terrain(L, 1);
+  Options options(L, 2);
   double x_min = options.number("x_min", 0.0);
   double x_max = options.number("x_max", 10.0);
   options.finish();
   if (!(x_max > x_min))
-    throw InputError("terrain:profile", "x_max", "> x_min = " + format_number(x_min),
-                     format_number(x_max));
+    throw InputError("x_max", "> x_min = " + format_number(x_min), format_number(x_max));
   Trace trace({"x", "h"});
   trace.push({x_min, terrain.height(x_min)});
   if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain)) {
@@ -90,7 +86,7 @@ int terrain_profile(lua_State* L) {
 }
 
 int terrain_tostring(lua_State* L) {
-  const Terrain& terrain = check_terrain(L, 1, "tostring");
+  const Terrain& terrain = check_terrain(L, 1);
   double h;
   if (terrain.flat(&h))
     lua_pushstring(L, ("hop.Terrain(flat at " + format_number(h) + " m)").c_str());
@@ -107,7 +103,8 @@ int terrain_tostring(lua_State* L) {
 
 void open_terrain(lua_State* L, int hop) {
   define_class<std::shared_ptr<const Terrain>>(
-      L, kTerrainClass, {"hop.Terrain", "a ground profile y = h(x) for models and simulations"},
+      L, kTerrainClass, "terrain",
+      {"hop.Terrain", "a ground profile y = h(x) for models and simulations"},
       {
           {"height",
            protected_function<terrain_height>,

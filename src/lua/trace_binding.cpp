@@ -13,17 +13,16 @@ namespace hoplab::lua {
 namespace {
 
 // A list of strings at the top of the stack (e.g. columns = {"t", "y"}).
-std::vector<std::string> read_string_list(lua_State* L, int index, const char* function,
-                                          const char* parameter) {
+std::vector<std::string> read_string_list(lua_State* L, int index, const char* parameter) {
   index = lua_absindex(L, index);
   if (!lua_istable(L, index))
-    throw InputError(function, parameter, "a list of strings", describe_value(L, index));
+    throw InputError(parameter, "a list of strings", describe_value(L, index));
   std::vector<std::string> names;
   lua_Integer count = luaL_len(L, index);
   for (lua_Integer i = 1; i <= count; ++i) {
     lua_geti(L, index, i);
     if (lua_type(L, -1) != LUA_TSTRING)
-      throw InputError(function, std::string(parameter) + "[" + std::to_string(i) + "]", "a string",
+      throw InputError(std::string(parameter) + "[" + std::to_string(i) + "]", "a string",
                        describe_value(L, -1));
     names.emplace_back(lua_tostring(L, -1));
     lua_pop(L, 1);
@@ -38,17 +37,16 @@ std::string join_names(const Trace& trace) {
 }
 
 // A number that may be NaN or infinite (trace values record what happened).
-double trace_value(lua_State* L, int index, const char* function, const std::string& name) {
+double trace_value(lua_State* L, int index, const std::string& name) {
   if (lua_type(L, index) != LUA_TNUMBER)
-    throw InputError(function, name, "a number", describe_value(L, index));
+    throw InputError(name, "a number", describe_value(L, index));
   return lua_tonumber(L, index);
 }
 
 int trace_new(lua_State* L) {
-  Options options(L, 1, "hop.trace");
-  if (options.push("columns") == LUA_TNIL)
-    throw InputError("hop.trace", "columns", "a list of strings", "nil");
-  std::vector<std::string> names = read_string_list(L, -1, "hop.trace", "columns");
+  Options options(L, 1);
+  if (options.push("columns") == LUA_TNIL) throw InputError("columns", "a list of strings", "nil");
+  std::vector<std::string> names = read_string_list(L, -1, "columns");
   lua_pop(L, 1);
   std::vector<std::string> units;
   if (options.push("units") != LUA_TNIL) {
@@ -62,18 +60,16 @@ int trace_new(lua_State* L) {
   std::vector<std::vector<double>> data;
   bool has_data = options.push("data") != LUA_TNIL;
   if (has_data) {
-    if (!lua_istable(L, -1))
-      throw InputError("hop.trace", "data", "a table of columns", describe_value(L, -1));
+    if (!lua_istable(L, -1)) throw InputError("data", "a table of columns", describe_value(L, -1));
     for (const auto& name : names) {
       std::string parameter = "data." + name;
       if (lua_getfield(L, -1, name.c_str()) != LUA_TTABLE)
-        throw InputError("hop.trace", parameter, "a list of numbers", describe_value(L, -1));
+        throw InputError(parameter, "a list of numbers", describe_value(L, -1));
       std::vector<double> column;
       lua_Integer count = luaL_len(L, -1);
       for (lua_Integer i = 1; i <= count; ++i) {
         lua_geti(L, -1, i);
-        column.push_back(
-            trace_value(L, -1, "hop.trace", parameter + "[" + std::to_string(i) + "]"));
+        column.push_back(trace_value(L, -1, parameter + "[" + std::to_string(i) + "]"));
         lua_pop(L, 1);
       }
       data.push_back(std::move(column));
@@ -90,10 +86,9 @@ int trace_new(lua_State* L) {
 }
 
 int trace_push(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "trace:push", "self");
+  Trace& trace = check_trace(L, 1, "self");
   if (!lua_istable(L, 2))
-    throw InputError("trace:push", "row", "a table {name = value, ...} or a list",
-                     describe_value(L, 2));
+    throw InputError("row", "a table {name = value, ...} or a list", describe_value(L, 2));
   std::vector<double> row(trace.column_count());
   bool positional = luaL_len(L, 2) > 0;
   for (std::size_t c = 0; c < row.size(); ++c) {
@@ -103,29 +98,27 @@ int trace_push(lua_State* L) {
     else
       lua_getfield(L, 2, name.c_str());
     if (lua_isnil(L, -1))
-      throw InputError("trace:push: row is missing column \"" + name +
-                       "\" (columns: " + join_names(trace) + ")");
-    row[c] = trace_value(L, -1, "trace:push", name);
+      throw InputError("row is missing column \"" + name + "\" (columns: " + join_names(trace) +
+                       ")");
+    row[c] = trace_value(L, -1, name);
     lua_pop(L, 1);
   }
   if (positional && luaL_len(L, 2) != static_cast<lua_Integer>(row.size()))
-    throw InputError("trace:push", "row", std::to_string(row.size()) + " values",
-                     std::to_string(luaL_len(L, 2)));
+    throw InputError("row", std::to_string(row.size()) + " values", std::to_string(luaL_len(L, 2)));
   trace.push(row);
   lua_settop(L, 1);
   return 1;
 }
 
 int trace_column(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "trace:column", "self");
-  if (lua_type(L, 2) != LUA_TSTRING)
-    throw InputError("trace:column", "name", "a string", describe_value(L, 2));
+  Trace& trace = check_trace(L, 1, "self");
+  if (lua_type(L, 2) != LUA_TSTRING) throw InputError("name", "a string", describe_value(L, 2));
   push_numbers(L, trace.column(lua_tostring(L, 2)));
   return 1;
 }
 
 int trace_columns(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "trace:columns", "self");
+  Trace& trace = check_trace(L, 1, "self");
   lua_createtable(L, static_cast<int>(trace.column_count()), 0);
   for (std::size_t c = 0; c < trace.column_count(); ++c) {
     lua_pushstring(L, trace.names()[c].c_str());
@@ -135,12 +128,12 @@ int trace_columns(lua_State* L) {
 }
 
 int trace_row(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "trace:row", "self");
+  Trace& trace = check_trace(L, 1, "self");
   lua_Integer rows = static_cast<lua_Integer>(trace.row_count());
   lua_Integer i = luaL_checkinteger(L, 2);
   if (i < 0) i += rows + 1;  // -1 is the last row
   if (i < 1 || i > rows)
-    throw InputError("trace:row", "i", "between 1 and " + std::to_string(rows) + " (or -1)",
+    throw InputError("i", "between 1 and " + std::to_string(rows) + " (or -1)",
                      std::to_string(luaL_checkinteger(L, 2)));
   lua_createtable(L, 0, static_cast<int>(trace.column_count()));
   for (std::size_t c = 0; c < trace.column_count(); ++c) {
@@ -151,14 +144,14 @@ int trace_row(lua_State* L) {
 }
 
 int trace_len(lua_State* L) {
-  lua_pushinteger(L, static_cast<lua_Integer>(check_trace(L, 1, "#trace", "self").row_count()));
+  lua_pushinteger(L, static_cast<lua_Integer>(check_trace(L, 1, "self").row_count()));
   return 1;
 }
 
 int trace_csv(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "trace:csv", "self");
+  Trace& trace = check_trace(L, 1, "self");
   if (lua_type(L, 2) != LUA_TSTRING || lua_rawlen(L, 2) == 0)
-    throw InputError("trace:csv", "path", "a file name", describe_value(L, 2));
+    throw InputError("path", "a file name", describe_value(L, 2));
   RunContext& context = run_context(L);
   std::string path = context.output_path(lua_tostring(L, 2));
   write_csv(trace, path, {context.command_line});
@@ -168,7 +161,7 @@ int trace_csv(lua_State* L) {
 }
 
 int trace_tostring(lua_State* L) {
-  Trace& trace = check_trace(L, 1, "tostring", "trace");
+  Trace& trace = check_trace(L, 1, "trace");
   std::string text =
       "hop.Trace(" + std::to_string(trace.row_count()) + " rows: " + join_names(trace) + ")";
   lua_pushstring(L, text.c_str());
@@ -181,13 +174,13 @@ Trace& push_trace(lua_State* L, Trace trace) {
   return push_object(L, std::make_unique<Trace>(std::move(trace)), kTraceClass);
 }
 
-Trace& check_trace(lua_State* L, int index, const char* function, const char* parameter) {
-  return check_object<Trace>(L, index, kTraceClass, function, parameter);
+Trace& check_trace(lua_State* L, int index, const char* parameter) {
+  return check_object<Trace>(L, index, kTraceClass, parameter);
 }
 
 void open_trace(lua_State* L, int hop) {
   define_class<Trace>(
-      L, kTraceClass,
+      L, kTraceClass, "trace",
       {"hop.Trace", "a table of named, equal-length number columns; tr:csv(path) writes it"},
       {
           {"push",

@@ -7,9 +7,8 @@ namespace hoplab {
 
 TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const CommandLaw& command,
                                 int steps, const Terrain& terrain, double dt) {
-  const std::string fn = model.name() + ":trajectory";
-  if (steps < 1) throw InputError(fn, "steps", ">= 1", std::to_string(steps));
-  require_positive(fn.c_str(), "dt", dt);
+  if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
+  require_positive("dt", dt);
   TrajectoryResult out{Trace(model.trajectory_columns()), {}, true, Failure::none, {}};
   out.trace.metadata()["model"] = model.parameters();
   StepRecorder recorder{&out.trace, dt, 0.0, true};

@@ -18,41 +18,39 @@ std::string apex_text(const Apex& apex) {
 
 DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& options)
     : model_(model.clone()), options_(options) {
-  const char* fn = "hop.deadbeat";
   if (options_.control == PlannerControl::alpha) {
     for (auto [name, value] :
          {std::pair{"alpha_min", options_.alpha_min}, std::pair{"alpha_max", options_.alpha_max}}) {
-      require_finite(fn, name, value);
+      require_finite(name, value);
       if (!(std::abs(value) < M_PI / 2))
-        throw InputError(fn, name, "in (-pi/2, pi/2)", format_number(value));
+        throw InputError(name, "in (-pi/2, pi/2)", format_number(value));
     }
     if (!(options_.alpha_max > options_.alpha_min))
-      throw InputError(fn, "alpha_max", "> alpha_min = " + format_number(options_.alpha_min),
+      throw InputError("alpha_max", "> alpha_min = " + format_number(options_.alpha_min),
                        format_number(options_.alpha_max));
   } else {
-    require_positive(fn, "k_min", options_.k_min);
-    require_positive(fn, "k_max", options_.k_max);
+    require_positive("k_min", options_.k_min);
+    require_positive("k_max", options_.k_max);
     if (!(options_.k_max > options_.k_min))
-      throw InputError(fn, "k_max", "> k_min = " + format_number(options_.k_min),
+      throw InputError("k_max", "> k_min = " + format_number(options_.k_min),
                        format_number(options_.k_max));
-    require_finite(fn, "alpha", options_.alpha);
+    require_finite("alpha", options_.alpha);
     if (!(std::abs(options_.alpha) < M_PI / 2))
-      throw InputError(fn, "alpha", "in (-pi/2, pi/2)", format_number(options_.alpha));
+      throw InputError("alpha", "in (-pi/2, pi/2)", format_number(options_.alpha));
   }
-  if (options_.scan < 4) throw InputError(fn, "scan", ">= 4", std::to_string(options_.scan));
+  if (options_.scan < 4) throw InputError("scan", ">= 4", std::to_string(options_.scan));
 }
 
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain) {
-  const char* fn = "deadbeat:plan";
-  require_finite(fn, "apex.x", apex.x);
-  require_finite(fn, "apex.y", apex.y);
-  require_nonnegative(fn, "apex.vx", apex.vx);
-  require_finite(fn, "target.y", target.y);
-  require_finite(fn, "target.dE", target.dE);
+  require_finite("apex.x", apex.x);
+  require_finite("apex.y", apex.y);
+  require_nonnegative("apex.vx", apex.vx);
+  require_finite("target.y", target.y);
+  require_finite("target.dE", target.dE);
   const double m = model_->mass(), g = model_->gravity();
   const double E_next = m * g * apex.y + 0.5 * m * apex.vx * apex.vx + target.dE;
   if (m * g * target.y > E_next)
-    throw InputError(fn, "target.y",
+    throw InputError("target.y",
                      "<= (E + dE) / (m g) = " + format_number(E_next / (m * g)) +
                          " m (energy level too low for the height)",
                      format_number(target.y));
@@ -94,9 +92,8 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
   const std::string range =
       control + " in [" + format_number(value_at(lo)) + ", " + format_number(value_at(hi)) + "]";
   if (!std::isfinite(reach_min))
-    throw InputError(fn + std::string(": no ") + range + " completes the hop from apex " +
-                     apex_text(apex) + ": " + failure_name(last_failure.failure) + ": " +
-                     last_failure.detail);
+    throw InputError("no " + range + " completes the hop from apex " + apex_text(apex) + ": " +
+                     failure_name(last_failure.failure) + ": " + last_failure.detail);
 
   // Roots of the miss between grid neighbours, refined with TOMS 748.
   const double width = 1e-13 * std::max(1.0, std::abs(value_at(hi)));
@@ -111,7 +108,7 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
         if (std::abs(root - *previous_) < std::abs(chosen - *previous_)) chosen = root;
   } else {
     if (!options_.closest_when_infeasible)
-      throw InputError(fn, "target.y",
+      throw InputError("target.y",
                        "reachable from apex " + apex_text(apex) + " with " + range +
                            " (reachable: " + format_number(reach_min) + " to " +
                            format_number(reach_max) + " m)",

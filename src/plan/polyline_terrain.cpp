@@ -23,21 +23,20 @@ std::optional<double> descending_root(double a, double b, double c) {
 
 }  // namespace
 
-PolylineTerrain::PolylineTerrain(std::vector<TerrainVertex> vertices, const char* function)
+PolylineTerrain::PolylineTerrain(std::vector<TerrainVertex> vertices)
     : vertices_(std::move(vertices)) {
-  if (vertices_.empty()) throw InputError(function, "profile", "at least one point", "none");
+  if (vertices_.empty()) throw InputError("profile", "at least one point", "none");
   for (std::size_t i = 0; i < vertices_.size(); ++i) {
     const std::string at = "[" + std::to_string(i + 1) + "]";
-    require_finite(function, ("x" + at).c_str(), vertices_[i].x);
-    require_finite(function, ("h" + at).c_str(), vertices_[i].h);
+    require_finite(("x" + at).c_str(), vertices_[i].x);
+    require_finite(("h" + at).c_str(), vertices_[i].h);
     if (i > 0 && vertices_[i].x < vertices_[i - 1].x)
       throw InputError(
-          function, "x" + at,
+          "x" + at,
           ">= the previous x = " + format_number(vertices_[i - 1].x) + " (points in increasing x)",
           format_number(vertices_[i].x));
     if (i > 1 && vertices_[i].x == vertices_[i - 2].x)
-      throw InputError(function, "x" + at, "shared by at most two points",
-                       format_number(vertices_[i].x));
+      throw InputError("x" + at, "shared by at most two points", format_number(vertices_[i].x));
   }
 }
 
@@ -100,19 +99,18 @@ bool PolylineTerrain::flat(double* height_out) const {
   return true;
 }
 
-PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps, const char* function) {
-  if (steps.empty()) throw InputError(function, "steps", "a non-empty list of {x=, h=}", "{}");
+PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps) {
+  if (steps.empty()) throw InputError("steps", "a non-empty list of {x=, h=}", "{}");
   std::vector<TerrainVertex> vertices{{steps[0].x, steps[0].h}};
   for (std::size_t i = 1; i < steps.size(); ++i) {
     const std::string at = "[" + std::to_string(i + 1) + "].x";
     if (!(steps[i].x > steps[i - 1].x))
-      throw InputError(function, "steps" + at,
-                       "> the previous x = " + format_number(steps[i - 1].x),
+      throw InputError("steps" + at, "> the previous x = " + format_number(steps[i - 1].x),
                        format_number(steps[i].x));
     vertices.push_back({steps[i].x, steps[i - 1].h});
     vertices.push_back({steps[i].x, steps[i].h});
   }
-  return PolylineTerrain(std::move(vertices), function);
+  return PolylineTerrain(std::move(vertices));
 }
 
 }  // namespace hoplab

@@ -7,12 +7,11 @@ namespace hoplab {
 
 PolylineTerrain random_step_terrain(std::uint64_t seed, double length, double width,
                                     double max_height) {
-  const char* fn = "hop.terrain.random_steps";
-  require_positive(fn, "length", length);
-  require_positive(fn, "width", width);
-  require_nonnegative(fn, "max_height", max_height);
+  require_positive("length", length);
+  require_positive("width", width);
+  require_nonnegative("max_height", max_height);
   if (length / width > 1e6)
-    throw InputError(fn, "width", "at least length / 1e6 = " + format_number(length / 1e6),
+    throw InputError("width", "at least length / 1e6 = " + format_number(length / 1e6),
                      format_number(width));
   std::mt19937_64 generator(seed);
   std::vector<TerrainStep> steps{{0.0, 0.0}};
@@ -21,7 +20,7 @@ PolylineTerrain random_step_terrain(std::uint64_t seed, double length, double wi
     double unit = static_cast<double>(generator() >> 11) * 0x1.0p-53 * 2 - 1;
     steps.push_back({x, unit * max_height});
   }
-  return step_terrain(steps, fn);
+  return step_terrain(steps);
 }
 
 }  // namespace hoplab

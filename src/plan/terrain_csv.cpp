@@ -24,13 +24,12 @@ std::vector<std::string> split_fields(const std::string& line) {
 }  // namespace
 
 PolylineTerrain read_terrain_csv(const std::string& path) {
-  const char* fn = "hop.terrain.from_csv";
   std::ifstream in(path);
   if (!in)
-    throw InputError(fn, "path", "a readable CSV file", path + " (" + std::strerror(errno) + ")");
+    throw InputError("path", "a readable CSV file", path + " (" + std::strerror(errno) + ")");
   std::string line;
   if (!std::getline(in, line))
-    throw InputError(fn, "path", "a CSV file with a header x,h", path + " (empty)");
+    throw InputError("path", "a CSV file with a header x,h", path + " (empty)");
   auto header = split_fields(line);
   int x_column = -1, h_column = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -38,7 +37,7 @@ PolylineTerrain read_terrain_csv(const std::string& path) {
     if (header[i] == "h") h_column = static_cast<int>(i);
   }
   if (x_column < 0 || h_column < 0)
-    throw InputError(fn, "path", "a CSV file whose header names columns x and h",
+    throw InputError("path", "a CSV file whose header names columns x and h",
                      path + " (header: " + line + ")");
   std::vector<TerrainVertex> vertices;
   for (int row = 2; std::getline(in, line); ++row) {
@@ -47,16 +46,16 @@ PolylineTerrain read_terrain_csv(const std::string& path) {
     auto number = [&](int column, const char* name) {
       const std::string where = path + ":" + std::to_string(row);
       if (column >= static_cast<int>(fields.size()))
-        throw InputError(fn, name, "present on every row", "nothing at " + where);
+        throw InputError(name, "present on every row", "nothing at " + where);
       char* end = nullptr;
       double value = std::strtod(fields[column].c_str(), &end);
       if (fields[column].empty() || *end != '\0')
-        throw InputError(fn, name, "a number", "\"" + fields[column] + "\" at " + where);
+        throw InputError(name, "a number", "\"" + fields[column] + "\" at " + where);
       return value;
     };
     vertices.push_back({number(x_column, "x"), number(h_column, "h")});
   }
-  return PolylineTerrain(std::move(vertices), fn);
+  return PolylineTerrain(std::move(vertices));
 }
 
 }  // namespace hoplab

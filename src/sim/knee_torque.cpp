@@ -36,9 +36,7 @@ KneeTorqueCurve knee_torque_curve(const Trace& trace, int hop) {
     }
   KneeTorqueCurve c;
   c.rows = static_cast<int>(d.size());
-  if (c.rows < 3)
-    throw InputError("legsim:knee_torque", "hop", "a hop with at least 3 stance rows",
-                     std::to_string(hop));
+  if (c.rows < 3) throw InputError("hop", "a hop with at least 3 stance rows", std::to_string(hop));
   // Loading runs to the extreme deflection on the side where the knee is at mid-stance (the
   // extension past the touchdown angle near lift-off is part of unloading).
   const double side = d[d.size() / 2] < 0 ? -1.0 : 1.0;

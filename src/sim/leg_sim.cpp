@@ -14,7 +14,6 @@
 namespace hoplab {
 namespace {
 
-constexpr const char* kFunction = "legsim:run";
 constexpr double kMaxSpeed = 100;        // m/s of the CoG before a run counts as diverged
 constexpr double kMaxJointRate = 1000;   // rad/s
 constexpr double kHeightfieldLead = 10;  // m of heightfield behind the start
@@ -22,11 +21,11 @@ constexpr double kHeightfieldLead = 10;  // m of heightfield behind the start
 enum class Phase { rising, descending, stance };
 
 StepCommand checked_command(const StepCommand& c) {
-  require_finite(kFunction, "alpha", c.alpha);
+  require_finite("alpha", c.alpha);
   if (!(std::abs(c.alpha) < M_PI / 2))
-    throw InputError(kFunction, "alpha", "in (-pi/2, pi/2)", format_number(c.alpha));
-  if (c.k) require_positive(kFunction, "k", *c.k);
-  require_finite(kFunction, "dE", c.dE);
+    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(c.alpha));
+  if (c.k) require_positive("k", *c.k);
+  require_finite("dE", c.dE);
   return c;
 }
 
@@ -113,10 +112,10 @@ LegSimResult LegSim::run(const Apex& start, const AlphaLaw& alpha, int steps,
 
 LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps,
                          const Terrain& terrain) {
-  if (steps < 1) throw InputError(kFunction, "steps", ">= 1", std::to_string(steps));
-  require_finite(kFunction, "x", start.x);
-  require_finite(kFunction, "y", start.y);
-  require_nonnegative(kFunction, "vx", start.vx);
+  if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
+  require_finite("x", start.x);
+  require_finite("y", start.y);
+  require_nonnegative("vx", start.vx);
   const LegSimParams& p = params_;
   const LegParams& leg = p.leg;
   const double dt = p.dt, m = leg.total_mass(), g = p.g;
@@ -134,8 +133,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
   HopRecord hop;
   hop.command = checked_command(command(1, start));
   StepCommand next_command = hop.command;
-  const Posture posture =
-      posture_at_cog(leg, hop.command.alpha, p.l0, Vec2(start.x, start.y), kFunction);
+  const Posture posture = posture_at_cog(leg, hop.command.alpha, p.l0, Vec2(start.x, start.y));
   Vec4 qd0;
   qd0 << start.vx, 0, 0, 0;
   world.set_state(posture.q, qd0);
@@ -235,8 +233,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
                                v.x()};
           next_command = checked_command(command(hop_number + 1, predicted));
         }
-        const Posture target =
-            posture_at_cog(leg, next_command.alpha, p.l0, Vec2::Zero(), kFunction);
+        const Posture target = posture_at_cog(leg, next_command.alpha, p.l0, Vec2::Zero());
         flight.set_target(target.q.tail<2>());
         knee_reference = target.q[3];
       } else if (t - hop.step.touchdown.t > stance_horizon) {

@@ -6,23 +6,20 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 
 namespace hoplab {
-namespace {
-constexpr const char* kFunction = "hop.legsim";
-}  // namespace
+namespace {}  // namespace
 
 void validate(const LegSimParams& p) {
   // The leg, k, l0 within reach, g and the spring law: those of its SLIPic model.
-  validate(equivalent_slipic(p), kFunction);
-  require_finite(kFunction, "dt", p.dt);
-  if (!(p.dt > 0 && p.dt <= 1e-2))
-    throw InputError(kFunction, "dt", "in (0, 0.01]", format_number(p.dt));
-  require_nonnegative(kFunction, "mu", p.mu);
-  require_positive(kFunction, "foot_radius", p.foot_radius);
+  validate(equivalent_slipic(p));
+  require_finite("dt", p.dt);
+  if (!(p.dt > 0 && p.dt <= 1e-2)) throw InputError("dt", "in (0, 0.01]", format_number(p.dt));
+  require_nonnegative("mu", p.mu);
+  require_positive("foot_radius", p.foot_radius);
   if (!(p.foot_radius <= 0.05))
-    throw InputError(kFunction, "foot_radius", "<= 0.05", format_number(p.foot_radius));
-  require_positive(kFunction, "flight_bandwidth", p.flight_bandwidth);
-  require_nonnegative(kFunction, "trace_dt", p.trace_dt);
-  require_positive(kFunction, "flight_horizon", p.flight_horizon);
+    throw InputError("foot_radius", "<= 0.05", format_number(p.foot_radius));
+  require_positive("flight_bandwidth", p.flight_bandwidth);
+  require_nonnegative("trace_dt", p.trace_dt);
+  require_positive("flight_horizon", p.flight_horizon);
 }
 
 double knee_stiffness(const LegSimParams& p) {

@@ -8,11 +8,7 @@
 #include "hoplab/leg/operational_space.hpp"
 
 namespace hoplab {
-namespace {
-
-constexpr const char* kFunction = "legsim:stance";
-
-}  // namespace
+namespace {}  // namespace
 
 StanceController::StanceController(const LegSimParams& params) : params_(params) {}
 
@@ -28,7 +24,7 @@ Precompression StanceController::touchdown(const LegState& s, const Vec2& foot, 
   pc.loss = 0.5 * m * (pc.v_minus.squaredNorm() - pc.v_plus.squaredNorm());  // eq. 17
   const double energy = pc.loss + extra_energy;
   if (!(energy >= 0))
-    throw InputError(kFunction, "dE", ">= -(impact loss) = " + format_number(-pc.loss),
+    throw InputError("dE", ">= -(impact loss) = " + format_number(-pc.loss),
                      format_number(extra_energy));
   const LegSpring at_touchdown = make_stance_spring(params_, params_.l0, k);
   pc.rest = at_touchdown.rest_length_storing(params_.l0, energy);  // eq. 16 (eq. 13 rectified)
@@ -48,8 +44,8 @@ double StanceController::spring_energy(const Vec4& q) const {
 Vec2 StanceController::torque(const LegState& s) const {
   const Vec2 r = cog_position(params_.leg, s.q) - foot_;
   const double l = r.norm();
-  const Vec2 F_leg = spring_.force(l) * r / l;                                      // eq. 1
-  return slip_control_torque(params_.leg, s.q, s.qd, F_leg, params_.g, kFunction);  // eq. 12
+  const Vec2 F_leg = spring_.force(l) * r / l;                           // eq. 1
+  return slip_control_torque(params_.leg, s.q, s.qd, F_leg, params_.g);  // eq. 12
 }
 
 }  // namespace hoplab

@@ -112,14 +112,14 @@ std::vector<std::string> hybrid_trajectory_columns() {
           "foot_y", "l", "F_leg", "E_kin", "E_pot", "E_spring", "E_total"};
 }
 
-void check_step_input(const char* function, const Apex& start, const StepCommand& command) {
-  require_finite(function, "x", start.x);
-  require_finite(function, "y", start.y);
-  require_nonnegative(function, "vx", start.vx);
-  require_finite(function, "alpha", command.alpha);
+void check_step_input(const Apex& start, const StepCommand& command) {
+  require_finite("x", start.x);
+  require_finite("y", start.y);
+  require_nonnegative("vx", start.vx);
+  require_finite("alpha", command.alpha);
   if (!(std::abs(command.alpha) < M_PI / 2))
-    throw InputError(function, "alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
-  if (command.k) require_positive(function, "k", *command.k);
+    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
+  if (command.k) require_positive("k", *command.k);
 }
 
 StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,

@@ -28,10 +28,9 @@ std::vector<std::string> SlipModel::trajectory_columns() const {
 
 StepResult SlipModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                            StepRecorder* recorder) {
-  constexpr const char* fn = "slip:step";
-  check_step_input(fn, start, command);
+  check_step_input(start, command);
   if (command.dE != 0)
-    throw InputError(fn, "dE", "0 (plain SLIP has no pre-compression)", format_number(command.dE));
+    throw InputError("dE", "0 (plain SLIP has no pre-compression)", format_number(command.dE));
   const LegSpring spring = make_spring(params_, command.k.value_or(stiffness_));
   // The reset is the identity: the stance starts with the touchdown velocity at rest length.
   auto identity = [&](const EventState& touchdown) {

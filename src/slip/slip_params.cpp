@@ -4,10 +4,10 @@
 
 namespace hoplab {
 namespace {
-void check_tolerance(const char* fn, const char* name, const std::optional<double>& value) {
+void check_tolerance(const char* name, const std::optional<double>& value) {
   if (!value) return;
-  require_positive(fn, name, *value);
-  if (*value >= 1e-2) throw InputError(fn, name, "< 0.01", format_number(*value));
+  require_positive(name, *value);
+  if (*value >= 1e-2) throw InputError(name, "< 0.01", format_number(*value));
 }
 }  // namespace
 
@@ -18,20 +18,20 @@ double default_atol(StanceIntegratorKind integrator) {
   return integrator == StanceIntegratorKind::odeint ? 1e-11 : 1e-13;
 }
 
-void validate(const SlipParams& p, const char* fn) {
-  require_positive(fn, "m", p.m);
-  require_positive(fn, "k", p.k);
-  require_positive(fn, "l0", p.l0);
-  require_positive(fn, "g", p.g);
+void validate(const SlipParams& p) {
+  require_positive("m", p.m);
+  require_positive("k", p.k);
+  require_positive("l0", p.l0);
+  require_positive("g", p.g);
   if (p.spring == SpringKind::rectified) {
-    require_positive(fn, "s_seg", p.s_seg);
+    require_positive("s_seg", p.s_seg);
     if (!(p.l0 < 2 * p.s_seg))
-      throw InputError(fn, "s_seg", "> l0 / 2 = " + format_number(p.l0 / 2) + " (a bent knee)",
+      throw InputError("s_seg", "> l0 / 2 = " + format_number(p.l0 / 2) + " (a bent knee)",
                        format_number(p.s_seg));
-    if (p.c_rot) require_positive(fn, "c_rot", *p.c_rot);
+    if (p.c_rot) require_positive("c_rot", *p.c_rot);
   }
-  check_tolerance(fn, "rtol", p.rtol);
-  check_tolerance(fn, "atol", p.atol);
+  check_tolerance("rtol", p.rtol);
+  check_tolerance("atol", p.atol);
 }
 
 LegSpring make_spring(const SlipParams& p, double k) {

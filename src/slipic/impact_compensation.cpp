@@ -10,16 +10,15 @@
 namespace hoplab {
 
 ImpactCompensation impact_compensation(const SlipicParams& params, double alpha, double k,
-                                       const Vec2& v_minus, double dE, const char* function) {
-  require_finite(function, "alpha", alpha);
+                                       const Vec2& v_minus, double dE) {
+  require_finite("alpha", alpha);
   if (!(std::abs(alpha) < M_PI / 2))
-    throw InputError(function, "alpha", "in (-pi/2, pi/2)", format_number(alpha));
-  require_positive(function, "k", k);
-  require_finite(function, "dE", dE);
-  const ImpactLoss impact =
-      impact_loss(params.leg, alpha, params.l0, v_minus.x(), v_minus.y(), function);
+    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(alpha));
+  require_positive("k", k);
+  require_finite("dE", dE);
+  const ImpactLoss impact = impact_loss(params.leg, alpha, params.l0, v_minus.x(), v_minus.y());
   if (!(dE >= -impact.dE))
-    throw InputError(function, "dE",
+    throw InputError("dE",
                      ">= -loss (-" + format_number(impact.dE) +
                          " J: the impact loss that the pre-compression returns)",
                      format_number(dE));
@@ -31,13 +30,13 @@ ImpactCompensation impact_compensation(const SlipicParams& params, double alpha,
   const double reach = leg_length_range(params.leg).l_max;
   if (dE > 0 && !(l0_plus <= reach)) {
     const double most = at_touchdown.with_rest_length(reach).energy(params.l0) - impact.dE;
-    throw InputError(function, "dE",
+    throw InputError("dE",
                      "<= " + format_number(std::max(most, 0.0)) +
                          " J (l0+ = l0 + dl within the leg's reach " + format_number(reach) + " m)",
                      format_number(dE) + " (l0+ = " + format_number(l0_plus) + " m)");
   }
   if (params.spring == SpringKind::rectified && !(l0_plus < 2 * params.s_seg))
-    throw InputError(function, "l0+",
+    throw InputError("l0+",
                      "< 2 s_seg = " + format_number(2 * params.s_seg) + " (a bent knee at rest)",
                      "none: loss + dE = " + format_number(stored) +
                          " J needs more than the knee flexion at l0-, " +

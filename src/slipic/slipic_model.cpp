@@ -29,14 +29,13 @@ std::vector<std::string> SlipicModel::trajectory_columns() const {
 
 StepResult SlipicModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                              StepRecorder* recorder) {
-  constexpr const char* fn = "slipic:step";
-  check_step_input(fn, start, command);
-  require_finite(fn, "dE", command.dE);
+  check_step_input(start, command);
+  require_finite("dE", command.dE);
   const double k = command.k.value_or(stiffness_);
   // Eq. 15-17: impact map of the CoG velocity, pre-compression by loss + dE.
   auto compensate = [&](const EventState& touchdown) {
     ImpactCompensation c = impact_compensation(params_, command.alpha, k,
-                                               Vec2(touchdown.vx, touchdown.vy), command.dE, fn);
+                                               Vec2(touchdown.vx, touchdown.vy), command.dE);
     StanceStart s;
     s.vx = c.v_plus.x();
     s.vy = c.v_plus.y();

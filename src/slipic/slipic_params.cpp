@@ -5,12 +5,12 @@
 
 namespace hoplab {
 
-void validate(const SlipicParams& p, const char* fn) {
+void validate(const SlipicParams& p) {
   validate(p.leg);
-  validate(equivalent_slip(p), fn);
+  validate(equivalent_slip(p));
   const LegLengthRange reach = leg_length_range(p.leg);
   if (!(p.l0 > reach.l_min && p.l0 < reach.l_max))
-    throw InputError(fn, "l0",
+    throw InputError("l0",
                      "within (" + format_number(reach.l_min) + ", " + format_number(reach.l_max) +
                          ") (the leg's CoG-to-foot reach, knee bent)",
                      format_number(p.l0));

@@ -21,8 +21,6 @@ extern char** environ;
 namespace hoplab {
 namespace {
 
-constexpr const char* kFunction = "hop.plot";
-
 bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() &&
          text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -38,7 +36,7 @@ class TemporaryFile {
     name.push_back('\0');
     int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
     if (fd < 0)
-      throw std::runtime_error(std::string(kFunction) + ": cannot create " + pattern + ": " +
+      throw std::runtime_error(std::string("cannot create ") + pattern + ": " +
                                std::strerror(errno));
     close(fd);
     path_ = name.data();
@@ -89,17 +87,15 @@ int run_gnuplot(const std::string& script, const std::string& log) {
   int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error == ENOENT)
-    throw std::runtime_error(std::string(kFunction) +
-                             ": gnuplot not found on PATH (install the Debian package "
-                             "gnuplot-nox, e.g. with scripts/setup)");
+    throw std::runtime_error(
+        "gnuplot not found on PATH (install the Debian package gnuplot-nox, e.g. with "
+        "scripts/setup)");
   if (error != 0)
-    throw std::runtime_error(std::string(kFunction) +
-                             ": cannot run gnuplot: " + std::strerror(error));
+    throw std::runtime_error(std::string("cannot run gnuplot: ") + std::strerror(error));
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
     if (errno != EINTR)
-      throw std::runtime_error(std::string(kFunction) +
-                               ": waiting for gnuplot: " + std::strerror(errno));
+      throw std::runtime_error(std::string("waiting for gnuplot: ") + std::strerror(errno));
   return status;
 }
 
@@ -107,7 +103,7 @@ int run_gnuplot(const std::string& script, const std::string& log) {
 
 void render_plot(const PlotSpec& spec, const std::string& path) {
   if (!ends_with(path, ".png") && !ends_with(path, ".svg"))
-    throw InputError(kFunction, "out", "a file name ending in .png or .svg", "\"" + path + "\"");
+    throw InputError("out", "a file name ending in .png or .svg", "\"" + path + "\"");
   std::filesystem::path target(path);
   std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
   // The image is drawn into a temporary next to the target, so the rename is atomic; it keeps
@@ -120,21 +116,19 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
   {
     std::ofstream out(script.path());
     out << script_text;
-    if (!out.flush())
-      throw std::runtime_error(std::string(kFunction) + ": cannot write " + script.path());
+    if (!out.flush()) throw std::runtime_error(std::string("cannot write ") + script.path());
   }
   int status = run_gnuplot(script.path(), log.path());
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(std::string(kFunction) + ": gnuplot failed on " + path + ": " +
+    throw std::runtime_error(std::string("gnuplot failed on ") + path + ": " +
                              gnuplot_message(read_text(log.path())));
   struct stat info {};
   if (stat(image.path().c_str(), &info) != 0 || info.st_size == 0)
-    throw std::runtime_error(std::string(kFunction) + ": gnuplot wrote no image for " + path +
-                             ": " + gnuplot_message(read_text(log.path())));
+    throw std::runtime_error(std::string("gnuplot wrote no image for ") + path + ": " +
+                             gnuplot_message(read_text(log.path())));
   chmod(image.path().c_str(), 0644);  // mkstemp made it private
   if (std::rename(image.path().c_str(), path.c_str()) != 0)
-    throw std::runtime_error(std::string(kFunction) + ": cannot write " + path + ": " +
-                             std::strerror(errno));
+    throw std::runtime_error(std::string("cannot write ") + path + ": " + std::strerror(errno));
   image.release();
 }
 

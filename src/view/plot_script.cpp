@@ -12,8 +12,6 @@
 namespace hoplab {
 namespace {
 
-constexpr const char* kFunction = "hop.plot";
-
 // A gnuplot double-quoted string: backslash escapes, a line break as \n.
 std::string quoted(const std::string& text) {
   std::string out = "\"";
@@ -61,7 +59,7 @@ Column find_column(const Trace& trace, const std::string& name, const char* para
                    bool degrees) {
   auto index = trace.find(name);
   if (!index)
-    throw InputError(kFunction, parameter, "a column of the trace (" + join(trace.names()) + ")",
+    throw InputError(parameter, "a column of the trace (" + join(trace.names()) + ")",
                      "\"" + name + "\"");
   Column column{&trace.column(*index), name, trace.units()[*index], 1.0};
   if (degrees && column.unit == "rad") {
@@ -83,15 +81,13 @@ class ScriptBuilder {
   explicit ScriptBuilder(const PlotSpec& spec) : spec_(spec) {}
 
   std::string build(const std::string& output) {
-    if (spec_.series.empty())
-      throw InputError(kFunction, "y", "at least one series to plot", "none");
+    if (spec_.series.empty()) throw InputError("y", "at least one series to plot", "none");
     for (std::size_t i = 0; i < spec_.series.size(); ++i) add_series(spec_.series[i], i);
     std::vector<const Curve*> drawn;
     for (const Curve& curve : curves_)
       if (curve.has_points) drawn.push_back(&curve);
     if (drawn.empty())
-      throw InputError(kFunction, "y", "columns with finite values to plot",
-                       "no finite point (after where=)");
+      throw InputError("y", "columns with finite values to plot", "no finite point (after where=)");
 
     std::ostringstream s;
     const bool svg = output.size() >= 4 && output.compare(output.size() - 4, 4, ".svg") == 0;
@@ -128,14 +124,14 @@ class ScriptBuilder {
 
  private:
   void add_series(const PlotSeries& series, std::size_t index) {
-    if (!series.trace) throw InputError(kFunction, "trace", "a trace", "none");
+    if (!series.trace) throw InputError("trace", "a trace", "none");
     const Trace& trace = *series.trace;
     const bool degrees = spec_.degrees;
     Column x = find_column(trace, series.x, "x", degrees);
     if (x_label_.empty()) x_label_ = x.label();
-    if (series.y.empty()) throw InputError(kFunction, "y", "one or more column names", "none");
+    if (series.y.empty()) throw InputError("y", "one or more column names", "none");
     if (series.kind == PlotKind::band && series.y.size() != 2)
-      throw InputError(kFunction, "y", "two columns {lower, upper} for a band",
+      throw InputError("y", "two columns {lower, upper} for a band",
                        std::to_string(series.y.size()) + " columns");
     std::vector<Column> ys;
     for (const auto& name : series.y) ys.push_back(find_column(trace, name, "y", degrees));
@@ -255,7 +251,7 @@ class ScriptBuilder {
     if (key == "below" || (colored_ && key == "top right")) return "set key below";
     for (const char* corner : {"top right", "top left", "bottom right", "bottom left"})
       if (key == corner) return "set key inside " + key + " box opaque";
-    throw InputError(kFunction, "key",
+    throw InputError("key",
                      "one of top right, top left, bottom right, bottom left, outside, below, off",
                      "\"" + key + "\"");
   }
@@ -286,12 +282,12 @@ class ScriptBuilder {
 
 }  // namespace
 
-PlotKind plot_kind_from_name(const std::string& function, const std::string& name) {
+PlotKind plot_kind_from_name(const std::string& name) {
   if (name == "lines") return PlotKind::lines;
   if (name == "points") return PlotKind::points;
   if (name == "linespoints") return PlotKind::linespoints;
   if (name == "band") return PlotKind::band;
-  throw InputError(function, "kind", "one of lines, points, linespoints, band", "\"" + name + "\"");
+  throw InputError("kind", "one of lines, points, linespoints, band", "\"" + name + "\"");
 }
 
 std::string gnuplot_script(const PlotSpec& spec, const std::string& output) {

@@ -174,23 +174,23 @@ TEST(Sweep, BadInputNamesTheParameter) {
   SweepSpec spec = small_spec(model);
   SweepSpec bad = spec;
   bad.alpha.clear();
-  EXPECT_EQ(message_of(bad), "hop.sweep: alpha must be a non-empty list, got an empty one");
+  EXPECT_EQ(message_of(bad), "alpha must be a non-empty list, got an empty one");
   bad = spec;
   bad.alpha[1] = M_PI / 2;
-  EXPECT_NE(message_of(bad).find("hop.sweep: alpha[2] must be in (-pi/2, pi/2) rad"),
+  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"),
             std::string::npos);
   bad = spec;
   bad.k[0] = -5;
-  EXPECT_EQ(message_of(bad), "hop.sweep: k[1] must be a finite number > 0 (N/m), got -5");
+  EXPECT_EQ(message_of(bad), "k[1] must be a finite number > 0 (N/m), got -5");
   bad = spec;
   bad.E[0] = NAN;
-  EXPECT_NE(message_of(bad).find("hop.sweep: E[1] must be"), std::string::npos);
+  EXPECT_NE(message_of(bad).find("E[1] must be"), std::string::npos);
   bad = spec;
   bad.y_max = bad.y_min;
-  EXPECT_NE(message_of(bad).find("hop.sweep: y must be an ascending range"), std::string::npos);
+  EXPECT_NE(message_of(bad).find("y must be an ascending range"), std::string::npos);
   bad = spec;
   bad.threads = -1;
-  EXPECT_EQ(message_of(bad), "hop.sweep: threads must be >= 0, got -1");
+  EXPECT_EQ(message_of(bad), "threads must be >= 0, got -1");
 }
 
 }  // namespace

@@ -20,13 +20,20 @@ TEST(FormatNumber, ShortestRoundTrip) {
     EXPECT_EQ(std::strtod(format_number(v).c_str(), nullptr), v);
 }
 
-TEST(InputError, NamesFunctionParameterRuleAndValue) {
-  InputError error("hop.slip", "k", "> 0", "-5");
-  EXPECT_STREQ(error.what(), "hop.slip: k must be > 0, got -5");
-  EXPECT_THROW(require_positive("hop.slip", "k", 0.0), InputError);
-  EXPECT_THROW(require_positive("hop.slip", "k", std::nan("")), InputError);
-  EXPECT_THROW(require_finite("f", "p", INFINITY), InputError);
-  EXPECT_EQ(require_nonnegative("f", "p", 0.0), 0.0);
+TEST(InputError, NamesParameterRuleAndValue) {
+  InputError error("k", "> 0", "-5");
+  EXPECT_STREQ(error.what(), "k must be > 0, got -5");
+  EXPECT_THROW(require_positive("k", 0.0), InputError);
+  EXPECT_THROW(require_positive("k", std::nan("")), InputError);
+  EXPECT_THROW(require_finite("p", INFINITY), InputError);
+  EXPECT_EQ(require_nonnegative("p", 0.0), 0.0);
+}
+
+TEST(InputError, CutsALongValue) {
+  const std::string long_value(1000, 'x');
+  const std::string message = InputError("name", "short", long_value).what();
+  EXPECT_LT(message.size(), 100u);
+  EXPECT_NE(message.find("xxx..."), std::string::npos);
 }
 
 }  // namespace

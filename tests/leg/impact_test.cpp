@@ -128,7 +128,7 @@ TEST(LegImpact, BadInputIsAClearError) {
     cog_impact_map(p, kAlpha, 0.45);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("leg:impact_map: l must be"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("l must be"), std::string::npos);
   }
 }
 

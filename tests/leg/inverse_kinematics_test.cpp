@@ -59,7 +59,7 @@ TEST(LegInverseKinematics, UnreachableLengthIsAClearError) {
       posture_at_cog(p, 0.3, l, Vec2::Zero());
       FAIL() << "l = " << l << " accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("leg:posture: l must be within ["), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("l must be within ["), std::string::npos)
           << e.what();
     }
   }

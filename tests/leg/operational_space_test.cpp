@@ -76,7 +76,7 @@ TEST(LegOperationalSpace, SingularPostureIsAClearError) {
     slip_control_torque(p, Vec4(0, 0.4, 0.1, 0.0), Vec4::Zero(), Vec2(0, 50), kG);
     FAIL() << "stretched knee accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("leg:osc_torque: q must be"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("q must be"), std::string::npos)
         << e.what();
   }
 }

@@ -32,25 +32,25 @@ void expect_rejected(const std::function<void(LegParams&)>& change, const std::s
 }
 
 TEST(LegParams, BadFieldsNameTheParameter) {
-  expect_rejected([](LegParams& p) { p.body_mass = -1; }, "hop.leg: body_mass must be > 0");
-  expect_rejected([](LegParams& p) { p.thigh.mass = 0; }, "hop.leg: thigh.mass must be > 0");
-  expect_rejected([](LegParams& p) { p.shank.mass = NAN; }, "hop.leg: shank.mass must be > 0");
+  expect_rejected([](LegParams& p) { p.body_mass = -1; }, "body_mass must be > 0");
+  expect_rejected([](LegParams& p) { p.thigh.mass = 0; }, "thigh.mass must be > 0");
+  expect_rejected([](LegParams& p) { p.shank.mass = NAN; }, "shank.mass must be > 0");
   expect_rejected([](LegParams& p) { p.thigh.length = INFINITY; },
-                  "hop.leg: thigh.length must be > 0");
-  expect_rejected([](LegParams& p) { p.shank.length = 0; }, "hop.leg: shank.length must be > 0");
+                  "thigh.length must be > 0");
+  expect_rejected([](LegParams& p) { p.shank.length = 0; }, "shank.length must be > 0");
   expect_rejected([](LegParams& p) { p.thigh.com = 0.25; },
-                  "hop.leg: thigh.com must be within [0, thigh.length = 0.2], got 0.25");
-  expect_rejected([](LegParams& p) { p.shank.com = -0.01; }, "hop.leg: shank.com must be within");
-  expect_rejected([](LegParams& p) { p.shank.com = NAN; }, "hop.leg: shank.com must be finite");
+                  "thigh.com must be within [0, thigh.length = 0.2], got 0.25");
+  expect_rejected([](LegParams& p) { p.shank.com = -0.01; }, "shank.com must be within");
+  expect_rejected([](LegParams& p) { p.shank.com = NAN; }, "shank.com must be finite");
   expect_rejected([](LegParams& p) { p.thigh.inertia = -1e-3; },
-                  "hop.leg: thigh.inertia must be >= 0");
+                  "thigh.inertia must be >= 0");
   expect_rejected(
       [](LegParams& p) {
         p.shank.com = 0;
         p.shank.inertia = 0;
       },
-      "hop.leg: shank.inertia must be > 0 when shank.com is 0");
-  expect_rejected([](LegParams& p) { p.knee = static_cast<Knee>(7); }, "hop.leg: knee must be");
+      "shank.inertia must be > 0 when shank.com is 0");
+  expect_rejected([](LegParams& p) { p.knee = static_cast<Knee>(7); }, "knee must be");
 }
 
 TEST(LegParams, KneeNames) {

@@ -10,7 +10,7 @@ namespace {
 using BindingTest = LuaTest;
 
 int read_options(lua_State* L) {
-  Options options(L, 1, "hop.example");
+  Options options(L, 1);
   double k = options.number("k", 4000);
   std::string spring = options.choice("spring", "linear", {"linear", "rectified"});
   options.finish();
@@ -21,7 +21,13 @@ int read_options(lua_State* L) {
 
 class OptionsTest : public LuaTest {
  protected:
-  void SetUp() override { lua_register(L(), "example", protected_function<read_options>); }
+  // Registered as hop.example: errors carry the name the function was registered under.
+  void SetUp() override {
+    lua_pushglobaltable(L());
+    set_function(L(), -1, "example", protected_function<read_options>,
+                 {"hop.example{k=4000, spring=\"linear\"}", "an example"});
+    lua_pop(L(), 1);
+  }
 };
 
 TEST_F(OptionsTest, DefaultsAndValues) {

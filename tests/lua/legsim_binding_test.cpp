@@ -45,7 +45,7 @@ TEST_F(LegSimBindingTest, FailuresAreResultsAndBadInputIsAnError) {
   EXPECT_NE(error_of("hop.legsim{dt = 0.05}").find("hop.legsim: dt must be"), std::string::npos);
   EXPECT_NE(error_of("hop.legsim{l0 = 0.5}").find("hop.legsim: l0 must be"), std::string::npos);
   EXPECT_EQ(error_of("hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.3, steps = 0}"),
-            "test:1: sim:run: steps must be a whole number in [1, 1e5], got 0");
+            "test:1: legsim:run: steps must be a whole number in [1, 1e5], got 0");
   EXPECT_EQ(error_of("hop.knee_torque{hop = 1}"),
             "test:1: hop.knee_torque: trace must be given, got nil");
 }

@@ -130,7 +130,7 @@ TEST_F(SlipBindingTest, BadInputNamesTheParameter) {
                       "in m), got nil at x = "),
             std::string::npos);
   EXPECT_EQ(error_of("local s = hop.slip{} s.step(hop.leg{}, {})"),
-            "test:1: model:step: self must be a hopping model, got hop.Leg");
+            "test:1: slip:step: self must be a hopping model, got hop.Leg");
 }
 
 TEST_F(SlipBindingTest, LuaTerrainFunctionIsUsed) {

@@ -9,7 +9,7 @@ namespace {
 
 TEST(CommandSequence, HeightHoldsEnergyChangeAppliesOnce) {
   // Fig. 4: apex 0.5 m at 2.5 m/s, then +11.5 J at the fourth stance.
-  CommandSequence commands({{1, 0.5, 2.5, {}}, {4, {}, {}, 11.5}}, "test");
+  CommandSequence commands({{1, 0.5, 2.5, {}}, {4, {}, {}, 11.5}});
   const double m = 5.4, g = 9.81;
   const double E = m * g * 0.5 + 0.5 * m * 2.5 * 2.5;
   for (int hop = 1; hop <= 6; ++hop) {
@@ -18,23 +18,22 @@ TEST(CommandSequence, HeightHoldsEnergyChangeAppliesOnce) {
     EXPECT_NEAR(t.dE, hop == 4 ? 11.5 : 0.0, 1e-12) << hop;
   }
   // A target speed asks for the energy that reaches it.
-  CommandSequence faster({{1, 0.5, {}, {}}, {2, {}, 3.0, {}}}, "test");
+  CommandSequence faster({{1, 0.5, {}, {}}, {2, {}, 3.0, {}}});
   EXPECT_NEAR(faster.target(2, E, m, g).dE, 0.5 * m * (9.0 - 6.25), 1e-12);
 }
 
 TEST(CommandSequence, BadInput) {
-  EXPECT_THROW(CommandSequence({}, "t"), InputError);
-  EXPECT_THROW(CommandSequence({{1, {}, 2.5, {}}}, "t"), InputError);  // no y first
-  EXPECT_THROW(CommandSequence({{2, 0.5, {}, {}}}, "t"), InputError);  // must start at hop 1
-  EXPECT_THROW(CommandSequence({{1, 0.5, {}, {}}, {3, 0.4, {}, {}}, {3, 0.4, {}, {}}}, "t"),
-               InputError);
-  EXPECT_THROW(CommandSequence({{1, 0.5, 2.5, 1.0}}, "t"), InputError);  // vx and dE
-  EXPECT_THROW(CommandSequence({{1, -0.5, {}, {}}}, "t"), InputError);
+  EXPECT_THROW(CommandSequence({}), InputError);
+  EXPECT_THROW(CommandSequence({{1, {}, 2.5, {}}}), InputError);  // no y first
+  EXPECT_THROW(CommandSequence({{2, 0.5, {}, {}}}), InputError);  // must start at hop 1
+  EXPECT_THROW(CommandSequence({{1, 0.5, {}, {}}, {3, 0.4, {}, {}}, {3, 0.4, {}, {}}}), InputError);
+  EXPECT_THROW(CommandSequence({{1, 0.5, 2.5, 1.0}}), InputError);  // vx and dE
+  EXPECT_THROW(CommandSequence({{1, -0.5, {}, {}}}), InputError);
   try {
-    CommandSequence({{1, 0.5, {}, {}}, {1, {}, {}, 2.0}}, "hop.deadbeat");
+    CommandSequence({{1, 0.5, {}, {}}, {1, {}, {}, 2.0}});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "hop.deadbeat: commands[2].hop must be > 1 (ascending), got 1");
+    EXPECT_STREQ(e.what(), "commands[2].hop must be > 1 (ascending), got 1");
   }
 }
 

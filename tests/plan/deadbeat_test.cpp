@@ -39,7 +39,7 @@ TEST(Deadbeat, SlipHoldsTheApexOverTheFig4Terrain) {
   DeadbeatPlanner planner(slip, alpha_options());
   PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
-  CommandSequence commands({{1, 0.5, 2.5, {}}}, "test");
+  CommandSequence commands({{1, 0.5, 2.5, {}}});
   std::vector<Plan> plans;
   SlipModel runner;  // a separate model executes the plans
   TrajectoryResult run =
@@ -84,7 +84,7 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
     strict.plan(apex, too_low, ground);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("deadbeat:plan: target.y must be reachable"),
+    EXPECT_NE(std::string(e.what()).find("target.y must be reachable"),
               std::string::npos)
         << e.what();
   }

@@ -39,7 +39,7 @@ TEST(StepTerrain, HeightsAreThoseOfFig4) {
 }
 
 TEST(PolylineTerrain, ClosedFormContactMatchesSampling) {
-  PolylineTerrain slope({{0, 0}, {1, 0.1}, {1, 0.3}, {2, -0.2}, {3, -0.2}}, "test");
+  PolylineTerrain slope({{0, 0}, {1, 0.1}, {1, 0.3}, {2, -0.2}, {3, -0.2}});
   PolylineTerrain steps = fig4();
   for (const Terrain* terrain :
        {static_cast<const Terrain*>(&slope), static_cast<const Terrain*>(&steps)}) {
@@ -75,10 +75,10 @@ TEST(StepTerrain, BadInput) {
     step_terrain({{0, 0}, {1, 0.1}, {0.5, 0.2}});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "hop.terrain.steps: steps[3].x must be > the previous x = 1, got 0.5");
+    EXPECT_STREQ(e.what(), "steps[3].x must be > the previous x = 1, got 0.5");
   }
-  EXPECT_THROW(PolylineTerrain({{0, 0}, {0, 1}, {0, 2}}, "t"), InputError);
-  EXPECT_THROW(PolylineTerrain({{0, NAN}}, "t"), InputError);
+  EXPECT_THROW(PolylineTerrain({{0, 0}, {0, 1}, {0, 2}}), InputError);
+  EXPECT_THROW(PolylineTerrain({{0, NAN}}), InputError);
 }
 
 TEST(RandomSteps, SeededAndBounded) {

@@ -198,7 +198,7 @@ TEST(SlipModel, BadInputNamesTheParameter) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message({0, 0.5, 2}, {2.0, {}, 0}), "slip:step: alpha must be in (-pi/2, pi/2), got 2");
+  EXPECT_EQ(message({0, 0.5, 2}, {2.0, {}, 0}), "alpha must be in (-pi/2, pi/2), got 2");
   EXPECT_NE(message({0, 0.5, 2}, {-M_PI / 2, {}, 0}).find("alpha"), std::string::npos);
   EXPECT_NE(message({0, NAN, 2}, {0.3, {}, 0}).find("y must be finite, got nan"),
             std::string::npos);
@@ -221,10 +221,10 @@ TEST(SlipParams, ValidationNamesTheParameter) {
   };
   SlipParams p;
   p.k = -5;
-  EXPECT_EQ(message(p), "hop.slip: k must be > 0 and finite, got -5");
+  EXPECT_EQ(message(p), "k must be > 0 and finite, got -5");
   p = {};
   p.m = NAN;
-  EXPECT_NE(message(p).find("hop.slip: m must"), std::string::npos);
+  EXPECT_NE(message(p).find("m must"), std::string::npos);
   p = {};
   p.l0 = INFINITY;
   EXPECT_NE(message(p).find("l0"), std::string::npos);

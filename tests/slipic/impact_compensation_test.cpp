@@ -108,7 +108,7 @@ TEST(ImpactCompensation, BadInput) {
   const Vec2 v(2.5, -2.05);
   const double loss = impact_compensation(p, 0.3, p.k, v).loss;
   EXPECT_EQ(input_error_message([&] { impact_compensation(p, 0.3, p.k, v, -1.01 * loss); }),
-            "slipic:impact_compensation: dE must be >= -loss (-" + format_number(loss) +
+            "dE must be >= -loss (-" + format_number(loss) +
                 " J: the impact loss that the pre-compression returns), got " +
                 format_number(-1.01 * loss));
   EXPECT_NE(input_error_message([&] { impact_compensation(p, M_PI / 2, p.k, v); }).find("alpha"),

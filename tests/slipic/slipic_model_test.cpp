@@ -199,8 +199,8 @@ TEST(SlipicModel, BadInputIsAnError) {
   auto step = [&](Apex a, StepCommand c) {
     return input_error_message([&] { model.step(a, c, ground); });
   };
-  EXPECT_TRUE(names(step(start, {18 * deg, {}, -1.01 * loss}), "slipic:step: dE must be >= -loss"));
-  EXPECT_TRUE(names(step(start, {M_PI / 2, {}, 0}), "slipic:step: alpha must be in (-pi/2"));
+  EXPECT_TRUE(names(step(start, {18 * deg, {}, -1.01 * loss}), "dE must be >= -loss"));
+  EXPECT_TRUE(names(step(start, {M_PI / 2, {}, 0}), "alpha must be in (-pi/2"));
   EXPECT_TRUE(names(step(start, {-2.0, {}, 0}), "alpha"));
   EXPECT_TRUE(names(step(start, {NAN, {}, 0}), "alpha"));
   EXPECT_TRUE(names(step({0, NAN, 2.5}, {0.3, {}, 0}), "y"));
@@ -219,7 +219,7 @@ TEST(SlipicModel, BadInputIsAnError) {
   EXPECT_TRUE(names(input_error_message([&] {
                       rectified.step(start, {18 * deg, {}, 0}, ground);
                     }),
-                    "slipic:step: l0+ must be < 2 s_seg"));
+                    "l0+ must be < 2 s_seg"));
 }
 
 TEST(SlipicParams, Validation) {
@@ -228,12 +228,12 @@ TEST(SlipicParams, Validation) {
     change(p);
     return input_error_message([&] { SlipicModel model(p); });
   };
-  EXPECT_TRUE(names(build([](SlipicParams& p) { p.k = -5; }), "hop.slipic: k must be > 0"));
-  EXPECT_TRUE(names(build([](SlipicParams& p) { p.g = NAN; }), "hop.slipic: g"));
-  EXPECT_TRUE(names(build([](SlipicParams& p) { p.l0 = 0.5; }), "hop.slipic: l0 must be within"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.k = -5; }), "k must be > 0"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.g = NAN; }), "g"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.l0 = 0.5; }), "l0 must be within"));
   EXPECT_TRUE(names(build([](SlipicParams& p) { p.leg.thigh.mass = 0; }), "thigh.mass"));
   EXPECT_TRUE(names(build([](SlipicParams& p) { p.spring = SpringKind::rectified, p.s_seg = 0.1; }),
-                    "hop.slipic: s_seg"));
+                    "s_seg"));
   EXPECT_EQ(build([](SlipicParams&) {}), "no InputError");
 }
 

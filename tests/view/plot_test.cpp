@@ -105,15 +105,15 @@ TEST(PlotScript, BandsAndBadColumnsAreChecked) {
   EXPECT_TRUE(contains(script_of(band), "with filledcurves"));
   band.y = {"basin_lower"};
   EXPECT_EQ(input_error(band),
-            "hop.plot: y must be two columns {lower, upper} for a band, got 1 columns");
+            "y must be two columns {lower, upper} for a band, got 1 columns");
   PlotSeries unknown = series_of(trace, "k", {"vy"});
   EXPECT_EQ(input_error(unknown),
-            "hop.plot: y must be a column of the trace (alpha, k, y, stable, basin_lower, "
+            "y must be a column of the trace (alpha, k, y, stable, basin_lower, "
             "basin_upper), got \"vy\"");
   Trace empty({"k", "basin_lower"});
   empty.push({1.0, NAN});
   PlotSeries nothing = series_of(empty, "k", {"basin_lower"});
-  EXPECT_TRUE(contains(input_error(nothing), "hop.plot: y must be columns with finite values"));
+  EXPECT_TRUE(contains(input_error(nothing), "y must be columns with finite values"));
 }
 
 TEST(PlotRender, WritesPngAndSvg) {
@@ -155,7 +155,7 @@ TEST(PlotRender, FailuresLeaveNoFile) {
     message = e.what();
   }
   setenv("PATH", path.c_str(), 1);
-  EXPECT_TRUE(contains(message, "hop.plot: gnuplot not found")) << message;
+  EXPECT_TRUE(contains(message, "gnuplot not found")) << message;
   EXPECT_TRUE(folder.files().empty());
 
   spec.yrange = std::array<double, 2>{1, 1};  // gnuplot refuses an empty y range
@@ -165,14 +165,14 @@ TEST(PlotRender, FailuresLeaveNoFile) {
   } catch (const std::runtime_error& e) {
     message = e.what();
   }
-  EXPECT_TRUE(contains(message, "hop.plot: gnuplot failed")) << message;
+  EXPECT_TRUE(contains(message, "gnuplot failed")) << message;
   EXPECT_TRUE(folder.files().empty());
 
   try {
     render_plot(spec, (folder.path() / "plot.jpg").string());
     ADD_FAILURE() << "no error for .jpg";
   } catch (const InputError& e) {
-    EXPECT_TRUE(contains(e.what(), "hop.plot: out must be a file name ending in .png or .svg"));
+    EXPECT_TRUE(contains(e.what(), "out must be a file name ending in .png or .svg"));
   }
 }
 

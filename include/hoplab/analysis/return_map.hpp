@@ -14,7 +14,7 @@ namespace hoplab {
 
 // Forward apex speed at height y on energy level E; InputError when E < m g y.
 // `function` names the caller in errors (default "<model>:apex_speed").
-double apex_speed(const StepModel& model, double y, double E, const std::string& function = "");
+double apex_speed(const StepModel& model, double y, double E);
 
 struct ApexMapResult {
   bool ok = false;

@@ -55,7 +55,7 @@ struct SweepResult {
 // Called from the calling thread only, about ten times a second and once at the end.
 using SweepProgress = std::function<void(std::size_t cells_done, std::size_t cells_total)>;
 
-// Runs the sweep. InputError("hop.sweep", ...) for an empty list, a value out of range, a bad
+// Runs the sweep. InputError(...) for an empty list, a value out of range, a bad
 // height scan or thread count. An interrupt (Ctrl-C) stops it with complete = false; the cells
 // being computed then are not done. Other errors in a cell are rethrown.
 SweepResult sweep(const SweepSpec& spec, const Terrain& terrain,

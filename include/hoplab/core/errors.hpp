@@ -1,7 +1,9 @@
 #pragma once
-// Errors that cross layers. Bad input is an InputError whose message names the function, the
-// parameter, the rule and the value ("hop.slip: k must be > 0, got -5"); the Lua layer turns
-// every C++ exception into a Lua error. Physical failures (a fall) are results, not errors.
+// Errors that cross layers. Bad input is an InputError whose message names the parameter, the
+// rule and the value ("k must be > 0, got -5"); C++ below lua/ never knows which Lua function
+// the user called: the binding boundary (lua/binding.hpp) prefixes that name, so the user reads
+// "hop.slip: k must be > 0, got -5". Physical failures (a fall) are results, not errors.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -12,10 +14,10 @@ std::string format_number(double value);
 
 class InputError : public std::invalid_argument {
  public:
-  // "function: parameter must be rule, got value"
-  InputError(const std::string& function, const std::string& parameter, const std::string& rule,
-             const std::string& got);
-  // Free-form message; it must still name function, parameter and value.
+  // "parameter must be rule, got value"; a `got` longer than kMaxShownValue characters is cut
+  // ("...") so a huge string never floods the message.
+  InputError(const std::string& parameter, const std::string& rule, const std::string& got);
+  // Free-form message; it must still name the parameter, the rule and the value.
   explicit InputError(const std::string& message);
 };
 
@@ -25,9 +27,11 @@ class Interrupted : public std::runtime_error {
   Interrupted() : std::runtime_error("interrupted") {}
 };
 
-// Checks used by model constructors; each throws InputError naming function and parameter.
-double require_finite(const char* function, const char* parameter, double value);
-double require_positive(const char* function, const char* parameter, double value);
-double require_nonnegative(const char* function, const char* parameter, double value);
+inline constexpr std::size_t kMaxShownValue = 60;  // characters of a value echoed in a message
+
+// Checks used by model constructors; each throws InputError naming the parameter.
+double require_finite(const std::string& parameter, double value);
+double require_positive(const std::string& parameter, double value);
+double require_nonnegative(const std::string& parameter, double value);
 
 }  // namespace hoplab

@@ -12,8 +12,7 @@ Vec4 impact_velocity(const LegParams& p, const Vec4& q, const Vec4& qd_minus);
 // Eq. 15: C(alpha, l) = J_CoG N_s J_CoG^#, the map of the CoG velocity across the impact at the
 // touchdown posture for (alpha, l) (inverse_kinematics.hpp) with zero joint velocity before the
 // impact, J_CoG^# v = [v; 0; 0].
-Mat2 cog_impact_map(const LegParams& p, double alpha, double l,
-                    const char* function = "leg:impact_map");
+Mat2 cog_impact_map(const LegParams& p, double alpha, double l);
 
 struct ImpactLoss {
   double dE;        // eq. 17: 0.5 m (|v-|^2 - |v+|^2), loss of CoG kinetic energy (J), >= 0
@@ -26,7 +25,6 @@ struct ImpactLoss {
   // [0, dE]: the rest of dE stays as kinetic energy of the segments relative to the CoG.
   double dissipated;
 };
-ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy,
-                       const char* function = "leg:impact_loss");
+ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy);
 
 }  // namespace hoplab

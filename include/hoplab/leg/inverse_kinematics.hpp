@@ -21,12 +21,9 @@ struct LegLengthRange {
 };
 LegLengthRange leg_length_range(const LegParams& p);
 
-// Posture with the CoG at `cog`, or with the body (hip) at `body`. Throws InputError(function,
-// "l", ...) when l is outside leg_length_range, and InputError(function, "alpha", ...) when alpha
-// is not finite.
-Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog,
-                       const char* function = "leg:posture");
-Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body,
-                        const char* function = "leg:posture");
+// Posture with the CoG at `cog`, or with the body (hip) at `body`. Throws InputError("l", ...)
+// when l is outside leg_length_range, and InputError("alpha", ...) when alpha is not finite.
+Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog);
+Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body);
 
 }  // namespace hoplab

@@ -12,15 +12,14 @@ struct OscTerms {
   Vec2 p_star;       // projected gravity (eq. 11)
 };
 
-// Throws InputError(function, "q", ...) when the CoG task is singular at q (stretched or fully
+// Throws InputError("q", ...) when the CoG task is singular at q (stretched or fully
 // folded knee: the joints cannot move the CoG along the leg).
-OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g,
-                   const char* function = "leg:osc_torque");
+OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g);
 
 // SLIP control law (eq. 12): tau = J*^T (Lambda* (F_leg + m g_vec) / m + mu* + p*), the joint
 // torques [tau_hip, tau_knee] that give the CoG of the supported leg the acceleration of a SLIP
 // point mass pushed by the leg force F_leg (N, acting on the CoG).
 Vec2 slip_control_torque(const LegParams& p, const Vec4& q, const Vec4& qd, const Vec2& F_leg,
-                         double g, const char* function = "leg:osc_torque");
+                         double g);
 
 }  // namespace hoplab

@@ -60,7 +60,7 @@ struct LegParams {
   double total_mass() const { return body_mass + thigh.mass + shank.mass; }
 };
 
-// Throws InputError("hop.leg", "thigh.mass", ...) etc. on the first bad field: masses and lengths
+// Throws InputError etc. on the first bad field: masses and lengths
 // positive and finite, com within [0, length], inertia >= 0 and finite, and each segment with
 // rotational inertia about its proximal joint (mass com^2 + inertia > 0), which keeps M
 // positive definite at every posture.

@@ -14,11 +14,11 @@ namespace hoplab::lua {
 std::string describe_value(lua_State* L, int index);
 
 // A finite number at stack `index` (a positional argument).
-double check_number(lua_State* L, int index, const char* function, const char* parameter);
+double check_number(lua_State* L, int index, const char* parameter);
 
 // A list of exactly `count` finite numbers at stack `index` ({x, y} or q = {...}).
-std::vector<double> check_number_list(lua_State* L, int index, const char* function,
-                                      const char* parameter, std::size_t count);
+std::vector<double> check_number_list(lua_State* L, int index, const char* parameter,
+                                      std::size_t count);
 
 // An options table argument: hop.slip{m=5.4, k=4000}. Reading marks keys as used; finish()
 // rejects keys nobody read, so a typo (kk=4000) is an error, not a silently ignored option.
@@ -26,8 +26,7 @@ class Options {
  public:
   // `index` must hold a table, or nil/none when `optional` (then every read gives its default).
   // Errors name keys as `prefix` + key ("thigh." + "mass") for nested option tables.
-  Options(lua_State* L, int index, std::string function, bool optional = false,
-          std::string prefix = "");
+  Options(lua_State* L, int index, bool optional = false, std::string prefix = "");
 
   bool has(const char* key);
   // Numbers must be finite.
@@ -42,14 +41,12 @@ class Options {
   // Throws on keys that were never read.
   void finish();
 
-  const std::string& function() const { return function_; }
   int index() const { return index_; }
   lua_State* state() const { return L_; }
 
  private:
   lua_State* L_;
   int index_;  // 0 for an absent optional table
-  std::string function_;
   std::string prefix_;
   std::vector<std::string> used_;
 };

@@ -25,9 +25,10 @@ struct Method {
   FunctionDoc doc;
 };
 
-// Runs `body`, turning a C++ exception into a Lua error "FILE:LINE: what()" positioned at the
-// Lua caller. Lua's own errors pass through untouched. Every C function hoplab registers is
-// wrapped this way (see HOPLAB_LUA_FUNCTION).
+// Runs `body`, turning a C++ exception into a Lua error "FILE:LINE: NAME: what()" positioned at
+// the Lua caller, NAME being the name the function was registered under (the function the user
+// called, e.g. "hop.slip" or "slip:step"). Lua's own errors pass through untouched. Every C
+// function hoplab registers is wrapped this way (see HOPLAB_LUA_FUNCTION).
 int call_protected(lua_State* L, int (*body)(lua_State*));
 
 template <int (*Body)(lua_State*)>
@@ -35,13 +36,15 @@ int protected_function(lua_State* L) {
   return call_protected(L, Body);
 }
 
-// Registers `function` as field `name` of the table at `table_index`, with its doc.
+// Registers `function` as field `name` of the table at `table_index`, with its doc; its errors
+// carry the name the doc's signature starts with ("hop.slip{...}" -> "hop.slip").
 void set_function(lua_State* L, int table_index, const char* name, lua_CFunction function,
                   FunctionDoc doc);
 
 namespace detail {
-void define_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc,
-                  const std::vector<Method>& methods, lua_CFunction to_string, lua_CFunction gc);
+void define_class(lua_State* L, const char* class_name, const char* prefix,
+                  const FunctionDoc& class_doc, const std::vector<Method>& methods,
+                  lua_CFunction to_string, lua_CFunction gc);
 template <typename T>
 struct Box {
   T* object;
@@ -53,17 +56,19 @@ int delete_boxed(lua_State* L) {
   box->object = nullptr;
   return 0;
 }
-[[noreturn]] void type_error(lua_State* L, int index, const char* function, const char* parameter,
-                             const char* expected);
+[[noreturn]] void type_error(lua_State* L, int index, const char* parameter, const char* expected);
 }  // namespace detail
 
 // Defines the class of T: a metatable named `class_name` (the __name Lua shows, e.g.
-// "hop.Trace") with the methods in its __index table, __gc deleting the C++ object and
+// "hop.Trace") with the methods in its __index table (their errors name "PREFIX:method", e.g.
+// "trace:push"), __gc deleting the C++ object and
 // __tostring from `to_string`. Methods whose name starts "__" (e.g. __len) become metamethods.
 template <typename T>
-void define_class(lua_State* L, const char* class_name, const FunctionDoc& class_doc,
-                  const std::vector<Method>& methods, lua_CFunction to_string) {
-  detail::define_class(L, class_name, class_doc, methods, to_string, &detail::delete_boxed<T>);
+void define_class(lua_State* L, const char* class_name, const char* prefix,
+                  const FunctionDoc& class_doc, const std::vector<Method>& methods,
+                  lua_CFunction to_string) {
+  detail::define_class(L, class_name, prefix, class_doc, methods, to_string,
+                       &detail::delete_boxed<T>);
 }
 
 // The doc of a function value or class (help()); empty when none is registered.
@@ -85,10 +90,9 @@ T& push_object(lua_State* L, std::unique_ptr<T> object, const char* class_name) 
 
 // The object at `index`, or a Lua error "function: parameter must be a CLASS, got TYPE".
 template <typename T>
-T& check_object(lua_State* L, int index, const char* class_name, const char* function,
-                const char* parameter = "self") {
+T& check_object(lua_State* L, int index, const char* class_name, const char* parameter = "self") {
   auto* box = static_cast<detail::Box<T>*>(luaL_testudata(L, index, class_name));
-  if (!box || !box->object) detail::type_error(L, index, function, parameter, class_name);
+  if (!box || !box->object) detail::type_error(L, index, parameter, class_name);
   return *box->object;
 }
 

@@ -21,11 +21,10 @@ void open_legsim(lua_State* L, int hop);      // hop.legsim, hop.knee_torque
 
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);
-Trace& check_trace(lua_State* L, int index, const char* function, const char* parameter);
+Trace& check_trace(lua_State* L, int index, const char* parameter);
 
 LegParams& push_leg(lua_State* L, const LegParams& params);
-const LegParams& check_leg(lua_State* L, int index, const char* function,
-                           const char* parameter = "self");
+const LegParams& check_leg(lua_State* L, int index, const char* parameter = "self");
 
 inline constexpr const char* kTraceClass = "hop.Trace";
 inline constexpr const char* kLegClass = "hop.Leg";

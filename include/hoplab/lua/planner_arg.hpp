@@ -11,9 +11,9 @@ namespace hoplab::lua {
 
 inline constexpr const char* kDeadbeatClass = "hop.Deadbeat";
 
-DeadbeatPlanner& check_planner(lua_State* L, int index, const char* function);
+DeadbeatPlanner& check_planner(lua_State* L, int index);
 // A command list at `index`; nil holds the start apex: {{hop = 1, y = start.y, vx = start.vx}}.
-CommandSequence read_commands(lua_State* L, int index, const char* function, const Apex& start);
+CommandSequence read_commands(lua_State* L, int index, const Apex& start);
 // {alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}
 void push_plan(lua_State* L, const Plan& plan);
 

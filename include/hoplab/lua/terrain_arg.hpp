@@ -9,7 +9,7 @@
 
 namespace hoplab::lua {
 
-std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index, const char* function);
+std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index);
 // The `terrain` field of an options table.
 std::shared_ptr<const Terrain> read_terrain_option(Options& options);
 

@@ -25,7 +25,7 @@ class CommandSequence {
  public:
   // Hops ascending from 1, each entry with at least one field, the first giving y; vx and dE
   // not both in one entry. Throws InputError naming `function` and the entry.
-  CommandSequence(std::vector<CommandEntry> entries, const char* function);
+  CommandSequence(std::vector<CommandEntry> entries);
 
   // The target of `hop` when its start apex has energy E_start (J): a target vx at this hop
   // becomes the energy change that reaches m g y + m vx^2 / 2.

@@ -25,7 +25,7 @@ class PolylineTerrain final : public Terrain {
  public:
   // Vertices in non-decreasing x, at most two at the same x; throws InputError naming
   // `function` otherwise.
-  PolylineTerrain(std::vector<TerrainVertex> vertices, const char* function);
+  PolylineTerrain(std::vector<TerrainVertex> vertices);
 
   // Right-continuous at a riser: the height after the step.
   double height(double x) const override;
@@ -41,8 +41,7 @@ class PolylineTerrain final : public Terrain {
 
 // Piecewise constant: h = steps[i].h for steps[i].x <= x < steps[i+1].x, and steps[0].h
 // before the first step (hop.terrain.steps).
-PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps,
-                             const char* function = "hop.terrain.steps");
+PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps);
 
 // Random steps of `width` over [0, length]: flat at 0 for the first width (the run-up), then a
 // height uniform in [-max_height, max_height] per step, from a 64-bit Mersenne Twister seeded

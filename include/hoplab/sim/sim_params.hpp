@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of the articulated leg simulated in ODE under the SLIPic operational space
 // controller (paper sec. II.D-G, III.A). Plain struct; validate() throws
-// InputError("hop.legsim", parameter, ...).
+// InputError(parameter, ...).
 #include <nlohmann/json.hpp>
 #include <optional>
 

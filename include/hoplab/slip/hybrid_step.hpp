@@ -38,8 +38,8 @@ HybridSystem hybrid_system(const SlipParams& params);
 std::vector<std::string> hybrid_trajectory_columns();
 
 // Checks shared by the models' step(): finite x and y, vx >= 0, alpha finite and in
-// (-pi/2, pi/2), k > 0 when set. Throws InputError(function, parameter, ...).
-void check_step_input(const char* function, const Apex& start, const StepCommand& command);
+// (-pi/2, pi/2), k > 0 when set. Throws InputError(parameter, ...).
+void check_step_input(const Apex& start, const StepCommand& command);
 
 // One apex-to-apex step. The reset runs before any row is written (it may throw InputError).
 // Rows: hybrid_trajectory_columns(); E_spring is the stance spring's energy,

@@ -17,7 +17,7 @@ class SlipModel final : public StepModel {
   SlipModel(const SlipModel& other);
   SlipModel& operator=(const SlipModel&) = delete;
 
-  // One apex-to-apex step. Throws InputError("slip:step", ...) for non-finite input, vx < 0,
+  // One apex-to-apex step. Throws InputError(...) for non-finite input, vx < 0,
   // alpha outside (-pi/2, pi/2), k <= 0 or dE != 0 (plain SLIP has no pre-compression).
   StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                   StepRecorder* recorder = nullptr) override;

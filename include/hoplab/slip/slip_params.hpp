@@ -1,6 +1,6 @@
 #pragma once
 // Parameters of the SLIP model (paper sec. II.A): point mass on a massless spring leg. Plain
-// struct; validate() checks every field and throws InputError("hop.slip", parameter, ...).
+// struct; validate() checks every field and throws InputError(parameter, ...).
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -29,7 +29,7 @@ double default_rtol(StanceIntegratorKind integrator);
 double default_atol(StanceIntegratorKind integrator);
 
 // `function` names the model in the errors (SLIPic validates its SLIP part as "hop.slipic").
-void validate(const SlipParams& params, const char* function = "hop.slip");
+void validate(const SlipParams& params);
 // The leg spring of a stance with stiffness k (N/m; for the rectified law, the stiffness at
 // rest, which scales c_rot).
 LegSpring make_spring(const SlipParams& params, double k);

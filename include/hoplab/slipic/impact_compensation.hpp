@@ -21,10 +21,9 @@ struct ImpactCompensation {
 // At touchdown with angle of attack alpha (rad), stance stiffness k (N/m; for the rectified law
 // the stiffness at l0-, which fixes c_rot) and pre-impact CoG velocity v_minus. The rectified
 // law keeps c_rot and lowers the knee's rest flexion, phi(l0+) = phi(l0-) - sqrt(2 (loss + dE) /
-// c_rot) (eq. 13). InputError(function, ...) for non-finite input, alpha outside (-pi/2, pi/2),
+// c_rot) (eq. 13). InputError(...) for non-finite input, alpha outside (-pi/2, pi/2),
 // k <= 0, dE < -loss, or a rectified l0+ at or beyond 2 s_seg (the knee past stretched).
 ImpactCompensation impact_compensation(const SlipicParams& params, double alpha, double k,
-                                       const Vec2& v_minus, double dE = 0,
-                                       const char* function = "slipic:impact_compensation");
+                                       const Vec2& v_minus, double dE = 0);
 
 }  // namespace hoplab

@@ -19,7 +19,7 @@ class SlipicModel final : public StepModel {
 
   // One apex-to-apex step; command.k is the stance stiffness (and sets dl), command.dE the extra
   // pre-compression energy. StepResult: dl, loss (J) and l0_stance = l0+. Throws
-  // InputError("slipic:step", ...) for non-finite input, vx < 0, alpha outside (-pi/2, pi/2),
+  // InputError(...) for non-finite input, vx < 0, alpha outside (-pi/2, pi/2),
   // k <= 0, dE < -loss, or a rectified l0+ >= 2 s_seg.
   StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                   StepRecorder* recorder = nullptr) override;

@@ -1,7 +1,7 @@
 #pragma once
 // Parameters of SLIPic, the SLIP with impact compensation (paper sec. II.G): the articulated
 // leg whose impact map resets the CoG velocity at touchdown, and the SLIP spring that the leg's
-// CoG follows in stance. Plain struct; validate() throws InputError("hop.slipic", parameter, ...).
+// CoG follows in stance. Plain struct; validate() throws InputError(parameter, ...).
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -25,7 +25,7 @@ struct SlipicParams {
 };
 
 // The leg (hop.leg errors), the SLIP part, and l0 strictly inside the leg's reach.
-void validate(const SlipicParams& params, const char* function = "hop.slipic");
+void validate(const SlipicParams& params);
 // The SLIP of the same mass, spring and touchdown length: SLIPic's stance before the
 // pre-compression, and the model that SLIPic equals when the segments are massless.
 SlipParams equivalent_slip(const SlipicParams& params);

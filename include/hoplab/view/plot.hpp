@@ -13,8 +13,8 @@
 namespace hoplab {
 
 enum class PlotKind { lines, points, linespoints, band };
-// "lines", "points", "linespoints", "band"; InputError(function, "kind", ...) otherwise.
-PlotKind plot_kind_from_name(const std::string& function, const std::string& name);
+// "lines", "points", "linespoints", "band"; InputError("kind", ...) otherwise.
+PlotKind plot_kind_from_name(const std::string& name);
 
 // One thing drawn from one trace. Rows where a value is NaN, or where the `where` column is 0 or
 // NaN, are left out (and break a line or band there).
@@ -43,7 +43,7 @@ struct PlotSpec {
 };
 
 // The gnuplot script that draws `spec` into `output` (its terminal from the extension, .png or
-// .svg). InputError("hop.plot", ...) for unknown columns, a band without two columns, an empty
+// .svg). InputError(...) for unknown columns, a band without two columns, an empty
 // spec, or no finite point at all.
 std::string gnuplot_script(const PlotSpec& spec, const std::string& output);
 
