@@ -12,9 +12,7 @@
 namespace {
 using namespace hoplab;
 
-template <typename Model>
-void plan_one_hop(benchmark::State& state) {
-  Model model;
+void plan_one_hop(benchmark::State& state, const HybridModel& model) {
   PlannerOptions options;
   options.alpha_min = 0.5 * M_PI / 180;
   options.alpha_max = 45 * M_PI / 180;
@@ -28,8 +26,8 @@ void plan_one_hop(benchmark::State& state) {
   }
   state.counters["plans/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK_TEMPLATE(plan_one_hop, SlipModel)->Unit(benchmark::kMicrosecond);
-BENCHMARK_TEMPLATE(plan_one_hop, SlipicModel)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_one_hop, slip, slip_model())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_one_hop, slipic, slipic_model())->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

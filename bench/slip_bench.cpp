@@ -14,8 +14,8 @@ constexpr double deg = M_PI / 180;
 // Fig. 2 apex (0.5 m, 2.5 m/s) at its periodic alpha, so each step starts from a realistic apex.
 void apex_to_apex(benchmark::State& state, StanceIntegratorKind integrator) {
   SlipParams params;
-  params.integrator = integrator;
-  SlipModel model(params);
+  params.stance.integrator = integrator;
+  HybridModel model = slip_model(params);
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 24.3 * deg;
@@ -30,7 +30,7 @@ BENCHMARK_CAPTURE(apex_to_apex, cvode, StanceIntegratorKind::cvode);
 
 // Robot scale, E = 35 J (Fig. 3a): alpha 15-30 deg, k 2000-10000 N/m, apex 0.26-0.66 m.
 void stability_map_100x100(benchmark::State& state) {
-  SlipModel model;
+  HybridModel model = slip_model();
   StabilityMapSpec spec;
   spec.alpha_min = 15 * deg;
   spec.alpha_max = 30 * deg;

@@ -37,12 +37,11 @@ int legsim_new(lua_State* L) {
   LegSimParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.k = options.number("k", params.k);
+  params.spring = read_spring_law(options);
   params.l0 = options.number("l0", params.l0);
   params.g = options.number("g", params.g);
   params.dt = options.number("dt", params.dt);
   params.mu = options.number("mu", params.mu);
-  read_spring_law(options, params);
   params.foot_radius = options.number("foot_radius", params.foot_radius);
   params.flight_bandwidth = options.number("flight_bandwidth", params.flight_bandwidth);
   params.trace_dt = options.number("trace_dt", params.trace_dt);
@@ -96,8 +95,8 @@ int legsim_params(lua_State* L) {
 int legsim_tostring(lua_State* L) {
   const LegSimParams& p = check_sim(L, 1).sim.params();
   std::string text = "hop.LegSim(" + std::string(knee_name(p.leg.knee)) +
-                     " knee, k=" + format_number(p.k) + ", l0=" + format_number(p.l0) +
-                     ", dt=" + format_number(p.dt) + ")";
+                     " knee, k=" + format_number(stiffness_at_rest(p.spring, p.l0)) +
+                     ", l0=" + format_number(p.l0) + ", dt=" + format_number(p.dt) + ")";
   lua_pushstring(L, text.c_str());
   return 1;
 }

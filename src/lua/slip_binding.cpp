@@ -14,12 +14,12 @@ int slip_new(lua_State* L) {
   Options options(L, 1, true);
   SlipParams params;
   params.m = options.number("m", params.m);
-  params.k = options.number("k", params.k);
+  params.spring = read_spring_law(options);
   params.l0 = options.number("l0", params.l0);
   params.g = options.number("g", params.g);
-  read_spring_options(options, params);
+  params.stance = read_stance_settings(options);
   options.finish();
-  push_model(L, std::make_unique<SlipModel>(params), kSlipClass);
+  push_model(L, std::make_unique<HybridModel>(slip_model(params)), kSlipClass);
   return 1;
 }
 

@@ -15,12 +15,12 @@ int slipic_new(lua_State* L) {
   SlipicParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.k = options.number("k", params.k);
+  params.spring = read_spring_law(options);
   params.l0 = options.number("l0", params.l0);
   params.g = options.number("g", params.g);
-  read_spring_options(options, params);
+  params.stance = read_stance_settings(options);
   options.finish();
-  push_model(L, std::make_unique<SlipicModel>(params), kSlipicClass);
+  push_model(L, std::make_unique<HybridModel>(slipic_model(params)), kSlipicClass);
   return 1;
 }
 

@@ -78,7 +78,7 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
     lua_pop(L, 1);
     return models;
   }
-  const auto* slipic = dynamic_cast<const SlipicModel*>(&model);
+  const SlipicParams* slipic = slipic_params(model);
   if (!slipic)
     throw InputError("knee", "used with a SLIPic model (hop.slipic)",
                      "a " + model.name() + " model");
@@ -98,9 +98,9 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
       throw InputError("knee[" + std::to_string(i) + "]", "\"forward\" or \"backward\"",
                        describe_value(L, -1));
     lua_pop(L, 1);
-    SlipicParams params = slipic->params();
+    SlipicParams params = *slipic;
     params.leg.knee = knee_from_name(name);
-    models.push_back(std::make_unique<SlipicModel>(params));
+    models.push_back(std::make_unique<HybridModel>(slipic_model(params)));
   }
   lua_pop(L, 1);
   return models;
@@ -146,8 +146,8 @@ int sweep(lua_State* L) {
   } else {
     spec.variant_column = "knee";
     for (const auto& knee_model : knees) {
-      const auto& params = static_cast<const SlipicModel&>(*knee_model).params();
-      spec.variants.push_back({knee_model.get(), params.leg.knee == Knee::forward ? 0.0 : 1.0});
+      const Knee knee = slipic_params(*knee_model)->leg.knee;
+      spec.variants.push_back({knee_model.get(), knee == Knee::forward ? 0.0 : 1.0});
     }
   }
   spec.threads = read_whole(options, "threads", 0, 0, "a whole number >= 0 (0: every core)");

@@ -90,7 +90,7 @@ std::vector<std::string> legsim_trace_units() {
 LegSim::LegSim(const LegSimParams& params) : params_(params) {
   validate(params_);
   world_ = std::make_unique<LegWorld>(params_.leg, params_.g, params_.foot_radius);
-  reference_ = std::make_unique<SlipicModel>(equivalent_slipic(params_));
+  reference_ = slipic_model(equivalent_slipic(params_)).clone();
 }
 
 LegSim::~LegSim() = default;
@@ -120,7 +120,8 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
   const LegParams& leg = p.leg;
   const double dt = p.dt, m = leg.total_mass(), g = p.g;
   const double l_max = leg_length_range(leg).l_max;
-  const double stance_horizon = 20 * M_PI / std::sqrt(p.k / m);
+  const double k_model = stiffness_at_rest(p.spring, p.l0);
+  const double stance_horizon = 20 * M_PI / std::sqrt(k_model / m);
   LegWorld& world = *world_;
 
   LegSimResult out;
@@ -325,8 +326,8 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
     foot = world.foot_position();
     hop.step.touchdown =
         event_state(t_touchdown, cog_position(leg, pre.q), cog_jacobian(leg, pre.q) * pre.qd, foot);
-    const Precompression pc =
-        stance.touchdown(pre, foot, hop.command.k.value_or(p.k), hop.command.dE);
+    const StanceImpact pc =
+        stance.touchdown(pre, foot, hop.command.k.value_or(k_model), hop.command.dE);
     hop.step.dl = pc.dl;
     hop.step.loss = pc.loss;
     hop.step.l0_stance = pc.rest;

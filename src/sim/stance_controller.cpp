@@ -6,30 +6,25 @@
 #include "hoplab/leg/dynamics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/leg/operational_space.hpp"
+#include "hoplab/slipic/impact_compensation.hpp"
 
 namespace hoplab {
-namespace {}  // namespace
-
 StanceController::StanceController(const LegSimParams& params) : params_(params) {}
 
-Precompression StanceController::touchdown(const LegState& s, const Vec2& foot, double k,
-                                           double extra_energy) {
+StanceImpact StanceController::touchdown(const LegState& s, const Vec2& foot, double k,
+                                         double extra_energy) {
   foot_ = foot;
   const LegParams& leg = params_.leg;
   const Mat24 J = cog_jacobian(leg, s.q);
-  Precompression pc;
+  StanceImpact pc;
   pc.v_minus = J * s.qd;
   pc.v_plus = J * (support_terms(leg, s.q).N_s * s.qd);  // eq. 5 and 15
   const double m = leg.total_mass();
   pc.loss = 0.5 * m * (pc.v_minus.squaredNorm() - pc.v_plus.squaredNorm());  // eq. 17
-  const double energy = pc.loss + extra_energy;
-  if (!(energy >= 0))
-    throw InputError("dE", ">= -(impact loss) = " + format_number(-pc.loss),
-                     format_number(extra_energy));
-  const LegSpring at_touchdown = make_stance_spring(params_, params_.l0, k);
-  pc.rest = at_touchdown.rest_length_storing(params_.l0, energy);  // eq. 16 (eq. 13 rectified)
-  pc.dl = pc.rest - params_.l0;
-  spring_ = std::isfinite(pc.rest) ? at_touchdown.with_rest_length(pc.rest) : at_touchdown;
+  const Precompression spring = precompress(params_.spring, params_.l0, k, pc.loss, extra_energy);
+  pc.rest = spring.l0_plus;
+  pc.dl = spring.dl;
+  spring_ = spring.spring;
   return pc;
 }
 

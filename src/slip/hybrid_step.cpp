@@ -103,8 +103,9 @@ const char* detail_of(Failure failure) {
 }  // namespace
 
 HybridSystem hybrid_system(const SlipParams& params) {
-  return {params.m, params.g, params.l0, params.rtol.value_or(default_rtol(params.integrator)),
-          params.atol.value_or(default_atol(params.integrator))};
+  const StanceSettings& s = params.stance;
+  return {params.m, params.g, params.l0, s.rtol.value_or(default_rtol(s.integrator)),
+          s.atol.value_or(default_atol(s.integrator))};
 }
 
 std::vector<std::string> hybrid_trajectory_columns() {
@@ -123,9 +124,9 @@ void check_step_input(const Apex& start, const StepCommand& command) {
 }
 
 StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,
-                       double alpha, const Terrain& terrain, StepRecorder* recorder,
-                       const TouchdownReset& reset) {
-  const double m = system.m, g = system.g;
+                       const StepCommand& command, double k, const Terrain& terrain,
+                       StepRecorder* recorder, const TouchdownReset& reset) {
+  const double m = system.m, g = system.g, alpha = command.alpha;
   StepResult result;
   auto fail = [&](Failure failure) {
     result.ok = false;
@@ -137,7 +138,7 @@ StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, con
   // Descending flight (closed form) to touchdown, then the model's reset.
   TouchdownOutcome td = flight_to_touchdown(start, alpha, system.l0, g, terrain, flight_horizon);
   std::optional<StanceStart> after;
-  if (td.failure == Failure::none) after = reset(td.state);
+  if (td.failure == Failure::none) after = reset.reset(td.state, command, k);
 
   RowWriter rows(recorder, m, g, system.l0, alpha);
   if (rows.active() && recorder->include_start) rows.flight(0.0, start.x, start.y, start.vx, 0.0);

@@ -1,46 +1,43 @@
 #include "hoplab/slip/slip_model.hpp"
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/slip/hybrid_step.hpp"
 
 namespace hoplab {
+namespace {
 
-SlipModel::SlipModel(const SlipParams& params) : params_(params) {
-  validate(params_);
-  stiffness_ = model_stiffness(params_);
-  system_ = hybrid_system(params_);
-  stance_ = make_stance_integrator(params_.integrator);
-}
-
-SlipModel::SlipModel(const SlipModel& other)
-    : params_(other.params_),
-      stiffness_(other.stiffness_),
-      system_(other.system_),
-      stance_(other.stance_->clone()) {}
-
-std::unique_ptr<StepModel> SlipModel::clone() const {
-  return std::make_unique<SlipModel>(*this);
-}
-
-std::vector<std::string> SlipModel::trajectory_columns() const {
-  return hybrid_trajectory_columns();
-}
-
-StepResult SlipModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                           StepRecorder* recorder) {
-  check_step_input(start, command);
-  if (command.dE != 0)
-    throw InputError("dE", "0 (plain SLIP has no pre-compression)", format_number(command.dE));
-  const LegSpring spring = make_spring(params_, command.k.value_or(stiffness_));
-  // The reset is the identity: the stance starts with the touchdown velocity at rest length.
-  auto identity = [&](const EventState& touchdown) {
+// The stance starts with the touchdown velocity and the spring at rest length.
+class IdentityReset final : public TouchdownReset {
+ public:
+  IdentityReset(const SpringLaw& spring, double l0) : spring_(spring), l0_(l0) {}
+  void check(const StepCommand& command) const override {
+    if (command.dE != 0)
+      throw InputError("dE", "0 (plain SLIP has no pre-compression)", format_number(command.dE));
+  }
+  StanceStart reset(const EventState& touchdown, const StepCommand&, double k) const override {
     StanceStart s;
     s.vx = touchdown.vx;
     s.vy = touchdown.vy;
-    s.spring = spring;
+    s.spring = stance_spring(spring_, l0_, k);
     return s;
-  };
-  return hybrid_step(system_, *stance_, start, command.alpha, terrain, recorder, identity);
+  }
+
+ private:
+  SpringLaw spring_;
+  double l0_;
+};
+
+}  // namespace
+
+HybridModel slip_model(const SlipParams& params) {
+  validate(params);
+  HybridModelSpec spec;
+  spec.name = "slip";
+  spec.system = hybrid_system(params);
+  spec.spring = params.spring;
+  spec.integrator = params.stance.integrator;
+  spec.parameters = to_json(params);
+  spec.reset = std::make_shared<IdentityReset>(params.spring, params.l0);
+  return HybridModel(std::move(spec));
 }
 
 }  // namespace hoplab

@@ -4,38 +4,17 @@
 #include "hoplab/slipic/impact_compensation.hpp"
 
 namespace hoplab {
+namespace {
 
-SlipicModel::SlipicModel(const SlipicParams& params) : params_(params) {
-  validate(params_);
-  const SlipParams slip = equivalent_slip(params_);
-  stiffness_ = model_stiffness(slip);
-  system_ = hybrid_system(slip);
-  stance_ = make_stance_integrator(params_.integrator);
-}
-
-SlipicModel::SlipicModel(const SlipicModel& other)
-    : params_(other.params_),
-      stiffness_(other.stiffness_),
-      system_(other.system_),
-      stance_(other.stance_->clone()) {}
-
-std::unique_ptr<StepModel> SlipicModel::clone() const {
-  return std::make_unique<SlipicModel>(*this);
-}
-
-std::vector<std::string> SlipicModel::trajectory_columns() const {
-  return hybrid_trajectory_columns();
-}
-
-StepResult SlipicModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                             StepRecorder* recorder) {
-  check_step_input(start, command);
-  require_finite("dE", command.dE);
-  const double k = command.k.value_or(stiffness_);
-  // Eq. 15-17: impact map of the CoG velocity, pre-compression by loss + dE.
-  auto compensate = [&](const EventState& touchdown) {
-    ImpactCompensation c = impact_compensation(params_, command.alpha, k,
-                                               Vec2(touchdown.vx, touchdown.vy), command.dE);
+// Eq. 15-17: the impact map of the CoG velocity, and the pre-compression by loss + dE.
+class ImpactCompensationReset final : public TouchdownReset {
+ public:
+  explicit ImpactCompensationReset(const SlipicParams& params) : params_(params) {}
+  void check(const StepCommand& command) const override { require_finite("dE", command.dE); }
+  StanceStart reset(const EventState& touchdown, const StepCommand& command,
+                    double k) const override {
+    const ImpactCompensation c = impact_compensation(params_, command.alpha, k,
+                                                     Vec2(touchdown.vx, touchdown.vy), command.dE);
     StanceStart s;
     s.vx = c.v_plus.x();
     s.vy = c.v_plus.y();
@@ -43,8 +22,33 @@ StepResult SlipicModel::step(const Apex& start, const StepCommand& command, cons
     s.dl = c.dl;
     s.loss = c.loss;
     return s;
-  };
-  return hybrid_step(system_, *stance_, start, command.alpha, terrain, recorder, compensate);
+  }
+  const SlipicParams& params() const { return params_; }
+
+ private:
+  SlipicParams params_;
+};
+
+}  // namespace
+
+HybridModel slipic_model(const SlipicParams& params) {
+  validate(params);
+  const SlipParams slip = equivalent_slip(params);
+  HybridModelSpec spec;
+  spec.name = "slipic";
+  spec.system = hybrid_system(slip);
+  spec.spring = params.spring;
+  spec.integrator = params.stance.integrator;
+  spec.parameters = to_json(params);
+  spec.reset = std::make_shared<ImpactCompensationReset>(params);
+  return HybridModel(std::move(spec));
+}
+
+const SlipicParams* slipic_params(const StepModel& model) {
+  const auto* hybrid = dynamic_cast<const HybridModel*>(&model);
+  if (!hybrid) return nullptr;
+  const auto* reset = dynamic_cast<const ImpactCompensationReset*>(&hybrid->reset());
+  return reset ? &reset->params() : nullptr;
 }
 
 }  // namespace hoplab

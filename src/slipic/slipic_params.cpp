@@ -17,18 +17,7 @@ void validate(const SlipicParams& p) {
 }
 
 SlipParams equivalent_slip(const SlipicParams& p) {
-  SlipParams s;
-  s.m = p.leg.total_mass();
-  s.k = p.k;
-  s.l0 = p.l0;
-  s.g = p.g;
-  s.spring = p.spring;
-  s.s_seg = p.s_seg;
-  s.c_rot = p.c_rot;
-  s.integrator = p.integrator;
-  s.rtol = p.rtol;
-  s.atol = p.atol;
-  return s;
+  return {p.leg.total_mass(), p.l0, p.g, p.spring, p.stance};
 }
 
 nlohmann::json to_json(const SlipicParams& p) {

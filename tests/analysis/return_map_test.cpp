@@ -24,7 +24,7 @@ StepCommand at(double alpha) {
 }
 
 TEST(Analysis, ApexSpeedFollowsTheEnergy) {
-  SlipModel model;
+  HybridModel model = slip_model();
   EXPECT_NEAR(apex_speed(model, 0.5, E_fig2), 2.5, 1e-14);
   try {
     apex_speed(model, 0.9, E_fig2);
@@ -36,7 +36,7 @@ TEST(Analysis, ApexSpeedFollowsTheEnergy) {
 }
 
 TEST(Analysis, ApexMapMatchesTheReference) {
-  SlipModel model;
+  HybridModel model = slip_model();
   auto leg = reference::linear_leg(5.4, 4000, 0.3);
   for (double y : {0.35, 0.45, 0.55}) {
     ApexMapResult r = apex_map(model, y, E_fig2, at(24 * deg), ground);
@@ -58,7 +58,7 @@ TEST(Analysis, ApexMapMatchesTheReference) {
 
 // Paper Fig. 2: plain SLIP needs alpha ~ 24.3 deg for the apex 0.5 m at 2.5 m/s.
 TEST(Analysis, PeriodicAlphaReproducesFig2) {
-  SlipModel model;
+  HybridModel model = slip_model();
   auto roots = periodic_alpha(model, {0, 0.5, 2.5}, 15 * deg, 35 * deg, ground);
   ASSERT_FALSE(roots.empty());
   bool near_paper = false;
@@ -86,9 +86,9 @@ TEST(Analysis, PeriodicAlphaReproducesFig2) {
 TEST(Analysis, HumanScalePeriodicAlpha) {
   SlipParams p;
   p.m = 80;
-  p.k = 20000;
+  p.spring.k = 20000;
   p.l0 = 1;
-  SlipModel model(p);
+  HybridModel model = slip_model(p);
   auto roots = periodic_alpha(model, {0, 1.0, 5.0}, 15 * deg, 35 * deg, ground);
   ASSERT_FALSE(roots.empty());
   for (const auto& s : roots) {
@@ -99,7 +99,7 @@ TEST(Analysis, HumanScalePeriodicAlpha) {
 }
 
 TEST(Analysis, FixedPointsAndSlopes) {
-  SlipModel model;
+  HybridModel model = slip_model();
   auto leg = reference::linear_leg(5.4, 4000, 0.3);
   auto fps = fixed_points(model, at(24.3 * deg), E_fig2, 0.28, 0.75, 80, ground);
   ASSERT_FALSE(fps.empty());
@@ -124,7 +124,7 @@ TEST(Analysis, FixedPointsAndSlopes) {
 
 // Fig. 2 alpha at several stiffnesses: some stable fixed point with a basin around it.
 TEST(Analysis, BasinOfAStableFixedPoint) {
-  SlipModel model;
+  HybridModel model = slip_model();
   std::vector<BasinInterval> basins;
   StepCommand command = at(24 * deg);
   for (double k : {4000.0, 6000.0, 8000.0}) {
@@ -151,7 +151,7 @@ TEST(Analysis, BasinOfAStableFixedPoint) {
 }
 
 TEST(Analysis, StabilityMapIsIdenticalForAnyThreadCount) {
-  SlipModel model;
+  HybridModel model = slip_model();
   StabilityMapSpec spec;
   spec.alpha_min = 20 * deg;
   spec.alpha_max = 28 * deg;

@@ -44,7 +44,7 @@ bool same(double a, double b) {
 }
 
 TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   SweepResult result = sweep(spec, ground);
   ASSERT_TRUE(result.complete);
@@ -54,7 +54,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
     SCOPED_TRACE("alpha " + std::to_string(spec.alpha[cell.alpha] / deg) + " k " +
                  std::to_string(spec.k[cell.k]) + " E " + std::to_string(spec.E[cell.E]));
     ASSERT_TRUE(cell.done);
-    SlipicModel fresh;
+    HybridModel fresh = slipic_model();
     StepCommand command;
     command.alpha = spec.alpha[cell.alpha];
     command.k = spec.k[cell.k];
@@ -84,7 +84,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
 }
 
 TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   SweepSpec spec;
   spec.variants = {{&slip, 0.0}};
   spec.alpha = {21 * deg};
@@ -122,7 +122,7 @@ TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
 TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
   SlipicParams backward;
   backward.leg.knee = Knee::backward;
-  SlipicModel forward_model, backward_model(backward);
+  HybridModel forward_model = slipic_model(), backward_model = slipic_model(backward);
   SweepSpec spec = small_spec(forward_model);
   spec.variants = {{&forward_model, 0.0}, {&backward_model, 1.0}};
   spec.variant_column = "knee";
@@ -143,7 +143,7 @@ TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
 }
 
 TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   spec.alpha.clear();
   for (int a = 0; a < 200; ++a) spec.alpha.push_back((5 + 0.05 * a) * deg);
@@ -170,15 +170,14 @@ TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
 }
 
 TEST(Sweep, BadInputNamesTheParameter) {
-  SlipModel model;
+  HybridModel model = slip_model();
   SweepSpec spec = small_spec(model);
   SweepSpec bad = spec;
   bad.alpha.clear();
   EXPECT_EQ(message_of(bad), "alpha must be a non-empty list, got an empty one");
   bad = spec;
   bad.alpha[1] = M_PI / 2;
-  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"),
-            std::string::npos);
+  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"), std::string::npos);
   bad = spec;
   bad.k[0] = -5;
   EXPECT_EQ(message_of(bad), "k[1] must be a finite number > 0 (N/m), got -5");

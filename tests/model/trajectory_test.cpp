@@ -18,7 +18,7 @@ bool has_time(const std::vector<double>& t, double value) {
 }
 
 TEST(Trajectory, SampledEveryDtAndAtEachEvent) {
-  SlipModel model;
+  HybridModel model = slip_model();
   std::vector<int> hops;
   AlphaLaw alpha = [&](int hop, const Apex&) {
     hops.push_back(hop);
@@ -68,7 +68,7 @@ TEST(Trajectory, SampledEveryDtAndAtEachEvent) {
 }
 
 TEST(Trajectory, StopsAtTheFirstFailureKeepingTheTrace) {
-  SlipModel model;
+  HybridModel model = slip_model();
   AlphaLaw alpha = [](int hop, const Apex&) { return hop < 2 ? 24.3 * deg : 80 * deg; };
   TrajectoryResult r = run_trajectory(model, {0, 0.5, 2.5}, alpha, 5, FlatTerrain(0), 1e-2);
   EXPECT_FALSE(r.ok);
@@ -80,9 +80,9 @@ TEST(Trajectory, StopsAtTheFirstFailureKeepingTheTrace) {
 
 TEST(Trajectory, CvodePathRecordsTheSameEvents) {
   SlipParams p;
-  p.integrator = StanceIntegratorKind::cvode;
-  SlipModel cvode(p);
-  SlipModel odeint;
+  p.stance.integrator = StanceIntegratorKind::cvode;
+  HybridModel cvode = slip_model(p);
+  HybridModel odeint = slip_model();
   AlphaLaw alpha = [](int, const Apex&) { return 24.3 * deg; };
   auto a = run_trajectory(odeint, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
   auto b = run_trajectory(cvode, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
@@ -94,7 +94,7 @@ TEST(Trajectory, CvodePathRecordsTheSameEvents) {
 }
 
 TEST(Trajectory, BadInput) {
-  SlipModel model;
+  HybridModel model = slip_model();
   AlphaLaw alpha = [](int, const Apex&) { return 0.3; };
   EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 0, FlatTerrain(0), 1e-3), InputError);
   EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 0), InputError);

@@ -22,7 +22,7 @@ PlannerOptions alpha_options() {
 }
 
 TEST(Deadbeat, HoldingTheApexOnFlatGroundIsThePeriodicAlpha) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   DeadbeatPlanner planner(slip, alpha_options());
   FlatTerrain ground(0);
   Plan plan = planner.plan({0, 0.5, 2.5}, {0.5, 0.0}, ground);
@@ -35,13 +35,13 @@ TEST(Deadbeat, HoldingTheApexOnFlatGroundIsThePeriodicAlpha) {
 }
 
 TEST(Deadbeat, SlipHoldsTheApexOverTheFig4Terrain) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   DeadbeatPlanner planner(slip, alpha_options());
   PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
   CommandSequence commands({{1, 0.5, 2.5, {}}});
   std::vector<Plan> plans;
-  SlipModel runner;  // a separate model executes the plans
+  HybridModel runner = slip_model();  // a separate model executes the plans
   TrajectoryResult run =
       run_trajectory(runner, {0, 0.5, 2.5}, planned_command_law(planner, commands, terrain, &plans),
                      6, terrain, 1e-3);
@@ -58,7 +58,7 @@ TEST(Deadbeat, SlipHoldsTheApexOverTheFig4Terrain) {
 }
 
 TEST(Deadbeat, StiffnessControl) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   PlannerOptions options;
   options.control = PlannerControl::k;
   options.alpha = 24 * kDeg;
@@ -71,11 +71,11 @@ TEST(Deadbeat, StiffnessControl) {
   StepCommand command;
   command.alpha = 24 * kDeg;
   command.k = plan.command.k;
-  EXPECT_NEAR(SlipModel().step({0, 0.5, 2.5}, command, ground).apex.y, 0.48, 1e-9);
+  EXPECT_NEAR(slip_model().step({0, 0.5, 2.5}, command, ground).apex.y, 0.48, 1e-9);
 }
 
 TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   FlatTerrain ground(0);
   const Apex apex{0, 0.5, 2.5};
   const HopTarget too_low{0.15, 0.0};  // SLIP's next apex stays above 0.2 m at 5-40 deg
@@ -84,8 +84,7 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
     strict.plan(apex, too_low, ground);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("target.y must be reachable"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("target.y must be reachable"), std::string::npos)
         << e.what();
   }
   PlannerOptions options = alpha_options();
@@ -94,7 +93,7 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   Plan plan = lenient.plan(apex, too_low, ground);
   EXPECT_FALSE(plan.feasible);
   // No alpha of a fine scan comes closer than the chosen one.
-  SlipModel probe;
+  HybridModel probe = slip_model();
   for (double alpha = 5 * kDeg; alpha <= 40 * kDeg; alpha += 0.05 * kDeg) {
     StepCommand command;
     command.alpha = alpha;
@@ -106,7 +105,7 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
 }
 
 TEST(Deadbeat, BadInput) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   FlatTerrain ground(0);
   DeadbeatPlanner planner(slip, alpha_options());
   // Above the energy level.

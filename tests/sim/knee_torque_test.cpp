@@ -64,7 +64,7 @@ TEST(KneeTorqueCurve, Fig5aLevelsShowVirtuallyNoHysteresis) {
 TEST(KneeTorqueCurve, RectifiedSpringIsNearlyLinear) {
   LegSimParams params;
   params.trace_dt = 0;
-  params.spring = SpringKind::rectified;
+  params.spring.kind = SpringKind::rectified;
   for (double E : {25.0, 30.0, 40.0}) {
     const KneeTorqueCurve c = fig5_hop(params, E, 0.45, 8 * deg);
     std::printf("Fig. 5b E = %g J: fitted knee stiffness %.4g N m/rad, R^2 %.5f\n", E, c.stiffness,

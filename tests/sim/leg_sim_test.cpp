@@ -21,7 +21,7 @@ const Apex kFig2Apex{0, 0.5, 2.5};
 // SLIPic's periodic alpha at the Fig. 2 apex for the default leg (its smallest solution).
 double periodic_alpha_fig2() {
   static const double alpha = [] {
-    SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+    HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
     return periodic_alpha(slipic, kFig2Apex, 0.05, 0.6, FlatTerrain(0)).at(0).value;
   }();
   return alpha;
@@ -52,7 +52,7 @@ double distance_to(const Trace& sim, const std::vector<double>& rt, const std::v
 // Each hop against SLIPic from the same apex: the trace's own reference columns are checked
 // against a SLIPic step run here.
 double per_hop_deviation(const LegSimResult& r) {
-  SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+  HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
   double worst = 0;
   Apex apex = kFig2Apex;
   double t0 = 0;
@@ -101,7 +101,7 @@ TEST(LegSim, FiveHopTrajectoryConvergesToSlipicAtFirstOrder) {
   // The whole 5-hop path against one SLIPic trajectory from the same start: the periodic orbit
   // is unstable (slope > 1), so per-hop errors grow from hop to hop; the deviation still falls
   // linearly with dt.
-  SlipicModel slipic(equivalent_slipic(LegSimParams{}));
+  HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
   const double alpha = periodic_alpha_fig2();
   const TrajectoryResult ref = run_trajectory(
       slipic, kFig2Apex, [alpha](int, const Apex&) { return alpha; }, 5, FlatTerrain(0), 1e-4);
@@ -149,6 +149,29 @@ TEST(LegSim, StepTerrainIsMetThroughTheHeightfield) {
   const LegSimResult r = sim.run(kFig2Apex, periodic_alpha_fig2(), 1, platform);
   ASSERT_FALSE(r.hops.empty());
   EXPECT_NEAR(r.hops[0].step.touchdown.foot_y, 0.05, 2e-4);
+}
+
+TEST(LegSim, APlannedStiffnessOfTheRectifiedSpringIsTheOneItsSlipicModelUses) {
+  // c_rot = 100 N m/rad is a stiffness at rest of 5714 N/m; a hop commanded at k = 5000 N/m must
+  // run both the ODE leg and SLIPic with that k (one spring law), so they land on the same apex.
+  LegSimParams params;
+  params.spring.kind = SpringKind::rectified;
+  params.spring.c_rot = 100.0;
+  LegSim sim(params);
+  HybridModel slipic = slipic_model(equivalent_slipic(params));
+  StepCommand command;
+  command.alpha = 18 * M_PI / 180;
+  command.k = 5000;
+  const LegSimResult r = sim.run(
+      kFig2Apex, [&](int, const Apex&) { return command; }, 1, FlatTerrain(0));
+  const StepResult s = slipic.step(kFig2Apex, command, FlatTerrain(0));
+  ASSERT_TRUE(r.ok) << r.detail;
+  ASSERT_TRUE(s.ok) << s.detail;
+  EXPECT_NEAR(r.hops[0].step.apex.y, s.apex.y, 2e-3);
+  // The stiffness really is the commanded one: at the model's own stiffness SLIPic lands higher.
+  StepCommand model_k = command;
+  model_k.k.reset();
+  EXPECT_GT(std::abs(slipic.step(kFig2Apex, model_k, FlatTerrain(0)).apex.y - s.apex.y), 2e-2);
 }
 
 TEST(LegSim, BadInputIsAnError) {

@@ -16,7 +16,7 @@ constexpr double deg = M_PI / 180;
 
 TEST(LegSimStepModel, ApexMapFollowsSlipic) {
   LegSimStepModel leg{LegSimParams{}};
-  SlipicModel slipic;
+  HybridModel slipic = slipic_model();
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 18.5 * deg;
@@ -33,7 +33,7 @@ TEST(LegSimStepModel, ApexMapFollowsSlipic) {
 
 TEST(LegSimStepModel, PeriodicAlphaIsSlipics) {
   LegSimStepModel leg{LegSimParams{}};
-  SlipicModel slipic;
+  HybridModel slipic = slipic_model();
   FlatTerrain ground(0);
   const Apex apex{0, 0.5, 2.5};
   auto on_leg = periodic_alpha(leg, apex, 16 * deg, 21 * deg, ground, 6);

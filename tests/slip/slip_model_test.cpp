@@ -37,10 +37,10 @@ TEST_P(AgainstReference, ApexEventsAndEnergy) {
   auto [c, integrator] = GetParam();
   SlipParams params;
   params.m = c.m;
-  params.k = c.k;
+  params.spring.k = c.k;
   params.l0 = c.l0;
-  params.integrator = integrator;
-  SlipModel model(params);
+  params.stance.integrator = integrator;
+  HybridModel model = slip_model(params);
   StepResult r = model.step({0, c.y, c.vx}, {c.alpha, {}, 0}, FlatTerrain(0));
   reference::Step ref = reference::step(reference::linear_leg(c.m, c.k, c.l0), c.y, c.vx, c.alpha);
   ASSERT_TRUE(ref.ok) << c.name;
@@ -65,9 +65,9 @@ INSTANTIATE_TEST_SUITE_P(Slip, AgainstReference,
 
 TEST(SlipModel, OdeintAndCvodeAgree) {
   SlipParams p;
-  SlipModel fast(p);
-  p.integrator = StanceIntegratorKind::cvode;
-  SlipModel reference(p);
+  HybridModel fast = slip_model(p);
+  p.stance.integrator = StanceIntegratorKind::cvode;
+  HybridModel reference = slip_model(p);
   for (double alpha : {18 * deg, 22 * deg, 26 * deg})
     for (double y : {0.4, 0.5, 0.6}) {
       StepResult a = fast.step({0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
@@ -82,12 +82,12 @@ TEST(SlipModel, OdeintAndCvodeAgree) {
 
 TEST(SlipModel, RectifiedSpringMatchesEq14AndConservesEnergy) {
   SlipParams p;
-  p.spring = SpringKind::rectified;
-  p.s_seg = 0.2;
-  p.c_rot = 70.0;  // stiffness at rest ~4000 N/m
+  p.spring.kind = SpringKind::rectified;
+  p.spring.s_seg = 0.2;
+  p.spring.c_rot = 70.0;  // stiffness at rest ~4000 N/m
   for (auto integrator : {StanceIntegratorKind::odeint, StanceIntegratorKind::cvode}) {
-    p.integrator = integrator;
-    SlipModel model(p);
+    p.stance.integrator = integrator;
+    HybridModel model = slip_model(p);
     for (double alpha : {22 * deg, 26 * deg}) {
       StepResult r = model.step({0, 0.5, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
       auto ref = reference::step(reference::rectified_leg(5.4, 70.0, 0.2, 0.3), 0.5, 2.5, alpha);
@@ -111,9 +111,9 @@ TEST(LegSpring, RectifiedEnergyIsTheIntegralOfTheForce) {
   EXPECT_NEAR(s.stiffness_at_rest(), k, 1e-5 * k);
   // A rectified model built from k alone has that stiffness at rest.
   SlipParams p;
-  p.spring = SpringKind::rectified;
-  EXPECT_NEAR(SlipModel(p).stiffness(), 4000, 1e-9);
-  EXPECT_NEAR(make_spring(p, 4000).stiffness_at_rest(), 4000, 1e-9);
+  p.spring.kind = SpringKind::rectified;
+  EXPECT_NEAR(slip_model(p).stiffness(), 4000, 1e-9);
+  EXPECT_NEAR(stance_spring(p.spring, p.l0, 4000).stiffness_at_rest(), 4000, 1e-9);
 }
 
 // Vertical hopping (alpha = 0, vx = 0) is one-dimensional: y'' = k/m (l0 - y) - g in stance, a
@@ -122,8 +122,8 @@ TEST(LegSpring, RectifiedEnergyIsTheIntegralOfTheForce) {
 TEST(SlipModel, VerticalHoppingClosedForm) {
   for (auto integrator : {StanceIntegratorKind::odeint, StanceIntegratorKind::cvode}) {
     SlipParams p;
-    p.integrator = integrator;
-    SlipModel model(p);
+    p.stance.integrator = integrator;
+    HybridModel model = slip_model(p);
     double y0 = 0.45, g = 9.81, w = std::sqrt(4000 / 5.4);
     StepResult r = model.step({0, y0, 0}, {0, {}, 0}, FlatTerrain(0));
     ASSERT_TRUE(r.ok) << r.detail;
@@ -142,8 +142,8 @@ TEST(SlipModel, VerticalHoppingClosedForm) {
 TEST(SlipModel, StiffSpringLimitIsAReflection) {
   auto deviation = [](double k) {
     SlipParams p;
-    p.k = k;
-    SlipModel model(p);
+    p.spring.k = k;
+    HybridModel model = slip_model(p);
     StepResult r = model.step({0, 0.5, 2.0}, {0, {}, 0}, FlatTerrain(0));
     EXPECT_TRUE(r.ok) << r.detail;
     EXPECT_LT(r.stance_time, 1.5 * M_PI * std::sqrt(5.4 / k));
@@ -156,17 +156,17 @@ TEST(SlipModel, StiffSpringLimitIsAReflection) {
 }
 
 TEST(SlipModel, Failures) {
-  SlipModel model;
+  HybridModel model = slip_model();
   FlatTerrain ground(0);
-  auto failure = [&](double y, double vx, double alpha, SlipModel& m) {
+  auto failure = [&](double y, double vx, double alpha, HybridModel& m) {
     return m.step({0, y, vx}, {alpha, {}, 0}, ground).failure;
   };
   EXPECT_EQ(failure(0.25, 2, 10 * deg, model), Failure::apex_below_touchdown);
   EXPECT_EQ(failure(0.5, 0.3, 60 * deg, model), Failure::reversal);
   EXPECT_EQ(failure(0.35, 5, -40 * deg, model), Failure::no_apex);
   SlipParams soft;
-  soft.k = 100;
-  SlipModel soft_model(soft);
+  soft.spring.k = 100;
+  HybridModel soft_model = slip_model(soft);
   EXPECT_EQ(failure(0.5, 1, 10 * deg, soft_model), Failure::fall);
   EXPECT_EQ(model.step({0, 0.5, 2}, {0.2, {}, 0}, FlatTerrain(-1e6)).failure,
             Failure::no_touchdown);
@@ -178,9 +178,9 @@ TEST(SlipModel, Failures) {
 
 TEST(SlipModel, CommandStiffnessOverridesTheModel) {
   SlipParams p;
-  p.k = 6000;
-  SlipModel stiff(p);
-  SlipModel base;
+  p.spring.k = 6000;
+  HybridModel stiff = slip_model(p);
+  HybridModel base = slip_model();
   StepResult a = base.step({0, 0.5, 2.5}, {24 * deg, 6000.0, 0}, FlatTerrain(0));
   StepResult b = stiff.step({0, 0.5, 2.5}, {24 * deg, {}, 0}, FlatTerrain(0));
   ASSERT_TRUE(a.ok && b.ok);
@@ -188,7 +188,7 @@ TEST(SlipModel, CommandStiffnessOverridesTheModel) {
 }
 
 TEST(SlipModel, BadInputNamesTheParameter) {
-  SlipModel model;
+  HybridModel model = slip_model();
   FlatTerrain ground(0);
   auto message = [&](const Apex& a, const StepCommand& c) {
     try {
@@ -213,14 +213,14 @@ TEST(SlipModel, BadInputNamesTheParameter) {
 TEST(SlipParams, ValidationNamesTheParameter) {
   auto message = [](SlipParams p) {
     try {
-      SlipModel model(p);
+      HybridModel model = slip_model(p);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
   SlipParams p;
-  p.k = -5;
+  p.spring.k = -5;
   EXPECT_EQ(message(p), "k must be > 0 and finite, got -5");
   p = {};
   p.m = NAN;
@@ -232,14 +232,14 @@ TEST(SlipParams, ValidationNamesTheParameter) {
   p.g = 0;
   EXPECT_NE(message(p).find("g must"), std::string::npos);
   p = {};
-  p.spring = SpringKind::rectified;
-  p.s_seg = 0.1;  // 2 s_seg < l0
+  p.spring.kind = SpringKind::rectified;
+  p.spring.s_seg = 0.1;  // 2 s_seg < l0
   EXPECT_NE(message(p).find("s_seg must be > l0 / 2"), std::string::npos);
-  p.s_seg = 0.2;
-  p.c_rot = -1.0;
+  p.spring.s_seg = 0.2;
+  p.spring.c_rot = -1.0;
   EXPECT_NE(message(p).find("c_rot"), std::string::npos);
   p = {};
-  p.rtol = 0.0;
+  p.stance.rtol = 0.0;
   EXPECT_NE(message(p).find("rtol"), std::string::npos);
   EXPECT_EQ(message(SlipParams{}), "no error");
 }

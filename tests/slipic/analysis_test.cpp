@@ -33,7 +33,7 @@ class KneeDirection : public ::testing::TestWithParam<Knee> {};
 TEST_P(KneeDirection, PeriodicAlphaIsAFixedPointOfTheApexMap) {
   SlipicParams p;
   p.leg.knee = GetParam();
-  SlipicModel model(p);
+  HybridModel model = slipic_model(p);
   const double E = apex_energy(model, fig2);
   auto periodic = periodic_alpha(model, fig2, 5 * deg, 40 * deg, ground);
   ASSERT_FALSE(periodic.empty());
@@ -67,8 +67,8 @@ INSTANTIATE_TEST_SUITE_P(Slipic, KneeDirection, ::testing::Values(Knee::forward,
 TEST(SlipicAnalysis, MasslessSegmentsGiveSlipsPeriodicAlpha) {
   SlipicParams p;
   p.leg = test::light_leg(1e-9);
-  SlipicModel slipic(p);
-  SlipModel slip(equivalent_slip(p));
+  HybridModel slipic = slipic_model(p);
+  HybridModel slip = slip_model(equivalent_slip(p));
   auto a = periodic_alpha(slipic, fig2, 5 * deg, 40 * deg, ground);
   auto b = periodic_alpha(slip, fig2, 5 * deg, 40 * deg, ground);
   ASSERT_EQ(a.size(), b.size());

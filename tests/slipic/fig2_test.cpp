@@ -46,7 +46,7 @@ Hop periodic_hop(StepModel& model) {
 }
 
 TEST(Fig2, PeriodicAlphaOfSlipAndSlipicForBothKnees) {
-  SlipModel slip(equivalent_slip(SlipicParams{}));
+  HybridModel slip = slip_model(equivalent_slip(SlipicParams{}));
   const Hop s = periodic_hop(slip);
   EXPECT_NEAR(s.alpha / deg, 24.3, 0.3);  // figures.md: SLIP at 24.3 deg
   std::cout << "Fig. 2 apex 0.5 m, 2.5 m/s, k = 4000 N/m, l0 = 0.30 m (paper: SLIPic 17.8 deg, "
@@ -57,7 +57,7 @@ TEST(Fig2, PeriodicAlphaOfSlipAndSlipicForBothKnees) {
   for (Knee knee : {Knee::forward, Knee::backward}) {
     SlipicParams p;
     p.leg.knee = knee;
-    SlipicModel model(p);
+    HybridModel model = slipic_model(p);
     const Hop h = periodic_hop(model);
     const StepResult& r = h.step;
     const double kinetic =

@@ -58,26 +58,26 @@ TEST_P(KneeOfTheLeg, CommandedEnergyAddsToThePrecompression) {
   p.leg.thigh.length = p.leg.shank.length = 0.25;
   const Vec2 v_minus(2.5, -2.05);
   const double alpha = 17.8 * deg;
-  const double loss = impact_compensation(p, alpha, p.k, v_minus).loss;
+  const double loss = impact_compensation(p, alpha, p.spring.k, v_minus).loss;
   for (double dE : {11.5, 1.0, -0.5 * loss, -loss}) {
-    ImpactCompensation c = impact_compensation(p, alpha, p.k, v_minus, dE);
-    EXPECT_NEAR(0.5 * p.k * c.dl * c.dl, loss + dE, 1e-12 * (loss + std::abs(dE)));
+    ImpactCompensation c = impact_compensation(p, alpha, p.spring.k, v_minus, dE);
+    EXPECT_NEAR(0.5 * p.spring.k * c.dl * c.dl, loss + dE, 1e-12 * (loss + std::abs(dE)));
     EXPECT_NEAR(c.spring.energy(p.l0), loss + dE, 1e-12 * (loss + std::abs(dE)));
   }
-  EXPECT_NEAR(impact_compensation(p, alpha, p.k, v_minus, -loss).dl, 0, 1e-12);
+  EXPECT_NEAR(impact_compensation(p, alpha, p.spring.k, v_minus, -loss).dl, 0, 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Slipic, KneeOfTheLeg, ::testing::Values(Knee::forward, Knee::backward));
 
 TEST(ImpactCompensation, RectifiedSpringTurnsTheKneeRestFlexion) {
   SlipicParams p;
-  p.spring = SpringKind::rectified;
+  p.spring.kind = SpringKind::rectified;
   const Vec2 v_minus(2.5, -2.05);
   for (double dE : {0.0, 3.0}) {
-    ImpactCompensation c = impact_compensation(p, 17.8 * deg, p.k, v_minus, dE);
+    ImpactCompensation c = impact_compensation(p, 17.8 * deg, p.spring.k, v_minus, dE);
     // c_rot from the stiffness at l0-: k = c_rot / (s^2 sin^2(phi(l0-)/2)) (eq. 14 at rest).
-    const double s = p.s_seg, half_chord = p.l0 / (2 * s);
-    const double c_rot = p.k * s * s * (1 - half_chord * half_chord);
+    const double s = p.spring.s_seg, half_chord = p.l0 / (2 * s);
+    const double c_rot = p.spring.k * s * s * (1 - half_chord * half_chord);
     const double phi_minus = 2 * std::acos(p.l0 / (2 * s)),
                  phi_plus = 2 * std::acos(c.l0_stance / (2 * s));
     EXPECT_NEAR(0.5 * c_rot * (phi_minus - phi_plus) * (phi_minus - phi_plus), c.loss + dE,
@@ -95,7 +95,7 @@ TEST(ImpactCompensation, MasslessSegmentsGiveTheIdentity) {
   SlipicParams p;
   p.leg = test::light_leg(1e-9);
   const Vec2 v_minus(2.5, -2.05);
-  ImpactCompensation c = impact_compensation(p, 20 * deg, p.k, v_minus);
+  ImpactCompensation c = impact_compensation(p, 20 * deg, p.spring.k, v_minus);
   EXPECT_LT((c.v_plus - v_minus).norm(), 1e-8);
   EXPECT_LT(c.fraction, 1e-8);
   EXPECT_LT(c.dl, 1e-5);
@@ -106,37 +106,40 @@ using test::input_error_message;
 TEST(ImpactCompensation, BadInput) {
   SlipicParams p;
   const Vec2 v(2.5, -2.05);
-  const double loss = impact_compensation(p, 0.3, p.k, v).loss;
-  EXPECT_EQ(input_error_message([&] { impact_compensation(p, 0.3, p.k, v, -1.01 * loss); }),
+  const double loss = impact_compensation(p, 0.3, p.spring.k, v).loss;
+  EXPECT_EQ(input_error_message([&] { impact_compensation(p, 0.3, p.spring.k, v, -1.01 * loss); }),
             "dE must be >= -loss (-" + format_number(loss) +
                 " J: the impact loss that the pre-compression returns), got " +
                 format_number(-1.01 * loss));
-  EXPECT_NE(input_error_message([&] { impact_compensation(p, M_PI / 2, p.k, v); }).find("alpha"),
-            std::string::npos);
-  EXPECT_NE(input_error_message([&] { impact_compensation(p, NAN, p.k, v); }).find("alpha"),
-            std::string::npos);
   EXPECT_NE(
-      input_error_message([&] { impact_compensation(p, 0.3, p.k, Vec2(NAN, -1)); }).find("vx"),
+      input_error_message([&] { impact_compensation(p, M_PI / 2, p.spring.k, v); }).find("alpha"),
       std::string::npos);
+  EXPECT_NE(input_error_message([&] { impact_compensation(p, NAN, p.spring.k, v); }).find("alpha"),
+            std::string::npos);
+  EXPECT_NE(input_error_message([&] {
+              impact_compensation(p, 0.3, p.spring.k, Vec2(NAN, -1));
+            }).find("vx"),
+            std::string::npos);
   EXPECT_NE(input_error_message([&] { impact_compensation(p, 0.3, -5, v); }).find("k must be > 0"),
             std::string::npos);
-  EXPECT_NE(input_error_message([&] { impact_compensation(p, 0.3, p.k, v, NAN); }).find("dE"),
-            std::string::npos);
+  EXPECT_NE(
+      input_error_message([&] { impact_compensation(p, 0.3, p.spring.k, v, NAN); }).find("dE"),
+      std::string::npos);
   // A commanded energy whose rest length lies beyond the stretched leg: the largest one that
   // fits puts l0+ exactly at the reach, k (reach - l0)^2 / 2 = loss + dE_max (eq. 16).
   const double reach = leg_length_range(p.leg).l_max;
-  const double dE_max = 0.5 * p.k * (reach - p.l0) * (reach - p.l0) - loss;
-  EXPECT_NEAR(impact_compensation(p, 0.3, p.k, v, 0.999 * dE_max).l0_stance, reach, 1e-4);
+  const double dE_max = 0.5 * p.spring.k * (reach - p.l0) * (reach - p.l0) - loss;
+  EXPECT_NEAR(impact_compensation(p, 0.3, p.spring.k, v, 0.999 * dE_max).l0_stance, reach, 1e-4);
   EXPECT_NE(input_error_message([&] {
-              impact_compensation(p, 0.3, p.k, v, 1.001 * dE_max);
+              impact_compensation(p, 0.3, p.spring.k, v, 1.001 * dE_max);
             }).find("dE must be <= " + format_number(dE_max)),
             std::string::npos);
   // Rectified: segments of 0.152 m leave the knee 0.32 rad of flexion at l0- = 0.30 m, less
   // than the loss needs from this soft torsion spring.
-  p.spring = SpringKind::rectified;
-  p.s_seg = 0.152;
+  p.spring.kind = SpringKind::rectified;
+  p.spring.s_seg = 0.152;
   EXPECT_NE(input_error_message([&] {
-              impact_compensation(p, 0.3, p.k, v);
+              impact_compensation(p, 0.3, p.spring.k, v);
             }).find("l0+ must be < 2 s_seg"),
             std::string::npos);
 }

@@ -25,13 +25,13 @@ double apex_energy(const StepModel& model, const Apex& a) {
 SlipicParams with_knee(Knee knee, StanceIntegratorKind integrator = StanceIntegratorKind::odeint) {
   SlipicParams p;
   p.leg.knee = knee;
-  p.integrator = integrator;
+  p.stance.integrator = integrator;
   return p;
 }
 
 class KneeAndIntegrator : public ::testing::TestWithParam<std::tuple<Knee, StanceIntegratorKind>> {
  protected:
-  SlipicModel model{with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()))};
+  HybridModel model = slipic_model(with_knee(std::get<0>(GetParam()), std::get<1>(GetParam())));
 };
 
 TEST_P(KneeAndIntegrator, ApexEnergyIsConservedAndLiftOffIsAtTheStanceRestLength) {
@@ -53,7 +53,7 @@ TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
   // 0.25 m segments reach far enough to store the Fig. 4 energy step of 11.5 J.
   SlipicParams long_leg = with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()));
   long_leg.leg.thigh.length = long_leg.leg.shank.length = 0.25;
-  SlipicModel model(long_leg);
+  HybridModel model = slipic_model(long_leg);
   const Apex start{0, 0.5, 2.5};
   const double E0 = apex_energy(model, start);
   for (double dE : {11.5, 2.0, -0.5}) {
@@ -77,8 +77,8 @@ INSTANTIATE_TEST_SUITE_P(Slipic, KneeAndIntegrator,
 
 TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
   SlipicParams p;
-  p.spring = SpringKind::rectified;
-  SlipicModel model(p);
+  p.spring.kind = SpringKind::rectified;
+  HybridModel model = slipic_model(p);
   const Apex start{0, 0.5, 2.5};
   const double E0 = apex_energy(model, start);
   for (double dE : {0.0, 2.0}) {
@@ -92,7 +92,7 @@ TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
     const StepResult& r = run.steps.front();
     EXPECT_LT(std::abs(apex_energy(model, r.apex) - (E0 + dE)) / E0, 1e-9);
     EXPECT_GT(r.l0_stance, p.l0);
-    EXPECT_LT(r.l0_stance, 2 * p.s_seg);
+    EXPECT_LT(r.l0_stance, 2 * p.spring.s_seg);
     EXPECT_NEAR(std::hypot(r.liftoff.x - r.liftoff.foot_x, r.liftoff.y - r.liftoff.foot_y),
                 r.l0_stance, 1e-12);
     // From the impact on (stance rows), the total includes dE.
@@ -106,8 +106,8 @@ TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
 }
 
 TEST(SlipicModel, OdeintAndCvodeAgree) {
-  SlipicModel fast(with_knee(Knee::backward));
-  SlipicModel reference(with_knee(Knee::backward, StanceIntegratorKind::cvode));
+  HybridModel fast = slipic_model(with_knee(Knee::backward));
+  HybridModel reference = slipic_model(with_knee(Knee::backward, StanceIntegratorKind::cvode));
   for (double alpha : {12 * deg, 16 * deg, 20 * deg}) {
     StepResult a = fast.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
     StepResult b = reference.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
@@ -122,7 +122,8 @@ TEST(SlipicModel, OdeintAndCvodeAgree) {
 // (v+ = C(alpha, l0) v-, the lost kinetic energy now in E_spring), at the same time.
 TEST(SlipicModel, TrajectoryKeepsTheTotalEnergyAcrossTheImpact) {
   for (Knee knee : {Knee::forward, Knee::backward}) {
-    SlipicModel model(with_knee(knee));
+    const SlipicParams params = with_knee(knee);
+    HybridModel model = slipic_model(params);
     // The periodic alpha of the start apex keeps every hop at it.
     auto periodic = periodic_alpha(model, {0, 0.5, 2.5}, 5 * deg, 40 * deg, ground);
     ASSERT_FALSE(periodic.empty());
@@ -136,7 +137,7 @@ TEST(SlipicModel, TrajectoryKeepsTheTotalEnergyAcrossTheImpact) {
     const double E0 = E.front();
     EXPECT_NEAR(E0, apex_energy(model, {0, 0.5, 2.5}), 1e-12 * E0);
     for (double e : E) EXPECT_LT(std::abs(e - E0) / E0, 1e-9);
-    const Mat2 C = cog_impact_map(model.params().leg, alpha, model.params().l0);
+    const Mat2 C = cog_impact_map(params.leg, alpha, params.l0);
     int impacts = 0;
     for (std::size_t i = 1; i < tr.row_count(); ++i) {
       if (!(phase[i - 1] == 0 && phase[i] == 1)) continue;
@@ -163,8 +164,8 @@ TEST(SlipicModel, MasslessSegmentsConvergeToSlip) {
   for (double scale : {1e-3, 1e-5, 1e-7, 1e-9}) {
     SlipicParams p;
     p.leg = test::light_leg(scale);
-    SlipicModel slipic(p);
-    SlipModel slip(equivalent_slip(p));
+    HybridModel slipic = slipic_model(p);
+    HybridModel slip = slip_model(equivalent_slip(p));
     ASSERT_DOUBLE_EQ(slip.mass(), slipic.mass());
     double offset = 0, uncompensated = 0;
     for (double alpha : {18 * deg, 22 * deg, 26 * deg}) {
@@ -193,7 +194,7 @@ bool names(const std::string& message, const std::string& part) {
 }
 
 TEST(SlipicModel, BadInputIsAnError) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   const Apex start{0, 0.5, 2.5};
   const double loss = model.step(start, {18 * deg, {}, 0}, ground).loss;
   auto step = [&](Apex a, StepCommand c) {
@@ -213,9 +214,9 @@ TEST(SlipicModel, BadInputIsAnError) {
   EXPECT_NEAR(r.dl, 0, 1e-9);
 
   SlipicParams p;
-  p.spring = SpringKind::rectified;
-  p.s_seg = 0.152;  // 0.32 rad of knee flexion at l0-: too little for the loss
-  SlipicModel rectified(p);
+  p.spring.kind = SpringKind::rectified;
+  p.spring.s_seg = 0.152;  // 0.32 rad of knee flexion at l0-: too little for the loss
+  HybridModel rectified = slipic_model(p);
   EXPECT_TRUE(names(input_error_message([&] {
                       rectified.step(start, {18 * deg, {}, 0}, ground);
                     }),
@@ -226,25 +227,26 @@ TEST(SlipicParams, Validation) {
   auto build = [](const std::function<void(SlipicParams&)>& change) {
     SlipicParams p;
     change(p);
-    return input_error_message([&] { SlipicModel model(p); });
+    return input_error_message([&] { HybridModel model = slipic_model(p); });
   };
-  EXPECT_TRUE(names(build([](SlipicParams& p) { p.k = -5; }), "k must be > 0"));
+  EXPECT_TRUE(names(build([](SlipicParams& p) { p.spring.k = -5; }), "k must be > 0"));
   EXPECT_TRUE(names(build([](SlipicParams& p) { p.g = NAN; }), "g"));
   EXPECT_TRUE(names(build([](SlipicParams& p) { p.l0 = 0.5; }), "l0 must be within"));
   EXPECT_TRUE(names(build([](SlipicParams& p) { p.leg.thigh.mass = 0; }), "thigh.mass"));
-  EXPECT_TRUE(names(build([](SlipicParams& p) { p.spring = SpringKind::rectified, p.s_seg = 0.1; }),
-                    "s_seg"));
+  EXPECT_TRUE(names(
+      build([](SlipicParams& p) { p.spring.kind = SpringKind::rectified, p.spring.s_seg = 0.1; }),
+      "s_seg"));
   EXPECT_EQ(build([](SlipicParams&) {}), "no InputError");
 }
 
 TEST(SlipicModel, Parameters) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   nlohmann::json j = model.parameters();
   EXPECT_EQ(j["model"], "slipic");
   EXPECT_EQ(j["leg"]["knee"], "forward");
   EXPECT_DOUBLE_EQ(j["m"].get<double>(), LegParams{}.total_mass());
   EXPECT_EQ(model.name(), "slipic");
-  EXPECT_EQ(model.trajectory_columns(), SlipModel().trajectory_columns());
+  EXPECT_EQ(model.trajectory_columns(), slip_model().trajectory_columns());
   std::unique_ptr<StepModel> copy = model.clone();
   StepResult a = model.step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);
   StepResult b = copy->step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);

@@ -19,6 +19,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "hoplab/core/units.hpp"  // kStandardGravity
+
 namespace hoplab {
 
 using Vec2 = Eigen::Vector2d;
@@ -27,8 +29,6 @@ using Mat2 = Eigen::Matrix2d;
 using Mat4 = Eigen::Matrix4d;
 using Mat24 = Eigen::Matrix<double, 2, 4>;
 using Mat42 = Eigen::Matrix<double, 4, 2>;
-
-inline constexpr double kStandardGravity = 9.81;  // m/s^2, DESIGN.md default
 
 enum class Knee { forward, backward };
 const char* knee_name(Knee knee);

@@ -1,30 +1,32 @@
 #pragma once
 // The spring-law and integrator options that the models share:
-// spring="linear"|"rectified", c_rot=, s_seg=, integrator="odeint"|"cvode", rtol=, atol=.
+// k=, spring="linear"|"rectified", c_rot=, s_seg=, integrator="odeint"|"cvode", rtol=, atol=.
 #include "hoplab/lua/args.hpp"
 #include "hoplab/slip/slip_params.hpp"
 
 namespace hoplab::lua {
 
-// spring=, s_seg=, c_rot= (hop.slip, hop.slipic, hop.legsim)
-template <typename Params>
-void read_spring_law(Options& options, Params& params) {
-  params.spring = options.choice("spring", "linear", {"linear", "rectified"}) == "linear"
-                      ? SpringKind::linear
-                      : SpringKind::rectified;
-  params.s_seg = options.number("s_seg", params.s_seg);
-  params.c_rot = options.number("c_rot");
+// k=, spring=, s_seg=, c_rot= (hop.slip, hop.slipic, hop.legsim)
+inline SpringLaw read_spring_law(Options& options) {
+  SpringLaw law;
+  law.k = options.number("k", law.k);
+  law.kind = options.choice("spring", "linear", {"linear", "rectified"}) == "linear"
+                 ? SpringKind::linear
+                 : SpringKind::rectified;
+  law.s_seg = options.number("s_seg", law.s_seg);
+  law.c_rot = options.number("c_rot");
+  return law;
 }
 
-// The spring law and integrator=, rtol=, atol= (hop.slip, hop.slipic)
-template <typename Params>
-void read_spring_options(Options& options, Params& params) {
-  read_spring_law(options, params);
-  params.integrator = options.choice("integrator", "odeint", {"odeint", "cvode"}) == "odeint"
-                          ? StanceIntegratorKind::odeint
-                          : StanceIntegratorKind::cvode;
-  params.rtol = options.number("rtol");
-  params.atol = options.number("atol");
+// integrator=, rtol=, atol= (hop.slip, hop.slipic)
+inline StanceSettings read_stance_settings(Options& options) {
+  StanceSettings settings;
+  settings.integrator = options.choice("integrator", "odeint", {"odeint", "cvode"}) == "odeint"
+                            ? StanceIntegratorKind::odeint
+                            : StanceIntegratorKind::cvode;
+  settings.rtol = options.number("rtol");
+  settings.atol = options.number("atol");
+  return settings;
 }
 
 }  // namespace hoplab::lua

@@ -20,7 +20,9 @@ class LegSimStepModel final : public StepModel {
 
   double mass() const override { return sim_.params().leg.total_mass(); }
   double gravity() const override { return sim_.params().g; }
-  double stiffness() const override { return sim_.params().k; }
+  double stiffness() const override {
+    return stiffness_at_rest(sim_.params().spring, sim_.params().l0);
+  }
   double touchdown_length() const override { return sim_.params().l0; }
   std::string name() const override { return "legsim"; }
   std::vector<std::string> trajectory_columns() const override { return legsim_trace_columns(); }

@@ -11,7 +11,7 @@
 
 namespace hoplab {
 
-struct Precompression {
+struct StanceImpact {
   double loss = 0.0;  // eq. 17: 0.5 m (|J_CoG qd-|^2 - |J_CoG N_s qd-|^2) (J)
   double dl = 0.0;    // rest length change (m)
   double rest = 0.0;  // l0+ (m)
@@ -26,8 +26,8 @@ class StanceController {
   // when rectified) and `extra_energy` (J) of commanded pre-compression. The result's rest is
   // NaN when no rest length stores the energy (a rectified spring straighter than the leg).
   // Throws InputError naming "dE" when extra_energy < -loss.
-  Precompression touchdown(const LegState& pre_impact, const Vec2& foot, double k,
-                           double extra_energy);
+  StanceImpact touchdown(const LegState& pre_impact, const Vec2& foot, double k,
+                         double extra_energy);
   // Eq. 12 with F_leg = F(l) (CoG - foot) / l.
   Vec2 torque(const LegState& s) const;
 

@@ -3,7 +3,6 @@
 // touchdown reset -> stance (eq. 1) -> lift-off at the stance rest length -> closed-form flight
 // to the next apex, with trajectory rows. The models differ only in the reset they plug in:
 // the identity (SLIP), or the leg's impact map and pre-compression (SLIPic, eq. 15-17).
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,7 +21,18 @@ struct StanceStart {
   LegSpring spring = LegSpring::linear(0, 0);  // stance spring; lift-off at its rest length
   double dl = 0.0, loss = 0.0;                 // copied to StepResult (SLIPic)
 };
-using TouchdownReset = std::function<StanceStart(const EventState& touchdown)>;
+
+// What distinguishes one hybrid model from another: the jump at touchdown.
+class TouchdownReset {
+ public:
+  virtual ~TouchdownReset() = default;
+  // Checks the command before the step runs; throws InputError (plain SLIP takes no dE).
+  virtual void check(const StepCommand& command) const = 0;
+  // The start of stance from the touchdown state, for the stance stiffness k (N/m at rest at the
+  // touchdown length). May throw InputError (a dE the leg cannot store).
+  virtual StanceStart reset(const EventState& touchdown, const StepCommand& command,
+                            double k) const = 0;
+};
 
 struct HybridSystem {
   double m = 0.0, g = 0.0;        // mass of the CoG (kg), gravity (m/s^2)
@@ -47,7 +57,7 @@ void check_step_input(const Apex& start, const StepCommand& command);
 // (velocity or rest length) writes a pre-impact flight row and a post-impact stance row at the
 // touchdown time. StepResult::l0_stance is the stance spring's rest length.
 StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,
-                       double alpha, const Terrain& terrain, StepRecorder* recorder,
-                       const TouchdownReset& reset);
+                       const StepCommand& command, double k, const Terrain& terrain,
+                       StepRecorder* recorder, const TouchdownReset& reset);
 
 }  // namespace hoplab

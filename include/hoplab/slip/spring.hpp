@@ -49,11 +49,17 @@ class LegSpring {
     return 0.5 * stiffness_ * deflection * deflection;
   }
 
-  // -dF/dl at the rest length (N/m): k, or c_rot / (s_seg^2 sin^2(phi(l0)/2)) when rectified.
+  // -dF/dl at the rest length (N/m): k, or c_rot / rectified_lever_squared(s_seg, l0).
   double stiffness_at_rest() const {
     if (kind_ == SpringKind::linear) return stiffness_;
-    double half_chord = l0_ / (2 * s_seg_);
-    return stiffness_ / (s_seg_ * s_seg_ * (1 - half_chord * half_chord));
+    return stiffness_ / rectified_lever_squared(s_seg_, l0_);
+  }
+
+  // Eq. 14 at rest: the stiffness at rest of a rectified leg is c_rot / (s_seg sin(phi(l)/2))^2,
+  // the knee stiffness over the squared lever arm of the leg force about the knee (m^2).
+  static double rectified_lever_squared(double s_seg, double l) {
+    double half_chord = l / (2 * s_seg);
+    return s_seg * s_seg * (1 - half_chord * half_chord);
   }
 
  private:

@@ -3,7 +3,6 @@
 // leg whose impact map resets the CoG velocity at touchdown, and the SLIP spring that the leg's
 // CoG follows in stance. Plain struct; validate() throws InputError(parameter, ...).
 #include <nlohmann/json.hpp>
-#include <optional>
 
 #include "hoplab/leg/params.hpp"
 #include "hoplab/slip/slip_params.hpp"
@@ -12,16 +11,13 @@ namespace hoplab {
 
 struct SlipicParams {
   LegParams leg;     // the CoG mass m is leg.total_mass()
-  double k = 4000;   // N/m, stance stiffness (linear; the stiffness at l0 when rectified)
   double l0 = 0.30;  // m, touchdown length l0- (CoG to foot); the stance rest length is l0+
-  double g = 9.81;   // m/s^2
-  // Spring law and integrator, as in SlipParams. Rectified (eq. 13-14): c_rot stays that of the
-  // touchdown length, and the pre-compression turns the knee's rest flexion (l0+ < 2 s_seg).
-  SpringKind spring = SpringKind::linear;
-  double s_seg = 0.2;           // m
-  std::optional<double> c_rot;  // N m/rad; unset: the stiffness at l0 equals k
-  StanceIntegratorKind integrator = StanceIntegratorKind::odeint;
-  std::optional<double> rtol, atol;
+  double g = kStandardGravity;
+  // The stance spring at l0- (linear k, or the stiffness at l0- when rectified). Rectified
+  // (eq. 13-14): c_rot stays that of the touchdown length, and the pre-compression turns the
+  // knee's rest flexion (l0+ < 2 s_seg).
+  SpringLaw spring;
+  StanceSettings stance;
 };
 
 // The leg (hop.leg errors), the SLIP part, and l0 strictly inside the leg's reach.
