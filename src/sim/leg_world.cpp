@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 
 #include "hoplab/sim/ode_init.hpp"
 
@@ -28,17 +29,27 @@ double planar_angle(dBodyID body) {
   return std::atan2(R[4], R[0]);
 }
 
+struct DestroyWorld {
+  void operator()(dWorldID world) const { dWorldDestroy(world); }  // with its bodies and joints
+};
+struct DestroyGeom {
+  void operator()(dGeomID geom) const { dGeomDestroy(geom); }
+};
+
 }  // namespace
 
 struct LegWorld::Impl {
   LegParams leg;
-  dWorldID world;
+  // Freed in reverse order: the foot geom, then the world with its bodies and joints.
+  std::unique_ptr<dxWorld, DestroyWorld> world_handle;
+  std::unique_ptr<dxGeom, DestroyGeom> foot_handle;
+  dWorldID world = nullptr;
   dBodyID body, thigh, shank;
   std::array<double, 3> mass, inertia_z;  // body, thigh, shank
   dJointID hip, knee, attitude;
   dJointID foot_pin = nullptr;
   dJointFeedback foot_feedback{};
-  dGeomID foot;
+  dGeomID foot = nullptr;
 
   dBodyID make_body(int index, double m, double inertia) {
     dBodyID b = dBodyCreate(world);
@@ -66,7 +77,8 @@ LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
   ensure_ode_ready();
   Impl& w = *impl_;
   w.leg = leg;
-  w.world = dWorldCreate();
+  w.world_handle.reset(dWorldCreate());
+  w.world = w.world_handle.get();
   dWorldSetGravity(w.world, 0, -g, 0);
   dWorldSetERP(w.world, 0.2);
   dWorldSetCFM(w.world, kConstraintForceMixing);
@@ -97,15 +109,13 @@ LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
   for (int param : {dParamFMax, dParamFMax2, dParamFMax3})
     dJointSetAMotorParam(w.attitude, param, dInfinity);  // zero rate, unbounded torque
 
-  w.foot = dCreateSphere(nullptr, foot_radius);
+  w.foot_handle.reset(dCreateSphere(nullptr, foot_radius));
+  w.foot = w.foot_handle.get();
   dGeomSetBody(w.foot, w.shank);
   dGeomSetOffsetPosition(w.foot, 0, -(leg.shank.length - leg.shank.com), 0);
 }
 
-LegWorld::~LegWorld() {
-  dGeomDestroy(impl_->foot);
-  dWorldDestroy(impl_->world);  // destroys bodies and joints
-}
+LegWorld::~LegWorld() = default;
 
 void LegWorld::set_state(const Vec4& q, const Vec4& qd) {
   release_foot();
@@ -239,10 +249,6 @@ void LegWorld::release_foot() {
   dJointDestroy(w.foot_pin);
   w.foot_pin = nullptr;
   w.foot_feedback = dJointFeedback{};
-}
-
-bool LegWorld::foot_pinned() const {
-  return impl_->foot_pin != nullptr;
 }
 
 Vec2 LegWorld::foot_force() const {

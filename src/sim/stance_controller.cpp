@@ -28,14 +28,6 @@ StanceImpact StanceController::touchdown(const LegState& s, const Vec2& foot, do
   return pc;
 }
 
-double StanceController::leg_length(const Vec4& q) const {
-  return (cog_position(params_.leg, q) - foot_).norm();
-}
-
-double StanceController::spring_energy(const Vec4& q) const {
-  return spring_.energy(leg_length(q));
-}
-
 Vec2 StanceController::torque(const LegState& s) const {
   const Vec2 r = cog_position(params_.leg, s.q) - foot_;
   const double l = r.norm();

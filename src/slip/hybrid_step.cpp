@@ -79,27 +79,6 @@ Failure failure_of(StanceEnd end) {
   return Failure::diverged;
 }
 
-const char* detail_of(Failure failure) {
-  switch (failure) {
-    case Failure::fall:
-      return "the CoG reached the contact height during stance";
-    case Failure::reversal:
-      return "the forward speed turned negative during stance";
-    case Failure::no_liftoff:
-      return "the leg did not return to rest length within the stance horizon";
-    case Failure::diverged:
-      return "the stance integration diverged";
-    case Failure::apex_below_touchdown:
-      return "the apex is too low to place the leg at alpha";
-    case Failure::no_touchdown:
-      return "the foot did not meet the terrain within the flight horizon";
-    case Failure::no_apex:
-      return "lift-off with a downward velocity: there is no next apex";
-    case Failure::none:
-      break;
-  }
-  return "";
-}
 }  // namespace
 
 HybridSystem hybrid_system(const SlipParams& params) {
@@ -131,7 +110,7 @@ StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, con
   auto fail = [&](Failure failure) {
     result.ok = false;
     result.failure = failure;
-    result.detail = detail_of(failure);
+    result.detail = failure_text(failure);
     return result;
   };
 

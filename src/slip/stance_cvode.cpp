@@ -1,17 +1,12 @@
 // Reference stance path: SUNDIALS CVODE (Adams-Moulton, Newton with a dense linear solver) with
 // its root finding (CVodeRootInit) for the lift-off, fall and reversal events. The CVODE memory
 // is the workspace of this object and is re-initialised for every stance.
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
 #include <cmath>
 #include <stdexcept>
 
 #include "hoplab/slip/stance.hpp"
 #include "stance_events.hpp"
+#include "sundials_handles.hpp"
 
 namespace hoplab {
 namespace {
@@ -43,29 +38,26 @@ void check(int flag, const char* what) {
 class CvodeStance final : public StanceIntegrator {
  public:
   CvodeStance() {
-    check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
-    y_ = N_VNew_Serial(4, context_);
-    matrix_ = SUNDenseMatrix(4, 4, context_);
-    solver_ = SUNLinSol_Dense(y_, matrix_, context_);
-    memory_ = CVodeCreate(CV_ADAMS, context_);
-    if (!y_ || !matrix_ || !solver_ || !memory_) throw std::runtime_error("CVODE: out of memory");
-    N_VConst(0.0, y_);
-    check(CVodeInit(memory_, cvode_rhs, 0.0, y_), "CVodeInit");
-    check(CVodeSetLinearSolver(memory_, solver_, matrix_), "CVodeSetLinearSolver");
-    check(CVodeRootInit(memory_, 3, cvode_roots), "CVodeRootInit");
+    SUNContext context = nullptr;
+    check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+    context_.reset(context);
+    y_.reset(N_VNew_Serial(4, context));
+    matrix_.reset(SUNDenseMatrix(4, 4, context));
+    if (!y_ || !matrix_) throw std::runtime_error("CVODE: out of memory");
+    solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), context));
+    memory_.reset(CVodeCreate(CV_ADAMS, context));
+    if (!solver_ || !memory_) throw std::runtime_error("CVODE: out of memory");
+    void* memory = memory_.get();
+    N_VConst(0.0, y_.get());
+    check(CVodeInit(memory, cvode_rhs, 0.0, y_.get()), "CVodeInit");
+    check(CVodeSetLinearSolver(memory, solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+    check(CVodeRootInit(memory, 3, cvode_roots), "CVodeRootInit");
     int directions[3] = {+1, -1, -1};  // lift-off rising; fall and reversal falling
-    check(CVodeSetRootDirection(memory_, directions), "CVodeSetRootDirection");
-    check(CVodeSetMaxNumSteps(memory_, 1000000), "CVodeSetMaxNumSteps");
+    check(CVodeSetRootDirection(memory, directions), "CVodeSetRootDirection");
+    check(CVodeSetMaxNumSteps(memory, 1000000), "CVodeSetMaxNumSteps");
     // Lift-off's l - l0 is zero at a SLIP touchdown (negative when SLIPic pre-compresses); the
     // direction filter handles it.
-    check(CVodeSetNoInactiveRootWarn(memory_), "CVodeSetNoInactiveRootWarn");
-  }
-  ~CvodeStance() override {
-    CVodeFree(&memory_);
-    SUNLinSolFree(solver_);
-    SUNMatDestroy(matrix_);
-    N_VDestroy(y_);
-    SUNContext_Free(&context_);
+    check(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
   }
   CvodeStance(const CvodeStance&) = delete;
   CvodeStance& operator=(const CvodeStance&) = delete;
@@ -75,12 +67,13 @@ class CvodeStance final : public StanceIntegrator {
       if (stance_events::at_start(e, p)) return {e, 0.0, p.start};
 
     problem_ = p;
-    sunrealtype* y = N_VGetArrayPointer(y_);
+    void* memory = memory_.get();
+    sunrealtype* y = N_VGetArrayPointer(y_.get());
     for (int i = 0; i < 4; ++i) y[i] = p.start[i];
-    check(CVodeReInit(memory_, 0.0, y_), "CVodeReInit");
-    check(CVodeSetUserData(memory_, &problem_), "CVodeSetUserData");
-    check(CVodeSStolerances(memory_, p.rtol, p.atol), "CVodeSStolerances");
-    check(CVodeSetStopTime(memory_, p.horizon), "CVodeSetStopTime");
+    check(CVodeReInit(memory, 0.0, y_.get()), "CVodeReInit");
+    check(CVodeSetUserData(memory, &problem_), "CVodeSetUserData");
+    check(CVodeSStolerances(memory, p.rtol, p.atol), "CVodeSStolerances");
+    check(CVodeSetStopTime(memory, p.horizon), "CVodeSetStopTime");
 
     int sample_index = 0;
     StanceState s;
@@ -88,12 +81,12 @@ class CvodeStance final : public StanceIntegrator {
       double t_out = sampling ? sampling->first + sample_index * sampling->dt : p.horizon;
       t_out = std::min(t_out, p.horizon);
       sunrealtype t = 0;
-      int flag = CVode(memory_, t_out, y_, &t, CV_NORMAL);
+      int flag = CVode(memory, t_out, y_.get(), &t, CV_NORMAL);
       for (int i = 0; i < 4; ++i) s[i] = y[i];
       if (flag < 0 || !stance_events::finite(s)) return {StanceEnd::diverged, t, s};
       if (flag == CV_ROOT_RETURN) {
         int found[3] = {0, 0, 0};
-        check(CVodeGetRootInfo(memory_, found), "CVodeGetRootInfo");
+        check(CVodeGetRootInfo(memory, found), "CVodeGetRootInfo");
         for (int i = 0; i < 3; ++i)
           if (found[i]) return {stance_events::all[i], t, s};
       }
@@ -108,11 +101,12 @@ class CvodeStance final : public StanceIntegrator {
   }
 
  private:
-  SUNContext context_ = nullptr;
-  N_Vector y_ = nullptr;
-  SUNMatrix matrix_ = nullptr;
-  SUNLinearSolver solver_ = nullptr;
-  void* memory_ = nullptr;
+  // Declared in the order of creation, so they are freed in reverse (the context last).
+  sundials::Context context_;
+  sundials::Vector y_;
+  sundials::Matrix matrix_;
+  sundials::Solver solver_;
+  sundials::CvodeMemory memory_;
   StanceProblem problem_;
 };
 

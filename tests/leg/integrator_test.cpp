@@ -1,5 +1,3 @@
-#include "hoplab/leg/integrator.hpp"
-
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -8,6 +6,7 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "leg_test_support.hpp"
+#include "support/leg_integrator.hpp"
 
 namespace hoplab {
 namespace {

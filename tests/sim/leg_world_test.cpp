@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "hoplab/leg/dynamics.hpp"
-#include "hoplab/leg/integrator.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/leg/operational_space.hpp"
+#include "support/leg_integrator.hpp"
 
 namespace hoplab {
 namespace {

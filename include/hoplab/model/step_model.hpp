@@ -1,8 +1,8 @@
 #pragma once
 // The step interface: one apex-to-apex step of a hybrid hopping model (analytic flight ->
 // touchdown reset -> stance -> lift-off -> flight to the next apex). The analysis (apex map,
-// fixed points, stability, basins; analysis/return_map.hpp) and the dead-beat planner are written once
-// against it, and SLIP, SLIPic and the simulated leg implement it.
+// fixed points, stability, basins; analysis/return_map.hpp) and the dead-beat planner are written
+// once against it, and SLIP, SLIPic and the simulated leg implement it.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -32,7 +32,9 @@ enum class Failure {
   no_apex,               // lift-off with downward velocity: there is no next apex
   diverged,              // a simulation went numerically unstable
 };
+// The name of a failure ("fall", the Lua `failure` field) and its standard reason text.
 const char* failure_name(Failure failure);
+const char* failure_text(Failure failure);
 
 // What the controller sets for one step.
 struct StepCommand {

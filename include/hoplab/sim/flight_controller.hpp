@@ -13,7 +13,6 @@ class FlightController {
   FlightController(const LegParams& leg, double g, double bandwidth);
 
   void set_target(const Vec2& joints) { target_ = joints; }  // [phi_hip, phi_knee] (rad)
-  const Vec2& target() const { return target_; }
   // tau = (S M^-1 S^T)^-1 (theta''_des + S M^-1 (b + g)) from M qdd + b + g = S^T tau (eq. 2).
   Vec2 torque(const LegState& s) const;
 

@@ -58,7 +58,6 @@ class LegWorld {
   // velocity-level constraint stops the foot, the plastic impact of eq. 5.
   void pin_foot();
   void release_foot();
-  bool foot_pinned() const;
   // Force of the ground on the foot during the last step (joint feedback; zero unpinned).
   Vec2 foot_force() const;
 

@@ -31,10 +31,7 @@ class StanceController {
   // Eq. 12 with F_leg = F(l) (CoG - foot) / l.
   Vec2 torque(const LegState& s) const;
 
-  double leg_length(const Vec4& q) const;  // |CoG - foot|
-  double spring_energy(const Vec4& q) const;
   const LegSpring& spring() const { return spring_; }
-  const Vec2& foot() const { return foot_; }
 
  private:
   const LegSimParams& params_;

@@ -1,4 +1,4 @@
-#include "hoplab/leg/integrator.hpp"
+#include "support/leg_integrator.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

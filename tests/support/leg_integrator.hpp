@@ -1,8 +1,7 @@
 #pragma once
-// CVODE integration of the leg dynamics (dynamics.hpp), state [q; qd]: flight (F_s = 0) or
-// stance (foot held by the contact condition of eq. 3), with joint torques from a law
-// tau(t, q, qd) or none (unforced). The workspace owns the CVODE memory; parameters stay a plain
-// struct (DESIGN.md).
+// A reference for the tests: CVODE integration of the analytic leg dynamics (leg/dynamics.hpp),
+// state [q; qd]: flight (F_s = 0) or stance (foot held by the contact condition of eq. 3), with
+// joint torques from a law tau(t, q, qd) or none (unforced). The workspace owns the CVODE memory.
 #include <functional>
 #include <memory>
 
