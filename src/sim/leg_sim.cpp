@@ -7,6 +7,7 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/sim/flight_controller.hpp"
+#include "hoplab/sim/reference_track.hpp"
 #include "hoplab/sim/stance_controller.hpp"
 #include "hoplab/sim/terrain_geoms.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
@@ -33,6 +34,11 @@ EventState event_state(double t, const Vec2& cog, const Vec2& v, const Vec2& foo
   return {t, cog.x(), cog.y(), v.x(), v.y(), foot.x(), foot.y()};
 }
 
+// The apex of the ballistic flight from (cog, v), v.y() >= 0.
+Apex ballistic_apex(const Vec2& cog, const Vec2& v, double g) {
+  return {cog.x() + v.x() * v.y() / g, cog.y() + v.y() * v.y() / (2 * g), v.x()};
+}
+
 std::string diverged_reason(const LegState& s, const Vec2& v_cog, double body_clearance) {
   if (!s.q.allFinite() || !s.qd.allFinite()) return "the state is not finite";
   if (!(v_cog.norm() <= kMaxSpeed)) return "the CoG speed exceeds 100 m/s";
@@ -42,49 +48,322 @@ std::string diverged_reason(const LegState& s, const Vec2& v_cog, double body_cl
   return {};
 }
 
-// The SLIPic CoG of one hop, recorded from the hop's start apex and interpolated in time.
-class ReferenceTrack {
- public:
-  void start(StepModel& model, const Apex& apex, const StepCommand& command, const Terrain& terrain,
-             double t_start, double row_dt) {
-    trace_ = Trace(model.trajectory_columns());
-    index_ = 0;
-    if (!(apex.vx >= 0)) return;  // SLIPic runs forward only; the reference stays empty
-    StepRecorder recorder{&trace_, row_dt, t_start, true};
-    model.step(apex, command, terrain, &recorder);
-  }
-  // Linear interpolation at t (times ascending; NaN outside the recorded hop).
-  Vec2 at(double t) {
-    const std::vector<double>& time = trace_.column(0);
-    // A reference step that failed at once may have a single row: nothing to interpolate.
-    if (time.size() < 2 || t < time.front() || t > time.back()) return Vec2(NAN, NAN);
-    while (index_ + 2 < time.size() && time[index_ + 1] < t) ++index_;
-    const double t0 = time[index_], t1 = time[index_ + 1];
-    const double w = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
-    const std::vector<double>&x = trace_.column(1), &y = trace_.column(2);
-    return {x[index_] + w * (x[index_ + 1] - x[index_]),
-            y[index_] + w * (y[index_ + 1] - y[index_])};
-  }
-
- private:
-  Trace trace_{{"t", "x", "y"}};  // columns t, x, y first (hybrid_trajectory_columns)
-  std::size_t index_ = 0;
+// The leg as read from ODE before a step.
+struct Observation {
+  LegState s;
+  Vec2 cog, v;  // CoG position and velocity
 };
+
+// What a stance step measured: the virtual spring's energy and the ground's force on the foot.
+struct StanceForces {
+  double spring_energy = 0;
+  Vec2 ground = Vec2::Zero();
+  bool slipping = false;
+};
+
+// Ends a run: thrown by Run::fail once the failure is in the result.
+struct RunEnded {};
 
 }  // namespace
 
-std::vector<std::string> legsim_trace_columns() {
-  return {"t",        "hop",          "phase",         "x_body",          "y_body",    "phi_hip",
-          "phi_knee", "phi_hip_rate", "phi_knee_rate", "cog_x",           "cog_y",     "cog_vx",
-          "cog_vy",   "tau_hip",      "tau_knee",      "knee_deflection", "foot_x",    "foot_y",
-          "foot_fx",  "foot_fy",      "slipping",      "E_kin",           "E_kin_cog", "E_pot",
-          "E_spring", "E_total",      "cog_ref_x",     "cog_ref_y"};
+// One run from the start apex: each ODE step observes the leg, handles the apex, the stance
+// (friction, fall, lift-off), computes the torque, records a row when one is due, steps the
+// world and detects the touchdown.
+struct LegSim::Run {
+  Run(LegSim& sim, const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain);
+  LegSimResult execute();
+
+ private:
+  void start_first_hop(const Apex& start);
+  Observation observe() const;
+  void check_divergence(const Observation& o);
+  bool reach_apex(const Observation& o);  // true when the run's last apex is reached
+  StanceForces stance_step(const Observation& o);
+  void lift_off(const Observation& o);
+  Vec2 torque(const Observation& o);
+  void record(const Observation& o, const Vec2& tau, const StanceForces& forces);
+  void advance(const Vec2& tau);
+  void touch_down(const FootContact& contact);
+  [[noreturn]] void fail(Failure failure, const std::string& detail);
+
+  const LegSimParams& p_;
+  const LegParams& leg_;
+  LegWorld& world_;
+  StepModel& reference_model_;
+  const CommandLaw& command_;
+  const int steps_;
+  const Terrain& terrain_;
+  const double dt_, m_, g_, l_max_, k_model_, stance_horizon_, reference_dt_;
+
+  LegSimResult out_;
+  TerrainGeoms ground_;
+  StanceController stance_;
+  FlightController flight_;
+  ReferenceTrack reference_;
+
+  int hop_number_ = 1;
+  HopRecord hop_;
+  StepCommand next_command_;
+  Phase phase_ = Phase::descending;
+  double t_ = 0, hop_start_ = 0, phase_start_ = 0;  // s
+  double knee_reference_ = 0;
+  bool foot_clear_ = true, row_due_ = true;
+  int stance_steps_ = 0;
+  Vec2 normal_ = Vec2(0, 1), foot_ = Vec2::Zero();
+  long next_row_ = 0;  // the next row is due at next_row_ * trace_dt
+};
+
+LegSim::Run::Run(LegSim& sim, const Apex& start, const CommandLaw& command, int steps,
+                 const Terrain& terrain)
+    : p_(sim.params_),
+      leg_(p_.leg),
+      world_(*sim.world_),
+      reference_model_(*sim.reference_),
+      command_(command),
+      steps_(steps),
+      terrain_(terrain),
+      dt_(p_.dt),
+      m_(leg_.total_mass()),
+      g_(p_.g),
+      l_max_(leg_length_range(leg_).l_max),
+      k_model_(stiffness_at_rest(p_.spring, p_.l0)),
+      stance_horizon_(20 * M_PI / std::sqrt(k_model_ / m_)),
+      reference_dt_(p_.trace_dt > 0 ? p_.trace_dt : p_.dt),
+      ground_(terrain, p_.foot_radius, start.x - kHeightfieldLead),
+      stance_(p_),
+      flight_(leg_, g_, p_.flight_bandwidth) {
+  out_.trace.metadata()["model"] = to_json(p_);
+  start_first_hop(start);
 }
 
-std::vector<std::string> legsim_trace_units() {
-  return {"s", "",    "",    "m",   "m",   "rad", "rad", "rad/s", "rad/s", "m",
-          "m", "m/s", "m/s", "N m", "N m", "rad", "m",   "m",     "N",     "N",
-          "",  "J",   "J",   "J",   "J",   "J",   "m",   "m"};
+void LegSim::Run::start_first_hop(const Apex& start) {
+  hop_.command = checked_command(command_(1, start));
+  next_command_ = hop_.command;
+  const Posture posture = posture_at_cog(leg_, hop_.command.alpha, p_.l0, Vec2(start.x, start.y));
+  Vec4 qd0;
+  qd0 << start.vx, 0, 0, 0;
+  world_.set_state(posture.q, qd0);
+  flight_.set_target(posture.q.tail<2>());
+  knee_reference_ = posture.q[3];
+  reference_.start(reference_model_, start, hop_.command, terrain_, 0.0, reference_dt_);
+}
+
+void LegSim::Run::fail(Failure failure, const std::string& detail) {
+  out_.ok = false;
+  out_.failure = failure;
+  out_.detail = "hop " + std::to_string(hop_number_) + ": " + detail;
+  hop_.step.ok = false;
+  hop_.step.failure = failure;
+  hop_.step.detail = detail;
+  out_.hops.push_back(hop_);
+  throw RunEnded{};
+}
+
+LegSimResult LegSim::Run::execute() {
+  try {
+    const Vec2 foot0 = world_.foot_position();
+    if (!(foot0.y() > terrain_.height(foot0.x())))
+      fail(Failure::apex_below_touchdown, failure_text(Failure::apex_below_touchdown));
+    for (long n = 0;; ++n) {
+      if (n % 1024 == 0) poll_interrupt();
+      out_.ode_steps = n;
+      const Observation o = observe();
+      check_divergence(o);
+      const bool last_apex = reach_apex(o);
+      if (phase_ == Phase::descending && t_ - phase_start_ > p_.flight_horizon)
+        fail(Failure::no_touchdown, failure_text(Failure::no_touchdown));
+      const StanceForces forces = phase_ == Phase::stance ? stance_step(o) : StanceForces{};
+      const Vec2 tau = torque(o);
+      record(o, tau, forces);
+      if (last_apex) return out_;
+      advance(tau);
+    }
+  } catch (const RunEnded&) {
+    return out_;
+  }
+}
+
+Observation LegSim::Run::observe() const {
+  Observation o;
+  o.s = world_.state();
+  o.cog = cog_position(leg_, o.s.q);
+  o.v = cog_jacobian(leg_, o.s.q) * o.s.qd;
+  return o;
+}
+
+void LegSim::Run::check_divergence(const Observation& o) {
+  const std::string reason = diverged_reason(o.s, o.v, o.s.q[1] - terrain_.height(o.s.q[0]));
+  if (!reason.empty()) fail(Failure::diverged, "diverged: " + reason);
+}
+
+bool LegSim::Run::reach_apex(const Observation& o) {
+  if (!(phase_ == Phase::rising && o.v.y() <= 0)) return false;
+  // The apex lies between the last step and this one; the CoG is ballistic in flight.
+  const double t_apex = t_ + o.v.y() / g_;
+  hop_.step.ok = true;
+  hop_.step.apex = ballistic_apex(o.cog, o.v, g_);
+  hop_.step.flight_time = t_apex - hop_start_ - hop_.step.stance_time;
+  out_.hops.push_back(hop_);
+  if (hop_number_ == steps_) {
+    row_due_ = true;
+    return true;
+  }
+  const Apex apex = hop_.step.apex;
+  ++hop_number_;
+  hop_ = HopRecord{};
+  hop_.command = next_command_;
+  hop_start_ = t_apex;
+  reference_.start(reference_model_, apex, hop_.command, terrain_, t_apex, reference_dt_);
+  phase_ = Phase::descending;
+  phase_start_ = t_;
+  return false;
+}
+
+StanceForces LegSim::Run::stance_step(const Observation& o) {
+  StanceForces forces;
+  const Vec2 r = o.cog - foot_;
+  const double l = r.norm(), l_rate = r.dot(o.v) / l;
+  forces.spring_energy = stance_.spring().energy(l);
+  forces.ground = world_.foot_force();
+  const double F_n = forces.ground.dot(normal_);
+  const double F_t = (forces.ground - F_n * normal_).norm();
+  if (stance_steps_ > 0 && F_n > 0) {
+    const double ratio = F_t / F_n;
+    hop_.max_friction_ratio = std::max(hop_.max_friction_ratio, ratio);
+    forces.slipping = ratio > p_.mu;
+    hop_.slipping_steps += forces.slipping;
+  }
+  if (!(o.cog.y() > foot_.y())) fail(Failure::fall, "the CoG reached the foot height");
+  const bool spring_released = l >= stance_.spring().rest_length() && l_rate > 0;
+  if (stance_steps_ > 1 && (spring_released || F_n <= 0)) {
+    lift_off(o);
+    forces.spring_energy = 0;
+    forces.ground.setZero();
+  } else if (t_ - hop_.step.touchdown.t > stance_horizon_) {
+    fail(Failure::no_liftoff, "the leg did not lift off within the stance horizon");
+  }
+  return forces;
+}
+
+void LegSim::Run::lift_off(const Observation& o) {
+  world_.release_foot();
+  hop_.step.liftoff = event_state(t_, o.cog, o.v, foot_);
+  hop_.step.stance_time = t_ - hop_.step.touchdown.t;
+  if (!(o.v.y() > 0)) fail(Failure::no_apex, failure_text(Failure::no_apex));
+  phase_ = Phase::rising;
+  phase_start_ = t_;
+  foot_clear_ = false;
+  row_due_ = true;
+  if (hop_number_ < steps_)
+    next_command_ = checked_command(command_(hop_number_ + 1, ballistic_apex(o.cog, o.v, g_)));
+  const Posture target = posture_at_cog(leg_, next_command_.alpha, p_.l0, Vec2::Zero());
+  flight_.set_target(target.q.tail<2>());
+  knee_reference_ = target.q[3];
+}
+
+Vec2 LegSim::Run::torque(const Observation& o) {
+  try {
+    return phase_ == Phase::stance ? stance_.torque(o.s) : flight_.torque(o.s);
+  } catch (const InputError& e) {
+    fail(Failure::diverged, std::string("diverged: singular posture (") + e.what() + ")");
+  }
+}
+
+void LegSim::Run::record(const Observation& o, const Vec2& tau, const StanceForces& forces) {
+  if (!(row_due_ || t_ >= next_row_ * p_.trace_dt - 1e-9 * dt_)) return;
+  // The touchdown row holds the pre-impact state (the impact acts in the next step): a flight
+  // row, as the spring's pre-compression only replaces the loss from then on.
+  const bool stance_row = phase_ == Phase::stance && stance_steps_ > 0;
+  const double spring_energy = stance_row ? forces.spring_energy : 0;
+  const Vec2 foot = world_.foot_position(), cog_ref = reference_.at(t_);
+  const double E_kin_cog = 0.5 * m_ * o.v.squaredNorm(), E_pot = m_ * g_ * o.cog.y();
+  using C = LegSimColumn;
+  LegSimRow row;
+  row[C::t] = t_;
+  row[C::hop] = hop_number_;
+  row[C::phase] = stance_row ? 1.0 : 0.0;
+  row[C::x_body] = o.s.q[0];
+  row[C::y_body] = o.s.q[1];
+  row[C::phi_hip] = o.s.q[2];
+  row[C::phi_knee] = o.s.q[3];
+  row[C::phi_hip_rate] = o.s.qd[2];
+  row[C::phi_knee_rate] = o.s.qd[3];
+  row[C::cog_x] = o.cog.x();
+  row[C::cog_y] = o.cog.y();
+  row[C::cog_vx] = o.v.x();
+  row[C::cog_vy] = o.v.y();
+  row[C::tau_hip] = tau[0];
+  row[C::tau_knee] = tau[1];
+  row[C::knee_deflection] = o.s.q[3] - knee_reference_;
+  row[C::foot_x] = foot.x();
+  row[C::foot_y] = foot.y();
+  row[C::foot_fx] = forces.ground.x();
+  row[C::foot_fy] = forces.ground.y();
+  row[C::slipping] = forces.slipping ? 1.0 : 0.0;
+  row[C::E_kin] = world_.kinetic_energy();
+  row[C::E_kin_cog] = E_kin_cog;
+  row[C::E_pot] = E_pot;
+  row[C::E_spring] = spring_energy;
+  row[C::E_total] = E_kin_cog + E_pot + spring_energy;
+  row[C::cog_ref_x] = cog_ref.x();
+  row[C::cog_ref_y] = cog_ref.y();
+  out_.trace.push(row.data(), row.size());
+  row_due_ = false;
+  if (p_.trace_dt > 0) next_row_ = static_cast<long>(std::floor(t_ / p_.trace_dt + 1e-6)) + 1;
+}
+
+void LegSim::Run::advance(const Vec2& tau) {
+  const BodySnapshot before = world_.snapshot();
+  const Vec2 foot_before = world_.foot_position();
+  world_.apply_torques(tau);
+  world_.step(dt_);
+  t_ += dt_;
+  if (phase_ == Phase::stance) {
+    ++stance_steps_;
+    return;
+  }
+  const std::optional<FootContact> contact = world_.foot_contact(ground_);
+  if (!contact) {
+    foot_clear_ = true;
+    return;
+  }
+  if (phase_ == Phase::rising || !foot_clear_ || !(world_.foot_velocity().y() < 0)) return;
+  // Touchdown inside the step: repeat it up to the moment the foot point meets the terrain
+  // (linear in the clearance), so the foot is pinned on the surface, not below it.
+  const Vec2 foot_after = world_.foot_position();
+  const double clearance_before = foot_before.y() - terrain_.height(foot_before.x());
+  const double clearance_after = foot_after.y() - terrain_.height(foot_after.x());
+  if (clearance_before > 0 && clearance_after < 0) {
+    const double fraction = clearance_before / (clearance_before - clearance_after);
+    world_.restore(before);
+    world_.apply_torques(tau);
+    world_.step(fraction * dt_);
+    t_ += (fraction - 1) * dt_;
+  }
+  touch_down(*contact);
+}
+
+void LegSim::Run::touch_down(const FootContact& contact) {
+  const LegState pre = world_.state();
+  world_.pin_foot();
+  foot_ = world_.foot_position();
+  hop_.step.touchdown =
+      event_state(t_, cog_position(leg_, pre.q), cog_jacobian(leg_, pre.q) * pre.qd, foot_);
+  const StanceImpact pc =
+      stance_.touchdown(pre, foot_, hop_.command.k.value_or(k_model_), hop_.command.dE);
+  hop_.step.dl = pc.dl;
+  hop_.step.loss = pc.loss;
+  hop_.step.l0_stance = pc.rest;
+  hop_.step.flight_time = t_ - hop_start_;
+  if (!(pc.rest < l_max_))
+    fail(Failure::no_liftoff, "the stance rest length l0+ = " + format_number(pc.rest) +
+                                  " m is beyond the leg's reach " + format_number(l_max_) + " m");
+  phase_ = Phase::stance;
+  phase_start_ = t_;
+  stance_steps_ = 0;
+  normal_ = contact.normal;
+  knee_reference_ = pre.q[3];
+  row_due_ = true;
 }
 
 LegSim::LegSim(const LegSimParams& params) : params_(params) {
@@ -116,233 +395,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
   require_finite("x", start.x);
   require_finite("y", start.y);
   require_nonnegative("vx", start.vx);
-  const LegSimParams& p = params_;
-  const LegParams& leg = p.leg;
-  const double dt = p.dt, m = leg.total_mass(), g = p.g;
-  const double l_max = leg_length_range(leg).l_max;
-  const double k_model = stiffness_at_rest(p.spring, p.l0);
-  const double stance_horizon = 20 * M_PI / std::sqrt(k_model / m);
-  LegWorld& world = *world_;
-
-  LegSimResult out;
-  out.trace.metadata()["model"] = to_json(p);
-  TerrainGeoms ground(terrain, p.foot_radius, start.x - kHeightfieldLead);
-  StanceController stance(p);
-  FlightController flight(leg, g, p.flight_bandwidth);
-
-  int hop_number = 1;
-  HopRecord hop;
-  hop.command = checked_command(command(1, start));
-  StepCommand next_command = hop.command;
-  const Posture posture = posture_at_cog(leg, hop.command.alpha, p.l0, Vec2(start.x, start.y));
-  Vec4 qd0;
-  qd0 << start.vx, 0, 0, 0;
-  world.set_state(posture.q, qd0);
-  flight.set_target(posture.q.tail<2>());
-  const double reference_dt = p.trace_dt > 0 ? p.trace_dt : dt;
-  ReferenceTrack reference;
-  reference.start(*reference_, start, hop.command, terrain, 0.0, reference_dt);
-
-  auto finish = [&](Failure failure, const std::string& detail) {
-    out.ok = false;
-    out.failure = failure;
-    out.detail = "hop " + std::to_string(hop_number) + ": " + detail;
-    hop.step.ok = false;
-    hop.step.failure = failure;
-    hop.step.detail = detail;
-    out.hops.push_back(hop);
-    return out;
-  };
-  const Vec2 foot0 = world.foot_position();
-  if (!(foot0.y() > terrain.height(foot0.x())))
-    return finish(Failure::apex_below_touchdown, "the apex is too low to place the leg at alpha");
-
-  Phase phase = Phase::descending;
-  double hop_start = 0, phase_start = 0;  // s
-  double knee_reference = posture.q[3];
-  bool foot_clear = true, row_due = true, slipping = false;
-  int stance_steps = 0;
-  Vec2 normal(0, 1), foot = Vec2::Zero();
-  long next_row = 0;  // the next row is due at next_row * trace_dt
-
-  double t = 0;
-  for (long n = 0;; ++n) {
-    if (n % 1024 == 0) poll_interrupt();
-    out.ode_steps = n;
-    const LegState s = world.state();
-    const Vec2 cog = cog_position(leg, s.q), v = cog_jacobian(leg, s.q) * s.qd;
-    const std::string reason = diverged_reason(s, v, s.q[1] - terrain.height(s.q[0]));
-    if (!reason.empty()) return finish(Failure::diverged, "diverged: " + reason);
-
-    if (phase == Phase::rising && v.y() <= 0) {
-      // The apex lies between the last step and this one; the CoG is ballistic in flight.
-      const double t_apex = t + v.y() / g;
-      hop.step.ok = true;
-      hop.step.apex = {cog.x() + v.x() * v.y() / g, cog.y() + v.y() * v.y() / (2 * g), v.x()};
-      hop.step.flight_time = t_apex - hop_start - hop.step.stance_time;
-      out.hops.push_back(hop);
-      if (hop_number == steps)
-        row_due = true;
-      else {
-        const Apex apex = hop.step.apex;
-        ++hop_number;
-        hop = HopRecord{};
-        hop.command = next_command;
-        hop_start = t_apex;
-        reference.start(*reference_, apex, hop.command, terrain, t_apex, reference_dt);
-        phase = Phase::descending;
-        phase_start = t;
-      }
-    }
-    if (phase == Phase::descending && t - phase_start > p.flight_horizon)
-      return finish(Failure::no_touchdown,
-                    "the foot did not meet the terrain within the flight horizon");
-
-    double spring_energy = 0;
-    Vec2 ground_force = Vec2::Zero();
-    slipping = false;
-    if (phase == Phase::stance) {
-      const Vec2 r = cog - foot;
-      const double l = r.norm(), l_rate = r.dot(v) / l;
-      spring_energy = stance.spring().energy(l);
-      ground_force = world.foot_force();
-      const double F_n = ground_force.dot(normal);
-      const double F_t = (ground_force - F_n * normal).norm();
-      if (stance_steps > 0 && F_n > 0) {
-        const double ratio = F_t / F_n;
-        hop.max_friction_ratio = std::max(hop.max_friction_ratio, ratio);
-        slipping = ratio > p.mu;
-        hop.slipping_steps += slipping;
-      }
-      if (!(cog.y() > foot.y())) return finish(Failure::fall, "the CoG reached the foot height");
-      const bool spring_released = l >= stance.spring().rest_length() && l_rate > 0;
-      if (stance_steps > 1 && (spring_released || F_n <= 0)) {
-        world.release_foot();
-        hop.step.liftoff = event_state(t, cog, v, foot);
-        hop.step.stance_time = t - hop.step.touchdown.t;
-        if (!(v.y() > 0))
-          return finish(Failure::no_apex,
-                        "lift-off with a downward velocity: there is no next apex");
-        phase = Phase::rising;
-        phase_start = t;
-        foot_clear = false;
-        row_due = true;
-        spring_energy = 0;
-        ground_force.setZero();
-        if (hop_number < steps) {
-          const Apex predicted{cog.x() + v.x() * v.y() / g, cog.y() + v.y() * v.y() / (2 * g),
-                               v.x()};
-          next_command = checked_command(command(hop_number + 1, predicted));
-        }
-        const Posture target = posture_at_cog(leg, next_command.alpha, p.l0, Vec2::Zero());
-        flight.set_target(target.q.tail<2>());
-        knee_reference = target.q[3];
-      } else if (t - hop.step.touchdown.t > stance_horizon) {
-        return finish(Failure::no_liftoff, "the leg did not lift off within the stance horizon");
-      }
-    }
-
-    Vec2 tau;
-    try {
-      tau = phase == Phase::stance ? stance.torque(s) : flight.torque(s);
-    } catch (const InputError& e) {
-      return finish(Failure::diverged,
-                    std::string("diverged: singular posture (") + e.what() + ")");
-    }
-
-    const bool last_row = phase == Phase::rising && hop_number == steps && v.y() <= 0;
-    // The touchdown row holds the pre-impact state (the impact acts in the next step): a flight
-    // row, as the spring's pre-compression only replaces the loss from then on.
-    const bool stance_row = phase == Phase::stance && stance_steps > 0;
-    if (row_due || t >= next_row * p.trace_dt - 1e-9 * dt) {
-      const Vec2 foot_now = world.foot_position();
-      const double E_kin_cog = 0.5 * m * v.squaredNorm(), E_pot = m * g * cog.y();
-      if (!stance_row) spring_energy = 0;
-      const Vec2 cog_ref = reference.at(t);
-      const double values[28] = {t,
-                                 double(hop_number),
-                                 stance_row ? 1.0 : 0.0,
-                                 s.q[0],
-                                 s.q[1],
-                                 s.q[2],
-                                 s.q[3],
-                                 s.qd[2],
-                                 s.qd[3],
-                                 cog.x(),
-                                 cog.y(),
-                                 v.x(),
-                                 v.y(),
-                                 tau[0],
-                                 tau[1],
-                                 s.q[3] - knee_reference,
-                                 foot_now.x(),
-                                 foot_now.y(),
-                                 ground_force.x(),
-                                 ground_force.y(),
-                                 slipping ? 1.0 : 0.0,
-                                 world.kinetic_energy(),
-                                 E_kin_cog,
-                                 E_pot,
-                                 spring_energy,
-                                 E_kin_cog + E_pot + spring_energy,
-                                 cog_ref.x(),
-                                 cog_ref.y()};
-      out.trace.push(values, 28);
-      row_due = false;
-      if (p.trace_dt > 0) next_row = static_cast<long>(std::floor(t / p.trace_dt + 1e-6)) + 1;
-    }
-    if (last_row) return out;
-
-    const BodySnapshot before = world.snapshot();
-    const Vec2 foot_before = world.foot_position();
-    world.apply_torques(tau);
-    world.step(dt);
-    t += dt;
-    if (phase == Phase::stance) {
-      ++stance_steps;
-      continue;
-    }
-    const std::optional<FootContact> contact = world.foot_contact(ground);
-    if (!contact) {
-      foot_clear = true;
-      continue;
-    }
-    if (phase == Phase::rising || !foot_clear || !(world.foot_velocity().y() < 0)) continue;
-    // Touchdown inside the step: repeat it up to the moment the foot point meets the terrain
-    // (linear in the clearance), so the foot is pinned on the surface, not below it.
-    const Vec2 foot_after = world.foot_position();
-    const double clearance_before = foot_before.y() - terrain.height(foot_before.x());
-    const double clearance_after = foot_after.y() - terrain.height(foot_after.x());
-    if (clearance_before > 0 && clearance_after < 0) {
-      const double fraction = clearance_before / (clearance_before - clearance_after);
-      world.restore(before);
-      world.apply_torques(tau);
-      world.step(fraction * dt);
-      t += (fraction - 1) * dt;
-    }
-    const LegState pre = world.state();
-    const double t_touchdown = t;
-    world.pin_foot();
-    foot = world.foot_position();
-    hop.step.touchdown =
-        event_state(t_touchdown, cog_position(leg, pre.q), cog_jacobian(leg, pre.q) * pre.qd, foot);
-    const StanceImpact pc =
-        stance.touchdown(pre, foot, hop.command.k.value_or(k_model), hop.command.dE);
-    hop.step.dl = pc.dl;
-    hop.step.loss = pc.loss;
-    hop.step.l0_stance = pc.rest;
-    hop.step.flight_time = t_touchdown - hop_start;
-    if (!(pc.rest < l_max))
-      return finish(Failure::no_liftoff, "the stance rest length l0+ = " + format_number(pc.rest) +
-                                             " m is beyond the leg's reach " +
-                                             format_number(l_max) + " m");
-    phase = Phase::stance;
-    phase_start = t_touchdown;
-    stance_steps = 0;
-    normal = contact->normal;
-    knee_reference = pre.q[3];
-    row_due = true;
-  }
+  return Run(*this, start, command, steps, terrain).execute();
 }
 
 }  // namespace hoplab

@@ -14,19 +14,10 @@
 #include "hoplab/model/step_model.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/sim/leg_world.hpp"
+#include "hoplab/sim/legsim_trace.hpp"
 #include "hoplab/sim/sim_params.hpp"
 
 namespace hoplab {
-
-// Columns of a run's trace: t, hop, phase (0 flight, 1 stance), x_body, y_body, phi_hip, phi_knee,
-// phi_hip_rate, phi_knee_rate, cog_x, cog_y, cog_vx, cog_vy, tau_hip, tau_knee, knee_deflection
-// (phi_knee minus its value at the last touchdown; in flight minus the commanded touchdown
-// posture), foot_x, foot_y, foot_fx, foot_fy (ground force on the foot over the step before the
-// row), slipping (1 when |F_t| > mu F_n), E_kin (all bodies), E_kin_cog (m |v_CoG|^2 / 2), E_pot (m
-// g y_CoG), E_spring (virtual spring), E_total = E_kin_cog + E_pot + E_spring (SLIPic's energy),
-// cog_ref_x, cog_ref_y (the SLIPic CoG of the same hop from its start apex).
-std::vector<std::string> legsim_trace_columns();
-std::vector<std::string> legsim_trace_units();  // SI unit of each column
 
 // One hop: apex -> touchdown -> stance -> lift-off -> next apex.
 struct HopRecord {
