@@ -33,7 +33,8 @@ bool Terrain::flat(double*) const {
   return false;
 }
 
-FlatTerrain::FlatTerrain(double height) : height_(require_finite("height", height)) {}
+FlatTerrain::FlatTerrain(double height)
+    : height_(require_finite("height", height)), profile_{{0.0, height_}} {}
 
 std::optional<double> FlatTerrain::first_contact(const BallisticPath& path, double t_begin,
                                                  double t_end) const {

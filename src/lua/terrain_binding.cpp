@@ -63,7 +63,7 @@ int terrain_height(lua_State* L) {
   return 1;
 }
 
-// Vertices (x, h) between x_min and x_max: exact corners for polylines, samples otherwise.
+// Vertices (x, h) between x_min and x_max: the profile's exact corners.
 int terrain_profile(lua_State* L) {
   const Terrain& terrain = check_terrain(L, 1);
   Options options(L, 2);
@@ -74,12 +74,9 @@ int terrain_profile(lua_State* L) {
     throw InputError("x_max", "> x_min = " + format_number(x_min), format_number(x_max));
   Trace trace({"x", "h"});
   trace.push({x_min, terrain.height(x_min)});
-  if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain)) {
-    for (const TerrainVertex& v : polyline->vertices())
+  if (const std::vector<TerrainVertex>* profile = terrain.profile())
+    for (const TerrainVertex& v : *profile)
       if (v.x > x_min && v.x < x_max) trace.push({v.x, v.h});
-  } else if (!terrain.flat(nullptr)) {
-    for (double x = x_min + 1e-3; x < x_max; x += 1e-3) trace.push({x, terrain.height(x)});
-  }
   trace.push({x_max, terrain.height(x_max)});
   push_trace(L, std::move(trace));
   return 1;

@@ -1,3 +1,3 @@
 hoplab_layer(model
-  SOURCES step_model.cpp trajectory.cpp
+  SOURCES step_model.cpp foothold.cpp trajectory.cpp
   DEPS hoplab_core)

@@ -6,18 +6,18 @@
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
+#include "hoplab/model/foothold.hpp"
 #include "hoplab/sim/flight_controller.hpp"
 #include "hoplab/sim/reference_track.hpp"
 #include "hoplab/sim/stance_controller.hpp"
-#include "hoplab/sim/terrain_geoms.hpp"
+#include "hoplab/sim/terrain_contact.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {
 namespace {
 
-constexpr double kMaxSpeed = 100;        // m/s of the CoG before a run counts as diverged
-constexpr double kMaxJointRate = 1000;   // rad/s
-constexpr double kHeightfieldLead = 10;  // m of heightfield behind the start
+constexpr double kMaxSpeed = 100;       // m/s of the CoG before a run counts as diverged
+constexpr double kMaxJointRate = 1000;  // rad/s
 
 enum class Phase { rising, descending, stance };
 
@@ -96,7 +96,7 @@ struct LegSim::Run {
   const double dt_, m_, g_, l_max_, k_model_, stance_horizon_, reference_dt_;
 
   LegSimResult out_;
-  TerrainGeoms ground_;
+  TerrainContact ground_;
   StanceController stance_;
   FlightController flight_;
   ReferenceTrack reference_;
@@ -129,7 +129,7 @@ LegSim::Run::Run(LegSim& sim, const Apex& start, const CommandLaw& command, int 
       k_model_(stiffness_at_rest(p_.spring, p_.l0)),
       stance_horizon_(20 * M_PI / std::sqrt(k_model_ / m_)),
       reference_dt_(p_.trace_dt > 0 ? p_.trace_dt : p_.dt),
-      ground_(terrain, p_.foot_radius, start.x - kHeightfieldLead),
+      ground_(terrain, p_.foot_radius),
       stance_(p_),
       flight_(leg_, g_, p_.flight_bandwidth) {
   out_.trace.metadata()["model"] = to_json(p_);
@@ -322,23 +322,25 @@ void LegSim::Run::advance(const Vec2& tau) {
     ++stance_steps_;
     return;
   }
-  const std::optional<FootContact> contact = world_.foot_contact(ground_);
+  const Vec2 foot_after = world_.foot_position();
+  std::optional<FootContact> contact = ground_.contact(foot_after);
   if (!contact) {
     foot_clear_ = true;
     return;
   }
-  if (phase_ == Phase::rising || !foot_clear_ || !(world_.foot_velocity().y() < 0)) return;
-  // Touchdown inside the step: repeat it up to the moment the foot point meets the terrain
-  // (linear in the clearance), so the foot is pinned on the surface, not below it.
-  const Vec2 foot_after = world_.foot_position();
-  const double clearance_before = foot_before.y() - terrain_.height(foot_before.x());
-  const double clearance_after = foot_after.y() - terrain_.height(foot_after.x());
-  if (clearance_before > 0 && clearance_after < 0) {
-    const double fraction = clearance_before / (clearance_before - clearance_after);
+  const bool approaching = world_.foot_velocity().dot(contact->normal) < 0;
+  if (phase_ == Phase::rising || !foot_clear_ || !approaching) return;
+  // Touchdown inside the step: repeat it up to the moment the foot meets the terrain (linear in
+  // the clearance), so the foot is pinned on the surface, not inside it.
+  const double reach = p_.foot_radius + (foot_after - foot_before).norm() + 1e-12;
+  const double clearance_before = ground_.nearest(foot_before, reach).clearance;
+  if (clearance_before > 0 && contact->clearance < 0) {
+    const double fraction = clearance_before / (clearance_before - contact->clearance);
     world_.restore(before);
     world_.apply_torques(tau);
     world_.step(fraction * dt_);
     t_ += (fraction - 1) * dt_;
+    contact = ground_.nearest(world_.foot_position(), reach);
   }
   touch_down(*contact);
 }
@@ -368,7 +370,7 @@ void LegSim::Run::touch_down(const FootContact& contact) {
 
 LegSim::LegSim(const LegSimParams& params) : params_(params) {
   validate(params_);
-  world_ = std::make_unique<LegWorld>(params_.leg, params_.g, params_.foot_radius);
+  world_ = std::make_unique<LegWorld>(params_.leg, params_.g);
   reference_ = slipic_model(equivalent_slipic(params_)).clone();
 }
 

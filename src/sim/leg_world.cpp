@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "hoplab/sim/ode_init.hpp"
 
@@ -32,24 +33,27 @@ double planar_angle(dBodyID body) {
 struct DestroyWorld {
   void operator()(dWorldID world) const { dWorldDestroy(world); }  // with its bodies and joints
 };
-struct DestroyGeom {
-  void operator()(dGeomID geom) const { dGeomDestroy(geom); }
+struct FreeThreading {
+  void operator()(dThreadingImplementationID threading) const {
+    dThreadingFreeImplementation(threading);
+  }
 };
 
 }  // namespace
 
 struct LegWorld::Impl {
   LegParams leg;
-  // Freed in reverse order: the foot geom, then the world with its bodies and joints.
+  // Each world steps with its own (single-threaded) threading implementation: ODE's default one
+  // is global, and two worlds stepping at once on two threads through it abort the process.
+  // Freed after the world (members go in reverse order).
+  std::unique_ptr<dxThreadingImplementation, FreeThreading> threading;
   std::unique_ptr<dxWorld, DestroyWorld> world_handle;
-  std::unique_ptr<dxGeom, DestroyGeom> foot_handle;
   dWorldID world = nullptr;
   dBodyID body, thigh, shank;
   std::array<double, 3> mass, inertia_z;  // body, thigh, shank
   dJointID hip, knee, attitude;
   dJointID foot_pin = nullptr;
   dJointFeedback foot_feedback{};
-  dGeomID foot = nullptr;
 
   dBodyID make_body(int index, double m, double inertia) {
     dBodyID b = dBodyCreate(world);
@@ -72,13 +76,17 @@ struct LegWorld::Impl {
   }
 };
 
-LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
-    : impl_(std::make_unique<Impl>()) {
+LegWorld::LegWorld(const LegParams& leg, double g) : impl_(std::make_unique<Impl>()) {
   ensure_ode_ready();
   Impl& w = *impl_;
   w.leg = leg;
+  w.threading.reset(dThreadingAllocateSelfThreadedImplementation());
+  if (!w.threading)
+    throw std::runtime_error("ODE: dThreadingAllocateSelfThreadedImplementation failed");
   w.world_handle.reset(dWorldCreate());
   w.world = w.world_handle.get();
+  dWorldSetStepThreadingImplementation(
+      w.world, dThreadingImplementationGetFunctions(w.threading.get()), w.threading.get());
   dWorldSetGravity(w.world, 0, -g, 0);
   dWorldSetERP(w.world, 0.2);
   dWorldSetCFM(w.world, kConstraintForceMixing);
@@ -108,11 +116,6 @@ LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
   dJointSetAMotorAxis(w.attitude, 2, 0, 0, 0, 1);
   for (int param : {dParamFMax, dParamFMax2, dParamFMax3})
     dJointSetAMotorParam(w.attitude, param, dInfinity);  // zero rate, unbounded torque
-
-  w.foot_handle.reset(dCreateSphere(nullptr, foot_radius));
-  w.foot = w.foot_handle.get();
-  dGeomSetBody(w.foot, w.shank);
-  dGeomSetOffsetPosition(w.foot, 0, -(leg.shank.length - leg.shank.com), 0);
 }
 
 LegWorld::~LegWorld() = default;
@@ -226,10 +229,6 @@ void LegWorld::restore(const BodySnapshot& snap) {
     dBodySetLinearVel(bodies[i], in[7], in[8], in[9]);
     dBodySetAngularVel(bodies[i], in[10], in[11], in[12]);
   }
-}
-
-std::optional<FootContact> LegWorld::foot_contact(const TerrainGeoms& ground) const {
-  return ground.collide(impl_->foot);
 }
 
 void LegWorld::pin_foot() {

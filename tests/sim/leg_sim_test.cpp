@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/model/trajectory.hpp"
+#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {
@@ -137,9 +139,9 @@ TEST(LegSim, SlipicEnergyStaysWithinOnePercentOverFiveHops) {
   }
 }
 
-TEST(LegSim, StepTerrainIsMetThroughTheHeightfield) {
-  // A profile that is not flat becomes an ODE heightfield: a 5 cm platform under the first
-  // touchdown is met 5 cm higher.
+TEST(LegSim, ATerrainWithoutAProfileIsMetThroughItsSamples) {
+  // A terrain given only as h(x) (a Lua function) is sampled every millimetre: a 5 cm platform
+  // under the first touchdown is met 5 cm higher.
   class Platform final : public Terrain {
    public:
     double height(double x) const override { return x > 0.3 && x < 1.0 ? 0.05 : 0.0; }
@@ -172,6 +174,26 @@ TEST(LegSim, APlannedStiffnessOfTheRectifiedSpringIsTheOneItsSlipicModelUses) {
   StepCommand model_k = command;
   model_k.k.reset();
   EXPECT_GT(std::abs(slipic.step(kFig2Apex, model_k, FlatTerrain(0)).apex.y - s.apex.y), 2e-2);
+}
+
+TEST(LegSim, TwoSimulationsOnTwoThreadsAtOnceGiveTheSerialResult) {
+  // Each ODE world steps with its own threading implementation and the foot contact is closed
+  // form, so no ODE state is shared between simulations.
+  const PolylineTerrain terrain = step_terrain({{0, 0}, {1.25, -0.08}, {2.65, 0.08}});
+  auto apexes = [&terrain] {
+    LegSim sim(LegSimParams{});
+    std::vector<double> y;
+    for (double alpha : {0.30, 0.32, 0.34})
+      y.push_back(sim.run(kFig2Apex, alpha, 2, terrain).hops.back().step.apex.y);
+    return y;
+  };
+  const std::vector<double> serial = apexes();
+  std::vector<double> a, b;
+  std::thread first([&] { a = apexes(); }), second([&] { b = apexes(); });
+  first.join();
+  second.join();
+  EXPECT_EQ(a, serial);
+  EXPECT_EQ(b, serial);
 }
 
 TEST(LegSim, BadInputIsAnError) {

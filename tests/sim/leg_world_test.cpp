@@ -22,7 +22,7 @@ constexpr double kG = 9.81;
 double free_flight_error(double dt) {
   const LegParams leg;
   const Vec4 q0(0.1, 1.0, 0.4, -1.1), qd0(1.5, 2.0, 6.0, -9.0);
-  LegWorld world(leg, kG, 1e-3);
+  LegWorld world(leg, kG);
   world.set_state(q0, qd0);
   LegIntegrator reference(leg, kG);
   reference.reset(LegPhase::flight, 0.0, q0, qd0);
@@ -44,7 +44,7 @@ TEST(LegWorld, UnforcedFlightMatchesTheCvodeLegIntegratorAtFirstOrder) {
 TEST(LegWorld, ReadsBackTheStateItWasGiven) {
   LegParams leg;
   leg.knee = Knee::backward;
-  LegWorld world(leg, kG, 1e-3);
+  LegWorld world(leg, kG);
   const Vec4 q(0.3, 0.6, -0.2, 1.3), qd(1.0, -2.0, 4.0, -3.0);
   world.set_state(q, qd);
   const LegState s = world.state();
@@ -67,7 +67,7 @@ TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
   const Vec4 qd = support_terms(leg, posture.q).N_s * Vec4(2.2, -0.8, 0, 0);
   const Vec2 F(40, 150);
   const double dt = 1e-5;
-  LegWorld world(leg, kG, 1e-3);
+  LegWorld world(leg, kG);
   world.set_state(posture.q, qd);
   world.pin_foot();
   const Vec2 anchor = world.foot_position();

@@ -2,8 +2,11 @@
 // Ground profile y = height(x). Models ask it for the height under the foot and for the first
 // contact of a point on a ballistic path (the foot in flight). FlatTerrain answers in closed
 // form; other profiles (plan/ adds steps, CSV profiles, random steps; lua/ wraps Lua functions)
-// refine first_contact or rely on the sampled default.
+// refine first_contact or rely on the sampled default. A piecewise-linear terrain also gives its
+// exact profile (profile()), from which the simulation builds its contact geometry and the
+// models find step edges.
 #include <optional>
+#include <vector>
 
 namespace hoplab {
 
@@ -12,6 +15,11 @@ struct BallisticPath {
   double x0, y0, vx, vy, g;
   double x(double t) const { return x0 + vx * t; }
   double y(double t) const { return y0 + vy * t - 0.5 * g * t * t; }
+};
+
+// A vertex of a piecewise-linear profile: height h (m) at x (m).
+struct TerrainVertex {
+  double x, h;
 };
 
 class Terrain {
@@ -27,6 +35,10 @@ class Terrain {
   virtual bool flat(double* height_out) const;
   // False when height() may only be called from the thread that made the terrain (Lua).
   virtual bool thread_safe() const { return true; }
+  // The exact profile of a piecewise-linear terrain: vertices in non-decreasing x, heights linear
+  // between them and constant beyond the first and the last, two vertices at one x a vertical
+  // riser (a step edge). nullptr when the terrain has no such profile (a Lua function h(x)).
+  virtual const std::vector<TerrainVertex>* profile() const { return nullptr; }
 
   static constexpr double sample_spacing = 1e-3;  // m
 };
@@ -38,9 +50,11 @@ class FlatTerrain final : public Terrain {
   std::optional<double> first_contact(const BallisticPath& path, double t_begin,
                                       double t_end) const override;
   bool flat(double* height_out) const override;
+  const std::vector<TerrainVertex>* profile() const override { return &profile_; }
 
  private:
   double height_;
+  std::vector<TerrainVertex> profile_;  // one vertex: the same height everywhere
 };
 
 }  // namespace hoplab

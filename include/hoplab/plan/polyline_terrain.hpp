@@ -12,10 +12,6 @@
 
 namespace hoplab {
 
-struct TerrainVertex {
-  double x, h;
-};
-
 // One level of a step profile: height h from x on (until the next step).
 struct TerrainStep {
   double x, h;
@@ -32,6 +28,7 @@ class PolylineTerrain final : public Terrain {
   std::optional<double> first_contact(const BallisticPath& path, double t_begin,
                                       double t_end) const override;
   bool flat(double* height_out) const override;
+  const std::vector<TerrainVertex>* profile() const override { return &vertices_; }
 
   const std::vector<TerrainVertex>& vertices() const { return vertices_; }
 

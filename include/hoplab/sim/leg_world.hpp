@@ -3,15 +3,14 @@
 // z, gravity (0, -g, 0)): rigid bodies for the main body, thigh and shank with the masses, CoM
 // positions and inertias of LegParams; hip and knee hinges driven by dJointAddHingeTorque; the
 // main body's orientation held by a world-fixed angular motor (zero rate about x, y, z) and
-// reset to the identity after every step (fixed pitch); the foot a small sphere at the shank's
-// end. In stance a ball joint pins the foot point to the world (a plastic, no-slip contact:
-// ODE's velocity-level constraint applies the impulse of eq. 5 in the step after touchdown) and
-// reports its force through joint feedback. The CFM is ODE's double default, 1e-10.
+// reset to the identity after every step (fixed pitch); the foot point at the shank's end. In
+// stance a ball joint pins the foot point to the world (a plastic, no-slip contact: ODE's
+// velocity-level constraint applies the impulse of eq. 5 in the step after touchdown) and
+// reports its force through joint feedback. The CFM is ODE's double default, 1e-10. The world
+// has no collision geometry: the foot meets the terrain in closed form (terrain_contact.hpp).
 #include <memory>
-#include <optional>
 
 #include "hoplab/leg/params.hpp"
-#include "hoplab/sim/terrain_geoms.hpp"
 
 namespace hoplab {
 
@@ -28,7 +27,7 @@ struct BodySnapshot {
 
 class LegWorld {
  public:
-  LegWorld(const LegParams& leg, double g, double foot_radius);
+  LegWorld(const LegParams& leg, double g);
   ~LegWorld();
   LegWorld(const LegWorld&) = delete;
   LegWorld& operator=(const LegWorld&) = delete;
@@ -53,7 +52,6 @@ class LegWorld {
   BodySnapshot snapshot() const;
   void restore(const BodySnapshot& snapshot);  // the foot pin is left as it is
 
-  std::optional<FootContact> foot_contact(const TerrainGeoms& ground) const;
   // Ball joint between the shank and the world at the current foot point; the next step's
   // velocity-level constraint stops the foot, the plastic impact of eq. 5.
   void pin_foot();
