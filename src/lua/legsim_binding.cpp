@@ -72,6 +72,8 @@ int legsim_run(lua_State* L) {
     commands.set_hop_fields(L, i);
     set_number(L, "slipping_steps", hop.slipping_steps);
     set_number(L, "max_friction_ratio", hop.max_friction_ratio);
+    lua_pushboolean(L, hop.edge_contact);
+    lua_setfield(L, -2, "edge_contact");
     lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
   }
   lua_setfield(L, -2, "hops");

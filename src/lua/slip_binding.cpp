@@ -18,6 +18,7 @@ int slip_new(lua_State* L) {
   params.l0 = options.number("l0", params.l0);
   params.g = options.number("g", params.g);
   params.stance = read_stance_settings(options);
+  params.edge = read_edge_rule(options);
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slip_model(params)), kSlipClass);
   return 1;
@@ -30,10 +31,12 @@ void open_slip(lua_State* L, int hop) {
                      {"hop.Slip",
                       "spring-loaded inverted pendulum: point mass m on a massless "
                       "spring leg (rest length l0, stiffness k)"});
-  set_function(L, hop, "slip", protected_function<slip_new>,
-               {"hop.slip{m=5.4, k=4000, l0=0.30, g=9.81, spring=\"linear\"|\"rectified\", "
-                "c_rot=, s_seg=0.2, integrator=\"odeint\"|\"cvode\", rtol=, atol=} -> model",
-                "the SLIP model (paper sec. II.A); rectified: knee torsion spring, eq. 13-14"});
+  set_function(
+      L, hop, "slip", protected_function<slip_new>,
+      {"hop.slip{m=5.4, k=4000, l0=0.30, g=9.81, spring=\"linear\"|\"rectified\", "
+       "c_rot=, s_seg=0.2, integrator=\"odeint\"|\"cvode\", rtol=, atol=, foot_radius=1e-3, "
+       "edge_contact=\"fail\"|\"allow\"} -> model",
+       "the SLIP model (paper sec. II.A); rectified: knee torsion spring, eq. 13-14"});
 }
 
 }  // namespace hoplab::lua

@@ -22,6 +22,16 @@ constexpr FailureEntry kFailures[] = {
      "the apex is too low to place the leg at alpha"},
     {Failure::no_apex, "no_apex", "lift-off with a downward velocity: there is no next apex"},
     {Failure::diverged, "diverged", "the stance integration diverged"},
+    {Failure::edge_contact, "edge_contact",
+     "the foot touched down on a riser's face or within the foot radius of a step edge"},
+    {Failure::beyond_reach, "beyond_reach",
+     "the stance rest length l0+ lies beyond the leg's reach"},
+    {Failure::no_rest_length, "no_rest_length",
+     "no stance rest length stores the impact loss and dE (the knee would pass stretched)"},
+    {Failure::torque_saturated, "torque_saturated", "a joint torque demand exceeded max_torque"},
+    {Failure::infeasible, "infeasible", "the planner found no command for the hop"},
+    {Failure::command_error, "command_error", "the hop's command could not be computed"},
+    {Failure::interrupted, "interrupted", "interrupted (Ctrl-C)"},
 };
 
 const FailureEntry& entry(Failure failure) {

@@ -18,6 +18,9 @@ namespace {
 
 constexpr double kMaxSpeed = 100;       // m/s of the CoG before a run counts as diverged
 constexpr double kMaxJointRate = 1000;  // rad/s
+// A foot sphere touches a riser's face with its centre one radius from it: an edge contact is a
+// touchdown within this many radii of a riser.
+constexpr double kEdgeReach = 1 + 1e-6;
 
 enum class Phase { rising, descending, stance };
 
@@ -39,12 +42,11 @@ Apex ballistic_apex(const Vec2& cog, const Vec2& v, double g) {
   return {cog.x() + v.x() * v.y() / g, cog.y() + v.y() * v.y() / (2 * g), v.x()};
 }
 
-std::string diverged_reason(const LegState& s, const Vec2& v_cog, double body_clearance) {
+std::string diverged_reason(const LegState& s, const Vec2& v_cog) {
   if (!s.q.allFinite() || !s.qd.allFinite()) return "the state is not finite";
   if (!(v_cog.norm() <= kMaxSpeed)) return "the CoG speed exceeds 100 m/s";
   if (!(s.qd.tail<2>().cwiseAbs().maxCoeff() <= kMaxJointRate))
     return "a joint rate exceeds 1000 rad/s";
-  if (!(body_clearance > 0)) return "the main body is below the ground";
   return {};
 }
 
@@ -76,7 +78,8 @@ struct LegSim::Run {
  private:
   void start_first_hop(const Apex& start);
   Observation observe() const;
-  void check_divergence(const Observation& o);
+  // Divergence (diverged) and a main body or CoG inside the terrain (fall).
+  void check_state(const Observation& o);
   bool reach_apex(const Observation& o);  // true when the run's last apex is reached
   StanceForces stance_step(const Observation& o);
   void lift_off(const Observation& o);
@@ -168,7 +171,7 @@ LegSimResult LegSim::Run::execute() {
       if (n % 1024 == 0) poll_interrupt();
       out_.ode_steps = n;
       const Observation o = observe();
-      check_divergence(o);
+      check_state(o);
       const bool last_apex = reach_apex(o);
       if (phase_ == Phase::descending && t_ - phase_start_ > p_.flight_horizon)
         fail(Failure::no_touchdown, failure_text(Failure::no_touchdown));
@@ -191,9 +194,16 @@ Observation LegSim::Run::observe() const {
   return o;
 }
 
-void LegSim::Run::check_divergence(const Observation& o) {
-  const std::string reason = diverged_reason(o.s, o.v, o.s.q[1] - terrain_.height(o.s.q[0]));
+void LegSim::Run::check_state(const Observation& o) {
+  const std::string reason = diverged_reason(o.s, o.v);
   if (!reason.empty()) fail(Failure::diverged, "diverged: " + reason);
+  auto in_ground = [&](const char* what, double x, double y) {
+    if (!(y > terrain_.height(x)))
+      fail(Failure::fall,
+           std::string("the ") + what + " entered the ground at x = " + format_number(x) + " m");
+  };
+  in_ground("main body", o.s.q[0], o.s.q[1]);
+  in_ground("CoG", o.cog.x(), o.cog.y());
 }
 
 bool LegSim::Run::reach_apex(const Observation& o) {
@@ -357,6 +367,8 @@ void LegSim::Run::touch_down(const FootContact& contact) {
   hop_.step.loss = pc.loss;
   hop_.step.l0_stance = pc.rest;
   hop_.step.flight_time = t_ - hop_start_;
+  hop_.edge_contact =
+      std::isfinite(riser_distance(terrain_, foot_.x(), kEdgeReach * p_.foot_radius));
   if (!(pc.rest < l_max_))
     fail(Failure::no_liftoff, "the stance rest length l0+ = " + format_number(pc.rest) +
                                   " m is beyond the leg's reach " + format_number(l_max_) + " m");
@@ -371,7 +383,10 @@ void LegSim::Run::touch_down(const FootContact& contact) {
 LegSim::LegSim(const LegSimParams& params) : params_(params) {
   validate(params_);
   world_ = std::make_unique<LegWorld>(params_.leg, params_.g);
-  reference_ = slipic_model(equivalent_slipic(params_)).clone();
+  // The reference follows the leg wherever it lands, step edges included.
+  SlipicParams reference = equivalent_slipic(params_);
+  reference.edge.allow_edge_contact = true;
+  reference_ = slipic_model(reference).clone();
 }
 
 LegSim::~LegSim() = default;

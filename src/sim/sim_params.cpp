@@ -21,7 +21,7 @@ void validate(const LegSimParams& p) {
 }
 
 SlipicParams equivalent_slipic(const LegSimParams& p) {
-  return {p.leg, p.l0, p.g, p.spring, {}};
+  return {p.leg, p.l0, p.g, p.spring, {}, {p.foot_radius, false}};
 }
 
 nlohmann::json to_json(const LegSimParams& p) {

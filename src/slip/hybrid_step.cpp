@@ -5,64 +5,12 @@
 #include <vector>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/model/foothold.hpp"
 #include "hoplab/slip/flight.hpp"
+#include "row_writer.hpp"
 
 namespace hoplab {
 namespace {
-// Writes trajectory rows: flight and stance states, and the grid of sample times t_offset + j dt.
-class RowWriter {
- public:
-  RowWriter(StepRecorder* recorder, double m, double g, double l0, double alpha)
-      : recorder_(recorder),
-        m_(m),
-        g_(g),
-        l0_(l0),
-        sin_a_(std::sin(alpha)),
-        cos_a_(std::cos(alpha)) {
-    if (recorder_) next_j_ = static_cast<long>(std::floor(recorder_->t_offset / recorder_->dt)) + 1;
-  }
-  bool active() const { return recorder_ != nullptr; }
-
-  // Step-local time of the next grid sample.
-  double next_sample() const { return next_j_ * recorder_->dt - recorder_->t_offset; }
-  // Moves the grid past step-local time t.
-  void skip_to(double t) {
-    while (next_sample() <= t) ++next_j_;
-  }
-
-  void flight(double t, double x, double y, double vx, double vy) {
-    double foot_x = x + l0_ * sin_a_, foot_y = y - l0_ * cos_a_;
-    push(t, x, y, vx, vy, 0, foot_x, foot_y, l0_, 0.0, 0.0);
-  }
-  void stance(double t, double x, double y, double vx, double vy, double foot_x, double foot_y,
-              const LegSpring& spring) {
-    double l = std::hypot(x - foot_x, y - foot_y);
-    push(t, x, y, vx, vy, 1, foot_x, foot_y, l, spring.force(l), spring.energy(l));
-  }
-  // Grid samples of a ballistic arc from (t0, state) strictly before t_end (minus a margin).
-  void ballistic(double t0, double x0, double y0, double vx, double vy0, double t_end) {
-    for (double t = next_sample(); t < t_end - event_margin; t = next_sample()) {
-      double tau = t - t0;
-      flight(t, x0 + vx * tau, y0 + vy0 * tau - 0.5 * g_ * tau * tau, vx, vy0 - g_ * tau);
-      ++next_j_;
-    }
-  }
-
-  static constexpr double event_margin = 1e-9;  // s; grid samples this close to an event drop
-
- private:
-  void push(double t, double x, double y, double vx, double vy, double phase, double foot_x,
-            double foot_y, double l, double force, double e_spring) {
-    double e_kin = 0.5 * m_ * (vx * vx + vy * vy), e_pot = m_ * g_ * y;
-    recorder_->trace->push({recorder_->t_offset + t, x, y, vx, vy, phase, foot_x, foot_y, l, force,
-                            e_kin, e_pot, e_spring, e_kin + e_pot + e_spring});
-  }
-
-  StepRecorder* recorder_;
-  double m_, g_, l0_, sin_a_, cos_a_;
-  long next_j_ = 0;
-};
-
 Failure failure_of(StanceEnd end) {
   switch (end) {
     case StanceEnd::liftoff:
@@ -83,8 +31,12 @@ Failure failure_of(StanceEnd end) {
 
 HybridSystem hybrid_system(const SlipParams& params) {
   const StanceSettings& s = params.stance;
-  return {params.m, params.g, params.l0, s.rtol.value_or(default_rtol(s.integrator)),
-          s.atol.value_or(default_atol(s.integrator))};
+  return {params.m,
+          params.g,
+          params.l0,
+          s.rtol.value_or(default_rtol(s.integrator)),
+          s.atol.value_or(default_atol(s.integrator)),
+          params.edge};
 }
 
 std::vector<std::string> hybrid_trajectory_columns() {
@@ -102,92 +54,175 @@ void check_step_input(const Apex& start, const StepCommand& command) {
   if (command.k) require_positive("k", *command.k);
 }
 
+namespace {
+
+// One apex-to-apex step: descent to touchdown, the reset, stance, rise to the next apex.
+class HybridStep {
+ public:
+  HybridStep(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,
+             const StepCommand& command, double k, const Terrain& terrain, StepRecorder* recorder,
+             const TouchdownReset& reset)
+      : system_(system),
+        stance_(stance),
+        start_(start),
+        command_(command),
+        k_(k),
+        terrain_(terrain),
+        recorder_(recorder),
+        reset_(reset),
+        rows_(recorder, system.m, system.g, system.l0, command.alpha) {}
+
+  StepResult run() {
+    if (!descend() || !stand() || !rise()) return result_;
+    result_.ok = true;
+    return result_;
+  }
+
+ private:
+  bool fail(Failure failure, const std::string& detail = {}) {
+    result_.ok = false;
+    result_.failure = failure;
+    result_.detail = detail.empty() ? failure_text(failure) : detail;
+    return false;
+  }
+
+  // Closed-form flight to touchdown, the edge rule, and the model's reset.
+  bool descend() {
+    const double g = system_.g;
+    TouchdownOutcome td =
+        flight_to_touchdown(start_, command_.alpha, system_.l0, g, terrain_, flight_horizon);
+    if (td.failure == Failure::none) {
+      const EventState& s = td.state;
+      if (!system_.edge.allow_edge_contact &&
+          std::isfinite(riser_distance(terrain_, s.foot_x, system_.edge.foot_radius)))
+        td.failure = Failure::edge_contact;
+      else if (auto t = terrain_.first_contact({start_.x, start_.y, start_.vx, 0.0, g}, 0.0, s.t)) {
+        early_row();
+        return fail(Failure::fall, cog_in_ground(*t, "descent"));
+      } else {
+        after_ = reset_.reset(s, command_, k_);
+      }
+    }
+    if (rows_.active() && recorder_->include_start)
+      rows_.flight(0.0, start_.x, start_.y, start_.vx, 0.0);
+    if (rows_.active()) rows_.skip_to(0.0);
+    if (td.failure == Failure::edge_contact) {
+      result_.touchdown = td.state;
+      if (rows_.active()) rows_.ballistic(0.0, start_.x, start_.y, start_.vx, 0.0, td.state.t);
+      return fail(td.failure, "the foot touched down at x = " + format_number(td.state.foot_x) +
+                                  " m, on a riser's face or within the foot radius " +
+                                  format_number(system_.edge.foot_radius) + " m of a step edge");
+    }
+    if (td.failure != Failure::none) return fail(td.failure);
+    result_.touchdown = td.state;
+    const EventState& s0 = td.state;
+    const LegSpring& spring = after_->spring;
+    result_.dl = after_->dl;
+    result_.loss = after_->loss;
+    result_.l0_stance = spring.rest_length();
+    if (rows_.active()) {
+      rows_.ballistic(0.0, start_.x, start_.y, start_.vx, 0.0, s0.t);
+      bool impact =
+          after_->vx != s0.vx || after_->vy != s0.vy || spring.rest_length() != system_.l0;
+      if (impact) rows_.flight(s0.t, s0.x, s0.y, s0.vx, s0.vy);
+      rows_.stance(s0.t, s0.x, s0.y, after_->vx, after_->vy, s0.foot_x, s0.foot_y, spring);
+      rows_.skip_to(s0.t);
+    }
+    return true;
+  }
+
+  // The start row of a step that fails before its touchdown.
+  void early_row() {
+    if (rows_.active() && recorder_->include_start)
+      rows_.flight(0.0, start_.x, start_.y, start_.vx, 0.0);
+  }
+
+  std::string cog_in_ground(double t, const char* phase) const {
+    return "the CoG met the ground in the " + std::string(phase) + " at t = " + format_number(t) +
+           " s";
+  }
+
+  // Stance (eq. 1) in foot-relative coordinates, to lift-off at the stance rest length.
+  bool stand() {
+    const EventState& s0 = result_.touchdown;
+    const LegSpring& spring = after_->spring;
+    StanceProblem problem;
+    problem.m = system_.m;
+    problem.g = system_.g;
+    problem.spring = spring;
+    problem.start = {s0.x - s0.foot_x, s0.y - s0.foot_y, after_->vx, after_->vy};
+    problem.horizon = 20 * M_PI / std::sqrt(spring.stiffness_at_rest() / system_.m);
+    problem.rtol = system_.rtol;
+    problem.atol = system_.atol;
+    std::vector<std::pair<double, StanceState>> samples;
+    StanceSampling sampling;
+    if (rows_.active()) {
+      sampling.first = rows_.next_sample() - s0.t;
+      sampling.dt = recorder_->dt;
+      sampling.emit = [&](double t, const StanceState& s) { samples.emplace_back(t, s); };
+    }
+    const StanceOutcome outcome = stance_.integrate(problem, rows_.active() ? &sampling : nullptr);
+    EventState& lo = result_.liftoff;
+    lo.t = s0.t + outcome.t;
+    lo.foot_x = s0.foot_x;
+    lo.foot_y = s0.foot_y;
+    lo.x = s0.foot_x + outcome.state[0];
+    lo.y = s0.foot_y + outcome.state[1];
+    lo.vx = outcome.state[2];
+    lo.vy = outcome.state[3];
+    result_.stance_time = outcome.t;
+    if (rows_.active()) {
+      for (const auto& [t, s] : samples) {
+        if (t >= outcome.t - RowWriter::event_margin) break;
+        rows_.stance(s0.t + t, s0.foot_x + s[0], s0.foot_y + s[1], s[2], s[3], s0.foot_x, s0.foot_y,
+                     spring);
+      }
+      rows_.stance(lo.t, lo.x, lo.y, lo.vx, lo.vy, lo.foot_x, lo.foot_y, spring);
+      rows_.skip_to(lo.t);
+    }
+    if (Failure failure = failure_of(outcome.end); failure != Failure::none) return fail(failure);
+    if (!(lo.y > terrain_.height(lo.x)))
+      return fail(Failure::fall,
+                  "the CoG is in the ground at lift-off, x = " + format_number(lo.x) + " m");
+    return true;
+  }
+
+  // Closed-form flight from lift-off to the next apex; the CoG must stay above the ground.
+  bool rise() {
+    const EventState& lo = result_.liftoff;
+    const ApexOutcome apex = flight_to_apex(lo, system_.g);
+    if (apex.failure != Failure::none) return fail(apex.failure);
+    if (auto t = terrain_.first_contact({lo.x, lo.y, lo.vx, lo.vy, system_.g}, 0.0, apex.rise_time))
+      return fail(Failure::fall, cog_in_ground(lo.t + *t, "rise to the apex"));
+    result_.apex = apex.apex;
+    result_.flight_time = result_.touchdown.t + apex.rise_time;
+    if (rows_.active()) {
+      double t_apex = result_.flight_time + result_.stance_time;  // as the trajectory adds it up
+      rows_.ballistic(lo.t, lo.x, lo.y, lo.vx, lo.vy, t_apex);
+      rows_.flight(t_apex, apex.apex.x, apex.apex.y, apex.apex.vx, 0.0);
+    }
+    return true;
+  }
+
+  const HybridSystem& system_;
+  StanceIntegrator& stance_;
+  const Apex& start_;
+  const StepCommand& command_;
+  const double k_;
+  const Terrain& terrain_;
+  StepRecorder* recorder_;
+  const TouchdownReset& reset_;
+  RowWriter rows_;
+  StepResult result_;
+  std::optional<StanceStart> after_;
+};
+
+}  // namespace
+
 StepResult hybrid_step(const HybridSystem& system, StanceIntegrator& stance, const Apex& start,
                        const StepCommand& command, double k, const Terrain& terrain,
                        StepRecorder* recorder, const TouchdownReset& reset) {
-  const double m = system.m, g = system.g, alpha = command.alpha;
-  StepResult result;
-  auto fail = [&](Failure failure) {
-    result.ok = false;
-    result.failure = failure;
-    result.detail = failure_text(failure);
-    return result;
-  };
-
-  // Descending flight (closed form) to touchdown, then the model's reset.
-  TouchdownOutcome td = flight_to_touchdown(start, alpha, system.l0, g, terrain, flight_horizon);
-  std::optional<StanceStart> after;
-  if (td.failure == Failure::none) after = reset.reset(td.state, command, k);
-
-  RowWriter rows(recorder, m, g, system.l0, alpha);
-  if (rows.active() && recorder->include_start) rows.flight(0.0, start.x, start.y, start.vx, 0.0);
-  if (rows.active()) rows.skip_to(0.0);
-  if (td.failure != Failure::none) return fail(td.failure);
-
-  result.touchdown = td.state;
-  const EventState& s0 = td.state;
-  const LegSpring& spring = after->spring;
-  result.dl = after->dl;
-  result.loss = after->loss;
-  result.l0_stance = spring.rest_length();
-  if (rows.active()) {
-    rows.ballistic(0.0, start.x, start.y, start.vx, 0.0, s0.t);
-    bool impact = after->vx != s0.vx || after->vy != s0.vy || spring.rest_length() != system.l0;
-    if (impact) rows.flight(s0.t, s0.x, s0.y, s0.vx, s0.vy);
-    rows.stance(s0.t, s0.x, s0.y, after->vx, after->vy, s0.foot_x, s0.foot_y, spring);
-    rows.skip_to(s0.t);
-  }
-
-  // Stance (eq. 1) in foot-relative coordinates.
-  StanceProblem problem;
-  problem.m = m;
-  problem.g = g;
-  problem.spring = spring;
-  problem.start = {s0.x - s0.foot_x, s0.y - s0.foot_y, after->vx, after->vy};
-  problem.horizon = 20 * M_PI / std::sqrt(spring.stiffness_at_rest() / m);
-  problem.rtol = system.rtol;
-  problem.atol = system.atol;
-  std::vector<std::pair<double, StanceState>> samples;
-  StanceSampling sampling;
-  if (rows.active()) {
-    sampling.first = rows.next_sample() - s0.t;
-    sampling.dt = recorder->dt;
-    sampling.emit = [&](double t, const StanceState& s) { samples.emplace_back(t, s); };
-  }
-  StanceOutcome outcome = stance.integrate(problem, rows.active() ? &sampling : nullptr);
-
-  EventState& lo = result.liftoff;
-  lo.t = s0.t + outcome.t;
-  lo.foot_x = s0.foot_x;
-  lo.foot_y = s0.foot_y;
-  lo.x = s0.foot_x + outcome.state[0];
-  lo.y = s0.foot_y + outcome.state[1];
-  lo.vx = outcome.state[2];
-  lo.vy = outcome.state[3];
-  result.stance_time = outcome.t;
-  if (rows.active()) {
-    for (const auto& [t, s] : samples) {
-      if (t >= outcome.t - RowWriter::event_margin) break;
-      rows.stance(s0.t + t, s0.foot_x + s[0], s0.foot_y + s[1], s[2], s[3], s0.foot_x, s0.foot_y,
-                  spring);
-    }
-    rows.stance(lo.t, lo.x, lo.y, lo.vx, lo.vy, lo.foot_x, lo.foot_y, spring);
-    rows.skip_to(lo.t);
-  }
-  if (Failure failure = failure_of(outcome.end); failure != Failure::none) return fail(failure);
-
-  // Ascending flight (closed form) to the next apex.
-  ApexOutcome apex = flight_to_apex(lo, g);
-  if (apex.failure != Failure::none) return fail(apex.failure);
-  result.ok = true;
-  result.apex = apex.apex;
-  result.flight_time = s0.t + apex.rise_time;
-  if (rows.active()) {
-    double t_apex = result.flight_time + result.stance_time;  // as the trajectory adds it up
-    rows.ballistic(lo.t, lo.x, lo.y, lo.vx, lo.vy, t_apex);
-    rows.flight(t_apex, apex.apex.x, apex.apex.y, apex.apex.vx, 0.0);
-  }
-  return result;
+  return HybridStep(system, stance, start, command, k, terrain, recorder, reset).run();
 }
 
 }  // namespace hoplab

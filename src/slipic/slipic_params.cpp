@@ -17,7 +17,7 @@ void validate(const SlipicParams& p) {
 }
 
 SlipParams equivalent_slip(const SlipicParams& p) {
-  return {p.leg.total_mass(), p.l0, p.g, p.spring, p.stance};
+  return {p.leg.total_mass(), p.l0, p.g, p.spring, p.stance, p.edge};
 }
 
 nlohmann::json to_json(const SlipicParams& p) {

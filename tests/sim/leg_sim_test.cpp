@@ -196,6 +196,47 @@ TEST(LegSim, TwoSimulationsOnTwoThreadsAtOnceGiveTheSerialResult) {
   EXPECT_EQ(b, serial);
 }
 
+TEST(LegSim, AFootOnARisersFaceIsAnEdgeContactThatSlips) {
+  // SLIPic (edges allowed) puts the foot on the face of a 5 cm riser 1 cm before its level-ground
+  // foothold; the ODE leg's foot sphere meets the same face one radius earlier, and holds on it
+  // only through the pinned joint: far more tangential than normal force.
+  const double alpha = periodic_alpha_fig2();
+  SlipicParams slipic_params = equivalent_slipic(LegSimParams{});
+  slipic_params.edge.allow_edge_contact = true;
+  HybridModel slipic = slipic_model(slipic_params);
+  StepCommand command;
+  command.alpha = alpha;
+  const double riser = slipic.step(kFig2Apex, command, FlatTerrain(0)).touchdown.foot_x - 0.01;
+  const PolylineTerrain step_up = step_terrain({{0, 0}, {riser, 0.05}});
+  const StepResult planned = slipic.step(kFig2Apex, command, step_up);
+  ASSERT_TRUE(planned.ok) << planned.detail;
+  ASSERT_NEAR(planned.touchdown.foot_x, riser, 1e-12);
+  LegSim sim(LegSimParams{});
+  const LegSimResult r = sim.run(kFig2Apex, alpha, 1, step_up);
+  ASSERT_FALSE(r.hops.empty());
+  const HopRecord& hop = r.hops[0];
+  EXPECT_TRUE(hop.edge_contact);
+  EXPECT_NEAR(hop.step.touchdown.foot_x, riser - 1e-3, 1e-6);
+  EXPECT_NEAR(hop.step.touchdown.foot_y, planned.touchdown.foot_y, 2e-3);
+  EXPECT_GT(hop.slipping_steps, 10);
+  EXPECT_GT(hop.max_friction_ratio, 10);
+  // On level ground the same hop is no edge contact and does not slip.
+  const LegSimResult level = sim.run(kFig2Apex, alpha, 1, FlatTerrain(0));
+  EXPECT_FALSE(level.hops[0].edge_contact);
+  EXPECT_EQ(level.hops[0].slipping_steps, 0);
+}
+
+TEST(LegSim, ACogThatEntersAWallIsAFall) {
+  // A wall 0.7 m ahead, higher than the hop: the leg runs into it (the 1e6 m wall).
+  for (double height : {0.48, 1e6}) {
+    LegSim sim(LegSimParams{});
+    const LegSimResult r = sim.run(kFig2Apex, 0.32, 3, step_terrain({{0, 0}, {0.7, height}}));
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.failure, Failure::fall) << r.detail;
+    EXPECT_NE(r.detail.find("entered the ground"), std::string::npos) << r.detail;
+  }
+}
+
 TEST(LegSim, BadInputIsAnError) {
   for (double dt : {0.0, -1e-4, 0.02, double(NAN)}) {
     LegSimParams params;

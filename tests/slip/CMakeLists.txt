@@ -1,3 +1,3 @@
 hoplab_gtest(slip_test
-  SOURCES slip_model_test.cpp
-  DEPS hoplab_slip)
+  SOURCES slip_model_test.cpp terrain_rules_test.cpp
+  DEPS hoplab_slip hoplab_plan)

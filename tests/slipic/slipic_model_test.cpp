@@ -15,6 +15,17 @@
 namespace hoplab {
 namespace {
 
+// Level ground at 0 that steps up by 5 cm at x_edge (an exact profile with one riser).
+class EdgeAt final : public Terrain {
+ public:
+  explicit EdgeAt(double x_edge) : profile_{{x_edge, 0}, {x_edge, 0.05}} {}
+  double height(double x) const override { return x < profile_[0].x ? 0 : 0.05; }
+  const std::vector<TerrainVertex>* profile() const override { return &profile_; }
+
+ private:
+  std::vector<TerrainVertex> profile_;
+};
+
 constexpr double deg = M_PI / 180;
 const FlatTerrain ground(0);
 
@@ -191,6 +202,25 @@ using test::input_error_message;
 
 bool names(const std::string& message, const std::string& part) {
   return message.find(part) != std::string::npos;
+}
+
+TEST(SlipicModel, ATouchdownAtAStepEdgeIsAnEdgeContact) {
+  // A 5 cm step up 1 cm before the level-ground foothold: the foot meets the riser's face.
+  HybridModel model = slipic_model();
+  StepCommand command;
+  command.alpha = 18.5 * deg;
+  const double x = model.step({0, 0.5, 2.5}, command, FlatTerrain(0)).touchdown.foot_x;
+  const StepResult r = model.step({0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
+  EXPECT_EQ(r.failure, Failure::edge_contact) << r.detail;
+  SlipicParams allow;
+  allow.edge.allow_edge_contact = true;
+  const StepResult allowed = slipic_model(allow).step({0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
+  ASSERT_TRUE(allowed.ok) << allowed.detail;
+  EXPECT_NEAR(allowed.touchdown.foot_x, x - 0.01, 1e-9);
+  // 20 cm before the foothold the step is far behind the foot: it lands on the upper level.
+  const StepResult upper = model.step({0, 0.5, 2.5}, command, EdgeAt(x - 0.2));
+  ASSERT_TRUE(upper.ok) << upper.detail;
+  EXPECT_NEAR(upper.touchdown.foot_y, 0.05, 1e-9);
 }
 
 TEST(SlipicModel, BadInputIsAnError) {

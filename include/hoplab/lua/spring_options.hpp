@@ -1,6 +1,7 @@
 #pragma once
-// The spring-law and integrator options that the models share:
-// k=, spring="linear"|"rectified", c_rot=, s_seg=, integrator="odeint"|"cvode", rtol=, atol=.
+// The spring-law, integrator and edge options that the models share: k=,
+// spring="linear"|"rectified", c_rot=, s_seg=, integrator="odeint"|"cvode", rtol=, atol=,
+// foot_radius=, edge_contact="fail"|"allow".
 #include "hoplab/lua/args.hpp"
 #include "hoplab/slip/slip_params.hpp"
 
@@ -27,6 +28,14 @@ inline StanceSettings read_stance_settings(Options& options) {
   settings.rtol = options.number("rtol");
   settings.atol = options.number("atol");
   return settings;
+}
+
+// foot_radius=1e-3, edge_contact="fail"|"allow" (hop.slip, hop.slipic)
+inline EdgeContactRule read_edge_rule(Options& options) {
+  EdgeContactRule rule;
+  rule.foot_radius = options.number("foot_radius", rule.foot_radius);
+  rule.allow_edge_contact = options.choice("edge_contact", "fail", {"fail", "allow"}) == "allow";
+  return rule;
 }
 
 }  // namespace hoplab::lua

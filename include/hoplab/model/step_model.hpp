@@ -31,6 +31,13 @@ enum class Failure {
   apex_below_touchdown,  // the apex is too low for the leg to be placed at alpha
   no_apex,               // lift-off with downward velocity: there is no next apex
   diverged,              // a simulation went numerically unstable
+  edge_contact,          // touchdown on a riser's face or within the foot radius of a step edge
+  beyond_reach,          // the stance rest length l0+ lies beyond the leg's reach (simulation)
+  no_rest_length,        // no stance rest length stores loss + dE (rectified spring, simulation)
+  torque_saturated,      // a joint torque demand beyond max_torque (simulation)
+  infeasible,            // the planner found no command for the hop (a run)
+  command_error,         // the hop's command law failed (a run)
+  interrupted,           // Ctrl-C stopped the run
 };
 // The name of a failure ("fall", the Lua `failure` field) and its standard reason text.
 const char* failure_name(Failure failure);

@@ -27,6 +27,9 @@ struct HopRecord {
   StepResult step;
   int slipping_steps = 0;         // stance steps with |F_t| > mu F_n (the impact step included)
   double max_friction_ratio = 0;  // largest |F_t| / F_n of the stance
+  // The foot touched down on a riser's face or within the foot radius of a step edge (where a
+  // real foot would slide off; the simulation's pinned foot holds).
+  bool edge_contact = false;
 };
 
 struct LegSimResult {

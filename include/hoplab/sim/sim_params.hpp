@@ -29,7 +29,8 @@ struct LegSimParams {
 };
 
 void validate(const LegSimParams& params);
-// The SLIPic model whose CoG motion the controller imposes (same leg, spring, l0 and g).
+// The SLIPic model whose CoG motion the controller imposes (same leg, spring, l0, g and foot
+// radius; an edge contact fails).
 SlipicParams equivalent_slipic(const LegSimParams& params);
 nlohmann::json to_json(const LegSimParams& params);
 

@@ -38,6 +38,7 @@ struct HybridSystem {
   double m = 0.0, g = 0.0;        // mass of the CoG (kg), gravity (m/s^2)
   double l0 = 0.0;                // touchdown length: the leg held in flight (m)
   double rtol = 0.0, atol = 0.0;  // stance tolerances
+  EdgeContactRule edge;           // what a touchdown at a step edge is
 };
 
 // The system of a SLIP parameter set (tolerances defaulted per integrator).
@@ -52,6 +53,9 @@ std::vector<std::string> hybrid_trajectory_columns();
 void check_step_input(const Apex& start, const StepCommand& command);
 
 // One apex-to-apex step. The reset runs before any row is written (it may throw InputError).
+// Unless the edge rule allows it, a touchdown on a riser's face or within the foot radius of a
+// step edge is the failure edge_contact; a CoG that meets the ground in flight or is in it at
+// lift-off is a fall.
 // Rows: hybrid_trajectory_columns(); E_spring is the stance spring's energy,
 // so a pre-compressed spring holds energy from touchdown on. A reset that changes the state
 // (velocity or rest length) writes a pre-impact flight row and a post-impact stance row at the

@@ -18,6 +18,14 @@ struct StanceSettings {
   std::optional<double> rtol, atol;
 };
 
+// What a touchdown at a step edge is (SLIP and SLIPic): a foot that lands on a riser's face, or
+// within foot_radius of a step edge, would slide off it on a real leg, so the step fails with
+// edge_contact, unless allow_edge_contact restores the point foot that stands anywhere.
+struct EdgeContactRule {
+  double foot_radius = 1e-3;  // m, as the simulated leg's foot
+  bool allow_edge_contact = false;
+};
+
 struct SlipParams {
   double m = 5.4;    // kg
   double l0 = 0.30;  // m, rest (= touchdown) length
@@ -26,6 +34,7 @@ struct SlipParams {
   // stiffness at rest equals k).
   SpringLaw spring;
   StanceSettings stance;
+  EdgeContactRule edge;
 };
 
 double default_rtol(StanceIntegratorKind integrator);
@@ -34,9 +43,13 @@ double default_atol(StanceIntegratorKind integrator);
 void validate(const SlipParams& params);
 // rtol, atol: positive, below 0.01.
 void validate(const StanceSettings& settings);
+// foot_radius in (0, 0.05] m.
+void validate(const EdgeContactRule& rule);
 nlohmann::json to_json(const SlipParams& params);
 // integrator, rtol and atol (with the defaults filled in) added to `j`.
 void add_to_json(const StanceSettings& settings, nlohmann::json& j);
+// foot_radius and edge_contact ("fail" or "allow") added to `j`.
+void add_to_json(const EdgeContactRule& rule, nlohmann::json& j);
 
 const char* integrator_name(StanceIntegratorKind integrator);
 

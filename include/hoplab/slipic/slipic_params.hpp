@@ -18,6 +18,7 @@ struct SlipicParams {
   // knee's rest flexion (l0+ < 2 s_seg).
   SpringLaw spring;
   StanceSettings stance;
+  EdgeContactRule edge;
 };
 
 // The leg (hop.leg errors), the SLIP part, and l0 strictly inside the leg's reach.
