@@ -64,7 +64,7 @@ int legsim_run(lua_State* L) {
   RunCommands commands(options, start, *terrain);
   options.finish();
   LegSimResult result = object.sim.run(start, commands.law(), static_cast<int>(steps), *terrain);
-  push_run_outcome(L, result.ok, result.failure, result.detail);
+  push_run_outcome(L, result.ok, result.failure, result.detail, result.hop);
   lua_createtable(L, static_cast<int>(result.hops.size()), 0);
   for (std::size_t i = 0; i < result.hops.size(); ++i) {
     const HopRecord& hop = result.hops[i];
@@ -80,6 +80,7 @@ int legsim_run(lua_State* L) {
   set_number(L, "ode_steps", static_cast<double>(result.ode_steps));
   push_trace(L, std::move(result.trace));
   lua_setfield(L, -2, "trace");
+  raise_if_interrupted(L, result.failure, result.hop);
   return 1;
 }
 

@@ -69,7 +69,7 @@ int model_trajectory(lua_State* L) {
   TrajectoryResult result =
       run_trajectory(model, start, commands.law(), static_cast<int>(steps), *terrain, dt);
   push_trace(L, std::move(result.trace));
-  push_run_outcome(L, result.ok, result.failure, result.detail);
+  push_run_outcome(L, result.ok, result.failure, result.detail, result.hop);
   lua_createtable(L, static_cast<int>(result.steps.size()), 0);
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     push_step_result(L, result.steps[i]);
@@ -77,6 +77,11 @@ int model_trajectory(lua_State* L) {
     lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
   }
   lua_setfield(L, -2, "hops");
+  if (result.failure == Failure::interrupted) {
+    lua_pushvalue(L, -2);
+    lua_setfield(L, -2, "trace");  // hop.interrupted_run holds the trace too
+  }
+  raise_if_interrupted(L, result.failure, result.hop);
   return 2;
 }
 

@@ -1,8 +1,11 @@
 #include "hoplab/lua/run_commands.hpp"
 
+#include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/planner_arg.hpp"
 #include "hoplab/lua/values.hpp"
 
@@ -27,6 +30,9 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
     StepCommand command = fixed;
     command.alpha = check_number(L, -1, "alpha");
     lua_pop(L, 1);
+    // A fixed alpha out of range is bad input, found before the run starts.
+    if (!(std::abs(command.alpha) < M_PI / 2))
+      throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
     return [command](int, const Apex&) { return command; };
   }
   if (type != LUA_TFUNCTION)
@@ -34,17 +40,26 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
                      describe_value(L, -1));
   // The function stays referenced from the registry while the law exists.
   auto function = std::make_shared<RegistryRef>(L);
+  // Its errors end the run at that hop (CommandFailure), with the hops before it kept.
   return [L, fixed, function](int hop, const Apex& apex) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
     lua_pushinteger(L, hop);
     push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
-    lua_call(L, 2, 1);
-    if (lua_type(L, -1) != LUA_TNUMBER)
-      throw InputError("alpha", "a function returning a number (rad)",
-                       describe_value(L, -1) + " at hop " + std::to_string(hop));
+    if (lua_pcall(L, 2, 1, 0) != LUA_OK) {
+      const std::string message = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
+                                                                 : describe_value(L, -1);
+      lua_pop(L, 1);
+      if (interrupt_requested()) throw Interrupted();
+      throw CommandFailure(Failure::command_error, "the alpha function raised: " + message);
+    }
+    const std::string got = describe_value(L, -1);
+    const bool is_number = lua_type(L, -1) == LUA_TNUMBER;
     StepCommand command = fixed;
-    command.alpha = lua_tonumber(L, -1);
+    command.alpha = is_number ? lua_tonumber(L, -1) : 0.0;
     lua_pop(L, 1);
+    if (!is_number)
+      throw CommandFailure(Failure::command_error,
+                           "the alpha function must return a number (rad), got " + got);
     return command;
   };
 }
@@ -90,8 +105,9 @@ void RunCommands::set_hop_fields(lua_State* L, std::size_t index) const {
   }
 }
 
-void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail) {
-  lua_createtable(L, 0, 4);
+void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail,
+                      int hop) {
+  lua_createtable(L, 0, 5);
   lua_pushboolean(L, ok);
   lua_setfield(L, -2, "ok");
   if (!ok) {
@@ -99,7 +115,24 @@ void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string&
     lua_setfield(L, -2, "failure");
     lua_pushstring(L, detail.c_str());
     lua_setfield(L, -2, "reason");
+    lua_pushinteger(L, hop);
+    lua_setfield(L, -2, "hop");
   }
+}
+
+void raise_if_interrupted(lua_State* L, Failure failure, int hop) {
+  if (failure != Failure::interrupted) return;
+  // The interrupt hook would raise "interrupted" at the next instruction and lose the result;
+  // this raises it instead, once, after keeping the result where the user can get it.
+  lua_sethook(L, nullptr, 0, 0);
+  lua_getglobal(L, "hop");
+  if (lua_istable(L, -1)) {
+    lua_pushvalue(L, -2);
+    lua_setfield(L, -2, "interrupted_run");
+  }
+  lua_pop(L, 1);
+  throw std::runtime_error("interrupted at hop " + std::to_string(hop) +
+                           "; the hops done and the trace are in hop.interrupted_run");
 }
 
 }  // namespace hoplab::lua

@@ -1,5 +1,9 @@
 #include "hoplab/model/step_model.hpp"
 
+#include <cmath>
+
+#include "hoplab/core/errors.hpp"
+
 namespace hoplab {
 namespace {
 
@@ -41,6 +45,15 @@ const FailureEntry& entry(Failure failure) {
 }
 
 }  // namespace
+
+void check_apex(const Apex& apex) {
+  require_finite("x", apex.x);
+  if (!(std::abs(apex.x) <= kMaxPosition))
+    throw InputError("x", "within +-1e6 m (the models' absolute coordinates)",
+                     format_number(apex.x));
+  require_finite("y", apex.y);
+  require_nonnegative("vx", apex.vx);
+}
 
 const char* failure_name(Failure failure) {
   return entry(failure).name;

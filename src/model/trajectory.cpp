@@ -1,26 +1,70 @@
 #include "hoplab/model/trajectory.hpp"
 
+#include <cmath>
+
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 
 namespace hoplab {
 
+Failure failure_of_current_exception(std::string& reason) {
+  try {
+    throw;
+  } catch (const CommandFailure& e) {
+    reason = e.what();
+    return e.failure();
+  } catch (const Interrupted&) {
+    reason = failure_text(Failure::interrupted);
+    return Failure::interrupted;
+  } catch (const InputError& e) {
+    reason = e.what();
+    return Failure::command_error;
+  }
+}
+
+void check_trace_size(const char* parameter, double rows, std::size_t columns) {
+  const double bytes = rows * static_cast<double>(columns) * sizeof(double);
+  if (!(bytes <= kMaxTraceBytes))
+    throw InputError(parameter,
+                     "large enough that the trace fits in " + format_number(kMaxTraceBytes / 1e9) +
+                         " GB",
+                     "a trace of about " + format_number(std::round(rows)) + " rows (" +
+                         format_number(std::round(bytes / 1e8) / 10) + " GB)");
+}
+
+double hop_duration_estimate(double y, double l0, double g, double m, double k) {
+  return 2 * std::sqrt(2 * (std::abs(y) + l0) / g) + M_PI * std::sqrt(m / k);
+}
+
 TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const CommandLaw& command,
                                 int steps, const Terrain& terrain, double dt) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
-  require_positive("dt", dt);
-  TrajectoryResult out{Trace(model.trajectory_columns()), {}, true, Failure::none, {}};
+  require_finite("dt", dt);
+  if (!(dt >= 1e-6 && dt <= 1)) throw InputError("dt", "in [1e-6, 1] s", format_number(dt));
+  check_apex(start);
+  const double hop = hop_duration_estimate(start.y, model.touchdown_length(), model.gravity(),
+                                           model.mass(), model.stiffness());
+  check_trace_size("dt", steps * (hop / dt + 8), model.trajectory_columns().size());
+  TrajectoryResult out{Trace(model.trajectory_columns()), {}, true, Failure::none, {}, 0};
   out.trace.metadata()["model"] = model.parameters();
   StepRecorder recorder{&out.trace, dt, 0.0, true};
   Apex apex = start;
-  for (int hop = 1; hop <= steps; ++hop) {
-    poll_interrupt();
-    StepResult step = model.step(apex, command(hop, apex), terrain, &recorder);
+  for (int hop_number = 1; hop_number <= steps; ++hop_number) {
+    StepResult step;
+    try {
+      poll_interrupt();
+      const StepCommand hop_command = command(hop_number, apex);
+      poll_interrupt();  // the command law (a planner) may have taken a while
+      step = model.step(apex, hop_command, terrain, &recorder);
+    } catch (...) {
+      step.failure = failure_of_current_exception(step.detail);
+    }
     out.steps.push_back(step);
     if (!step.ok) {
       out.ok = false;
       out.failure = step.failure;
-      out.detail = "hop " + std::to_string(hop) + ": " + step.detail;
+      out.detail = "hop " + std::to_string(hop_number) + ": " + step.detail;
+      out.hop = hop_number;
       break;
     }
     recorder.t_offset += step.flight_time + step.stance_time;

@@ -141,9 +141,13 @@ CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& 
   return [&planner, &commands, &terrain, plans](int hop, const Apex& apex) {
     const double m = planner.model().mass(), g = planner.model().gravity();
     const double E = m * g * apex.y + 0.5 * m * apex.vx * apex.vx;
-    Plan plan = planner.plan(apex, commands.target(hop, E, m, g), terrain);
-    if (plans) plans->push_back(plan);
-    return plan.command;
+    try {
+      Plan plan = planner.plan(apex, commands.target(hop, E, m, g), terrain);
+      if (plans) plans->push_back(plan);
+      return plan.command;
+    } catch (const InputError& e) {
+      throw CommandFailure(Failure::infeasible, std::string("planner: ") + e.what());
+    }
   };
 }
 

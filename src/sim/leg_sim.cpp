@@ -18,6 +18,7 @@ namespace {
 
 constexpr double kMaxSpeed = 100;       // m/s of the CoG before a run counts as diverged
 constexpr double kMaxJointRate = 1000;  // rad/s
+constexpr double kMaxTorque = 1e7;      // N m: beyond it a demand is numerical, not physical
 // A foot sphere touches a riser's face with its centre one radius from it: an edge contact is a
 // touchdown within this many radii of a riser.
 constexpr double kEdgeReach = 1 + 1e-6;
@@ -72,21 +73,25 @@ struct RunEnded {};
 // (friction, fall, lift-off), computes the torque, records a row when one is due, steps the
 // world and detects the touchdown.
 struct LegSim::Run {
-  Run(LegSim& sim, const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain);
-  LegSimResult execute();
+  Run(LegSim& sim, const CommandLaw& command, int steps, const Terrain& terrain);
+  LegSimResult execute(const Apex& start);
 
  private:
+  void simulate(const Apex& start);
   void start_first_hop(const Apex& start);
   Observation observe() const;
   // Divergence (diverged) and a main body or CoG inside the terrain (fall).
   void check_state(const Observation& o);
-  bool reach_apex(const Observation& o);  // true when the run's last apex is reached
+  // True when the run's last apex is reached (the last hop's, or one whose next command failed).
+  bool reach_apex(const Observation& o);
   StanceForces stance_step(const Observation& o);
   void lift_off(const Observation& o);
   Vec2 torque(const Observation& o);
   void record(const Observation& o, const Vec2& tau, const StanceForces& forces);
   void advance(const Vec2& tau);
   void touch_down(const FootContact& contact);
+  // Ends the run with a failure in the current hop (fail: and stops it, throwing RunEnded).
+  void end(Failure failure, const std::string& detail);
   [[noreturn]] void fail(Failure failure, const std::string& detail);
 
   const LegSimParams& p_;
@@ -114,10 +119,11 @@ struct LegSim::Run {
   int stance_steps_ = 0;
   Vec2 normal_ = Vec2(0, 1), foot_ = Vec2::Zero();
   long next_row_ = 0;  // the next row is due at next_row_ * trace_dt
+  // The next hop's command failed at lift-off: the run ends at the apex, with this hop intact.
+  std::optional<std::pair<Failure, std::string>> next_failure_;
 };
 
-LegSim::Run::Run(LegSim& sim, const Apex& start, const CommandLaw& command, int steps,
-                 const Terrain& terrain)
+LegSim::Run::Run(LegSim& sim, const CommandLaw& command, int steps, const Terrain& terrain)
     : p_(sim.params_),
       leg_(p_.leg),
       world_(*sim.world_),
@@ -136,7 +142,6 @@ LegSim::Run::Run(LegSim& sim, const Apex& start, const CommandLaw& command, int 
       stance_(p_),
       flight_(leg_, g_, p_.flight_bandwidth) {
   out_.trace.metadata()["model"] = to_json(p_);
-  start_first_hop(start);
 }
 
 void LegSim::Run::start_first_hop(const Apex& start) {
@@ -151,38 +156,58 @@ void LegSim::Run::start_first_hop(const Apex& start) {
   reference_.start(reference_model_, start, hop_.command, terrain_, 0.0, reference_dt_);
 }
 
-void LegSim::Run::fail(Failure failure, const std::string& detail) {
+void LegSim::Run::end(Failure failure, const std::string& detail) {
   out_.ok = false;
   out_.failure = failure;
   out_.detail = "hop " + std::to_string(hop_number_) + ": " + detail;
+  out_.hop = hop_number_;
   hop_.step.ok = false;
   hop_.step.failure = failure;
   hop_.step.detail = detail;
   out_.hops.push_back(hop_);
+}
+
+void LegSim::Run::fail(Failure failure, const std::string& detail) {
+  end(failure, detail);
   throw RunEnded{};
 }
 
-LegSimResult LegSim::Run::execute() {
+LegSimResult LegSim::Run::execute(const Apex& start) {
   try {
-    const Vec2 foot0 = world_.foot_position();
-    if (!(foot0.y() > terrain_.height(foot0.x())))
-      fail(Failure::apex_below_touchdown, failure_text(Failure::apex_below_touchdown));
-    for (long n = 0;; ++n) {
-      if (n % 1024 == 0) poll_interrupt();
-      out_.ode_steps = n;
-      const Observation o = observe();
-      check_state(o);
-      const bool last_apex = reach_apex(o);
-      if (phase_ == Phase::descending && t_ - phase_start_ > p_.flight_horizon)
-        fail(Failure::no_touchdown, failure_text(Failure::no_touchdown));
-      const StanceForces forces = phase_ == Phase::stance ? stance_step(o) : StanceForces{};
-      const Vec2 tau = torque(o);
-      record(o, tau, forces);
-      if (last_apex) return out_;
-      advance(tau);
-    }
+    simulate(start);
   } catch (const RunEnded&) {
-    return out_;
+  } catch (...) {
+    // A command that could not be given, a dE the stance cannot take, Ctrl-C.
+    std::string reason;
+    const Failure failure = failure_of_current_exception(reason);
+    end(failure, reason);
+  }
+  return out_;
+}
+
+void LegSim::Run::simulate(const Apex& start) {
+  start_first_hop(start);
+  const Vec2 foot0 = world_.foot_position();
+  if (!(foot0.y() > terrain_.height(foot0.x())))
+    fail(Failure::apex_below_touchdown, failure_text(Failure::apex_below_touchdown));
+  for (long n = 0;; ++n) {
+    if (n % 1024 == 0) poll_interrupt();
+    out_.ode_steps = n;
+    const Observation o = observe();
+    check_state(o);
+    const bool last_apex = reach_apex(o);
+    if (phase_ == Phase::descending && t_ - phase_start_ > p_.flight_horizon)
+      fail(Failure::no_touchdown, failure_text(Failure::no_touchdown));
+    const StanceForces forces = phase_ == Phase::stance ? stance_step(o) : StanceForces{};
+    const Vec2 tau = torque(o);
+    record(o, tau, forces);
+    if (last_apex && next_failure_) {
+      ++hop_number_;  // the hop whose command failed
+      hop_ = HopRecord{};
+      fail(next_failure_->first, next_failure_->second);
+    }
+    if (last_apex) return;
+    advance(tau);
   }
 }
 
@@ -214,8 +239,8 @@ bool LegSim::Run::reach_apex(const Observation& o) {
   hop_.step.apex = ballistic_apex(o.cog, o.v, g_);
   hop_.step.flight_time = t_apex - hop_start_ - hop_.step.stance_time;
   out_.hops.push_back(hop_);
-  if (hop_number_ == steps_) {
-    row_due_ = true;
+  if (hop_number_ == steps_ || next_failure_) {
+    row_due_ = true;  // the apex row, then the run ends
     return true;
   }
   const Apex apex = hop_.step.apex;
@@ -264,19 +289,36 @@ void LegSim::Run::lift_off(const Observation& o) {
   phase_start_ = t_;
   foot_clear_ = false;
   row_due_ = true;
-  if (hop_number_ < steps_)
-    next_command_ = checked_command(command_(hop_number_ + 1, ballistic_apex(o.cog, o.v, g_)));
+  if (hop_number_ < steps_) {
+    try {
+      next_command_ = checked_command(command_(hop_number_ + 1, ballistic_apex(o.cog, o.v, g_)));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (...) {
+      // The hop goes on to its apex with the posture it has; the next one cannot start.
+      std::string reason;
+      const Failure failure = failure_of_current_exception(reason);
+      next_failure_.emplace(failure, reason);
+      return;
+    }
+  }
   const Posture target = posture_at_cog(leg_, next_command_.alpha, p_.l0, Vec2::Zero());
   flight_.set_target(target.q.tail<2>());
   knee_reference_ = target.q[3];
 }
 
 Vec2 LegSim::Run::torque(const Observation& o) {
+  Vec2 tau;
   try {
-    return phase_ == Phase::stance ? stance_.torque(o.s) : flight_.torque(o.s);
+    tau = phase_ == Phase::stance ? stance_.torque(o.s) : flight_.torque(o.s);
   } catch (const InputError& e) {
     fail(Failure::diverged, std::string("diverged: singular posture (") + e.what() + ")");
   }
+  // Never hand ODE a torque it cannot integrate (a NaN body aborts the process inside ODE).
+  if (!(tau.cwiseAbs().maxCoeff() <= kMaxTorque))
+    fail(Failure::diverged, "diverged: a joint torque demand of " +
+                                format_number(tau.cwiseAbs().maxCoeff()) + " N m");
+  return tau;
 }
 
 void LegSim::Run::record(const Observation& o, const Vec2& tau, const StanceForces& forces) {
@@ -392,6 +434,9 @@ LegSim::LegSim(const LegSimParams& params) : params_(params) {
 LegSim::~LegSim() = default;
 
 LegSimResult LegSim::run(const Apex& start, double alpha, int steps, const Terrain& terrain) {
+  StepCommand command;
+  command.alpha = alpha;
+  checked_command(command);  // a fixed alpha out of range is bad input, not a failed hop
   return run(
       start, [alpha](int, const Apex&) { return alpha; }, steps, terrain);
 }
@@ -409,10 +454,14 @@ LegSimResult LegSim::run(const Apex& start, const AlphaLaw& alpha, int steps,
 LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps,
                          const Terrain& terrain) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
-  require_finite("x", start.x);
-  require_finite("y", start.y);
-  require_nonnegative("vx", start.vx);
-  return Run(*this, start, command, steps, terrain).execute();
+  check_apex(start);
+  const double row_dt = std::max(params_.trace_dt, params_.dt);
+  const double hop = hop_duration_estimate(start.y, params_.l0, params_.g,
+                                           params_.leg.total_mass(),
+                                           stiffness_at_rest(params_.spring, params_.l0));
+  check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
+                   kLegSimColumns);
+  return Run(*this, command, steps, terrain).execute(start);
 }
 
 }  // namespace hoplab

@@ -1,5 +1,7 @@
 #include "hoplab/sim/legsim_step_model.hpp"
 
+#include "hoplab/core/errors.hpp"
+
 namespace hoplab {
 
 LegSimStepModel::LegSimStepModel(const LegSimParams& params) : sim_(params) {}
@@ -21,6 +23,8 @@ StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
       recorder->trace->push(row);
     }
   }
+  // Ctrl-C stops whatever analysis steps the model, not just this step.
+  if (run.failure == Failure::interrupted) throw Interrupted();
   StepResult result = run.hops.empty() ? StepResult{} : run.hops.back().step;
   if (!run.ok) {
     result.ok = false;

@@ -45,9 +45,7 @@ std::vector<std::string> hybrid_trajectory_columns() {
 }
 
 void check_step_input(const Apex& start, const StepCommand& command) {
-  require_finite("x", start.x);
-  require_finite("y", start.y);
-  require_nonnegative("vx", start.vx);
+  check_apex(start);
   require_finite("alpha", command.alpha);
   if (!(std::abs(command.alpha) < M_PI / 2))
     throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));

@@ -83,6 +83,20 @@ TEST_F(PlannerBindingTest, InfeasibleTargets) {
             std::string::npos);
 }
 
+TEST_F(PlannerBindingTest, ATrajectoryStoppedByAnInfeasiblePlanKeepsItsHopsAndRows) {
+  EXPECT_EQ(eval(R"(
+    local model = hop.slipic{}
+    local whole, two = model:trajectory{y = 0.5, vx = 2.5, steps = 2, terrain = fig4,
+                                        planner = hop.deadbeat{model = model}}
+    local tr, r = model:trajectory{y = 0.5, vx = 2.5, steps = 5, terrain = fig4,
+                                   planner = hop.deadbeat{model = model},
+                                   commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 3, y = 0.9}}}
+    return tostring(r.ok) .. " " .. r.failure .. " " .. r.hop .. " " .. #r.hops .. " " ..
+           tostring(r.hops[2].y == two.hops[2].y) .. " " .. tostring(#tr == #whole) .. " " ..
+           r.reason:sub(1, 15))"),
+            "false infeasible 3 3 true true hop 3: planner:");
+}
+
 TEST_F(PlannerBindingTest, BadInput) {
   EXPECT_EQ(
       error_of("hop.deadbeat{}"),

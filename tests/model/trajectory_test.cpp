@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/interrupt.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace hoplab {
@@ -99,8 +100,76 @@ TEST(Trajectory, BadInput) {
   EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 0, FlatTerrain(0), 1e-3), InputError);
   EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 0), InputError);
   EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), NAN), InputError);
-  AlphaLaw bad = [](int, const Apex&) { return 3.0; };
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, bad, 2, FlatTerrain(0), 1e-3), InputError);
+  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-308), InputError);
+  EXPECT_THROW(run_trajectory(model, {0, 0.5, -2}, alpha, 2, FlatTerrain(0), 1e-3), InputError);
+  EXPECT_THROW(run_trajectory(model, {2e6, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-3), InputError);
+  // A trace that would not fit is refused before anything is allocated, naming its size.
+  try {
+    run_trajectory(model, {0, 0.5, 2}, alpha, 1000000, FlatTerrain(0), 1e-6);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dt must be large enough that the trace fits in 2 GB"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(" GB)"), std::string::npos) << e.what();
+  }
+}
+
+// Hops 1 and 2 at the Fig. 2 periodic alpha, then `third` for hop 3.
+TrajectoryResult run_with_third_hop(const std::function<StepCommand()>& third, int steps = 4) {
+  HybridModel model = slip_model();
+  CommandLaw law = [&](int hop, const Apex&) {
+    if (hop == 3) return third();
+    StepCommand c;
+    c.alpha = 24.3 * deg;
+    return c;
+  };
+  return run_trajectory(model, {0, 0.5, 2.5}, law, steps, FlatTerrain(0), 1e-3);
+}
+
+TEST(Trajectory, ACommandThatFailsAtHopKKeepsHopsOneToKMinusOne) {
+  const TrajectoryResult two = run_with_third_hop({}, 2);
+  ASSERT_TRUE(two.ok);
+  struct Case {
+    std::function<StepCommand()> third;
+    Failure failure;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {[]() -> StepCommand { throw CommandFailure(Failure::infeasible, "planner: no alpha"); },
+       Failure::infeasible, "hop 3: planner: no alpha"},
+      {[] {
+         StepCommand c;
+         c.alpha = 3.0;  // outside (-pi/2, pi/2)
+         return c;
+       },
+       Failure::command_error, "hop 3: alpha must be in (-pi/2, pi/2), got 3"},
+      {[] {
+         request_interrupt();  // Ctrl-C while hop 3 is planned
+         StepCommand c;
+         c.alpha = 24.3 * deg;
+         return c;
+       },
+       Failure::interrupted, "hop 3: interrupted"},
+  };
+  for (const Case& c : cases) {
+    const TrajectoryResult r = run_with_third_hop(c.third);
+    clear_interrupt();
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.failure, c.failure) << r.detail;
+    EXPECT_EQ(r.hop, 3);
+    EXPECT_EQ(r.detail.rfind(c.reason, 0), 0u) << r.detail;
+    ASSERT_EQ(r.steps.size(), 3u);
+    EXPECT_FALSE(r.steps[2].ok);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_TRUE(r.steps[i].ok);
+      EXPECT_EQ(r.steps[i].apex.y, two.steps[i].apex.y);
+      EXPECT_EQ(r.steps[i].apex.x, two.steps[i].apex.x);
+    }
+    // Every row of hops 1 and 2 is there.
+    EXPECT_GE(r.trace.row_count(), two.trace.row_count());
+    EXPECT_EQ(r.trace.column("t")[two.trace.row_count() - 1], two.trace.column("t").back());
+  }
 }
 
 }  // namespace

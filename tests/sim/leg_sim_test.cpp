@@ -11,6 +11,7 @@
 
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/interrupt.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
@@ -237,8 +238,82 @@ TEST(LegSim, ACogThatEntersAWallIsAFall) {
   }
 }
 
+// A run at the periodic alpha whose command for hop 3 (asked at hop 2's lift-off) is `third`.
+LegSimResult run_with_third_hop(const std::function<StepCommand()>& third, int steps = 4) {
+  LegSim sim(LegSimParams{});
+  const double alpha = periodic_alpha_fig2();
+  CommandLaw law = [&](int hop, const Apex&) {
+    if (hop == 3) return third();
+    StepCommand c;
+    c.alpha = alpha;
+    return c;
+  };
+  return sim.run(kFig2Apex, law, steps, FlatTerrain(0));
+}
+
+TEST(LegSim, ACommandThatFailsAtHopKKeepsHopsOneToKMinusOneAndEveryRow) {
+  const LegSimResult two = run_with_third_hop({}, 2);
+  ASSERT_TRUE(two.ok) << two.detail;
+  const std::function<StepCommand()> no_plan = []() -> StepCommand {
+    throw CommandFailure(Failure::infeasible, "planner: no alpha reaches the target");
+  };
+  const std::function<StepCommand()> too_much_energy = [] {
+    StepCommand c;
+    c.alpha = periodic_alpha_fig2();
+    c.dE = -1e3;  // more than the impact loss to take out: refused at hop 3's touchdown
+    return c;
+  };
+  for (const auto& [third, failure] : {std::pair{no_plan, Failure::infeasible},
+                                       std::pair{too_much_energy, Failure::command_error}}) {
+    const LegSimResult r = run_with_third_hop(third);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.failure, failure) << r.detail;
+    EXPECT_EQ(r.hop, 3);
+    EXPECT_EQ(r.detail.rfind("hop 3: ", 0), 0u) << r.detail;
+    ASSERT_EQ(r.hops.size(), 3u);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_TRUE(r.hops[i].step.ok);
+      EXPECT_EQ(r.hops[i].step.apex.y, two.hops[i].step.apex.y);
+    }
+    EXPECT_FALSE(r.hops[2].step.ok);
+    // The rows of hops 1 and 2 are those of the two-hop run (which adds a row at its last apex).
+    const std::size_t rows = two.trace.row_count() - 1;
+    ASSERT_GE(r.trace.row_count(), rows);
+    for (std::size_t i = 0; i < rows; i += 50)
+      EXPECT_EQ(r.trace.column("cog_y")[i], two.trace.column("cog_y")[i]) << i;
+  }
+}
+
+TEST(LegSim, CtrlCEndsTheRunAsAResultWithTheHopsDone) {
+  const LegSimResult r = run_with_third_hop([] {
+    request_interrupt();  // Ctrl-C at hop 2's lift-off
+    StepCommand c;
+    c.alpha = periodic_alpha_fig2();
+    return c;
+  });
+  clear_interrupt();
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failure, Failure::interrupted);
+  EXPECT_STREQ(failure_name(r.failure), "interrupted");
+  EXPECT_EQ(r.hop, 2);
+  ASSERT_EQ(r.hops.size(), 2u);
+  EXPECT_TRUE(r.hops[0].step.ok);
+  EXPECT_GT(r.trace.row_count(), 500u);
+}
+
 TEST(LegSim, BadInputIsAnError) {
-  for (double dt : {0.0, -1e-4, 0.02, double(NAN)}) {
+  LegSimParams tiny_step;
+  tiny_step.dt = 1e-6;
+  tiny_step.trace_dt = 0;
+  try {
+    LegSim(tiny_step).run(kFig2Apex, 0.3, 100000, FlatTerrain(0));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dt must be large enough that the trace fits in 2 GB"),
+              std::string::npos)
+        << e.what();
+  }
+  for (double dt : {0.0, -1e-4, 0.02, double(NAN), 1e-9, 1e-200}) {
     LegSimParams params;
     params.dt = dt;
     EXPECT_THROW(LegSim{params}, InputError) << dt;

@@ -32,7 +32,13 @@ class RunCommands {
   CommandLaw recorded_;  // law_, recording each command in used_
 };
 
-// {ok=} and, when not ok, failure= and reason=, as a new table on the stack.
-void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail);
+// {ok=} and, when not ok, failure=, reason= and hop= (the hop that failed), as a new table on
+// the stack.
+void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail, int hop);
+
+// After a run stopped by Ctrl-C: keeps the result table on top of the stack in
+// hop.interrupted_run and raises "interrupted at hop k" (as the interrupt hook would, once).
+// Does nothing for any other outcome.
+void raise_if_interrupted(lua_State* L, Failure failure, int hop);
 
 }  // namespace hoplab::lua

@@ -37,6 +37,7 @@ struct LegSimResult {
   Failure failure = Failure::none;
   std::string detail;
   std::vector<HopRecord> hops;  // completed hops, then the failed one when !ok
+  int hop = 0;                  // the hop that failed (from 1), 0 when ok
   Trace trace{legsim_trace_columns(), legsim_trace_units()};
   long ode_steps = 0;
 };
@@ -49,8 +50,11 @@ class LegSim {
   ~LegSim();
 
   // `command(hop, apex)` is asked at the start apex for hop 1 and at each lift-off for the next
-  // hop, with the apex predicted from the ballistic lift-off state. Throws InputError for
-  // steps < 1, non-finite start, vx < 0 or alpha outside (-pi/2, pi/2).
+  // hop, with the apex predicted from the ballistic lift-off state. A run never loses its hops:
+  // a command that fails (CommandFailure, InputError: an alpha out of range, a dE the stance
+  // cannot take) and Ctrl-C end it as a result like a fall, with every completed hop and row (a
+  // command for hop k+1 that fails at hop k's lift-off lets hop k reach its apex). Throws
+  // InputError for steps < 1, a bad start apex (check_apex) or a trace too large to record.
   LegSimResult run(const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain);
   LegSimResult run(const Apex& start, const AlphaLaw& alpha, int steps, const Terrain& terrain);
   LegSimResult run(const Apex& start, double alpha, int steps, const Terrain& terrain);

@@ -48,8 +48,8 @@ HybridSystem hybrid_system(const SlipParams& params);
 // t, x, y, vx, vy, phase, foot_x, foot_y, l, F_leg, E_kin, E_pot, E_spring, E_total.
 std::vector<std::string> hybrid_trajectory_columns();
 
-// Checks shared by the models' step(): finite x and y, vx >= 0, alpha finite and in
-// (-pi/2, pi/2), k > 0 when set. Throws InputError(parameter, ...).
+// Checks shared by the models' step(): the apex (check_apex: |x| <= 1e6 m, finite y, vx >= 0),
+// alpha finite and in (-pi/2, pi/2), k > 0 when set. Throws InputError(parameter, ...).
 void check_step_input(const Apex& start, const StepCommand& command);
 
 // One apex-to-apex step. The reset runs before any row is written (it may throw InputError).
