@@ -61,7 +61,8 @@ int deadbeat_plan(lua_State* L) {
   entry.dE = target_options.number("dE");
   target_options.finish();
   lua_pop(L, 1);
-  auto terrain = read_terrain_option(options);
+  std::shared_ptr<const Terrain> terrain = planner.model().default_terrain();
+  if (!terrain || options.has("terrain")) terrain = read_terrain_option(options);
   options.finish();
   const double m = planner.model().mass(), g = planner.model().gravity();
   CommandSequence single({entry});

@@ -46,6 +46,7 @@ int legsim_new(lua_State* L) {
   params.flight_bandwidth = options.number("flight_bandwidth", params.flight_bandwidth);
   params.trace_dt = options.number("trace_dt", params.trace_dt);
   params.flight_horizon = options.number("flight_horizon", params.flight_horizon);
+  params.max_torque = options.number("max_torque");
   auto terrain = read_terrain_option(options);
   options.finish();
   push_object(L, std::make_unique<LegSimObject>(params, std::move(terrain)), kLegSimClass);
@@ -74,6 +75,9 @@ int legsim_run(lua_State* L) {
     set_number(L, "max_friction_ratio", hop.max_friction_ratio);
     lua_pushboolean(L, hop.edge_contact);
     lua_setfield(L, -2, "edge_contact");
+    lua_pushboolean(L, hop.early_liftoff);
+    lua_setfield(L, -2, "early_liftoff");
+    set_number(L, "peak_torque", hop.peak_torque);
     lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
   }
   lua_setfield(L, -2, "hops");
@@ -85,8 +89,9 @@ int legsim_run(lua_State* L) {
 }
 
 int legsim_model(lua_State* L) {
-  const LegSimParams& params = check_sim(L, 1).sim.params();
-  push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass);
+  const LegSimObject& sim = check_sim(L, 1);
+  push_model(L, std::make_unique<LegSimStepModel>(sim.sim.params(), sim.terrain),
+             kLegSimModelClass);
   return 1;
 }
 
@@ -152,7 +157,8 @@ void open_legsim(lua_State* L, int hop) {
                       "simulated apex-to-apex run per step"});
   set_function(L, hop, "legsim", protected_function<legsim_new>,
                {"hop.legsim{leg=hop.leg{}, k=4000, l0=0.30, g=9.81, dt=1e-4, mu=1, terrain=0, "
-                "spring=, s_seg=, c_rot=, trace_dt=1e-3, flight_bandwidth=40} -> sim",
+                "spring=, s_seg=, c_rot=, trace_dt=1e-3, flight_bandwidth=40, foot_radius=1e-3, "
+                "flight_horizon=10, max_torque=} -> sim",
                 "the articulated leg simulated in ODE (paper sec. III.A)"});
   set_function(L, hop, "knee_torque", protected_function<knee_torque>,
                {"hop.knee_torque{trace=, hop=1} -> {stored_work=, enclosed_area=, hysteresis=, "

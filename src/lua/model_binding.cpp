@@ -30,6 +30,13 @@ Self self(lua_State* L, const char* method) {
   return {model, model.name() + ":" + method};
 }
 
+// terrain= of a model method, or the model's own ground (sim:model()'s simulation terrain).
+std::shared_ptr<const Terrain> read_model_terrain(Options& options, const StepModel& model) {
+  if (!options.has("terrain"))
+    if (std::shared_ptr<const Terrain> own = model.default_terrain()) return own;
+  return read_terrain_option(options);
+}
+
 StepCommand read_command(Options& options) {
   StepCommand command;
   command.alpha = options.required_number("alpha");
@@ -49,7 +56,7 @@ int model_step(lua_State* L) {
   Options options(L, 2);
   Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
   StepCommand command = read_command(options);
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   options.finish();
   push_step_result(L, model.step(start, command, *terrain));
   return 1;
@@ -63,7 +70,7 @@ int model_trajectory(lua_State* L) {
   if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
     throw InputError("steps", "a whole number in [1, 1e6]", format_number(steps));
   double dt = options.number("dt", 1e-3);
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   RunCommands commands(options, start, *terrain);
   options.finish();
   TrajectoryResult result =
@@ -91,7 +98,7 @@ int model_apex_map(lua_State* L) {
   Options options(L, 3);
   StepCommand command = read_command(options);
   double E = options.required_number("E");
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   options.finish();
   ApexMapResult r = apex_map(model, y, E, command, *terrain);
   if (!r.ok) {
@@ -133,7 +140,7 @@ HeightScan read_height_scan(Options& options, const StepModel& model) {
   scan.E = options.required_number("E");
   std::tie(scan.y_min, scan.y_max) = read_height_range(options, model, scan.command.alpha, scan.E);
   scan.n = read_count(options, "n", 200);
-  scan.terrain = read_terrain_option(options);
+  scan.terrain = read_model_terrain(options, model);
   options.finish();
   return scan;
 }
@@ -187,7 +194,7 @@ int model_periodic_alpha(lua_State* L) {
   int n = read_count(options, "n", 64);
   StepCommand base;
   base.k = options.number("k");
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   options.finish();
   auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
   return push_periodic(L, solutions, "alpha", range_text(alpha_min, alpha_max) + " rad");
@@ -201,7 +208,7 @@ int model_periodic_k(lua_State* L) {
   double k_min = options.number("k_min", model.stiffness() / 10);
   double k_max = options.number("k_max", model.stiffness() * 10);
   int n = read_count(options, "n", 64);
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   options.finish();
   auto solutions = periodic_k(model, apex, alpha, k_min, k_max, *terrain, n);
   return push_periodic(L, solutions, "k", range_text(k_min, k_max) + " N/m");
@@ -242,7 +249,7 @@ int model_stability_map(lua_State* L) {
   if (threads != std::floor(threads) || threads < 0 || threads > 1024)
     throw InputError("threads", "a whole number >= 0 (0: every core)", format_number(threads));
   spec.threads = static_cast<int>(threads);
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(options, model);
   options.finish();
   StabilityMap map = stability_map(model, spec, *terrain);
   Trace trace({"alpha", "k", "E", "y", "vx", "slope", "stable", "n_fixed"});

@@ -19,6 +19,11 @@ namespace {
 constexpr double kMaxSpeed = 100;       // m/s of the CoG before a run counts as diverged
 constexpr double kMaxJointRate = 1000;  // rad/s
 constexpr double kMaxTorque = 1e7;      // N m: beyond it a demand is numerical, not physical
+// Friction is judged while the normal force is at least this part of the stance's peak.
+constexpr double kJudgedNormalFraction = 0.05;
+// A lift-off by the ground letting go is early when the leg is still short of l0+ by more than
+// this part of the stance's compression (l0+ minus the shortest leg).
+constexpr double kEarlyLiftoffShortfall = 0.01;
 // A foot sphere touches a riser's face with its centre one radius from it: an edge contact is a
 // touchdown within this many radii of a riser.
 constexpr double kEdgeReach = 1 + 1e-6;
@@ -117,6 +122,8 @@ struct LegSim::Run {
   double knee_reference_ = 0;
   bool foot_clear_ = true, row_due_ = true;
   int stance_steps_ = 0;
+  double peak_normal_force_ = 0;    // N, of this stance so far (after the impact step)
+  double shortest_leg_ = INFINITY;  // m, of this stance so far
   Vec2 normal_ = Vec2(0, 1), foot_ = Vec2::Zero();
   long next_row_ = 0;  // the next row is due at next_row_ * trace_dt
   // The next hop's command failed at lift-off: the run ends at the apex, with this hop intact.
@@ -262,7 +269,12 @@ StanceForces LegSim::Run::stance_step(const Observation& o) {
   forces.ground = world_.foot_force();
   const double F_n = forces.ground.dot(normal_);
   const double F_t = (forces.ground - F_n * normal_).norm();
-  if (stance_steps_ > 0 && F_n > 0) {
+  // The impact step's force is the impulse of eq. 5; the stance's own peak comes after it.
+  if (stance_steps_ > 1) peak_normal_force_ = std::max(peak_normal_force_, F_n);
+  shortest_leg_ = std::min(shortest_leg_, l);
+  // Friction is judged while the normal force is a meaningful part of its peak: as it fades to
+  // zero at lift-off, any tangential force would read as slipping.
+  if (stance_steps_ > 0 && F_n > 0 && F_n >= kJudgedNormalFraction * peak_normal_force_) {
     const double ratio = F_t / F_n;
     hop_.max_friction_ratio = std::max(hop_.max_friction_ratio, ratio);
     forces.slipping = ratio > p_.mu;
@@ -271,6 +283,10 @@ StanceForces LegSim::Run::stance_step(const Observation& o) {
   if (!(o.cog.y() > foot_.y())) fail(Failure::fall, "the CoG reached the foot height");
   const bool spring_released = l >= stance_.spring().rest_length() && l_rate > 0;
   if (stance_steps_ > 1 && (spring_released || F_n <= 0)) {
+    // The ground let go while the virtual spring still pushed: the leg did not follow eq. 12.
+    const double rest = stance_.spring().rest_length();
+    hop_.early_liftoff =
+        !spring_released && rest - l > kEarlyLiftoffShortfall * (rest - shortest_leg_);
     lift_off(o);
     forces.spring_energy = 0;
     forces.ground.setZero();
@@ -314,10 +330,18 @@ Vec2 LegSim::Run::torque(const Observation& o) {
   } catch (const InputError& e) {
     fail(Failure::diverged, std::string("diverged: singular posture (") + e.what() + ")");
   }
+  const double demand = tau.cwiseAbs().maxCoeff();
   // Never hand ODE a torque it cannot integrate (a NaN body aborts the process inside ODE).
-  if (!(tau.cwiseAbs().maxCoeff() <= kMaxTorque))
-    fail(Failure::diverged, "diverged: a joint torque demand of " +
-                                format_number(tau.cwiseAbs().maxCoeff()) + " N m");
+  if (!(demand <= kMaxTorque))
+    fail(Failure::diverged, "diverged: a joint torque demand of " + format_number(demand) + " N m");
+  if (phase_ == Phase::stance) {
+    hop_.peak_torque = std::max(hop_.peak_torque, demand);
+    if (p_.max_torque && demand > *p_.max_torque)
+      fail(Failure::torque_saturated,
+           std::string(tau.cwiseAbs()[0] >= tau.cwiseAbs()[1] ? "hip" : "knee") +
+               " torque demand of " + format_number(demand) + " N m exceeds max_torque = " +
+               format_number(*p_.max_torque) + " N m at t = " + format_number(t_) + " s");
+  }
   return tau;
 }
 
@@ -411,12 +435,20 @@ void LegSim::Run::touch_down(const FootContact& contact) {
   hop_.step.flight_time = t_ - hop_start_;
   hop_.edge_contact =
       std::isfinite(riser_distance(terrain_, foot_.x(), kEdgeReach * p_.foot_radius));
+  if (std::isnan(pc.rest))
+    fail(Failure::no_rest_length, "no stance rest length stores the impact loss " +
+                                      format_number(pc.loss) +
+                                      " J and dE = " + format_number(hop_.command.dE) +
+                                      " J: the rectified knee's rest flexion would pass stretched");
   if (!(pc.rest < l_max_))
-    fail(Failure::no_liftoff, "the stance rest length l0+ = " + format_number(pc.rest) +
-                                  " m is beyond the leg's reach " + format_number(l_max_) + " m");
+    fail(Failure::beyond_reach, "the stance rest length l0+ = " + format_number(pc.rest) +
+                                    " m lies beyond the leg's reach " + format_number(l_max_) +
+                                    " m");
   phase_ = Phase::stance;
   phase_start_ = t_;
   stance_steps_ = 0;
+  peak_normal_force_ = 0;
+  shortest_leg_ = INFINITY;
   normal_ = contact.normal;
   knee_reference_ = pre.q[3];
   row_due_ = true;
@@ -456,8 +488,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
   check_apex(start);
   const double row_dt = std::max(params_.trace_dt, params_.dt);
-  const double hop = hop_duration_estimate(start.y, params_.l0, params_.g,
-                                           params_.leg.total_mass(),
+  const double hop = hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
                                            stiffness_at_rest(params_.spring, params_.l0));
   check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
                    kLegSimColumns);

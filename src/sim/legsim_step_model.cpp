@@ -4,10 +4,11 @@
 
 namespace hoplab {
 
-LegSimStepModel::LegSimStepModel(const LegSimParams& params) : sim_(params) {}
+LegSimStepModel::LegSimStepModel(const LegSimParams& params, std::shared_ptr<const Terrain> terrain)
+    : sim_(params), terrain_(std::move(terrain)) {}
 
 std::unique_ptr<StepModel> LegSimStepModel::clone() const {
-  return std::make_unique<LegSimStepModel>(sim_.params());
+  return std::make_unique<LegSimStepModel>(sim_.params(), terrain_);
 }
 
 StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hoplab/core/errors.hpp"
+
 namespace hoplab {
 
 void ReferenceTrack::start(StepModel& model, const Apex& apex, const StepCommand& command,
@@ -10,7 +12,13 @@ void ReferenceTrack::start(StepModel& model, const Apex& apex, const StepCommand
   index_ = 0;
   if (!(apex.vx >= 0)) return;  // SLIPic runs forward only; the reference stays empty
   StepRecorder recorder{&trace_, row_dt, t_start, true};
-  model.step(apex, command, terrain, &recorder);
+  try {
+    model.step(apex, command, terrain, &recorder);
+  } catch (const InputError&) {
+    // A command SLIPic refuses (a dE beyond its reach) leaves the reference empty: the
+    // simulated hop decides on its own whether it can take it.
+    trace_ = Trace(model.trajectory_columns());
+  }
 }
 
 Vec2 ReferenceTrack::at(double t) {

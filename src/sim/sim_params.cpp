@@ -42,6 +42,7 @@ void validate(const LegSimParams& p) {
   require_in("trace_dt", p.trace_dt, 0, 1, "in [0, 1] s (0: a row every step)");
   require_positive("flight_horizon", p.flight_horizon);
   require_in("flight_horizon", p.flight_horizon, 0, 1000, "in (0, 1000] s");
+  if (p.max_torque) require_positive("max_torque", *p.max_torque);
 }
 
 SlipicParams equivalent_slipic(const LegSimParams& p) {
@@ -61,6 +62,7 @@ nlohmann::json to_json(const LegSimParams& p) {
                       {"flight_horizon", p.flight_horizon},
                       {"integrator", "ODE dWorldStep"}};
   add_to_json(p.spring, p.l0, j);
+  if (p.max_torque) j["max_torque"] = *p.max_torque;
   return j;
 }
 

@@ -59,6 +59,28 @@ TEST_F(LegSimBindingTest, FailuresAreResultsAndBadInputIsAnError) {
             "test:1: hop.knee_torque: trace must be given, got nil");
 }
 
+TEST_F(LegSimBindingTest, TheModelOfASimulationStandsOnItsTerrain) {
+  EXPECT_EQ(eval(R"(
+    local m = hop.legsim{terrain = 0.1}:model()
+    local on_own = m:step{y = 0.6, vx = 2.5, alpha = 0.33}
+    local on_given = m:step{y = 0.6, vx = 2.5, alpha = 0.33, terrain = 0}
+    return string.format("%.4f %.4f", on_own.touchdown.foot_y, on_given.touchdown.foot_y))"),
+            "0.1000 0.0000");
+}
+
+TEST_F(LegSimBindingTest, HopsReportEdgesEarlyLiftOffAndTorque) {
+  EXPECT_EQ(eval(R"(
+    local h = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.hops[1]
+    return tostring(h.edge_contact) .. " " .. tostring(h.early_liftoff) .. " " ..
+           tostring(h.peak_torque > 10 and h.peak_torque < 100))"),
+            "false false true");
+  EXPECT_EQ(eval("local r = hop.legsim{max_torque = 20}:run{y = 0.5, vx = 2.5, alpha = 0.32} "
+                 "return r.failure"),
+            "torque_saturated");
+  EXPECT_EQ(error_of("hop.legsim{max_torque = -1}"),
+            "test:1: hop.legsim: max_torque must be > 0 and finite, got -1");
+}
+
 TEST_F(LegSimBindingTest, ARunStoppedByAnInfeasiblePlanKeepsItsHops) {
   // Hop 3 asks for an apex above the energy level: the planner has no plan for it.
   EXPECT_EQ(eval(R"(

@@ -301,6 +301,84 @@ TEST(LegSim, CtrlCEndsTheRunAsAResultWithTheHopsDone) {
   EXPECT_GT(r.trace.row_count(), 500u);
 }
 
+// The backward knee at 35 J from a 0.5 m apex (the case): l0+ = 0.354 m, close to the
+// leg's 0.356 m reach.
+Apex backward_apex(double E) {
+  const double m = 5.4, g = 9.81;
+  return {0, 0.5, std::sqrt(2 * (E - m * g * 0.5) / m)};
+}
+LegSimParams backward_knee() {
+  LegSimParams params;
+  params.leg.knee = Knee::backward;
+  return params;
+}
+
+TEST(LegSim, ALiftOffBeforeTheSpringIsBackAtRestIsFlagged) {
+  // Near its reach the eq. 12 demand grows past 150 N m in the last milliseconds; the steps
+  // cannot follow, the ground lets go early and the apex comes out low against SLIPic.
+  const double alpha = 8 * M_PI / 180;
+  const Apex start = backward_apex(35);
+  LegSim sim(backward_knee());
+  const LegSimResult r = sim.run(start, alpha, 1, FlatTerrain(0));
+  ASSERT_TRUE(r.ok) << r.detail;
+  const HopRecord& hop = r.hops[0];
+  StepCommand command;
+  command.alpha = alpha;
+  const StepResult slipic =
+      slipic_model(equivalent_slipic(backward_knee())).step(start, command, FlatTerrain(0));
+  EXPECT_TRUE(hop.early_liftoff);
+  EXPECT_GT(hop.peak_torque, 150);
+  EXPECT_GT(slipic.apex.y - hop.step.apex.y, 1e-3);
+  // The same leg at 30 J lifts off at l0+ and lands within half a millimetre of SLIPic.
+  const LegSimResult calm = sim.run(backward_apex(30), alpha, 1, FlatTerrain(0));
+  ASSERT_TRUE(calm.ok) << calm.detail;
+  EXPECT_FALSE(calm.hops[0].early_liftoff);
+  EXPECT_LT(calm.hops[0].peak_torque, 100);
+  // peak_torque is the largest stance torque of the trace (trace_dt = 0: every step).
+  LegSimParams every_step = backward_knee();
+  every_step.trace_dt = 0;
+  const LegSimResult rows = LegSim(every_step).run(start, alpha, 1, FlatTerrain(0));
+  const auto &phase = rows.trace.column("phase"), &hip = rows.trace.column("tau_hip"),
+             &knee = rows.trace.column("tau_knee");
+  double largest = 0;
+  for (std::size_t i = 0; i < phase.size(); ++i)
+    if (phase[i] == 1) largest = std::max({largest, std::abs(hip[i]), std::abs(knee[i])});
+  EXPECT_NEAR(largest, rows.hops[0].peak_torque, 1e-9 * largest);
+  // With max_torque the demand beyond it is a failure.
+  LegSimParams limited = backward_knee();
+  limited.max_torque = 100;
+  const LegSimResult saturated = LegSim(limited).run(start, alpha, 1, FlatTerrain(0));
+  EXPECT_EQ(saturated.failure, Failure::torque_saturated) << saturated.detail;
+  EXPECT_STREQ(failure_name(saturated.failure), "torque_saturated");
+  EXPECT_TRUE(LegSim(limited).run(backward_apex(30), alpha, 1, FlatTerrain(0)).ok);
+}
+
+TEST(LegSim, FrictionIsNotJudgedAsTheNormalForceFadesAtLiftOff) {
+  // At small steps the last stance step has a nearly zero normal force: any tangential force
+  // would read as slipping. The foot on level ground does not slip.
+  LegSimParams fine = backward_knee();
+  fine.dt = 2e-5;
+  const LegSimResult r = LegSim(fine).run(backward_apex(35), 8 * M_PI / 180, 1, FlatTerrain(0));
+  ASSERT_TRUE(r.ok) << r.detail;
+  EXPECT_EQ(r.hops[0].slipping_steps, 0);
+  EXPECT_LT(r.hops[0].max_friction_ratio, 1);
+}
+
+TEST(LegSim, ARestLengthBeyondReachOrNoneAtAllHasItsOwnFailure) {
+  // At 40 J the backward knee's l0+ lies beyond its 0.356 m reach.
+  const LegSimResult far = LegSim(backward_knee()).run(backward_apex(40), 0.14, 1, FlatTerrain(0));
+  EXPECT_EQ(far.failure, Failure::beyond_reach) << far.detail;
+  EXPECT_NE(far.detail.find("lies beyond the leg's reach 0.3555"), std::string::npos) << far.detail;
+  // A rectified spring of 0.152 m segments is 0.32 rad from stretched at l0 = 0.3 m and stores
+  // c_rot 0.32^2 / 2 = 0.12 J at most, far less than the impact loss: no rest length exists.
+  LegSimParams short_knee;
+  short_knee.spring.kind = SpringKind::rectified;
+  short_knee.spring.s_seg = 0.152;
+  const LegSimResult none = LegSim(short_knee).run(kFig2Apex, 0.32, 1, FlatTerrain(0));
+  EXPECT_EQ(none.failure, Failure::no_rest_length) << none.detail;
+  EXPECT_EQ(none.detail.find("nan"), std::string::npos) << none.detail;
+}
+
 TEST(LegSim, BadInputIsAnError) {
   LegSimParams tiny_step;
   tiny_step.dt = 1e-6;

@@ -105,6 +105,9 @@ class StepModel {
   // False when copies of the model must not step on several threads at once (the ODE build of
   // Debian has no thread support); sweeps then use one thread.
   virtual bool thread_safe() const { return true; }
+  // The terrain the model's methods use when they are given none (a simulation's own ground for
+  // sim:model()); nullptr: flat ground at 0.
+  virtual std::shared_ptr<const Terrain> default_terrain() const { return nullptr; }
 };
 
 }  // namespace hoplab

@@ -30,6 +30,11 @@ struct HopRecord {
   // The foot touched down on a riser's face or within the foot radius of a step edge (where a
   // real foot would slide off; the simulation's pinned foot holds).
   bool edge_contact = false;
+  // The ground let go (normal force <= 0) with the leg still short of l0+ by more than 1 % of the
+  // stance's compression: the leg could not follow eq. 12 to the end (near its reach the
+  // controller demands torques that one ODE step cannot deliver) and the apex comes out low.
+  bool early_liftoff = false;
+  double peak_torque = 0;  // N m, largest |tau_hip|, |tau_knee| demand of the stance (eq. 12)
 };
 
 struct LegSimResult {

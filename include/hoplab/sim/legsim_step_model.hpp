@@ -12,7 +12,10 @@ namespace hoplab {
 
 class LegSimStepModel final : public StepModel {
  public:
-  explicit LegSimStepModel(const LegSimParams& params);  // validates; throws InputError
+  // Validates the parameters (InputError); `terrain` is the simulation's own ground, the
+  // default terrain of the model's methods (nullptr: flat at 0).
+  explicit LegSimStepModel(const LegSimParams& params,
+                           std::shared_ptr<const Terrain> terrain = nullptr);
 
   StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                   StepRecorder* recorder = nullptr) override;
@@ -27,11 +30,13 @@ class LegSimStepModel final : public StepModel {
   std::string name() const override { return "legsim"; }
   std::vector<std::string> trajectory_columns() const override { return legsim_trace_columns(); }
   nlohmann::json parameters() const override { return to_json(sim_.params()); }
-  // Debian's ODE is built without thread support: one simulating thread at a time.
+  // Sweeps run it on one thread (each ODE world does step on its own thread, see leg_world.cpp).
   bool thread_safe() const override { return false; }
+  std::shared_ptr<const Terrain> default_terrain() const override { return terrain_; }
 
  private:
   LegSim sim_;
+  std::shared_ptr<const Terrain> terrain_;
 };
 
 }  // namespace hoplab

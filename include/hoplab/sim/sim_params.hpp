@@ -26,6 +26,9 @@ struct LegSimParams {
   double flight_bandwidth = 40;
   double trace_dt = 1e-3;  // s between trace rows (0: every step); phase changes always get a row
   double flight_horizon = 10;  // s, longest flight before failure no_touchdown
+  // N m: the largest stance torque demand (eq. 12) of either joint; beyond it the hop fails with
+  // torque_saturated. Unset: no limit (hop records report peak_torque and early_liftoff).
+  std::optional<double> max_torque;
 };
 
 void validate(const LegSimParams& params);
