@@ -34,6 +34,20 @@ int deadbeat_new(lua_State* L) {
   planner.scan = static_cast<int>(scan);
   planner.closest_when_infeasible =
       options.choice("on_infeasible", "error", {"error", "closest"}) == "closest";
+  planner.foothold_margin = options.number("foothold_margin", planner.foothold_margin);
+  planner.y_tolerance = options.number("y_tolerance", planner.y_tolerance);
+  planner.vx_tolerance = options.number("vx_tolerance", planner.vx_tolerance);
+  const double lookahead = options.number("lookahead", planner.lookahead);
+  if (!(lookahead == 0 || lookahead == 1 || lookahead == 2))
+    throw InputError("lookahead", "0, 1 or 2 (hops)", format_number(lookahead));
+  planner.lookahead = static_cast<int>(lookahead);
+  if (options.has("continuity")) {
+    options.push("continuity");
+    if (!lua_isboolean(L, -1))
+      throw InputError("continuity", "true or false", describe_value(L, -1));
+    planner.continuity = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+  }
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass);
   return 1;
@@ -63,11 +77,12 @@ int deadbeat_plan(lua_State* L) {
   lua_pop(L, 1);
   std::shared_ptr<const Terrain> terrain = planner.model().default_terrain();
   if (!terrain || options.has("terrain")) terrain = read_terrain_option(options);
+  const std::optional<double> near = options.number("near");
   options.finish();
   const double m = planner.model().mass(), g = planner.model().gravity();
   CommandSequence single({entry});
   HopTarget target = single.target(1, m * g * apex.y + 0.5 * m * apex.vx * apex.vx, m, g);
-  push_plan(L, planner.plan(apex, target, *terrain));
+  push_plan(L, planner.plan(apex, target, *terrain, near));
   return 1;
 }
 
@@ -112,10 +127,16 @@ CommandSequence read_commands(lua_State* L, int index, const Apex& start) {
 }
 
 void push_plan(lua_State* L, const Plan& plan) {
-  push_record(L, {{"alpha", plan.command.alpha}, {"dE", plan.command.dE}, {"miss", plan.miss}});
+  push_record(L, {{"alpha", plan.command.alpha},
+                  {"dE", plan.command.dE},
+                  {"miss", plan.miss},
+                  {"foothold_x", plan.foothold_x},
+                  {"edge_distance", plan.edge_distance}});
   if (plan.command.k) set_number(L, "k", *plan.command.k);
   lua_pushboolean(L, plan.feasible);
   lua_setfield(L, -2, "feasible");
+  lua_pushboolean(L, plan.adjusted);
+  lua_setfield(L, -2, "adjusted");
   push_record(L, {{"x", plan.predicted.x}, {"y", plan.predicted.y}, {"vx", plan.predicted.vx}});
   lua_setfield(L, -2, "predicted");
 }
@@ -129,15 +150,18 @@ void open_deadbeat(lua_State* L, int hop) {
       {
           {"plan",
            protected_function<deadbeat_plan>,
-           {"planner:plan{apex={y=, vx=, x=0}, target={y=, vx= | dE=}, terrain=0} -> "
-            "{alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}",
-            "plan one hop: the command that reaches the target apex height"}},
+           {"planner:plan{apex={y=, vx=, x=0}, target={y=, vx= | dE=}, terrain=0, near=} -> "
+            "{alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, adjusted=, miss=, "
+            "foothold_x=, edge_distance=}",
+            "plan one hop: the command that reaches the target apex height (nearest `near` "
+            "among several)"}},
       },
       protected_function<deadbeat_tostring>);
   set_function(L, hop, "deadbeat", protected_function<deadbeat_new>,
                {"hop.deadbeat{model=, control=\"alpha\"|\"k\", alpha_min=0.5 deg, alpha_max=45 "
                 "deg, k_min=k/10, k_max=10 k, alpha= (control k), on_infeasible=\"error\"|"
-                "\"closest\", scan=32} -> planner",
+                "\"closest\", scan=32, foothold_margin=0, y_tolerance=0, vx_tolerance=0, "
+                "continuity=true, lookahead=0} -> planner",
                 "dead-beat control for model:trajectory{planner=, commands=} and sim runs"});
 }
 

@@ -62,7 +62,7 @@ int legsim_run(lua_State* L) {
     throw InputError("steps", "a whole number in [1, 1e5]", format_number(steps));
   std::shared_ptr<const Terrain> terrain = object.terrain;
   if (options.has("terrain")) terrain = read_terrain_option(options);
-  RunCommands commands(options, start, *terrain);
+  RunCommands commands(options, start, *terrain, static_cast<int>(steps));
   options.finish();
   LegSimResult result = object.sim.run(start, commands.law(), static_cast<int>(steps), *terrain);
   push_run_outcome(L, result.ok, result.failure, result.detail, result.hop);

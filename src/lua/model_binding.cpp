@@ -71,7 +71,7 @@ int model_trajectory(lua_State* L) {
     throw InputError("steps", "a whole number in [1, 1e6]", format_number(steps));
   double dt = options.number("dt", 1e-3);
   auto terrain = read_model_terrain(options, model);
-  RunCommands commands(options, start, *terrain);
+  RunCommands commands(options, start, *terrain, static_cast<int>(steps));
   options.finish();
   TrajectoryResult result =
       run_trajectory(model, start, commands.law(), static_cast<int>(steps), *terrain, dt);

@@ -46,8 +46,8 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
     lua_pushinteger(L, hop);
     push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
     if (lua_pcall(L, 2, 1, 0) != LUA_OK) {
-      const std::string message = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
-                                                                 : describe_value(L, -1);
+      const std::string message =
+          lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : describe_value(L, -1);
       lua_pop(L, 1);
       if (interrupt_requested()) throw Interrupted();
       throw CommandFailure(Failure::command_error, "the alpha function raised: " + message);
@@ -66,7 +66,7 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
 
 }  // namespace
 
-RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain) {
+RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain, int hops) {
   lua_State* L = options.state();
   DeadbeatPlanner* planner = nullptr;
   if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1);
@@ -78,7 +78,7 @@ RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& ter
     options.push("commands");
     commands_.emplace(read_commands(L, -1, start));
     lua_pop(L, 1);
-    law_ = planned_command_law(*planner, *commands_, terrain, &plans_);
+    law_ = planned_command_law(*planner, *commands_, terrain, &plans_, hops);
   } else {
     if (options.has("commands"))
       throw InputError("commands", "given with a planner (planner=)", "no planner");
@@ -100,13 +100,14 @@ void RunCommands::set_hop_fields(lua_State* L, std::size_t index) const {
     if (used_[index].k) set_number(L, "k", *used_[index].k);
   }
   if (index < plans_.size()) {
+    lua_pushboolean(L, plans_[index].adjusted);
+    lua_setfield(L, -2, "adjusted");
     push_plan(L, plans_[index]);
     lua_setfield(L, -2, "plan");
   }
 }
 
-void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail,
-                      int hop) {
+void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail, int hop) {
   lua_createtable(L, 0, 5);
   lua_pushboolean(L, ok);
   lua_setfield(L, -2, "ok");

@@ -1,11 +1,10 @@
 #include "hoplab/plan/deadbeat.hpp"
 
-#include <boost/math/tools/minima.hpp>
 #include <cmath>
-#include <limits>
+#include <memory>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/grid_roots.hpp"
+#include "plan_search.hpp"
 
 namespace hoplab {
 namespace {
@@ -14,17 +13,29 @@ std::string apex_text(const Apex& apex) {
   return "(y = " + format_number(apex.y) + ", vx = " + format_number(apex.vx) + ")";
 }
 
+// The share of each tolerance (and the inverse of the margin's) that a hop ahead may use.
+constexpr double kLookaheadShare = 0.75;
+
+void check_alpha(const char* name, double value) {
+  require_finite(name, value);
+  if (!(std::abs(value) < M_PI / 2))
+    throw InputError(name, "in (-pi/2, pi/2)", format_number(value));
+}
+
+void check_tolerance(const char* name, double value, double most, const char* unit) {
+  require_finite(name, value);
+  require_nonnegative(name, value);
+  if (!(value <= most))
+    throw InputError(name, "<= " + format_number(most) + " " + unit, format_number(value));
+}
+
 }  // namespace
 
 DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& options)
     : model_(model.clone()), options_(options) {
   if (options_.control == PlannerControl::alpha) {
-    for (auto [name, value] :
-         {std::pair{"alpha_min", options_.alpha_min}, std::pair{"alpha_max", options_.alpha_max}}) {
-      require_finite(name, value);
-      if (!(std::abs(value) < M_PI / 2))
-        throw InputError(name, "in (-pi/2, pi/2)", format_number(value));
-    }
+    check_alpha("alpha_min", options_.alpha_min);
+    check_alpha("alpha_max", options_.alpha_max);
     if (!(options_.alpha_max > options_.alpha_min))
       throw InputError("alpha_max", "> alpha_min = " + format_number(options_.alpha_min),
                        format_number(options_.alpha_max));
@@ -34,17 +45,19 @@ DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& o
     if (!(options_.k_max > options_.k_min))
       throw InputError("k_max", "> k_min = " + format_number(options_.k_min),
                        format_number(options_.k_max));
-    require_finite("alpha", options_.alpha);
-    if (!(std::abs(options_.alpha) < M_PI / 2))
-      throw InputError("alpha", "in (-pi/2, pi/2)", format_number(options_.alpha));
+    check_alpha("alpha", options_.alpha);
   }
   if (options_.scan < 4) throw InputError("scan", ">= 4", std::to_string(options_.scan));
+  check_tolerance("foothold_margin", options_.foothold_margin, 1.0, "m");
+  check_tolerance("y_tolerance", options_.y_tolerance, 1.0, "m");
+  check_tolerance("vx_tolerance", options_.vx_tolerance, 10.0, "m/s");
+  if (!(options_.lookahead >= 0 && options_.lookahead <= 2))
+    throw InputError("lookahead", "0, 1 or 2 (hops)", std::to_string(options_.lookahead));
 }
 
-Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain) {
-  require_finite("apex.x", apex.x);
-  require_finite("apex.y", apex.y);
-  require_nonnegative("apex.vx", apex.vx);
+double DeadbeatPlanner::checked_speed(const Apex& apex, const HopTarget& target,
+                                      const Terrain& terrain) const {
+  check_apex(apex);
   require_finite("target.y", target.y);
   require_finite("target.dE", target.dE);
   const double m = model_->mass(), g = model_->gravity();
@@ -54,95 +67,107 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
                      "<= (E + dE) / (m g) = " + format_number(E_next / (m * g)) +
                          " m (energy level too low for the height)",
                      format_number(target.y));
+  const double clearance = target.y - terrain.height(apex.x);
+  if (options_.y_tolerance > 0 && !(options_.y_tolerance < clearance))
+    throw InputError(
+        "y_tolerance",
+        "< the target apex's height above the ground, " + format_number(clearance) + " m",
+        format_number(options_.y_tolerance));
+  const double vx_target = std::sqrt(std::max(0.0, 2 * (E_next / m - g * target.y)));
+  if (options_.vx_tolerance > 0 && !(options_.vx_tolerance < vx_target))
+    throw InputError("vx_tolerance", "< the target apex speed " + format_number(vx_target) + " m/s",
+                     format_number(options_.vx_tolerance));
+  if (options_.foothold_margin > 0 && !terrain.profile())
+    throw InputError("foothold_margin",
+                     "0 on a terrain without a profile (a function h(x) has no known step edges)",
+                     format_number(options_.foothold_margin));
+  return vx_target;
+}
 
-  const bool by_alpha = options_.control == PlannerControl::alpha;
-  auto command_at = [&](double u) {
-    StepCommand command;
-    command.alpha = by_alpha ? u : options_.alpha;
-    if (!by_alpha) command.k = u;
-    command.dE = target.dE;
-    return command;
-  };
-  StepResult last_failure;
-  auto miss = [&](double u) {
-    StepResult r = model_->step(apex, command_at(u), terrain);
-    if (!r.ok) {
-      last_failure = r;
-      return std::numeric_limits<double>::quiet_NaN();
-    }
-    return r.apex.y - target.y;
-  };
-
-  // Scan: alpha linearly, k logarithmically.
-  const int n = options_.scan;
-  const double lo = by_alpha ? options_.alpha_min : std::log(options_.k_min);
-  const double hi = by_alpha ? options_.alpha_max : std::log(options_.k_max);
-  auto value_at = [&](double s) { return by_alpha ? s : std::exp(s); };
-  std::vector<double> grid(n), misses(n);
-  double reach_min = INFINITY, reach_max = -INFINITY;
-  for (int i = 0; i < n; ++i) {
-    grid[i] = value_at(lo + (hi - lo) * i / (n - 1));
-    misses[i] = miss(grid[i]);
-    if (std::isfinite(misses[i])) {
-      reach_min = std::min(reach_min, misses[i] + target.y);
-      reach_max = std::max(reach_max, misses[i] + target.y);
-    }
-  }
-  const std::string control = by_alpha ? "alpha" : "k";
-  const std::string range =
-      control + " in [" + format_number(value_at(lo)) + ", " + format_number(value_at(hi)) + "]";
-  if (!std::isfinite(reach_min))
-    throw InputError("no " + range + " completes the hop from apex " + apex_text(apex) + ": " +
-                     failure_name(last_failure.failure) + ": " + last_failure.detail);
-
-  // Roots of the miss between grid neighbours, refined with TOMS 748.
-  const double width = 1e-13 * std::max(1.0, std::abs(value_at(hi)));
-  std::vector<double> roots = grid_roots(miss, grid, misses, width);
-
-  Plan plan;
-  double chosen;
-  if (!roots.empty()) {
-    chosen = roots.front();
-    if (previous_)
-      for (double root : roots)
-        if (std::abs(root - *previous_) < std::abs(chosen - *previous_)) chosen = root;
-  } else {
-    if (!options_.closest_when_infeasible)
-      throw InputError("target.y",
-                       "reachable from apex " + apex_text(apex) + " with " + range +
-                           " (reachable: " + format_number(reach_min) + " to " +
-                           format_number(reach_max) + " m)",
-                       format_number(target.y));
+int DeadbeatPlanner::horizon(const Apex& apex, int ahead, int depth, const Terrain& terrain,
+                             const NextTarget& next_target) {
+  try {
+    const std::optional<HopTarget> next = next_target(ahead, apex);
+    if (!next) return depth;  // the run ends before that hop
+    const HopTarget& target = *next;
+    // The hops ahead start from predicted apexes that the leg misses by a little: they are
+    // checked with part of each tolerance held back, and a wider margin.
+    PlannerOptions cautious = options_;
+    cautious.y_tolerance *= kLookaheadShare;
+    cautious.vx_tolerance *= kLookaheadShare;
+    cautious.foothold_margin /= kLookaheadShare;
+    PlanSearch search(*model_, cautious, apex, terrain, target,
+                      checked_speed(apex, target, terrain));
+    std::vector<Probe> scanned;
+    const std::vector<Probe> roots = search.roots(target.dE, &scanned);
     int best = 0;
-    for (int i = 1; i < n; ++i)
-      if (std::isfinite(misses[i]) &&
-          (!std::isfinite(misses[best]) || std::abs(misses[i]) < std::abs(misses[best])))
-        best = i;
-    double a = grid[std::max(best - 1, 0)], b = grid[std::min(best + 1, n - 1)];
-    auto distance = [&](double u) {
-      double v = miss(u);
-      return std::isfinite(v) ? std::abs(v) : INFINITY;
+    auto reach = [&](const Probe& p) {
+      const int h =
+          depth == 1 ? 1 : 1 + horizon(p.next, ahead + 1, depth - 1, terrain, next_target);
+      best = std::max(best, h);
+      return h == depth;
     };
-    boost::uintmax_t iterations = 100;
-    chosen = boost::math::tools::brent_find_minima(distance, a, b, 40, iterations).first;
-    if (!(distance(chosen) <= std::abs(misses[best]))) chosen = grid[best];
-    plan.feasible = false;
+    for (const Probe& p : roots)
+      if (p.safe && reach(p)) return depth;
+    search.for_each_trade(roots, scanned, std::nullopt, reach);
+    return best;
+  } catch (const InputError&) {
+    return 0;
   }
-  plan.command = command_at(chosen);
-  StepResult r = model_->step(apex, plan.command, terrain);
-  plan.predicted = r.apex;
-  plan.miss = r.apex.y - target.y;
-  previous_ = chosen;
-  return plan;
+}
+
+Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
+                           std::optional<double> near, const NextTarget& next_target) {
+  PlanSearch search(*model_, options_, apex, terrain, target, checked_speed(apex, target, terrain));
+  std::vector<Probe> scanned;
+  const std::vector<Probe> roots = search.roots(target.dE, &scanned);
+  if (!search.any_completed(scanned))
+    throw InputError("no " + search.range_text() + " completes the hop from apex " +
+                     apex_text(apex) + ": " + search.last_failure());
+  // The exact plans with a safe foothold, the preferred one (nearest `near`) first, then the
+  // trades, least given up first.
+  std::vector<Probe> exact;
+  for (const Probe& p : roots)
+    if (p.safe) exact.push_back(p);
+  if (!exact.empty()) std::swap(exact.front(), exact[&choose(exact, near) - exact.data()]);
+  const int depth = next_target ? options_.lookahead : 0;
+  if (depth == 0 && !exact.empty()) return search.plan_of(exact.front(), false, true);
+  // The first plan whose next hops all have plans (without lookahead: the first trade), else
+  // the one that reaches furthest (the first of those).
+  std::optional<Probe> best;
+  bool best_traded = false;
+  int best_reach = -1;
+  auto consider = [&](const Probe& p, bool traded) {
+    const int reach = depth == 0 ? 0 : horizon(p.next, 1, depth, terrain, next_target);
+    if (reach > best_reach) best = p, best_traded = traded, best_reach = reach;
+    return reach == depth;
+  };
+  bool done = false;
+  for (const Probe& p : exact)
+    if ((done = consider(p, false))) break;
+  if (!done)
+    search.for_each_trade(roots, scanned, near, [&](const Probe& p) { return consider(p, true); });
+  if (best) return search.plan_of(*best, best_traded, true);
+  if (!options_.closest_when_infeasible) search.throw_infeasible(roots, scanned);
+  return search.plan_of(search.closest(scanned), false, false);
 }
 
 CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& commands,
-                               const Terrain& terrain, std::vector<Plan>* plans) {
-  return [&planner, &commands, &terrain, plans](int hop, const Apex& apex) {
+                               const Terrain& terrain, std::vector<Plan>* plans, int hops) {
+  auto previous = std::make_shared<std::optional<double>>();  // the run's last control
+  return [&planner, &commands, &terrain, plans, previous, hops](int hop, const Apex& apex) {
     const double m = planner.model().mass(), g = planner.model().gravity();
     const double E = m * g * apex.y + 0.5 * m * apex.vx * apex.vx;
     try {
-      Plan plan = planner.plan(apex, commands.target(hop, E, m, g), terrain);
+      const std::optional<double> near =
+          planner.options().continuity ? *previous : std::optional<double>();
+      auto next_target = [&](int ahead, const Apex& next) -> std::optional<HopTarget> {
+        if (hops > 0 && hop + ahead > hops) return std::nullopt;
+        return commands.target(hop + ahead, m * g * next.y + 0.5 * m * next.vx * next.vx, m, g);
+      };
+      Plan plan = planner.plan(apex, commands.target(hop, E, m, g), terrain, near, next_target);
+      *previous =
+          planner.options().control == PlannerControl::alpha ? plan.command.alpha : *plan.command.k;
       if (plans) plans->push_back(plan);
       return plan.command;
     } catch (const InputError& e) {

@@ -92,7 +92,8 @@ class HybridStep {
     if (td.failure == Failure::none) {
       const EventState& s = td.state;
       if (!system_.edge.allow_edge_contact &&
-          std::isfinite(riser_distance(terrain_, s.foot_x, system_.edge.foot_radius)))
+          !foothold_clear(terrain_, start_, s, g, system_.edge.foot_radius,
+                          system_.edge.foot_radius))
         td.failure = Failure::edge_contact;
       else if (auto t = terrain_.first_contact({start_.x, start_.y, start_.vx, 0.0, g}, 0.0, s.t)) {
         early_row();

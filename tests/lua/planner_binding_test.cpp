@@ -97,6 +97,38 @@ TEST_F(PlannerBindingTest, ATrajectoryStoppedByAnInfeasiblePlanKeepsItsHopsAndRo
             "false infeasible 3 3 true true hop 3: planner:");
 }
 
+TEST_F(PlannerBindingTest, AnEnergyChangeSomeAlphasCannotTakeIsPlanned) {
+  // Issue 13: this failed with "dE must be <= 0 J" because one scanned alpha could not take it.
+  EXPECT_EQ(eval("local p = hop.deadbeat{model = hop.slipic{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+                 "target = {y = 0.5, dE = 0.1}} "
+                 "return string.format('%s %.9f %.1f', tostring(p.feasible), p.predicted.y, p.dE)"),
+            "true 0.500000000 0.1");
+}
+
+TEST_F(PlannerBindingTest, FootholdAwarePlansAndEdgeContacts) {
+  EXPECT_EQ(eval(R"(
+    local m = hop.slipic{}
+    local x = hop.deadbeat{model = m}:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}
+                .foothold_x
+    local t = hop.terrain.steps{{x = 0, h = 0}, {x = x + 0.01, h = -0.05}}
+    local p = hop.deadbeat{model = m, foothold_margin = 0.03, vx_tolerance = 0.3}:plan{
+      apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}, terrain = t}
+    local s = m:step{y = 0.5, vx = 2.5, alpha = p.alpha, dE = p.dE, terrain = t}
+    return tostring(p.adjusted) .. " " .. tostring(p.edge_distance >= 0.03) .. " " ..
+           tostring(math.abs(s.touchdown.foot_x - (x + 0.01)) >= 0.03 - 1e-9))"),
+            "true true true");
+  // The same foothold 1 cm from the edge is an edge contact for a 2 cm foot, and fine when
+  // edges are allowed.
+  EXPECT_EQ(eval(R"(
+    local x = hop.slipic{}:step{y = 0.5, vx = 2.5, alpha = 0.32}.touchdown.foot_x
+    local t = hop.terrain.steps{{x = 0, h = 0}, {x = x + 0.01, h = -0.05}}
+    local a = hop.slipic{foot_radius = 0.02}:step{y = 0.5, vx = 2.5, alpha = 0.32, terrain = t}
+    local b = hop.slipic{foot_radius = 0.02, edge_contact = "allow"}:step{y = 0.5, vx = 2.5,
+                                                                          alpha = 0.32, terrain = t}
+    return a.failure .. " " .. tostring(b.ok))"),
+            "edge_contact true");
+}
+
 TEST_F(PlannerBindingTest, BadInput) {
   EXPECT_EQ(
       error_of("hop.deadbeat{}"),
@@ -116,6 +148,27 @@ TEST_F(PlannerBindingTest, BadInput) {
   EXPECT_EQ(error_of("hop.terrain.random_steps{seed = -1, length = 1, width = 0.1, "
                      "max_height = 0.1}"),
             "test:1: hop.terrain.random_steps: seed must be a whole number >= 0, got -1");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, foothold_margin = -0.01}"),
+            "test:1: hop.deadbeat: foothold_margin must be >= 0 and finite, got -0.01");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, vx_tolerance = 0/0}"),
+            "test:1: hop.deadbeat: vx_tolerance must be finite, got nan");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, continuity = 1}"),
+            "test:1: hop.deadbeat: continuity must be true or false, got 1");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, lookahead = 3}"),
+            "test:1: hop.deadbeat: lookahead must be 0, 1 or 2 (hops), got 3");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, y_tolerance = 0.7}:plan{apex = {y = 0.5, "
+                     "vx = 2.5}, target = {y = 0.5}}"),
+            "test:1: deadbeat:plan: y_tolerance must be < the target apex's height above the "
+            "ground, 0.5 m, got 0.7");
+  EXPECT_EQ(error_of("hop.slip{edge_contact = 'maybe'}"),
+            "test:1: hop.slip: edge_contact must be one of \"fail\", \"allow\", got \"maybe\"");
+  EXPECT_EQ(error_of("hop.slipic{foot_radius = 0}"),
+            "test:1: hop.slipic: foot_radius must be > 0 and finite, got 0");
+  // Overlapping and unsorted steps.
+  EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1, h = 0.1}, {x = 1, h = 0.2}}"),
+            "test:1: hop.terrain.steps: steps[3].x must be > the previous x = 1, got 1");
+  EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1, h = 0.1}, {x = 0.5, h = 0.2}}"),
+            "test:1: hop.terrain.steps: steps[3].x must be > the previous x = 1, got 0.5");
   EXPECT_NE(error_of("hop.terrain.from_csv('/nonexistent.csv')")
                 .find("hop.terrain.from_csv: path must be a readable CSV file"),
             std::string::npos);

@@ -60,6 +60,21 @@ TEST(EdgeContact, AFootOnARisersFaceFailsUnlessEdgesAreAllowed) {
   EXPECT_LT(allowed.touchdown.foot_y, 0.05);
 }
 
+TEST(EdgeContact, AFootThatGrazesAStepEdgeInFlightFails) {
+  // A 5 cm step down placed where the foot, on its way to the lower level, is 0.5 mm above the
+  // upper level: its path passes the corner closer than the foot radius.
+  const double foot_y0 = kApex.y - 0.3 * std::cos(kAlpha);
+  auto x_at_height = [&](double y) {
+    return 0.3 * std::sin(kAlpha) + kApex.vx * std::sqrt(2 * (foot_y0 - y) / kG);
+  };
+  const StepResult grazing = step_on(step_terrain({{0, 0.05}, {x_at_height(0.0505), 0}}));
+  EXPECT_EQ(grazing.failure, Failure::edge_contact) << grazing.detail;
+  // 5 mm above the corner (about 3 mm from the path across it) the foot clears it.
+  const StepResult clear = step_on(step_terrain({{0, 0.05}, {x_at_height(0.055), 0}}));
+  ASSERT_TRUE(clear.ok) << clear.detail;
+  EXPECT_NEAR(clear.touchdown.foot_x, foothold_on_level(0), 1e-9);
+}
+
 TEST(CogInTheGround, AnApexInsideAWallIsAFall) {
   // The case: a 0.48 m wall at x = 0.5; the apex of the hop would lie inside it.
   const PolylineTerrain wall = step_terrain({{0, 0}, {0.5, 0.48}});

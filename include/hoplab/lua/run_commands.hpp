@@ -15,8 +15,9 @@ namespace hoplab::lua {
 
 class RunCommands {
  public:
-  // Reads alpha/k/dE or planner/commands from `options`; `terrain` must outlive the run.
-  RunCommands(Options& options, const Apex& start, const Terrain& terrain);
+  // Reads alpha/k/dE or planner/commands from `options` for a run of `hops` hops; `terrain` must
+  // outlive the run.
+  RunCommands(Options& options, const Apex& start, const Terrain& terrain, int hops);
   RunCommands(const RunCommands&) = delete;
   RunCommands& operator=(const RunCommands&) = delete;
 

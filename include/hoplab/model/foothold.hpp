@@ -4,6 +4,7 @@
 // on a riser face or within the foot radius of one as edge_contact, the simulated leg flags it,
 // and the planner keeps its footholds a margin away from every riser.
 #include "hoplab/core/terrain.hpp"
+#include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 
@@ -11,5 +12,19 @@ namespace hoplab {
 // below `limit`; +infinity when no riser lies that close (or the terrain has no profile). A foot
 // on a riser face is at distance 0.
 double riser_distance(const Terrain& terrain, double x, double limit);
+
+// How far a foot on the ballistic `path` passes the top corners of the risers it flies over up
+// to time t_end: the smallest of (height above the corner) times |vx| / |v| (its distance from
+// the path, the path taken as straight near the corner); +infinity when it passes none.
+double edge_clearance(const Terrain& terrain, const BallisticPath& path, double t_end);
+
+// The foot's flight from the apex to the touchdown of a step (the leg held at its touchdown
+// offset from the CoG), for edge_clearance up to touchdown.t.
+BallisticPath foot_descent(const Apex& apex, const EventState& touchdown, double g);
+
+// A foothold at least `margin` from every riser, reached by a foot that passes every step edge
+// at least `path_margin` away.
+bool foothold_clear(const Terrain& terrain, const Apex& apex, const EventState& touchdown, double g,
+                    double margin, double path_margin);
 
 }  // namespace hoplab
