@@ -1,6 +1,6 @@
 hoplab_bench(slip_bench slip_bench.cpp)
 target_link_libraries(slip_bench PRIVATE hoplab_slip hoplab_analysis)
 hoplab_bench(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE hoplab_sim)
+target_link_libraries(sim_bench PRIVATE hoplab_sim hoplab_plan)
 hoplab_bench(plan_bench plan_bench.cpp)
 target_link_libraries(plan_bench PRIVATE hoplab_plan hoplab_slipic)

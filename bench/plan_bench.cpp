@@ -12,8 +12,13 @@
 namespace {
 using namespace hoplab;
 
-void plan_one_hop(benchmark::State& state, const HybridModel& model) {
+void plan_one_hop(benchmark::State& state, const HybridModel& model, bool foothold_aware) {
   PlannerOptions options;
+  if (foothold_aware) {
+    options.foothold_margin = 0.03;
+    options.y_tolerance = 0.003;
+    options.vx_tolerance = 0.2;
+  }
   options.alpha_min = 0.5 * M_PI / 180;
   options.alpha_max = 45 * M_PI / 180;
   DeadbeatPlanner planner(model, options);
@@ -26,8 +31,11 @@ void plan_one_hop(benchmark::State& state, const HybridModel& model) {
   }
   state.counters["plans/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(plan_one_hop, slip, slip_model())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(plan_one_hop, slipic, slipic_model())->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_one_hop, slip, slip_model(), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(plan_one_hop, slipic, slipic_model(), false)->Unit(benchmark::kMicrosecond);
+// Footholds 3 cm from every step edge (the exact plan of this hop is clear of them).
+BENCHMARK_CAPTURE(plan_one_hop, slipic_foothold_aware, slipic_model(), true)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -12,8 +12,10 @@
 namespace hoplab {
 namespace {
 
-constexpr int kBoundaryIterations =
-    24;  // bisection of a safe foothold's or a gap's edge: 1e-7 of the grid step
+// Bisection of a safe foothold's edge, to 1e-7 of the grid step.
+constexpr int kBoundaryIterations = 24;
+// Bisection of a gap's edge, to 1e-3 of the grid step: enough to bracket a root beside the gap.
+constexpr int kGapIterations = 10;
 constexpr int kGapDepth = 2;  // finer looks into a bracket with a gap inside
 constexpr int kGapSubdivision = 8;
 // The foot's flight must pass every step edge at least this share of the foothold margin away:
@@ -138,7 +140,7 @@ void PlanSearch::roots_between(const std::vector<Probe>& points, double dE, int 
 Probe PlanSearch::gap_edge(const Probe& a, const Probe& b, double dE) {
   Probe ok = a.ok ? a : b;
   double failed = a.ok ? b.u : a.u;
-  for (int it = 0; it < kBoundaryIterations; ++it) {
+  for (int it = 0; it < kGapIterations; ++it) {
     const Probe mid = probe(0.5 * (ok.u + failed), dE);
     if (mid.ok)
       ok = mid;

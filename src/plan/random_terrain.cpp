@@ -1,6 +1,7 @@
 #include <random>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/model/step_model.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
 
 namespace hoplab {
@@ -8,8 +9,12 @@ namespace hoplab {
 PolylineTerrain random_step_terrain(std::uint64_t seed, double length, double width,
                                     double max_height) {
   require_positive("length", length);
+  if (!(length <= kMaxPosition))
+    throw InputError("length", "<= 1e6 m (the models' coordinates)", format_number(length));
   require_positive("width", width);
   require_nonnegative("max_height", max_height);
+  if (!(max_height <= 10))
+    throw InputError("max_height", "<= 10 m (steps a leg could meet)", format_number(max_height));
   if (length / width > 1e6)
     throw InputError("width", "at least length / 1e6 = " + format_number(length / 1e6),
                      format_number(width));

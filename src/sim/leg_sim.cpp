@@ -280,7 +280,7 @@ StanceForces LegSim::Run::stance_step(const Observation& o) {
     forces.slipping = ratio > p_.mu;
     hop_.slipping_steps += forces.slipping;
   }
-  if (!(o.cog.y() > foot_.y())) fail(Failure::fall, "the CoG reached the foot height");
+  if (!(o.cog.y() > foot_.y())) fail(Failure::fall, failure_text(Failure::fall));
   const bool spring_released = l >= stance_.spring().rest_length() && l_rate > 0;
   if (stance_steps_ > 1 && (spring_released || F_n <= 0)) {
     // The ground let go while the virtual spring still pushed: the leg did not follow eq. 12.
@@ -291,7 +291,7 @@ StanceForces LegSim::Run::stance_step(const Observation& o) {
     forces.spring_energy = 0;
     forces.ground.setZero();
   } else if (t_ - hop_.step.touchdown.t > stance_horizon_) {
-    fail(Failure::no_liftoff, "the leg did not lift off within the stance horizon");
+    fail(Failure::no_liftoff, failure_text(Failure::no_liftoff));
   }
   return forces;
 }

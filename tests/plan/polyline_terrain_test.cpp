@@ -96,6 +96,11 @@ TEST(RandomSteps, SeededAndBounded) {
   EXPECT_EQ(a.height(0.25), 0.0);  // flat run-up
   EXPECT_EQ(a.vertices().size(), 1u + 2u * 19u);
   EXPECT_THROW(random_step_terrain(1, 10, 0, 0.1), InputError);
+  // Heights and lengths no leg could meet (issue 13: max_height = 1e308 gave infinite risers).
+  EXPECT_THROW(random_step_terrain(1, 10, 0.5, 1e308), InputError);
+  EXPECT_THROW(random_step_terrain(1, 10, 0.5, 11), InputError);
+  EXPECT_THROW(random_step_terrain(1, 2e6, 10, 0.1), InputError);
+  EXPECT_NO_THROW(random_step_terrain(1, 10, 0.5, 10));
 }
 
 TEST(TerrainCsv, ReadsProfileAndRejectsBadFiles) {

@@ -187,6 +187,26 @@ TEST(SlipModel, CommandStiffnessOverridesTheModel) {
   EXPECT_EQ(a.apex.y, b.apex.y);
 }
 
+TEST(SlipModel, AnApexBeyondAMillionMetresIsRefused) {
+  // Issue 13: at x = 1e12 the rounding of x (1e-4 m) changed the apex (0.49883 against
+  // 0.49903). Up to 1e6 m the step is that of x = 0 to the accuracy of the tests.
+  HybridModel model = slip_model();
+  const StepCommand command{24.3 * deg, {}, 0};
+  const StepResult here = model.step({0, 0.5, 2.5}, command, FlatTerrain(0));
+  const StepResult far = model.step({1e6, 0.5, 2.5}, command, FlatTerrain(0));
+  ASSERT_TRUE(here.ok && far.ok);
+  EXPECT_NEAR(far.apex.y, here.apex.y, 1e-9);
+  EXPECT_NEAR(far.apex.x - 1e6, here.apex.x, 1e-9);
+  for (double x : {1.0000001e6, -2e6, 1e12, 1e308}) {
+    try {
+      model.step({x, 0.5, 2.5}, command, FlatTerrain(0));
+      ADD_FAILURE() << x;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("x must be within +-1e6 m", 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(SlipModel, BadInputNamesTheParameter) {
   HybridModel model = slip_model();
   FlatTerrain ground(0);

@@ -42,7 +42,8 @@ PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps);
 
 // Random steps of `width` over [0, length]: flat at 0 for the first width (the run-up), then a
 // height uniform in [-max_height, max_height] per step, from a 64-bit Mersenne Twister seeded
-// with `seed` (the same seed gives the same terrain on every machine).
+// with `seed` (the same seed gives the same terrain on every machine). length <= 1e6 m,
+// max_height <= 10 m.
 PolylineTerrain random_step_terrain(std::uint64_t seed, double length, double width,
                                     double max_height);
 
