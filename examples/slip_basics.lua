@@ -12,13 +12,15 @@ print(string.format("step at 24.3 deg: next apex y = %.4f m, vx = %.4f m/s, stan
                     "touchdown at x = %.3f m", r.y, r.vx, r.stance_time, r.touchdown.x))
 
 -- The angle of attack that makes this apex periodic (paper: 24.3 deg).
-local periodic = assert(slip:periodic_alpha{y = y, vx = vx})
+local periodic = slip:periodic_alpha{y = y, vx = vx}
+assert(periodic.ok, periodic.reason)
 print(string.format("periodic alpha %.3f deg, slope %.3f (%s)", hop.todeg(periodic.alpha),
                     periodic.slope, periodic.stable and "stable" or "unstable"))
 
 -- Five hops at that angle, written with their energy split.
-local tr, result = slip:trajectory{y = y, vx = vx, alpha = periodic.alpha, steps = 5, dt = 1e-3}
+local result = slip:trajectory{y = y, vx = vx, alpha = periodic.alpha, steps = 5, dt = 1e-3}
 assert(result.ok, result.reason)
+local tr = result.trace
 local E_total = tr:column("E_total")
 local drift = 0
 for i = 1, #E_total do drift = math.max(drift, math.abs(E_total[i] - E) / E) end

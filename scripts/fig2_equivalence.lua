@@ -6,8 +6,13 @@ local y0, vx0, hops = 0.5, 2.5, params.hops or 5
 local leg = hop.leg{knee = "forward"}
 local slipic = hop.slipic{leg = leg}
 local slip = hop.slip{m = leg:params().total_mass}
-local alpha = assert(slipic:periodic_alpha{y = y0, vx = vx0}).alpha
-local alpha_slip = assert(slip:periodic_alpha{y = y0, vx = vx0}).alpha
+local function periodic_alpha(model)
+  local p = model:periodic_alpha{y = y0, vx = vx0}
+  assert(p.ok, p.reason)
+  return p.alpha
+end
+local alpha = periodic_alpha(slipic)
+local alpha_slip = periodic_alpha(slip)
 
 -- The largest distance between the leg's CoG and the SLIPic CoG of the same hop (cog_ref,
 -- SLIPic restarted from each hop's apex), and the energy band of SLIPic's energy measured on
@@ -44,8 +49,8 @@ end
 local order = math.log(deviations[1] / deviations[3]) / math.log(4)
 print(string.format("  deviation falls with dt at order %.2f (2e-4 -> 5e-5 s)", order))
 
-local slipic_trace = slipic:trajectory{y = y0, vx = vx0, alpha = alpha, steps = hops}
-local slip_trace = slip:trajectory{y = y0, vx = vx0, alpha = alpha_slip, steps = hops}
+local slipic_trace = slipic:trajectory{y = y0, vx = vx0, alpha = alpha, steps = hops}.trace
+local slip_trace = slip:trajectory{y = y0, vx = vx0, alpha = alpha_slip, steps = hops}.trace
 -- Without restarting SLIPic at each apex the two drift apart: this periodic orbit is unstable
 -- (slope > 1), so each hop's small error grows in the next.
 local function continuous_deviation(run, reference)

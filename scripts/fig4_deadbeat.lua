@@ -19,9 +19,10 @@ local E0 = m * g * y0 + 0.5 * m * vx0 ^ 2
 local vx_after = math.sqrt(2 * (E0 + dE - m * g * y0) / m)  -- apex speed the new energy implies
 
 local planner = hop.deadbeat{model = model}
-local trace, result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-3,
+local result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-3,
                                        terrain = terrain, planner = planner, commands = commands}
 assert(result.ok, result.reason)
+local trace = result.trace
 
 local apexes = hop.trace{columns = {"hop", "alpha", "dE", "x", "y", "vx", "foot_x", "foot_y",
                                     "dl", "loss", "l0_stance"}}

@@ -1,5 +1,6 @@
 #include "hoplab/core/errors.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -11,7 +12,16 @@ std::string format_number(double value) {
   char buffer[32];
   // Shortest round-trip form, fixed or scientific, whichever is shorter ("4000", "1e-300").
   auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
-  return std::string(buffer, end);
+  std::string text(buffer, end);
+  // "3e+09" -> "3e9", "1e-07" -> "1e-7": exponents as people write them.
+  if (auto e = text.find('e'); e != std::string::npos) {
+    std::string exponent = text.substr(e + 1);
+    const bool negative = exponent[0] == '-';
+    exponent.erase(0, exponent[0] == '-' || exponent[0] == '+' ? 1 : 0);
+    exponent.erase(0, std::min(exponent.find_first_not_of('0'), exponent.size() - 1));
+    text = text.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+  }
+  return text;
 }
 
 namespace {

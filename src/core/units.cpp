@@ -6,10 +6,23 @@ namespace hoplab {
 
 std::string unit_of_column(const std::string& name) {
   static const std::unordered_map<std::string, std::string> exact = {
-      {"t", "s"},           {"phase", ""},        {"hop", ""},        {"l", "m"},
-      {"F_leg", "N"},       {"dl", "m"},          {"loss", "J"},      {"alpha", "rad"},
-      {"k", "N/m"},         {"E", "J"},           {"slope", ""},      {"stable", ""},
-      {"stance_time", "s"}, {"flight_time", "s"}, {"l0_stance", "m"}, {"knee_deflection", "rad"},
+      {"t", "s"},
+      {"phase", ""},
+      {"hop", ""},
+      {"l", "m"},
+      {"F_leg", "N"},
+      {"dl", "m"},
+      {"loss", "J"},
+      {"alpha", "rad"},
+      {"k", "N/m"},
+      {"E", "J"},
+      {"dE", "J"},
+      {"slope", ""},
+      {"stable", ""},
+      {"stance_time", "s"},
+      {"flight_time", "s"},
+      {"l0_stance", "m"},
+      {"knee_deflection", "rad"},
   };
   if (auto it = exact.find(name); it != exact.end()) return it->second;
   auto starts = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
@@ -24,6 +37,14 @@ std::string unit_of_column(const std::string& name) {
   if (name == "vx" || name == "vy" || ends("_vx") || ends("_vy")) return "m/s";
   if (name == "x" || name == "y" || ends("_x") || ends("_y") || starts("y_")) return "m";
   return "";
+}
+
+bool is_count_column(const std::string& name) {
+  static const char* const counts[] = {"hop",      "phase",  "stable",    "n_fixed",     "knee",
+                                       "slipping", "viable", "in_kernel", "edge_contact"};
+  for (const char* count : counts)
+    if (name == count) return true;
+  return false;
 }
 
 }  // namespace hoplab

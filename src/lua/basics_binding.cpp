@@ -2,94 +2,179 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/help_text.hpp"
 
 namespace hoplab::lua {
 namespace {
 
+// help() lists hop from this reference, so `hop = nil` cannot break it.
+constexpr const char* kHopKey = "hoplab.hop";
+
+// Fields of hop that are values, not functions: what help() says of them.
+const std::vector<std::pair<std::string, std::string>>& value_docs() {
+  static const std::vector<std::pair<std::string, std::string>> docs = {
+      {"version", "the hoplab version string"},
+      {"terrain", "terrain profiles: flat, steps, from_csv, random_steps"},
+      {"interrupted_sweep", "the rows a sweep stopped by Ctrl-C had finished (a hop.Trace)"},
+      {"mpi", "rank and size of this process in an MPI run"},
+  };
+  return docs;
+}
+
+const FunctionSpec& deg_spec() {
+  static const FunctionSpec spec{"hop.deg",
+                                 "degrees to radians (the API takes radians)",
+                                 {number("degrees", "deg", Param::kRequired, "an angle")},
+                                 CallShape::positional,
+                                 "radians",
+                                 nullptr,
+                                 nullptr,
+                                 "alpha = hop.deg(17.8)"};
+  return spec;
+}
+
 int deg(lua_State* L) {
-  lua_pushnumber(L, check_number(L, 1, "degrees") * M_PI / 180.0);
+  lua_pushnumber(L, Arguments(L, deg_spec()).number(1) * M_PI / 180.0);
   return 1;
+}
+
+const FunctionSpec& todeg_spec() {
+  static const FunctionSpec spec{
+      "hop.todeg",
+      "radians to degrees (NaN stays NaN, as in a sweep row without a fixed point)",
+      {number("radians", "rad", Param::kRequired, "an angle", Rule::any_number())},
+      CallShape::positional,
+      "degrees",
+      nullptr,
+      nullptr,
+      "print(hop.todeg(p.alpha))"};
+  return spec;
 }
 
 int todeg(lua_State* L) {
-  lua_pushnumber(L, check_number(L, 1, "radians") * 180.0 / M_PI);
+  lua_pushnumber(L, Arguments(L, todeg_spec()).number(1) * 180.0 / M_PI);
   return 1;
 }
 
-void print_doc(const FunctionDoc& doc) {
-  std::printf("  %s\n      %s\n", doc.signature.c_str(), doc.summary.c_str());
+const FunctionSpec& help_spec() {
+  static const FunctionSpec spec{
+      "help",
+      "help() lists everything in hop; help(x) describes a function (options with units and "
+      "defaults, what it returns, its trace columns, an example) or an object and its methods; "
+      "help(\"hop.slip\") and help(\"s:step\") look a name up",
+      {value("x", "function | object | name", "none", "what to describe")},
+      CallShape::positional};
+  return spec;
 }
 
-// Documented functions among the fields of the table at `index`, sorted by name.
-void print_table_docs(lua_State* L, int index) {
-  index = lua_absindex(L, index);
-  std::vector<FunctionDoc> docs;
-  lua_pushnil(L);
-  while (lua_next(L, index)) {
-    FunctionDoc doc = find_function_doc(L, -1);
-    if (!doc.signature.empty()) docs.push_back(doc);
-    lua_pop(L, 1);
-  }
-  std::sort(docs.begin(), docs.end(),
-            [](const FunctionDoc& a, const FunctionDoc& b) { return a.signature < b.signature; });
-  for (const auto& doc : docs) print_doc(doc);
-}
-
-// Resolves "hop.slip" or "Trace" style names to a value on the stack.
-void push_by_name(lua_State* L, const std::string& name) {
+// Resolves "hop.slip", "s:step" or "hop.terrain.steps" to a value on the stack (raw lookups;
+// nothing of the user's runs); false when a part is missing.
+bool push_by_name(lua_State* L, const std::string& name) {
   lua_pushglobaltable(L);
   std::size_t start = 0;
-  while (start <= name.size()) {
-    std::size_t dot = name.find_first_of(".:", start);
-    std::string part =
-        name.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!lua_istable(L, -1) && !lua_isuserdata(L, -1)) {
+  while (true) {
+    const std::size_t end = name.find_first_of(".:", start);
+    const std::string part = name.substr(start, end == std::string::npos ? end : end - start);
+    if (lua_istable(L, -1)) {
+      lua_pushstring(L, part.c_str());
+      lua_rawget(L, -2);
+    } else if (lua_isuserdata(L, -1) && luaL_getmetafield(L, -1, "__index") == LUA_TTABLE) {
+      lua_pushstring(L, part.c_str());
+      lua_rawget(L, -2);
+      lua_remove(L, -2);
+    } else {
       lua_pop(L, 1);
-      lua_pushnil(L);
-      return;
+      return false;
     }
-    lua_getfield(L, -1, part.c_str());
     lua_remove(L, -2);
-    if (dot == std::string::npos) return;
-    start = dot + 1;
+    if (lua_isnil(L, -1)) {
+      lua_pop(L, 1);
+      return false;
+    }
+    if (end == std::string::npos) return true;
+    start = end + 1;
   }
+}
+
+// The entries of a table of hop functions and values, sorted: "  hop.slip   summary".
+void print_table(lua_State* L, int index, const std::string& prefix, int width) {
+  index = lua_absindex(L, index);
+  std::vector<std::pair<std::string, std::string>> entries;
+  lua_pushnil(L);
+  while (lua_next(L, index)) {
+    if (lua_type(L, -2) == LUA_TSTRING) {
+      const std::string key = lua_tostring(L, -2);
+      Registered found = find_registered(L, -1);
+      std::string summary = found.spec ? found.spec->summary : "";
+      for (const auto& [name, doc] : value_docs())
+        if (!found.spec && name == key) summary = doc;
+      if (summary.empty()) summary = std::string("a ") + luaL_typename(L, -1);
+      entries.emplace_back(found.spec ? found.name : prefix + key, summary);
+    }
+    lua_pop(L, 1);
+  }
+  std::sort(entries.begin(), entries.end());
+  for (const auto& [name, summary] : entries)
+    std::printf("%s\n", overview_line(name, summary, width).c_str());
+}
+
+void print_overview(lua_State* L, int width) {
+  std::printf(
+      "hoplab %s: spring-mass running experiments in Lua.\n"
+      "help(x) describes a function or object, e.g. help(hop.slip), help(hop.slip{}) or "
+      "help(\"s:step\").\nKeys: Tab completes names and methods, Up/Down walk the history, "
+      "Ctrl-C stops a run, Ctrl-D leaves.\nAngles are radians (hop.deg(17.8)), units SI.\n\n",
+      kVersion);
+  lua_getfield(L, LUA_REGISTRYINDEX, kHopKey);
+  print_table(L, -1, "hop.", width);
+  lua_pushstring(L, "terrain");
+  if (lua_rawget(L, -2) == LUA_TTABLE) {
+    std::printf("\n");
+    print_table(L, -1, "hop.terrain.", width);
+  }
+  lua_pop(L, 2);
+}
+
+void print_object(lua_State* L, int index, const ClassSpec& spec, int width) {
+  std::printf("%s: %s\n\nMethods (help(obj.method) for the options of each):\n", spec.name.c_str(),
+              wrap(spec.summary, width, 2, static_cast<int>(spec.name.size()) + 2).c_str());
+  for (const Registered& method : class_methods(L, index))
+    if (method.spec)
+      std::printf("%s\n", overview_line(method.name, method.spec->summary, width).c_str());
 }
 
 int help(lua_State* L) {
-  if (lua_isnoneornil(L, 1)) {
-    std::printf(
-        "hoplab %s: spring-mass running experiments in Lua.\n"
-        "help(x) describes a function or object, e.g. help(hop.trace) or help(tr).\n"
-        "Keys: Tab completes names and methods, Up/Down walk the history, Ctrl-C stops a run,\n"
-        "Ctrl-D leaves. Angles are radians (hop.deg(17.8)), units SI.\n\nhop:\n",
-        kVersion);
-    lua_getglobal(L, "hop");
-    print_table_docs(L, -1);
-    std::fflush(stdout);
-    return 0;
-  }
-  if (lua_type(L, 1) == LUA_TSTRING) {
-    push_by_name(L, lua_tostring(L, 1));
+  const int width = terminal_width();
+  if (lua_gettop(L) == 0) {
+    print_overview(L, width);
+  } else if (lua_isnil(L, 1)) {
+    std::printf("help: nil has nothing to describe (a misspelt name?); help() lists everything\n");
+  } else if (lua_type(L, 1) == LUA_TSTRING) {
+    const std::string name = lua_tostring(L, 1);
+    if (!push_by_name(L, name)) {
+      std::printf("help: no such name: %s (help() lists everything)\n", name.c_str());
+      std::fflush(stdout);
+      return 0;
+    }
     lua_replace(L, 1);
-  }
-  if (lua_isuserdata(L, 1) && lua_getmetatable(L, 1)) {
-    lua_pop(L, 1);
-    FunctionDoc doc = class_doc(L, 1);
-    std::printf("%s: %s\nmethods:\n", doc.signature.c_str(), doc.summary.c_str());
-    for (const auto& [name, method] : class_methods(L, 1)) print_doc(method);
+    return help(L);
+  } else if (Registered found = find_registered(L, 1); found.spec) {
+    std::printf("%s", function_help(*found.spec, found.name, width).c_str());
+  } else if (const ClassSpec* spec = find_class(L, 1)) {
+    print_object(L, 1, *spec, width);
   } else if (lua_istable(L, 1)) {
-    print_table_docs(L, 1);
+    print_table(L, 1, "", width);
   } else {
-    FunctionDoc doc = find_function_doc(L, 1);
-    if (doc.signature.empty())
-      std::printf("no help for %s\n", describe_value(L, 1).c_str());
-    else
-      std::printf("%s\n  %s\n", doc.signature.c_str(), doc.summary.c_str());
+    std::printf("help: no help for %s (not a hoplab function or object)\n",
+                describe_value(L, 1).c_str());
   }
   std::fflush(stdout);
   return 0;
@@ -97,18 +182,20 @@ int help(lua_State* L) {
 
 }  // namespace
 
+void push_hop_table(lua_State* L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, kHopKey);
+}
+
 void open_hop_basics(lua_State* L, int hop) {
-  set_function(L, hop, "deg", protected_function<deg>,
-               {"hop.deg(degrees) -> radians", "degrees to radians (the API takes radians)"});
-  set_function(L, hop, "todeg", protected_function<todeg>,
-               {"hop.todeg(radians) -> degrees", "radians to degrees"});
+  set_function(L, hop, "deg", protected_function<deg>, deg_spec());
+  set_function(L, hop, "todeg", protected_function<todeg>, todeg_spec());
   lua_pushstring(L, kVersion);
   lua_setfield(L, hop, "version");
-  set_function(L, hop, "help", protected_function<help>,
-               {"help(), help(x), help(\"hop.name\")",
-                "list hop's functions, or describe a function or an object and its methods"});
+  set_function(L, hop, "help", protected_function<help>, help_spec());
   lua_getfield(L, hop, "help");
   lua_setglobal(L, "help");
+  lua_pushvalue(L, hop);
+  lua_setfield(L, LUA_REGISTRYINDEX, kHopKey);
 }
 
 }  // namespace hoplab::lua

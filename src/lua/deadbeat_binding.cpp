@@ -13,60 +13,126 @@
 namespace hoplab::lua {
 namespace {
 
+const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
+
+const FunctionSpec& deadbeat_spec() {
+  static const FunctionSpec spec{
+      "hop.deadbeat",
+      "a dead-beat planner (paper sec. II.H, eq. 18): before each touchdown, the alpha (or k) "
+      "that brings the next apex to its target, planned with the model",
+      {value("model", "hopping model", Param::kRequired,
+             "the model that plans (hop.slip, hop.slipic, sim:model())"),
+       choice("control", "alpha", {"alpha", "k"}, "what the planner chooses"),
+       number("alpha_min", "rad", "0.5 deg", "smallest alpha searched", kAlphaRule),
+       number("alpha_max", "rad", "45 deg", "largest alpha searched", kAlphaRule),
+       number("k_min", "N/m", "k / 10", "smallest k searched (control = \"k\")", Rule::positive()),
+       number("k_max", "N/m", "10 k", "largest k searched (control = \"k\")", Rule::positive()),
+       number("alpha", "rad", "required with control = \"k\"", "the fixed angle of attack",
+              kAlphaRule),
+       integer("scan", "32", "values scanned before refinement", Rule::whole(4, 10000)),
+       choice("on_infeasible", "error", {"error", "closest"},
+              "an unreachable target: an error, or the closest plan flagged feasible = false")},
+      CallShape::options,
+      "a hop.Deadbeat planner (its model's terrain is its default terrain)",
+      nullptr,
+      nullptr,
+      "planner = hop.deadbeat{model = hop.slipic{}}\n"
+      "p = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}"};
+  return spec;
+}
+
 int deadbeat_new(lua_State* L) {
-  Options options(L, 1);
-  if (options.push("model") == LUA_TNIL)
-    throw InputError("model", "given (hop.slip{...} or hop.slipic{...})", "nil");
+  Options options(L, 1, deadbeat_spec());
+  options.push("model");
   const StepModel& model = check_model(L, -1, "model");
-  lua_pop(L, 1);
+  push_model_terrain(L, -1);
+  const int terrain = lua_gettop(L);
   PlannerOptions planner;
-  planner.control = options.choice("control", "alpha", {"alpha", "k"}) == "alpha"
-                        ? PlannerControl::alpha
-                        : PlannerControl::k;
-  planner.alpha_min = options.number("alpha_min", 0.5 * M_PI / 180);
-  planner.alpha_max = options.number("alpha_max", 45 * M_PI / 180);
-  planner.k_min = options.number("k_min", model.stiffness() / 10);
-  planner.k_max = options.number("k_max", model.stiffness() * 10);
-  if (planner.control == PlannerControl::k) planner.alpha = options.required_number("alpha");
-  double scan = options.number("scan", planner.scan);
-  if (scan != std::floor(scan) || scan < 4 || scan > 10000)
-    throw InputError("scan", "a whole number in [4, 10000]", format_number(scan));
-  planner.scan = static_cast<int>(scan);
-  planner.closest_when_infeasible =
-      options.choice("on_infeasible", "error", {"error", "closest"}) == "closest";
+  planner.control =
+      options.choice("control") == "alpha" ? PlannerControl::alpha : PlannerControl::k;
+  planner.alpha_min = options.optional_number("alpha_min").value_or(0.5 * M_PI / 180);
+  planner.alpha_max = options.optional_number("alpha_max").value_or(45 * M_PI / 180);
+  planner.k_min = options.optional_number("k_min").value_or(model.stiffness() / 10);
+  planner.k_max = options.optional_number("k_max").value_or(model.stiffness() * 10);
+  if (planner.control == PlannerControl::k) {
+    auto alpha = options.optional_number("alpha");
+    if (!alpha) throw InputError("alpha", "given with control = \"k\"", "nil");
+    planner.alpha = *alpha;
+  } else if (options.has("alpha")) {
+    throw InputError("alpha", "given only with control = \"k\" (the planner chooses it)",
+                     "a value");
+  }
+  planner.scan = options.integer("scan");
+  planner.closest_when_infeasible = options.choice("on_infeasible") == "closest";
   options.finish();
-  push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass);
+  push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);
+  lua_pushvalue(L, terrain);
+  lua_setiuservalue(L, -2, 1);
   return 1;
 }
 
-Apex read_apex(lua_State* L, Options& options, const char* key) {
-  if (options.push(key) == LUA_TNIL) throw InputError(key, "given ({y=, vx=, x=0})", "nil");
-  Options apex(L, -1, false, std::string(key) + ".");
-  Apex value{apex.number("x", 0.0), apex.required_number("y"), apex.required_number("vx")};
-  apex.finish();
-  lua_pop(L, 1);
-  return value;
+const std::vector<Param>& apex_fields() {
+  static const std::vector<Param> fields = {
+      number("x", "m", "0", "apex position"), number("y", "m", Param::kRequired, "apex height"),
+      number("vx", "m/s", Param::kRequired, "apex speed", Rule::nonnegative())};
+  return fields;
+}
+
+const std::vector<Param>& target_fields() {
+  static const std::vector<Param> fields = {
+      number("y", "m", Param::kRequired, "next apex height"),
+      number("vx", "m/s", "none", "next apex speed (instead of dE)", Rule::nonnegative()),
+      number("dE", "J", "0", "energy added in the hop (instead of vx)")};
+  return fields;
+}
+
+const std::vector<Field>& plan_fields() {
+  static const std::vector<Field> fields = {
+      {"alpha", "rad", "the angle of attack"},
+      {"k", "N/m", "the leg stiffness (the model's unless control = \"k\")"},
+      {"dE", "J", "the energy the hop adds"},
+      {"predicted", "", "{x=, y=, vx=}: the model's next apex with that command"},
+      {"feasible", "", "false when the target was out of reach (the closest plan)"},
+      {"miss", "m", "predicted y minus the target y"},
+  };
+  return fields;
+}
+
+const FunctionSpec& plan_spec() {
+  static const FunctionSpec spec{
+      "deadbeat:plan",
+      "plan one hop: the command that brings the model from apex to target",
+      {table("apex", &apex_fields(), Param::kRequired, "the start apex {x=0, y=, vx=}"),
+       table("target", &target_fields(), Param::kRequired, "the next apex {y=, vx= | dE=}"),
+       terrain_param("the model's (flat at 0)", "the ground")},
+      CallShape::options,
+      "a plan",
+      &plan_fields(),
+      nullptr,
+      "p = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = "
+      "0.5}}\nprint(hop.todeg(p.alpha))"};
+  return spec;
 }
 
 int deadbeat_plan(lua_State* L) {
   DeadbeatPlanner& planner = check_planner(L, 1);
-  Options options(L, 2);
-  Apex apex = read_apex(L, options, "apex");
-  if (options.push("target") == LUA_TNIL)
-    throw InputError("target", "given ({y=, vx= | dE=})", "nil");
-  Options target_options(L, -1, false, "target.");
+  Options options(L, 2, plan_spec());
+  Options apex_options = options.table("apex");
+  Apex apex{apex_options.number("x"), apex_options.number("y"), apex_options.number("vx")};
+  apex_options.finish();
+  Options target_options = options.table("target");
   CommandEntry entry;
-  entry.y = target_options.required_number("y");
-  entry.vx = target_options.number("vx");
-  entry.dE = target_options.number("dE");
+  entry.y = target_options.number("y");
+  entry.vx = target_options.optional_number("vx");
+  entry.dE = target_options.optional_number("dE");
   target_options.finish();
-  lua_pop(L, 1);
-  auto terrain = read_terrain_option(options);
+  lua_getiuservalue(L, 1, 1);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
   options.finish();
   const double m = planner.model().mass(), g = planner.model().gravity();
   CommandSequence single({entry});
   HopTarget target = single.target(1, m * g * apex.y + 0.5 * m * apex.vx * apex.vx, m, g);
-  push_plan(L, planner.plan(apex, target, *terrain));
+  push_plan(L, planner.plan(apex, target, *terrain), planner.model().stiffness());
   return 1;
 }
 
@@ -76,6 +142,17 @@ int deadbeat_tostring(lua_State* L) {
   lua_pushfstring(L, "hop.Deadbeat(%s model, control %s)", planner.model().name().c_str(),
                   by_alpha ? "alpha" : "k");
   return 1;
+}
+
+const std::vector<Param>& command_fields() {
+  static const std::vector<Param> fields = {
+      integer("hop", Param::kRequired, "the first hop this target holds for (from 1, ascending)",
+              Rule::whole(1, 1e6)),
+      number("y", "m", "the previous target's", "apex height to hold"),
+      number("vx", "m/s", "the previous target's", "apex speed (instead of dE)",
+             Rule::nonnegative()),
+      number("dE", "J", "0", "energy added at that hop only (instead of vx)")};
+  return fields;
 }
 
 }  // namespace
@@ -90,54 +167,41 @@ CommandSequence read_commands(lua_State* L, int index, const Apex& start) {
   if (!lua_istable(L, index))
     throw InputError("commands", "a list of {hop=, y=, vx= | dE=}", describe_value(L, index));
   std::vector<CommandEntry> entries;
-  lua_Integer count = luaL_len(L, index);
+  const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L, index));
   for (lua_Integer i = 1; i <= count; ++i) {
-    lua_geti(L, index, i);
-    Options options(L, -1, false, "commands[" + std::to_string(i) + "].");
-    double hop = options.required_number("hop");
-    if (hop != std::floor(hop) || hop < 1 || hop > 1e6)
-      throw InputError("commands[" + std::to_string(i) + "].hop", "a whole number >= 1",
-                       format_number(hop));
+    lua_rawgeti(L, index, i);
+    Options options(L, -1, command_fields(), "commands[" + std::to_string(i) + "].");
+    lua_pop(L, 1);
     CommandEntry entry;
-    entry.hop = static_cast<int>(hop);
-    entry.y = options.number("y");
-    entry.vx = options.number("vx");
-    entry.dE = options.number("dE");
+    entry.hop = options.integer("hop");
+    entry.y = options.optional_number("y");
+    entry.vx = options.optional_number("vx");
+    entry.dE = options.optional_number("dE");
     options.finish();
     entries.push_back(entry);
-    lua_pop(L, 1);
   }
   return CommandSequence(std::move(entries));
 }
 
-void push_plan(lua_State* L, const Plan& plan) {
-  push_record(L, {{"alpha", plan.command.alpha}, {"dE", plan.command.dE}, {"miss", plan.miss}});
-  if (plan.command.k) set_number(L, "k", *plan.command.k);
-  lua_pushboolean(L, plan.feasible);
-  lua_setfield(L, -2, "feasible");
+void push_plan(lua_State* L, const Plan& plan, double default_k) {
+  push_record(L, {{"alpha", plan.command.alpha},
+                  {"k", plan.command.k.value_or(default_k)},
+                  {"dE", plan.command.dE},
+                  {"miss", plan.miss}});
+  set_boolean(L, "feasible", plan.feasible);
   push_record(L, {{"x", plan.predicted.x}, {"y", plan.predicted.y}, {"vx", plan.predicted.vx}});
   lua_setfield(L, -2, "predicted");
 }
 
 void open_deadbeat(lua_State* L, int hop) {
-  define_class<DeadbeatPlanner>(
-      L, kDeadbeatClass, "deadbeat",
-      {"hop.Deadbeat",
-       "dead-beat planner: before each touchdown, the alpha (or k) that brings "
-       "the next apex to its target (eq. 18)"},
-      {
-          {"plan",
-           protected_function<deadbeat_plan>,
-           {"planner:plan{apex={y=, vx=, x=0}, target={y=, vx= | dE=}, terrain=0} -> "
-            "{alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}",
-            "plan one hop: the command that reaches the target apex height"}},
-      },
-      protected_function<deadbeat_tostring>);
-  set_function(L, hop, "deadbeat", protected_function<deadbeat_new>,
-               {"hop.deadbeat{model=, control=\"alpha\"|\"k\", alpha_min=0.5 deg, alpha_max=45 "
-                "deg, k_min=k/10, k_max=10 k, alpha= (control k), on_infeasible=\"error\"|"
-                "\"closest\", scan=32} -> planner",
-                "dead-beat control for model:trajectory{planner=, commands=} and sim runs"});
+  static const ClassSpec planner_class{
+      kDeadbeatClass,
+      "dead-beat planner: before each touchdown, the alpha (or k) that brings the next apex to "
+      "its target; give it to m:trajectory or sim:run as planner="};
+  define_class<DeadbeatPlanner>(L, planner_class, "deadbeat",
+                                {{"plan", protected_function<deadbeat_plan>, &plan_spec()}},
+                                protected_function<deadbeat_tostring>);
+  set_function(L, hop, "deadbeat", protected_function<deadbeat_new>, deadbeat_spec());
 }
 
 }  // namespace hoplab::lua

@@ -7,24 +7,54 @@
 namespace hoplab::lua {
 namespace {
 
-lua_State* volatile interrupted_state = nullptr;
+constexpr int kHookInstructions = 1000;  // the hook runs every this many VM instructions
+constexpr const char* kInterruptClass = "hoplab.Interrupted";
 struct sigaction previous_action;
 
-void stop_hook(lua_State* L, lua_Debug*) {
-  lua_sethook(L, nullptr, 0, 0);
-  luaL_error(L, "interrupted");
+int interrupt_tostring(lua_State* L) {
+  lua_getfield(L, 1, "message");
+  return 1;
+}
+
+void interrupt_hook(lua_State* L, lua_Debug*) {
+  if (!interrupt_requested()) return;
+  clear_interrupt();
+  push_interrupt_error(L, "interrupted");
+  lua_error(L);
 }
 
 extern "C" void on_sigint(int) {
   request_interrupt();
-  if (lua_State* L = interrupted_state)
-    lua_sethook(L, stop_hook, LUA_MASKCALL | LUA_MASKRET | LUA_MASKCOUNT, 1);
 }
 
 }  // namespace
 
-InterruptScope::InterruptScope(lua_State* L) {
-  interrupted_state = L;
+void install_interrupt_hook(lua_State* L) {
+  lua_sethook(L, interrupt_hook, LUA_MASKCOUNT, kHookInstructions);
+}
+
+void push_interrupt_error(lua_State* L, const std::string& message) {
+  lua_createtable(L, 0, 1);
+  lua_pushstring(L, message.c_str());
+  lua_setfield(L, -2, "message");
+  if (luaL_newmetatable(L, kInterruptClass)) {
+    lua_pushcfunction(L, interrupt_tostring);
+    lua_setfield(L, -2, "__tostring");
+    lua_pushboolean(L, 0);
+    lua_setfield(L, -2, "__metatable");
+  }
+  lua_setmetatable(L, -2);
+}
+
+bool is_interrupt_error(lua_State* L, int index) {
+  if (lua_type(L, index) != LUA_TTABLE || !lua_getmetatable(L, index)) return false;
+  luaL_getmetatable(L, kInterruptClass);
+  const bool same = lua_rawequal(L, -1, -2);
+  lua_pop(L, 2);
+  return same;
+}
+
+InterruptScope::InterruptScope() {
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);
@@ -34,8 +64,6 @@ InterruptScope::InterruptScope(lua_State* L) {
 
 InterruptScope::~InterruptScope() {
   sigaction(SIGINT, &previous_action, nullptr);
-  lua_sethook(interrupted_state, nullptr, 0, 0);
-  interrupted_state = nullptr;
 }
 
 }  // namespace hoplab::lua

@@ -15,16 +15,56 @@
 namespace hoplab::lua {
 namespace {
 
-Segment read_segment(lua_State* L, Options& leg_options, const char* name, Segment segment) {
-  if (leg_options.push(name) != LUA_TNIL) {
-    Options options(L, -1, false, std::string(name) + ".");
-    segment.mass = options.number("mass", segment.mass);
-    segment.length = options.number("length", segment.length);
-    segment.com = options.number("com", segment.com);
-    segment.inertia = options.number("inertia", segment.inertia);
-    options.finish();
-  }
-  lua_pop(L, 1);
+const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
+
+std::vector<Param> segment_fields(const Segment& defaults, const char* which) {
+  return {number("mass", "kg", display_number(defaults.mass), std::string(which) + " mass",
+                 Rule::positive()),
+          number("length", "m", display_number(defaults.length), "joint to joint (or to the foot)",
+                 Rule::positive()),
+          number("com", "m", display_number(defaults.com),
+                 "distance of the CoM from the proximal joint, in [0, length]"),
+          number("inertia", "kg m^2", display_number(defaults.inertia),
+                 "rotational inertia about the segment's CoM", Rule::nonnegative())};
+}
+
+const std::vector<Param>& thigh_fields() {
+  static const std::vector<Param> fields = segment_fields(LegParams{}.thigh, "thigh");
+  return fields;
+}
+
+const std::vector<Param>& shank_fields() {
+  static const std::vector<Param> fields = segment_fields(LegParams{}.shank, "shank");
+  return fields;
+}
+
+const FunctionSpec& leg_spec() {
+  static const FunctionSpec spec{
+      "hop.leg",
+      "the planar articulated leg: a main body with fixed pitch (hip at its CoM), a thigh, a "
+      "shank and a point foot; q = {x_body, y_body, phi_hip, phi_knee}",
+      {number("body_mass", "kg", display_number(LegParams{}.body_mass),
+              "main body mass (motors, gearboxes, springs)", Rule::positive()),
+       table("thigh", &thigh_fields(), "see below", "the thigh {mass=, length=, com=, inertia=}"),
+       table("shank", &shank_fields(), "see below", "the shank {mass=, length=, com=, inertia=}"),
+       choice("knee", "forward", {"forward", "backward"},
+              "knee direction: forward (Fig. 1c, phi_knee < 0) or backward (Fig. 1b)")},
+      CallShape::options,
+      "a hop.Leg (help(hop.leg{}) lists its methods)",
+      nullptr,
+      nullptr,
+      "leg = hop.leg{knee = \"backward\", shank = {mass = 0.3}}\nprint(leg:params().total_mass)"};
+  return spec;
+}
+
+Segment read_segment(Options& leg_options, const char* name) {
+  Options options = leg_options.table(name);
+  Segment segment;
+  segment.mass = options.number("mass");
+  segment.length = options.number("length");
+  segment.com = options.number("com");
+  segment.inertia = options.number("inertia");
+  options.finish();
   return segment;
 }
 
@@ -35,93 +75,181 @@ void push_segment(lua_State* L, const Segment& segment) {
                   {"inertia", segment.inertia}});
 }
 
-Vec4 read_vec4(lua_State* L, int index, const char* parameter) {
-  auto values = check_number_list(L, index, parameter, 4);
+Vec4 to_vec4(const std::vector<double>& values) {
   return Vec4(values[0], values[1], values[2], values[3]);
 }
 
-Vec4 read_vec4_field(Options& options, const char* key) {
-  if (options.push(key) == LUA_TNIL) throw InputError(key, "given (a list of 4 numbers)", "nil");
-  Vec4 value = read_vec4(options.state(), -1, key);
-  lua_pop(options.state(), 1);
-  return value;
-}
-
 int leg_new(lua_State* L) {
+  Options options(L, 1, leg_spec(), true);
   LegParams params;
-  Options options(L, 1, true);
-  params.body_mass = options.number("body_mass", params.body_mass);
-  params.thigh = read_segment(L, options, "thigh", params.thigh);
-  params.shank = read_segment(L, options, "shank", params.shank);
-  params.knee = knee_from_name(options.string("knee").value_or(knee_name(params.knee)));
+  params.body_mass = options.number("body_mass");
+  params.thigh = read_segment(options, "thigh");
+  params.shank = read_segment(options, "shank");
+  params.knee = knee_from_name(options.choice("knee"));
   options.finish();
   validate(params);
   push_leg(L, params);
   return 1;
 }
 
+const FunctionSpec& params_spec() {
+  static const std::vector<Field> fields = {
+      {"body_mass", "kg", "main body mass"},
+      {"thigh, shank", "", "{mass=, length=, com=, inertia=} of each segment"},
+      {"knee", "", "\"forward\" or \"backward\""},
+      {"total_mass", "kg", "body + thigh + shank"}};
+  static const FunctionSpec spec{
+      "leg:params", "every parameter of the leg", {}, CallShape::positional, "a table", &fields};
+  return spec;
+}
+
 int leg_params(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
   lua_createtable(L, 0, 5);
-  lua_pushnumber(L, p.body_mass);
-  lua_setfield(L, -2, "body_mass");
+  set_number(L, "body_mass", p.body_mass);
   push_segment(L, p.thigh);
   lua_setfield(L, -2, "thigh");
   push_segment(L, p.shank);
   lua_setfield(L, -2, "shank");
-  lua_pushstring(L, knee_name(p.knee));
-  lua_setfield(L, -2, "knee");
-  lua_pushnumber(L, p.total_mass());
-  lua_setfield(L, -2, "total_mass");
+  set_string(L, "knee", knee_name(p.knee));
+  set_number(L, "total_mass", p.total_mass());
   return 1;
+}
+
+Param q_param() {
+  return numbers("q", "m, m, rad, rad", Param::kRequired,
+                 "posture {x_body, y_body, phi_hip, "
+                 "phi_knee}",
+                 Rule::finite(), 4);
+}
+
+const FunctionSpec& cog_spec() {
+  static const std::vector<Field> fields = {
+      {"x, y", "m", "the aggregated CoG of the three bodies"}};
+  static const FunctionSpec spec{"leg:cog",   "the centre of gravity at posture q",
+                                 {q_param()}, CallShape::positional,
+                                 "{x=, y=}",  &fields,
+                                 nullptr,     "c = leg:cog{0, 0.3, 0.9, -1.1}"};
+  return spec;
 }
 
 int leg_cog(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  Vec2 cog = cog_position(p, read_vec4(L, 2, "q"));
+  Vec2 cog = cog_position(p, to_vec4(Arguments(L, cog_spec(), 2).numbers(2)));
   push_record(L, {{"x", cog.x()}, {"y", cog.y()}});
   return 1;
 }
 
+const FunctionSpec& mass_matrix_spec() {
+  static const FunctionSpec spec{"leg:mass_matrix",
+                                 "the joint-space mass matrix M(q) (eq. 2)",
+                                 {q_param()},
+                                 CallShape::positional,
+                                 "a 4x4 table of rows (kg, kg m, kg m^2)"};
+  return spec;
+}
+
 int leg_mass_matrix(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  push_matrix(L, mass_matrix(p, read_vec4(L, 2, "q")));
+  push_matrix(L, mass_matrix(p, to_vec4(Arguments(L, mass_matrix_spec(), 2).numbers(2))));
   return 1;
+}
+
+const FunctionSpec& posture_spec() {
+  static const std::vector<Field> fields = {
+      {"q", "m, m, rad, rad", "{x_body, y_body, phi_hip, phi_knee}"},
+      {"inner_knee", "rad", "the paper's inner knee angle, pi - |phi_knee|"}};
+  static const FunctionSpec spec{
+      "leg:posture",
+      "inverse kinematics: the posture with the foot at l (sin alpha, -cos alpha) from the CoG "
+      "at (x, y)",
+      {number("alpha", "rad", Param::kRequired, "leg angle from the vertical", kAlphaRule),
+       number("l", "m", Param::kRequired, "CoG-foot distance", Rule::positive()),
+       number("x", "m", "0", "CoG x"), number("y", "m", "0", "CoG y")},
+      CallShape::options,
+      "{q=, inner_knee=}",
+      &fields,
+      nullptr,
+      "p = hop.leg{}:posture{alpha = hop.deg(17.8), l = 0.3}\nprint(hop.todeg(p.inner_knee))"};
+  return spec;
 }
 
 int leg_posture(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  Options options(L, 2);
-  double alpha = options.required_number("alpha");
-  double l = options.required_number("l");
-  Vec2 cog(options.number("x", 0.0), options.number("y", 0.0));
+  Options options(L, 2, posture_spec());
+  double alpha = options.number("alpha");
+  double l = options.number("l");
+  Vec2 cog(options.number("x"), options.number("y"));
   options.finish();
   Posture posture = posture_at_cog(p, alpha, l, cog);
   lua_createtable(L, 0, 2);
   push_numbers(L, posture.q.data(), 4);
   lua_setfield(L, -2, "q");
-  lua_pushnumber(L, posture.inner_knee);
-  lua_setfield(L, -2, "inner_knee");
+  set_number(L, "inner_knee", posture.inner_knee);
   return 1;
+}
+
+std::vector<Param> touchdown_params() {
+  return {number("alpha", "rad", Param::kRequired, "leg angle from the vertical at touchdown",
+                 kAlphaRule),
+          number("l", "m", Param::kRequired, "CoG-foot distance at touchdown", Rule::positive())};
+}
+
+const FunctionSpec& impact_map_spec() {
+  static const FunctionSpec spec{
+      "leg:impact_map",
+      "C(alpha, l) of eq. 15: the CoG velocity after touchdown is C times the one before",
+      touchdown_params(), CallShape::options, "a 2x2 table of rows"};
+  return spec;
 }
 
 int leg_impact_map(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  Options options(L, 2);
-  double alpha = options.required_number("alpha");
-  double l = options.required_number("l");
+  Options options(L, 2, impact_map_spec());
+  double alpha = options.number("alpha");
+  double l = options.number("l");
   options.finish();
   push_matrix(L, cog_impact_map(p, alpha, l));
   return 1;
 }
 
+const FunctionSpec& impact_loss_spec() {
+  static const std::vector<Field> fields = {
+      {"dE", "J",
+       "CoG kinetic energy lost at touchdown (eq. 17): what SLIPic's pre-compression "
+       "puts back"},
+      {"fraction", "", "dE over the CoG's kinetic energy before the impact"},
+      {"vx, vy", "m/s", "the CoG velocity after the impact"},
+      {"dissipated", "J",
+       "the part of dE really dissipated (the rest stays in the segments' "
+       "motion relative to the CoG)"}};
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{"leg:impact_loss",
+                   "the CoG kinetic energy lost at touchdown (eq. 17) and the CoG velocity after "
+                   "it",
+                   touchdown_params(),
+                   CallShape::options,
+                   "{dE=, fraction=, vx=, vy=, dissipated=}",
+                   &fields,
+                   nullptr,
+                   "loss = hop.leg{}:impact_loss{alpha = hop.deg(17.8), l = 0.3, vx = 2.5, "
+                   "vy = -2.05}"};
+    s.params.push_back(number("vx", "m/s", Param::kRequired, "CoG velocity before the impact",
+                              Rule::open(-1e3, 1e3)));
+    s.params.push_back(number("vy", "m/s", Param::kRequired, "CoG velocity before the impact",
+                              Rule::open(-1e3, 1e3)));
+    return s;
+  }();
+  return spec;
+}
+
 int leg_impact_loss(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  Options options(L, 2);
-  double alpha = options.required_number("alpha");
-  double l = options.required_number("l");
-  double vx = options.required_number("vx");
-  double vy = options.required_number("vy");
+  Options options(L, 2, impact_loss_spec());
+  double alpha = options.number("alpha");
+  double l = options.number("l");
+  double vx = options.number("vx");
+  double vy = options.number("vy");
   options.finish();
   ImpactLoss loss = impact_loss(p, alpha, l, vx, vy);
   push_record(L, {{"dE", loss.dE},
@@ -132,15 +260,30 @@ int leg_impact_loss(lua_State* L) {
   return 1;
 }
 
+const FunctionSpec& osc_torque_spec() {
+  static const std::vector<Field> fields = {{"tau_hip, tau_knee", "N m", "the joint torques"}};
+  static const FunctionSpec spec{
+      "leg:osc_torque",
+      "the SLIP control law (eq. 12): the joint torques that give the CoG the acceleration of "
+      "a point mass under the leg force F",
+      {q_param(),
+       numbers("qd", "m/s, m/s, rad/s, rad/s", Param::kRequired, "the rates of q", Rule::finite(),
+               4),
+       numbers("F", "N", Param::kRequired, "leg force on the CoG {Fx, Fy}", Rule::finite(), 2),
+       number("g", "m/s^2", "9.81", "gravity", Rule::open_closed(0, 1e3))},
+      CallShape::options,
+      "{tau_hip=, tau_knee=}",
+      &fields};
+  return spec;
+}
+
 int leg_osc_torque(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  Options options(L, 2);
-  Vec4 q = read_vec4_field(options, "q");
-  Vec4 qd = read_vec4_field(options, "qd");
-  if (options.push("F") == LUA_TNIL) throw InputError("F", "given (a list {Fx, Fy} in N)", "nil");
-  auto force = check_number_list(L, -1, "F", 2);
-  lua_pop(L, 1);
-  double g = require_positive("g", options.number("g", kStandardGravity));
+  Options options(L, 2, osc_torque_spec());
+  Vec4 q = to_vec4(options.numbers("q"));
+  Vec4 qd = to_vec4(options.numbers("qd"));
+  std::vector<double> force = options.numbers("F");
+  double g = options.number("g");
   options.finish();
   Vec2 tau = slip_control_torque(p, q, qd, Vec2(force[0], force[1]), g);
   push_record(L, {{"tau_hip", tau[0]}, {"tau_knee", tau[1]}});
@@ -149,8 +292,11 @@ int leg_osc_torque(lua_State* L) {
 
 int leg_tostring(lua_State* L) {
   const LegParams& p = check_leg(L, 1);
-  lua_pushfstring(L, "hop.Leg(%s knee, %f kg, thigh %f m, shank %f m)", knee_name(p.knee),
-                  p.total_mass(), p.thigh.length, p.shank.length);
+  std::string text = "hop.Leg(" + std::string(knee_name(p.knee)) + " knee, " +
+                     display_number(p.total_mass()) + " kg, thigh " +
+                     display_number(p.thigh.length) + " m, shank " +
+                     display_number(p.shank.length) + " m)";
+  lua_pushstring(L, text.c_str());
   return 1;
 }
 
@@ -165,44 +311,21 @@ const LegParams& check_leg(lua_State* L, int index, const char* parameter) {
 }
 
 void open_leg(lua_State* L, int hop) {
+  static const ClassSpec leg_class{
+      kLegClass,
+      "planar articulated leg: body (fixed pitch), thigh, shank, point foot; q = {x_body, "
+      "y_body, phi_hip, phi_knee}"};
   define_class<LegParams>(
-      L, kLegClass, "leg",
-      {"hop.Leg",
-       "planar articulated leg: body (fixed pitch), thigh, shank, point foot; "
-       "q = {x_body, y_body, phi_hip, phi_knee}"},
-      {
-          {"params",
-           protected_function<leg_params>,
-           {"leg:params() -> {body_mass=, thigh=, shank=, knee=, total_mass=}",
-            "every parameter of the leg"}},
-          {"cog",
-           protected_function<leg_cog>,
-           {"leg:cog(q) -> {x=, y=}", "the aggregated centre of gravity at posture q"}},
-          {"mass_matrix",
-           protected_function<leg_mass_matrix>,
-           {"leg:mass_matrix(q) -> 4x4 table", "joint-space mass matrix M(q) (eq. 2)"}},
-          {"posture",
-           protected_function<leg_posture>,
-           {"leg:posture{alpha=, l=, x=0, y=0} -> {q=, inner_knee=}",
-            "inverse kinematics: foot at l (sin alpha, -cos alpha) from the CoG at (x, y)"}},
-          {"impact_map",
-           protected_function<leg_impact_map>,
-           {"leg:impact_map{alpha=, l=} -> 2x2 table",
-            "C(alpha, l) of eq. 15: CoG velocity after touchdown = C * before"}},
-          {"impact_loss",
-           protected_function<leg_impact_loss>,
-           {"leg:impact_loss{alpha=, l=, vx=, vy=} -> {dE=, fraction=, vx=, vy=, dissipated=}",
-            "CoG kinetic energy lost at touchdown (eq. 17) and the CoG velocity after it"}},
-          {"osc_torque",
-           protected_function<leg_osc_torque>,
-           {"leg:osc_torque{q=, qd=, F={Fx, Fy}, g=9.81} -> {tau_hip=, tau_knee=}",
-            "SLIP control law (eq. 12): joint torques giving the CoG the SLIP acceleration"}},
-      },
+      L, leg_class, "leg",
+      {{"params", protected_function<leg_params>, &params_spec()},
+       {"cog", protected_function<leg_cog>, &cog_spec()},
+       {"mass_matrix", protected_function<leg_mass_matrix>, &mass_matrix_spec()},
+       {"posture", protected_function<leg_posture>, &posture_spec()},
+       {"impact_map", protected_function<leg_impact_map>, &impact_map_spec()},
+       {"impact_loss", protected_function<leg_impact_loss>, &impact_loss_spec()},
+       {"osc_torque", protected_function<leg_osc_torque>, &osc_torque_spec()}},
       protected_function<leg_tostring>);
-  set_function(L, hop, "leg", protected_function<leg_new>,
-               {"hop.leg{body_mass=, thigh={mass=, length=, com=, inertia=}, shank={...}, "
-                "knee=\"forward\"|\"backward\"} -> leg",
-                "the articulated leg (defaults: 5.4 kg, 0.2 m segments, forward knee)"});
+  set_function(L, hop, "leg", protected_function<leg_new>, leg_spec());
 }
 
 }  // namespace hoplab::lua

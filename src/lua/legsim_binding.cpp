@@ -6,8 +6,10 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/run_commands.hpp"
+#include "hoplab/lua/run_result.hpp"
 #include "hoplab/lua/spring_options.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
@@ -21,141 +23,241 @@ namespace {
 constexpr const char* kLegSimClass = "hop.LegSim";
 constexpr const char* kLegSimModelClass = "hop.LegSimModel";
 
-struct LegSimObject {
-  explicit LegSimObject(const LegSimParams& params, std::shared_ptr<const Terrain> ground)
-      : sim(params), terrain(std::move(ground)) {}
-  LegSim sim;
-  std::shared_ptr<const Terrain> terrain;  // the default terrain of sim:run
-};
+// The sim object keeps its default terrain as its Lua user value 1.
+LegSim& check_sim(lua_State* L, int index) {
+  return check_object<LegSim>(L, index, kLegSimClass, "self");
+}
 
-LegSimObject& check_sim(lua_State* L, int index) {
-  return check_object<LegSimObject>(L, index, kLegSimClass, "self");
+const FunctionSpec& legsim_spec() {
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{
+        "hop.legsim",
+        "the articulated leg simulated in ODE under the SLIPic operational space controller "
+        "(paper sec. III.A)",
+        {value("leg", "hop.Leg", "hop.leg{}", "the leg's bodies (masses, lengths, inertias, knee)"),
+         number("k", "N/m", "4000", "stiffness of the virtual SLIP spring", Rule::positive()),
+         number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
+         number("g", "m/s^2", "9.81", "gravity", Rule::positive()),
+         number("dt", "s", "0.0001", "ODE time step", Rule::open_closed(0, 0.01)),
+         number("mu", "", "1",
+                "friction coefficient: stance steps with |F_t| > mu F_n are "
+                "reported as slipping",
+                Rule::nonnegative()),
+         number("foot_radius", "m", "0.001", "radius of the foot sphere",
+                Rule::open_closed(0, 0.05)),
+         number("flight_bandwidth", "rad/s", "40",
+                "natural frequency of the flight joint tracking (critically damped)",
+                Rule::positive()),
+         number("trace_dt", "s", "0.001", "time between trace rows (0: every ODE step)",
+                Rule::nonnegative()),
+         number("flight_horizon", "s", "10", "longest flight before failure no_touchdown",
+                Rule::positive())},
+        CallShape::options,
+        "a hop.LegSim simulation (help(hop.legsim{}) lists its methods)",
+        nullptr,
+        nullptr,
+        "sim = hop.legsim{dt = 1e-4}\nrun = sim:run{y = 0.5, vx = 2.5, alpha = hop.deg(18.5), "
+        "steps = 3}"};
+    for (const Param& p : spring_law_params()) s.params.push_back(p);
+    s.params.push_back(terrain_param("0", "the default ground of sim:run and sim:model()"));
+    return s;
+  }();
+  return spec;
 }
 
 int legsim_new(lua_State* L) {
-  Options options(L, 1, true);
+  Options options(L, 1, legsim_spec(), true);
   LegSimParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.k = options.number("k", params.k);
-  params.l0 = options.number("l0", params.l0);
-  params.g = options.number("g", params.g);
-  params.dt = options.number("dt", params.dt);
-  params.mu = options.number("mu", params.mu);
+  params.k = options.number("k");
+  params.l0 = options.number("l0");
+  params.g = options.number("g");
+  params.dt = options.number("dt");
+  params.mu = options.number("mu");
   read_spring_law(options, params);
-  params.foot_radius = options.number("foot_radius", params.foot_radius);
-  params.flight_bandwidth = options.number("flight_bandwidth", params.flight_bandwidth);
-  params.trace_dt = options.number("trace_dt", params.trace_dt);
-  params.flight_horizon = options.number("flight_horizon", params.flight_horizon);
-  auto terrain = read_terrain_option(options);
+  params.foot_radius = options.number("foot_radius");
+  params.flight_bandwidth = options.number("flight_bandwidth");
+  params.trace_dt = options.number("trace_dt");
+  params.flight_horizon = options.number("flight_horizon");
+  options.push("terrain");
+  read_terrain(L, -1);  // checked now, kept as the default terrain
   options.finish();
-  push_object(L, std::make_unique<LegSimObject>(params, std::move(terrain)), kLegSimClass);
+  push_object(L, std::make_unique<LegSim>(params), kLegSimClass, 1);
+  lua_pushvalue(L, -2);
+  lua_setiuservalue(L, -2, 1);
   return 1;
+}
+
+const std::vector<Field>& legsim_hop_fields() {
+  static const std::vector<Field> fields = [] {
+    std::vector<Field> f = run_result_fields();
+    f.push_back({"ode_steps", "", "ODE steps taken"});
+    f.push_back({"hops[i]", "", "the step result fields, alpha, dE, k, plan, and:"});
+    f.push_back({"hops[i].slipping_steps", "", "stance steps with |F_t| > mu F_n"});
+    f.push_back({"hops[i].max_friction_ratio", "", "largest |F_t| / F_n of the stance"});
+    return f;
+  }();
+  return fields;
+}
+
+const FunctionSpec& run_spec() {
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{
+        "legsim:run",
+        "simulate hops apex to apex (the leg starts in its touchdown posture at the apex)",
+        {number("x", "m", "0", "start apex position"),
+         number("y", "m", Param::kRequired, "start apex height of the CoG"),
+         number("vx", "m/s", Param::kRequired, "start apex speed", Rule::nonnegative()),
+         integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
+         terrain_param("the simulation's", "the ground")},
+        CallShape::options,
+        "a run result (also when a hop fails: the hops and rows before it are kept)",
+        &legsim_hop_fields(),
+        &legsim_trace_columns_doc(),
+        "sim = hop.legsim{}\nrun = sim:run{y = 0.5, vx = 2.5, alpha = hop.deg(18.5), steps = 3}\n"
+        "print(run)"};
+    for (const Param& p : run_command_params()) s.params.push_back(p);
+    return s;
+  }();
+  return spec;
 }
 
 int legsim_run(lua_State* L) {
-  LegSimObject& object = check_sim(L, 1);
-  Options options(L, 2);
-  Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
-  double steps = options.number("steps", 1);
-  if (steps != std::floor(steps) || steps < 1 || steps > 1e5)
-    throw InputError("steps", "a whole number in [1, 1e5]", format_number(steps));
-  std::shared_ptr<const Terrain> terrain = object.terrain;
-  if (options.has("terrain")) terrain = read_terrain_option(options);
+  LegSim& sim = check_sim(L, 1);
+  Options options(L, 2, run_spec());
+  Apex start{options.number("x"), options.number("y"), options.number("vx")};
+  const int steps = options.integer("steps");
+  lua_getiuservalue(L, 1, 1);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
   RunCommands commands(options, start, *terrain);
   options.finish();
-  LegSimResult result = object.sim.run(start, commands.law(), static_cast<int>(steps), *terrain);
-  push_run_outcome(L, result.ok, result.failure, result.detail);
-  lua_createtable(L, static_cast<int>(result.hops.size()), 0);
-  for (std::size_t i = 0; i < result.hops.size(); ++i) {
-    const HopRecord& hop = result.hops[i];
-    push_step_result(L, hop.step);
-    commands.set_hop_fields(L, i);
-    set_number(L, "slipping_steps", hop.slipping_steps);
-    set_number(L, "max_friction_ratio", hop.max_friction_ratio);
-    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
-  }
-  lua_setfield(L, -2, "hops");
-  set_number(L, "ode_steps", static_cast<double>(result.ode_steps));
-  push_trace(L, std::move(result.trace));
-  lua_setfield(L, -2, "trace");
+  LegSimResult result = sim.run(start, commands.law(), steps, *terrain);
+  result.trace.metadata()["call"] = {{"function", current_function_name(L)},
+                                     {"inputs", options.inputs()}};
+  const double m = sim.params().leg.total_mass(), g = sim.params().g;
+  RunOutcome outcome{result.ok, result.failure, result.detail,
+                     result.ok ? 0 : static_cast<int>(result.hops.size())};
+  push_run_result(
+      L, outcome, result.hops.size(),
+      [&](std::size_t i) {
+        const HopRecord& hop = result.hops[i];
+        push_step_result(L, hop.step, m, g);
+        commands.set_hop_fields(L, i);
+        set_integer(L, "slipping_steps", hop.slipping_steps);
+        set_number(L, "max_friction_ratio", hop.max_friction_ratio);
+      },
+      std::move(result.trace));
+  set_integer(L, "ode_steps", result.ode_steps);
   return 1;
+}
+
+const FunctionSpec& model_spec() {
+  static const FunctionSpec spec{
+      "legsim:model",
+      "the simulated leg as a hopping model (its steps run in ODE), with the "
+      "simulation's terrain as its default: apex maps, fixed points, basins and planners on the "
+      "real leg",
+      {},
+      CallShape::positional,
+      "a hop.LegSimModel"};
+  return spec;
 }
 
 int legsim_model(lua_State* L) {
-  const LegSimParams& params = check_sim(L, 1).sim.params();
-  push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass);
+  const LegSimParams& params = check_sim(L, 1).params();
+  lua_getiuservalue(L, 1, 1);
+  push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass, -1);
   return 1;
 }
 
+const FunctionSpec& params_spec() {
+  static const FunctionSpec spec{"legsim:params",
+                                 "the simulation's parameters",
+                                 {},
+                                 CallShape::positional,
+                                 "a table of the parameters"};
+  return spec;
+}
+
 int legsim_params(lua_State* L) {
-  push_json(L, to_json(check_sim(L, 1).sim.params()));
+  push_json(L, to_json(check_sim(L, 1).params()));
   return 1;
 }
 
 int legsim_tostring(lua_State* L) {
-  const LegSimParams& p = check_sim(L, 1).sim.params();
+  const LegSimParams& p = check_sim(L, 1).params();
   std::string text = "hop.LegSim(" + std::string(knee_name(p.leg.knee)) +
-                     " knee, k=" + format_number(p.k) + ", l0=" + format_number(p.l0) +
-                     ", dt=" + format_number(p.dt) + ")";
+                     " knee, k=" + display_number(p.k) + ", l0=" + display_number(p.l0) +
+                     ", dt=" + display_number(p.dt) + ")";
   lua_pushstring(L, text.c_str());
   return 1;
 }
 
+const std::vector<Field>& knee_torque_fields() {
+  static const std::vector<Field> fields = {
+      {"rows", "", "stance rows used"},
+      {"stored_work", "J", "|integral of tau_knee d(deflection)| along the loading branch"},
+      {"enclosed_area", "J", "area between the loading and unloading branches"},
+      {"hysteresis", "", "enclosed_area / stored_work"},
+      {"stiffness", "N m/rad",
+       "c of the fitted line tau_knee = offset - c knee_deflection (positive: the knee torque "
+       "resists the deflection, like a spring)"},
+      {"offset", "N m", "the line's torque at zero deflection"},
+      {"r_squared", "", "coefficient of determination of the line"},
+  };
+  return fields;
+}
+
+const FunctionSpec& knee_torque_spec() {
+  static const FunctionSpec spec{
+      "hop.knee_torque",
+      "knee torque against knee deflection over one stance of a sim trace (paper Fig. 5)",
+      {value("trace", "hop.Trace", Param::kRequired, "a sim:run trace"),
+       integer("hop", "1", "the hop whose stance is analysed", Rule::whole(1, 1e6))},
+      CallShape::options,
+      "the curve's work, hysteresis and fitted stiffness",
+      &knee_torque_fields(),
+      nullptr,
+      "c = hop.knee_torque{trace = run.trace, hop = 2}\nprint(c.stiffness, c.hysteresis)"};
+  return spec;
+}
+
 int knee_torque(lua_State* L) {
-  Options options(L, 1);
-  if (options.push("trace") == LUA_TNIL) throw InputError("trace", "given", "nil");
+  Options options(L, 1, knee_torque_spec());
+  options.push("trace");
+  if (lua_isnil(L, -1)) throw InputError("trace", "given (a sim:run trace)", "nil");
   const Trace& trace = check_trace(L, -1, "trace");
-  lua_pop(L, 1);
-  double hop = options.number("hop", 1);
-  if (hop != std::floor(hop) || hop < 1)
-    throw InputError("hop", "a whole number >= 1", format_number(hop));
+  const int hop = options.integer("hop");
   options.finish();
-  KneeTorqueCurve curve = knee_torque_curve(trace, static_cast<int>(hop));
-  push_record(L, {{"rows", static_cast<double>(curve.rows)},
-                  {"stored_work", curve.stored_work},
-                  {"enclosed_area", curve.enclosed_area},
-                  {"hysteresis", curve.hysteresis},
-                  {"stiffness", curve.stiffness},
-                  {"offset", curve.offset},
-                  {"r_squared", curve.r_squared}});
+  KneeTorqueCurve curve = knee_torque_curve(trace, hop);
+  lua_createtable(L, 0, 7);
+  set_integer(L, "rows", curve.rows);
+  set_number(L, "stored_work", curve.stored_work);
+  set_number(L, "enclosed_area", curve.enclosed_area);
+  set_number(L, "hysteresis", curve.hysteresis);
+  set_number(L, "stiffness", -curve.stiffness);
+  set_number(L, "offset", curve.offset);
+  set_number(L, "r_squared", curve.r_squared);
   return 1;
 }
 
 }  // namespace
 
 void open_legsim(lua_State* L, int hop) {
-  define_class<LegSimObject>(
-      L, kLegSimClass, "legsim",
-      {"hop.LegSim", "the articulated leg in ODE under the SLIPic operational space controller"},
-      {
-          {"run",
-           protected_function<legsim_run>,
-           {"sim:run{y=, vx=, x=0, alpha=number|function(hop, apex), steps=1, terrain=, "
-            "planner=, commands=} -> {ok=, failure=, reason=, hops={...}, trace=, ode_steps=}",
-            "simulate apex to apex; hops[i] has y, vx, alpha, dl, loss, l0_stance, ..."}},
-          {"model",
-           protected_function<legsim_model>,
-           {"sim:model() -> model",
-            "the simulated leg as a hopping model: step, apex_map, fixed_points, "
-            "periodic_alpha, basin, ... run in ODE, and a planner model"}},
-          {"params",
-           protected_function<legsim_params>,
-           {"sim:params() -> table", "the simulation's parameters"}},
-      },
-      protected_function<legsim_tostring>);
-  define_model_class(L, kLegSimModelClass, "legsim_model",
-                     {"hop.LegSimModel",
-                      "the articulated leg in ODE as a hopping model, one "
-                      "simulated apex-to-apex run per step"});
-  set_function(L, hop, "legsim", protected_function<legsim_new>,
-               {"hop.legsim{leg=hop.leg{}, k=4000, l0=0.30, g=9.81, dt=1e-4, mu=1, terrain=0, "
-                "spring=, s_seg=, c_rot=, trace_dt=1e-3, flight_bandwidth=40} -> sim",
-                "the articulated leg simulated in ODE (paper sec. III.A)"});
-  set_function(L, hop, "knee_torque", protected_function<knee_torque>,
-               {"hop.knee_torque{trace=, hop=1} -> {stored_work=, enclosed_area=, hysteresis=, "
-                "stiffness=, offset=, r_squared=}",
-                "knee torque against deflection over one stance of a sim trace (Fig. 5)"});
+  static const ClassSpec sim_class{
+      kLegSimClass, "the articulated leg in ODE under the SLIPic operational space controller"};
+  define_class<LegSim>(L, sim_class, "legsim",
+                       {{"run", protected_function<legsim_run>, &run_spec()},
+                        {"model", protected_function<legsim_model>, &model_spec()},
+                        {"params", protected_function<legsim_params>, &params_spec()}},
+                       protected_function<legsim_tostring>);
+  static const ClassSpec model_class{
+      kLegSimModelClass,
+      "the articulated leg in ODE as a hopping model: one simulated apex-to-apex run per step"};
+  define_model_class(L, model_class, "legsim_model");
+  set_function(L, hop, "legsim", protected_function<legsim_new>, legsim_spec());
+  set_function(L, hop, "knee_torque", protected_function<knee_torque>, knee_torque_spec());
 }
 
 }  // namespace hoplab::lua

@@ -3,13 +3,14 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <tuple>
 
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/run_commands.hpp"
+#include "hoplab/lua/run_result.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/model/trajectory.hpp"
@@ -17,104 +18,189 @@
 namespace hoplab::lua {
 namespace {
 
-constexpr const char* kModelMarker = "__hoplab_model";
+const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
 
-// The object at 1 and "<model>:<method>" for messages.
-struct Self {
-  StepModel& model;
-  std::string function;
-};
+Param apex_y() {
+  return number("y", "m", Param::kRequired, "apex height of the CoG");
+}
+Param apex_vx() {
+  return number("vx", "m/s", Param::kRequired, "apex forward speed", Rule::nonnegative());
+}
+Param alpha_param() {
+  return number("alpha", "rad", Param::kRequired,
+                "angle of attack: the leg from the vertical at touchdown, + with the foot ahead",
+                kAlphaRule);
+}
+Param k_param() {
+  return number("k", "N/m", "the model's", "leg stiffness of this stance", Rule::positive());
+}
+Param dE_param() {
+  return number("dE", "J", "0", "energy added through pre-compression (SLIPic)");
+}
+Param energy_param() {
+  return number("E", "J", Param::kRequired, "energy level m g y + m vx^2 / 2 at apex");
+}
+Param terrain_option() {
+  return terrain_param("the model's (flat at 0)", "the ground");
+}
+Param count_param(const char* name, const char* fallback, const char* doc) {
+  return integer(name, fallback, doc, Rule::whole(2, 1e6));
+}
 
-Self self(lua_State* L, const char* method) {
-  StepModel& model = check_model(L, 1, "self");
-  return {model, model.name() + ":" + method};
+// The model at 1 (the method's self).
+StepModel& self(lua_State* L) {
+  return check_model(L, 1, "self");
 }
 
 StepCommand read_command(Options& options) {
   StepCommand command;
-  command.alpha = options.required_number("alpha");
-  command.k = options.number("k");
-  command.dE = options.number("dE", 0.0);
+  command.alpha = options.number("alpha");
+  command.k = options.optional_number("k");
+  command.dE = options.number("dE");
   return command;
+}
+
+std::shared_ptr<const Terrain> read_model_terrain(lua_State* L, Options& options) {
+  push_model_terrain(L, 1);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
+  lua_pop(L, 1);
+  return terrain;
 }
 
 void push_fixed_point(lua_State* L, const FixedPoint& p) {
   push_record(L, {{"y", p.y}, {"vx", p.vx}, {"slope", p.slope}});
-  lua_pushboolean(L, p.stable);
-  lua_setfield(L, -2, "stable");
+  set_boolean(L, "stable", p.stable);
+}
+
+const FunctionSpec& step_spec() {
+  static const FunctionSpec spec{
+      "m:step",
+      "one apex-to-apex step: flight, touchdown, stance, lift-off, flight to the next apex",
+      {number("x", "m", "0", "apex position"), apex_y(), apex_vx(), alpha_param(), k_param(),
+       dE_param(), terrain_option()},
+      CallShape::options,
+      "a step result; ok = false with failure and reason when the step fails",
+      &step_result_fields(),
+      nullptr,
+      "r = hop.slip{}:step{y = 0.5, vx = 2.5, alpha = hop.deg(24.3)}\nprint(r.y, r.vx)"};
+  return spec;
 }
 
 int model_step(lua_State* L) {
-  auto [model, fn] = self(L, "step");
-  Options options(L, 2);
-  Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
+  StepModel& model = self(L);
+  Options options(L, 2, step_spec());
+  Apex start{options.number("x"), options.number("y"), options.number("vx")};
   StepCommand command = read_command(options);
-  auto terrain = read_terrain_option(options);
+  auto terrain = read_model_terrain(L, options);
   options.finish();
-  push_step_result(L, model.step(start, command, *terrain));
+  push_step_result(L, model.step(start, command, *terrain), model.mass(), model.gravity());
   return 1;
 }
 
+const FunctionSpec& trajectory_spec() {
+  static const std::vector<Param> params = [] {
+    std::vector<Param> p = {number("x", "m", "0", "start apex position"),
+                            apex_y(),
+                            apex_vx(),
+                            integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
+                            number("dt", "s", "0.001", "time between trace rows", Rule::positive()),
+                            terrain_option()};
+    for (Param& command : run_command_params()) p.push_back(command);
+    return p;
+  }();
+  static const FunctionSpec spec{
+      "m:trajectory",
+      "run hops apex to apex, recording the CoG every dt and at each event",
+      params,
+      CallShape::options,
+      "a run result (also when a hop fails: the hops and rows before it are kept)",
+      &run_result_fields(),
+      &hybrid_trace_columns(),
+      "run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = hop.deg(24.3), steps = 3}\n"
+      "run.trace:csv(\"slip.csv\")"};
+  return spec;
+}
+
 int model_trajectory(lua_State* L) {
-  auto [model, fn] = self(L, "trajectory");
-  Options options(L, 2);
-  Apex start{options.number("x", 0.0), options.required_number("y"), options.required_number("vx")};
-  double steps = options.number("steps", 1);
-  if (steps != std::floor(steps) || steps < 1 || steps > 1e6)
-    throw InputError("steps", "a whole number in [1, 1e6]", format_number(steps));
-  double dt = options.number("dt", 1e-3);
-  auto terrain = read_terrain_option(options);
+  StepModel& model = self(L);
+  Options options(L, 2, trajectory_spec());
+  Apex start{options.number("x"), options.number("y"), options.number("vx")};
+  const int steps = options.integer("steps");
+  const double dt = options.number("dt");
+  auto terrain = read_model_terrain(L, options);
   RunCommands commands(options, start, *terrain);
   options.finish();
-  TrajectoryResult result =
-      run_trajectory(model, start, commands.law(), static_cast<int>(steps), *terrain, dt);
-  push_trace(L, std::move(result.trace));
-  push_run_outcome(L, result.ok, result.failure, result.detail);
-  lua_createtable(L, static_cast<int>(result.steps.size()), 0);
-  for (std::size_t i = 0; i < result.steps.size(); ++i) {
-    push_step_result(L, result.steps[i]);
-    commands.set_hop_fields(L, i);
-    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
-  }
-  lua_setfield(L, -2, "hops");
-  return 2;
+  TrajectoryResult result = run_trajectory(model, start, commands.law(), steps, *terrain, dt);
+  result.trace.metadata()["call"] = {{"function", current_function_name(L)},
+                                     {"inputs", options.inputs()}};
+  RunOutcome outcome{result.ok, result.failure, result.detail,
+                     result.ok ? 0 : static_cast<int>(result.steps.size())};
+  push_run_result(
+      L, outcome, result.steps.size(),
+      [&](std::size_t i) {
+        push_step_result(L, result.steps[i], model.mass(), model.gravity());
+        commands.set_hop_fields(L, i);
+      },
+      std::move(result.trace));
+  return 1;
+}
+
+const std::vector<Field>& apex_map_fields() {
+  static const std::vector<Field> fields = {
+      {"ok", "", "true when the step reached the next apex"},
+      {"y", "m", "the next apex height"},
+      {"vx", "m/s", "the next apex's forward speed"},
+      {"failure, reason", "", "when not ok"},
+  };
+  return fields;
+}
+
+const FunctionSpec& apex_map_spec() {
+  static const FunctionSpec spec{
+      "m:apex_map",
+      "the apex return map P(y) at energy level E (paper sec. II.B)",
+      {apex_y(), alpha_param(), energy_param(), k_param(), dE_param(), terrain_option()},
+      CallShape::options,
+      "{ok=true, y=, vx=}, or {ok=false, failure=, reason=} when the step fails",
+      &apex_map_fields(),
+      nullptr,
+      "p = hop.slip{}:apex_map{y = 0.5, alpha = hop.deg(24), E = 43.4}"};
+  return spec;
 }
 
 int model_apex_map(lua_State* L) {
-  auto [model, fn] = self(L, "apex_map");
-  double y = check_number(L, 2, "y");
-  Options options(L, 3);
+  StepModel& model = self(L);
+  Options options(L, 2, apex_map_spec());
+  const double y = options.number("y");
   StepCommand command = read_command(options);
-  double E = options.required_number("E");
-  auto terrain = read_terrain_option(options);
+  const double E = options.number("E");
+  auto terrain = read_model_terrain(L, options);
   options.finish();
   ApexMapResult r = apex_map(model, y, E, command, *terrain);
-  if (!r.ok) {
-    lua_pushnil(L);
-    lua_pushstring(L, (std::string(failure_name(r.failure)) + ": " + r.detail).c_str());
-    return 2;
+  lua_createtable(L, 0, 3);
+  set_boolean(L, "ok", r.ok);
+  if (r.ok) {
+    set_number(L, "y", r.y);
+    set_number(L, "vx", r.vx);
+  } else {
+    set_string(L, "failure", failure_name(r.failure));
+    set_string(L, "reason", r.detail);
   }
-  lua_pushnumber(L, r.y);
-  lua_pushnumber(L, r.vx);
-  return 2;
-}
-
-// y range of a scan at energy E: [l0 cos(alpha), E/(m g)] on flat ground unless given.
-std::pair<double, double> read_height_range(Options& options, const StepModel& model, double alpha,
-                                            double E) {
-  double touchdown_height = model.touchdown_length() * std::cos(alpha);
-  double top = E / (model.mass() * model.gravity());
-  return {options.number("y_min", touchdown_height), options.number("y_max", top)};
-}
-
-int read_count(Options& options, const char* key, int fallback) {
-  double n = options.number(key, fallback);
-  if (n != std::floor(n) || n < 2 || n > 1e6)
-    throw InputError(key, "a whole number in [2, 1e6]", format_number(n));
-  return static_cast<int>(n);
+  return 1;
 }
 
 // The options of a scan over apex heights (fixed points, basins).
+std::vector<Param> height_scan_params() {
+  return {alpha_param(),
+          energy_param(),
+          number("y_min", "m", "l0 cos(alpha)", "lowest apex height scanned"),
+          number("y_max", "m", "E / (m g)", "highest apex height scanned"),
+          count_param("n", "200", "apex heights scanned"),
+          k_param(),
+          dE_param(),
+          terrain_option()};
+}
+
 struct HeightScan {
   StepCommand command;
   double E, y_min, y_max;
@@ -122,21 +208,47 @@ struct HeightScan {
   std::shared_ptr<const Terrain> terrain;
 };
 
-HeightScan read_height_scan(Options& options, const StepModel& model) {
+HeightScan read_height_scan(lua_State* L, Options& options, const StepModel& model) {
   HeightScan scan;
   scan.command = read_command(options);
-  scan.E = options.required_number("E");
-  std::tie(scan.y_min, scan.y_max) = read_height_range(options, model, scan.command.alpha, scan.E);
-  scan.n = read_count(options, "n", 200);
-  scan.terrain = read_terrain_option(options);
+  scan.E = options.number("E");
+  const double touchdown_height = model.touchdown_length() * std::cos(scan.command.alpha);
+  scan.y_min = options.optional_number("y_min").value_or(touchdown_height);
+  scan.y_max = options.optional_number("y_max").value_or(scan.E / (model.mass() * model.gravity()));
+  scan.n = options.integer("n");
+  scan.terrain = read_model_terrain(L, options);
   options.finish();
   return scan;
 }
 
+const std::vector<Field>& fixed_point_fields() {
+  static const std::vector<Field> fields = {
+      {"y", "m", "apex height of the fixed point"},
+      {"vx", "m/s", "its apex speed"},
+      {"slope", "", "dy_{i+1}/dy_i of the apex map there"},
+      {"stable", "", "true when |slope| < 1"},
+  };
+  return fields;
+}
+
+const FunctionSpec& fixed_points_spec() {
+  static const FunctionSpec spec{
+      "m:fixed_points",
+      "every fixed point of the apex map between y_min and y_max, with its slope",
+      height_scan_params(),
+      CallShape::options,
+      "a list (ascending y, possibly empty) of {y=, vx=, slope=, stable=}",
+      &fixed_point_fields(),
+      nullptr,
+      "for _, p in ipairs(hop.slip{}:fixed_points{alpha = hop.deg(24), E = 43.4}) do\n"
+      "  print(p.y, p.stable)\nend"};
+  return spec;
+}
+
 int model_fixed_points(lua_State* L) {
-  auto [model, fn] = self(L, "fixed_points");
-  Options options(L, 2);
-  HeightScan s = read_height_scan(options, model);
+  StepModel& model = self(L);
+  Options options(L, 2, fixed_points_spec());
+  HeightScan s = read_height_scan(L, options, model);
   auto points = fixed_points(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(points.size()), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -146,66 +258,32 @@ int model_fixed_points(lua_State* L) {
   return 1;
 }
 
-// {alpha|k = , slope =, stable =, solutions = {...}} for the first solution, or nil, reason.
-int push_periodic(lua_State* L, const std::vector<PeriodicSolution>& solutions, const char* key,
-                  const std::string& range) {
-  if (solutions.empty()) {
-    lua_pushnil(L);
-    lua_pushstring(L, ("no periodic " + std::string(key) + " in " + range).c_str());
-    return 2;
-  }
-  auto push_solution = [&](const PeriodicSolution& s) {
-    push_record(L, {{key, s.value}, {"slope", s.slope}});
-    lua_pushboolean(L, s.stable);
-    lua_setfield(L, -2, "stable");
+const std::vector<Field>& basin_fields() {
+  static const std::vector<Field> fields = {
+      {"y, vx, slope, stable", "", "the stable fixed point (as fixed_points)"},
+      {"lower, upper", "m", "the interval of apex heights around it whose iterates return"},
+      {"measure", "m", "total length of scanned heights that return (at least upper - lower)"},
   };
-  push_solution(solutions.front());
-  lua_createtable(L, static_cast<int>(solutions.size()), 0);
-  for (std::size_t i = 0; i < solutions.size(); ++i) {
-    push_solution(solutions[i]);
-    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
-  }
-  lua_setfield(L, -2, "solutions");
-  return 1;
+  return fields;
 }
 
-std::string range_text(double lo, double hi) {
-  return "[" + format_number(lo) + ", " + format_number(hi) + "]";
-}
-
-int model_periodic_alpha(lua_State* L) {
-  auto [model, fn] = self(L, "periodic_alpha");
-  Options options(L, 2);
-  Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
-  double alpha_min = options.number("alpha_min", M_PI / 180);
-  double alpha_max = options.number("alpha_max", M_PI / 3);
-  int n = read_count(options, "n", 64);
-  StepCommand base;
-  base.k = options.number("k");
-  auto terrain = read_terrain_option(options);
-  options.finish();
-  auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
-  return push_periodic(L, solutions, "alpha", range_text(alpha_min, alpha_max) + " rad");
-}
-
-int model_periodic_k(lua_State* L) {
-  auto [model, fn] = self(L, "periodic_k");
-  Options options(L, 2);
-  Apex apex{0.0, options.required_number("y"), options.required_number("vx")};
-  double alpha = options.required_number("alpha");
-  double k_min = options.number("k_min", model.stiffness() / 10);
-  double k_max = options.number("k_max", model.stiffness() * 10);
-  int n = read_count(options, "n", 64);
-  auto terrain = read_terrain_option(options);
-  options.finish();
-  auto solutions = periodic_k(model, apex, alpha, k_min, k_max, *terrain, n);
-  return push_periodic(L, solutions, "k", range_text(k_min, k_max) + " N/m");
+const FunctionSpec& basin_spec() {
+  static const FunctionSpec spec{
+      "m:basin",
+      "for each stable fixed point, the apex heights whose iterates return to it",
+      height_scan_params(),
+      CallShape::options,
+      "a list (ascending y) of {y=, vx=, slope=, stable=, lower=, upper=, measure=}",
+      &basin_fields(),
+      nullptr,
+      "b = hop.slipic{}:basin{alpha = hop.deg(12), E = 35}"};
+  return spec;
 }
 
 int model_basin(lua_State* L) {
-  auto [model, fn] = self(L, "basin");
-  Options options(L, 2);
-  HeightScan s = read_height_scan(options, model);
+  StepModel& model = self(L);
+  Options options(L, 2, basin_spec());
+  HeightScan s = read_height_scan(L, options, model);
   auto basins = basin(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(basins.size()), 0);
   for (std::size_t i = 0; i < basins.size(); ++i) {
@@ -218,26 +296,175 @@ int model_basin(lua_State* L) {
   return 1;
 }
 
-// One row per fixed point of each (alpha, k) cell; a cell without any gives one row of NaN.
-int model_stability_map(lua_State* L) {
-  auto [model, fn] = self(L, "stability_map");
-  Options options(L, 2);
+const std::vector<Field>& periodic_fields(const char* key) {
+  static const std::vector<Field> alpha = {
+      {"ok", "", "true when a solution was found"},
+      {"alpha", "rad", "the first (smallest) solution"},
+      {"slope, stable", "", "the apex map's slope there, and |slope| < 1"},
+      {"solutions", "", "every solution, ascending: {alpha=, slope=, stable=}"},
+      {"failure, reason", "", "when not ok: \"no_solution\" and the range searched"},
+  };
+  static const std::vector<Field> k = {
+      {"ok", "", "true when a solution was found"},
+      {"k", "N/m", "the first (smallest) solution"},
+      {"slope, stable", "", "the apex map's slope there, and |slope| < 1"},
+      {"solutions", "", "every solution, ascending: {k=, slope=, stable=}"},
+      {"failure, reason", "", "when not ok: \"no_solution\" and the range searched"},
+  };
+  return key[0] == 'a' ? alpha : k;
+}
+
+// {ok=true, alpha|k=, slope=, stable=, solutions={...}} or {ok=false, failure=, reason=}.
+void push_periodic(lua_State* L, const std::vector<PeriodicSolution>& solutions, const char* key,
+                   const std::string& range) {
+  auto push_solution = [&](const PeriodicSolution& s) {
+    push_record(L, {{key, s.value}, {"slope", s.slope}});
+    set_boolean(L, "stable", s.stable);
+  };
+  if (solutions.empty()) {
+    lua_createtable(L, 0, 3);
+    set_boolean(L, "ok", false);
+    set_string(L, "failure", "no_solution");
+    set_string(L, "reason", "no periodic " + std::string(key) + " in " + range);
+    return;
+  }
+  push_solution(solutions.front());
+  set_boolean(L, "ok", true);
+  lua_createtable(L, static_cast<int>(solutions.size()), 0);
+  for (std::size_t i = 0; i < solutions.size(); ++i) {
+    push_solution(solutions[i]);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setfield(L, -2, "solutions");
+}
+
+std::string range_text(double lo, double hi) {
+  return "[" + format_number(lo) + ", " + format_number(hi) + "]";
+}
+
+const FunctionSpec& periodic_alpha_spec() {
+  static const FunctionSpec spec{
+      "m:periodic_alpha",
+      "the angles of attack that make this apex a fixed point (same y and vx after a step)",
+      {apex_y(), apex_vx(),
+       number("alpha_min", "rad", "1 deg", "smallest alpha searched", kAlphaRule),
+       number("alpha_max", "rad", "60 deg", "largest alpha searched", kAlphaRule),
+       count_param("n", "64", "alphas scanned before refinement"), k_param(), terrain_option()},
+      CallShape::options,
+      "{ok=true, alpha=, slope=, stable=, solutions=}, or {ok=false, failure=, reason=}",
+      &periodic_fields("alpha"),
+      nullptr,
+      "p = hop.slip{}:periodic_alpha{y = 0.5, vx = 2.5}\nprint(hop.todeg(p.alpha), p.stable)"};
+  return spec;
+}
+
+int model_periodic_alpha(lua_State* L) {
+  StepModel& model = self(L);
+  Options options(L, 2, periodic_alpha_spec());
+  Apex apex{0.0, options.number("y"), options.number("vx")};
+  const double alpha_min = options.optional_number("alpha_min").value_or(M_PI / 180);
+  const double alpha_max = options.optional_number("alpha_max").value_or(M_PI / 3);
+  const int n = options.integer("n");
+  StepCommand base;
+  base.k = options.optional_number("k");
+  auto terrain = read_model_terrain(L, options);
+  options.finish();
+  auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
+  push_periodic(L, solutions, "alpha", range_text(alpha_min, alpha_max) + " rad");
+  return 1;
+}
+
+const FunctionSpec& periodic_k_spec() {
+  static const FunctionSpec spec{
+      "m:periodic_k",
+      "the leg stiffnesses that make this apex a fixed point at the given alpha",
+      {apex_y(), apex_vx(), alpha_param(),
+       number("k_min", "N/m", "k / 10", "smallest k searched", Rule::positive()),
+       number("k_max", "N/m", "10 k", "largest k searched", Rule::positive()),
+       count_param("n", "64", "stiffnesses scanned (log-spaced) before refinement"),
+       terrain_option()},
+      CallShape::options,
+      "{ok=true, k=, slope=, stable=, solutions=}, or {ok=false, failure=, reason=}",
+      &periodic_fields("k"),
+      nullptr,
+      "p = hop.slip{}:periodic_k{y = 0.5, vx = 2.5, alpha = hop.deg(24)}"};
+  return spec;
+}
+
+int model_periodic_k(lua_State* L) {
+  StepModel& model = self(L);
+  Options options(L, 2, periodic_k_spec());
+  Apex apex{0.0, options.number("y"), options.number("vx")};
+  const double alpha = options.number("alpha");
+  const double k_min = options.optional_number("k_min").value_or(model.stiffness() / 10);
+  const double k_max = options.optional_number("k_max").value_or(model.stiffness() * 10);
+  const int n = options.integer("n");
+  auto terrain = read_model_terrain(L, options);
+  options.finish();
+  auto solutions = periodic_k(model, apex, alpha, k_min, k_max, *terrain, n);
+  push_periodic(L, solutions, "k", range_text(k_min, k_max) + " N/m");
+  return 1;
+}
+
+const std::vector<Field>& stability_map_columns() {
+  static const std::vector<Field> columns = {
+      {"alpha", "rad", "angle of attack of the cell"},
+      {"k", "N/m", "leg stiffness of the cell"},
+      {"E", "J", "energy level"},
+      {"y, vx", "m, m/s", "the fixed point (NaN in a cell without one)"},
+      {"slope, stable", "", "its slope and stability (1 or 0)"},
+      {"n_fixed", "", "fixed points in the cell"},
+  };
+  return columns;
+}
+
+const FunctionSpec& stability_map_spec() {
+  static const FunctionSpec spec{
+      "m:stability_map",
+      "fixed points of every (alpha, k) cell, on every core; the result is the same for any "
+      "thread count",
+      {number("alpha_min", "rad", Param::kRequired, "smallest alpha", kAlphaRule),
+       number("alpha_max", "rad", Param::kRequired, "largest alpha", kAlphaRule),
+       count_param("n_alpha", "20", "alphas (evenly spaced)"),
+       number("k_min", "N/m", Param::kRequired, "smallest k", Rule::positive()),
+       number("k_max", "N/m", Param::kRequired, "largest k", Rule::positive()),
+       count_param("n_k", "20", "stiffnesses (evenly spaced)"), energy_param(),
+       number("y_min", "m", Param::kRequired, "lowest apex height scanned"),
+       number("y_max", "m", Param::kRequired, "highest apex height scanned"),
+       count_param("n", "200", "apex heights scanned per cell"),
+       integer("threads", "0", "worker threads (0: every core)", Rule::whole(0, 1024)),
+       terrain_option()},
+      CallShape::options,
+      "a hop.Trace with one row per fixed point of each cell (a cell without any: one row of "
+      "NaN)",
+      nullptr,
+      &stability_map_columns(),
+      "tr = hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.5, k_min = 3000,\n"
+      "  k_max = 6000, E = 35, y_min = 0.27, y_max = 0.6}"};
+  return spec;
+}
+
+StabilityMapSpec read_stability_map(Options& options) {
   StabilityMapSpec spec;
-  spec.alpha_min = options.required_number("alpha_min");
-  spec.alpha_max = options.required_number("alpha_max");
-  spec.n_alpha = read_count(options, "n_alpha", 20);
-  spec.k_min = options.required_number("k_min");
-  spec.k_max = options.required_number("k_max");
-  spec.n_k = read_count(options, "n_k", 20);
-  spec.E = options.required_number("E");
-  spec.y_min = options.required_number("y_min");
-  spec.y_max = options.required_number("y_max");
-  spec.n_heights = read_count(options, "n", 200);
-  double threads = options.number("threads", 0);
-  if (threads != std::floor(threads) || threads < 0 || threads > 1024)
-    throw InputError("threads", "a whole number >= 0 (0: every core)", format_number(threads));
-  spec.threads = static_cast<int>(threads);
-  auto terrain = read_terrain_option(options);
+  spec.alpha_min = options.number("alpha_min");
+  spec.alpha_max = options.number("alpha_max");
+  spec.n_alpha = options.integer("n_alpha");
+  spec.k_min = options.number("k_min");
+  spec.k_max = options.number("k_max");
+  spec.n_k = options.integer("n_k");
+  spec.E = options.number("E");
+  spec.y_min = options.number("y_min");
+  spec.y_max = options.number("y_max");
+  spec.n_heights = options.integer("n");
+  spec.threads = options.integer("threads");
+  return spec;
+}
+
+int model_stability_map(lua_State* L) {
+  StepModel& model = self(L);
+  Options options(L, 2, stability_map_spec());
+  StabilityMapSpec spec = read_stability_map(options);
+  auto terrain = read_model_terrain(L, options);
   options.finish();
   StabilityMap map = stability_map(model, spec, *terrain);
   Trace trace({"alpha", "k", "E", "y", "vx", "slope", "stable", "n_fixed"});
@@ -251,25 +478,42 @@ int model_stability_map(lua_State* L) {
             {map.alpha[i], map.k[j], spec.E, p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0, count});
     }
   trace.metadata()["model"] = model.parameters();
+  trace.metadata()["call"] = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
   push_trace(L, std::move(trace));
   return 1;
 }
 
+const FunctionSpec& params_spec() {
+  static const FunctionSpec spec{"m:params",
+                                 "the model's parameters",
+                                 {},
+                                 CallShape::positional,
+                                 "a table of the parameters (as in CSV sidecars)"};
+  return spec;
+}
+
 int model_params(lua_State* L) {
-  auto [model, fn] = self(L, "params");
-  push_json(L, model.parameters());
+  push_json(L, self(L).parameters());
   return 1;
 }
 
+// "hop.Slip(m=5.4, k=4000, ...)": the class name and the scalar parameters, as Lua prints them.
 int model_tostring(lua_State* L) {
-  StepModel& model = check_model(L, 1, "model");
-  std::string text = "hop." + model.name() + "(";
+  StepModel& model = self(L);
+  luaL_getmetafield(L, 1, "__name");
+  std::string text = std::string(lua_tostring(L, -1)) + "(";
   bool first = true;
   const nlohmann::json parameters = model.parameters();
-  for (const auto& [key, value] : parameters.items()) {
-    if (value.is_structured() || value.is_null()) continue;
-    text += (first ? "" : ", ") + key + "=" +
-            (value.is_string() ? value.get<std::string>() : value.dump());
+  for (const auto& [key, item] : parameters.items()) {
+    if (item.is_structured() || item.is_null()) continue;
+    std::string shown;
+    if (item.is_string())
+      shown = item.get<std::string>();
+    else if (item.is_number())
+      shown = display_number(item.get<double>());
+    else
+      shown = item.dump();
+    text += (first ? "" : ", ") + key + "=" + shown;
     first = false;
   }
   lua_pushstring(L, (text + ")").c_str());
@@ -278,114 +522,45 @@ int model_tostring(lua_State* L) {
 
 const std::vector<Method>& model_methods() {
   static const std::vector<Method> methods = {
-      {"step",
-       protected_function<model_step>,
-       {"m:step{y=, vx=, alpha=, x=0, k=, dE=0, terrain=0} -> {ok=, y=, vx=, x=, ...}",
-        "one apex-to-apex step; ok=false with failure= and reason= when it falls"}},
-      {"trajectory",
-       protected_function<model_trajectory>,
-       {"m:trajectory{y=, vx=, alpha=number|function(hop, apex), steps=1, dt=1e-3, k=, "
-        "terrain=0} -> trace, result",
-        "run steps hops, sampled every dt and at each event; result.hops has each apex"}},
-      {"apex_map",
-       protected_function<model_apex_map>,
-       {"m:apex_map(y, {alpha=, E=, k=, terrain=0}) -> y_next, vx_next | nil, reason",
-        "the apex return map P(y) at energy level E (J)"}},
-      {"fixed_points",
-       protected_function<model_fixed_points>,
-       {"m:fixed_points{alpha=, E=, y_min=l0 cos(alpha), y_max=E/(m g), n=200, k=} -> "
-        "{{y=, vx=, slope=, stable=}, ...}",
-        "every fixed point of the apex map in the range, with its slope dy_{i+1}/dy_i"}},
-      {"periodic_alpha",
-       protected_function<model_periodic_alpha>,
-       {"m:periodic_alpha{y=, vx=, alpha_min=1 deg, alpha_max=60 deg, k=} -> {alpha=, slope=, "
-        "stable=, solutions=} | nil, reason",
-        "the angle of attack that makes this apex a fixed point"}},
-      {"periodic_k",
-       protected_function<model_periodic_k>,
-       {"m:periodic_k{y=, vx=, alpha=, k_min=k/10, k_max=10 k} -> {k=, slope=, stable=, "
-        "solutions=} | nil, reason",
-        "the leg stiffness that makes this apex a fixed point"}},
-      {"basin",
-       protected_function<model_basin>,
-       {"m:basin{alpha=, E=, y_min=, y_max=, n=200, k=} -> {{y=, slope=, lower=, upper=, "
-        "measure=}, ...}",
-        "for each stable fixed point, the apex heights whose iterates return to it"}},
-      {"stability_map",
-       protected_function<model_stability_map>,
-       {"m:stability_map{alpha_min=, alpha_max=, n_alpha=20, k_min=, k_max=, n_k=20, E=, y_min=, "
-        "y_max=, n=200, threads=0} -> trace",
-        "fixed points of every (alpha, k) cell on every core (threads=0); one row per fixed "
-        "point: alpha, k, E, y, vx, slope, stable, n_fixed"}},
-      {"params",
-       protected_function<model_params>,
-       {"m:params() -> table", "the model's parameters"}},
+      {"step", protected_function<model_step>, &step_spec()},
+      {"trajectory", protected_function<model_trajectory>, &trajectory_spec()},
+      {"apex_map", protected_function<model_apex_map>, &apex_map_spec()},
+      {"fixed_points", protected_function<model_fixed_points>, &fixed_points_spec()},
+      {"periodic_alpha", protected_function<model_periodic_alpha>, &periodic_alpha_spec()},
+      {"periodic_k", protected_function<model_periodic_k>, &periodic_k_spec()},
+      {"basin", protected_function<model_basin>, &basin_spec()},
+      {"stability_map", protected_function<model_stability_map>, &stability_map_spec()},
+      {"params", protected_function<model_params>, &params_spec()},
   };
   return methods;
 }
 
 }  // namespace
 
-void push_event(lua_State* L, const EventState& e) {
-  push_record(L, {{"t", e.t},
-                  {"x", e.x},
-                  {"y", e.y},
-                  {"vx", e.vx},
-                  {"vy", e.vy},
-                  {"foot_x", e.foot_x},
-                  {"foot_y", e.foot_y}});
+void define_model_class(lua_State* L, const ClassSpec& spec, const char* prefix) {
+  define_class<StepModel>(L, spec, prefix, model_methods(), protected_function<model_tostring>);
 }
 
-// {ok=true, y=, vx=, x=, ...} or {ok=false, failure=, reason=}
-void push_step_result(lua_State* L, const StepResult& r) {
-  lua_createtable(L, 0, 12);
-  lua_pushboolean(L, r.ok);
-  lua_setfield(L, -2, "ok");
-  if (!r.ok) {
-    lua_pushstring(L, failure_name(r.failure));
-    lua_setfield(L, -2, "failure");
-    lua_pushstring(L, r.detail.c_str());
-    lua_setfield(L, -2, "reason");
-    return;
+StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name,
+                      int terrain_index) {
+  if (terrain_index != 0) terrain_index = lua_absindex(L, terrain_index);
+  StepModel& pushed = push_object(L, std::move(model), class_name, 1);
+  if (terrain_index != 0) {
+    lua_pushvalue(L, terrain_index);
+    lua_setiuservalue(L, -2, 1);
   }
-  set_number(L, "x", r.apex.x);
-  set_number(L, "y", r.apex.y);
-  set_number(L, "vx", r.apex.vx);
-  set_number(L, "stance_time", r.stance_time);
-  set_number(L, "flight_time", r.flight_time);
-  set_number(L, "dl", r.dl);
-  set_number(L, "loss", r.loss);
-  set_number(L, "l0_stance", r.l0_stance);
-  push_event(L, r.touchdown);
-  lua_setfield(L, -2, "touchdown");
-  push_event(L, r.liftoff);
-  lua_setfield(L, -2, "liftoff");
-}
-
-void define_model_class(lua_State* L, const char* class_name, const char* prefix,
-                        const FunctionDoc& class_doc) {
-  define_class<StepModel>(L, class_name, prefix, class_doc, model_methods(),
-                          protected_function<model_tostring>);
-  luaL_getmetatable(L, class_name);
-  lua_pushboolean(L, 1);
-  lua_setfield(L, -2, kModelMarker);
-  lua_pop(L, 1);
-}
-
-StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name) {
-  return push_object(L, std::move(model), class_name);
+  return pushed;
 }
 
 StepModel& check_model(lua_State* L, int index, const char* parameter) {
-  bool is_model = false;
-  if (lua_type(L, index) == LUA_TUSERDATA && lua_getmetatable(L, index)) {
-    lua_getfield(L, -1, kModelMarker);
-    is_model = lua_toboolean(L, -1);
-    lua_pop(L, 2);
-  }
-  auto* box = is_model ? static_cast<detail::Box<StepModel>*>(lua_touserdata(L, index)) : nullptr;
-  if (!box || !box->object) detail::type_error(L, index, parameter, "hopping model");
-  return *box->object;
+  return check_object<StepModel>(L, index, "hopping model", parameter);
+}
+
+void push_model_terrain(lua_State* L, int index) {
+  if (lua_type(L, index) == LUA_TUSERDATA)
+    lua_getiuservalue(L, index, 1);  // nil when the object has no default terrain
+  else
+    lua_pushnil(L);
 }
 
 }  // namespace hoplab::lua

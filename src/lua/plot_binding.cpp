@@ -9,91 +9,144 @@
 namespace hoplab::lua {
 namespace {
 
-constexpr const char* kFunction = "hop.plot";
+// What one series takes: at the top level of hop.plot, or in each entry of series=.
+std::vector<Param> series_params() {
+  return {
+      value("trace", "hop.Trace", Param::kRequired, "the data"),
+      text("x", "t", "column on the x axis"),
+      value("y", "column | list of columns", Param::kRequired,
+            "column(s) on the y axis; a band takes {lower, upper}"),
+      choice("kind", "lines", {"lines", "points", "linespoints", "band"}, "how to draw"),
+      text("label", "the y column", "legend text"),
+      boolean("legend", "true", "show this series in the legend"),
+      text("group", "none", "column: one curve per distinct value"),
+      text("color", "none", "column: points colored by its value (a heat map of a sweep)"),
+      text("where", "none", "column: keep rows where it is nonzero (e.g. \"stable\")"),
+  };
+}
+
+const std::vector<Param>& series_entry_params() {
+  static const std::vector<Param> params = series_params();
+  return params;
+}
+
+const FunctionSpec& plot_spec() {
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{
+        "hop.plot",
+        "draw trace columns with gnuplot into a PNG or SVG file: lines, scatter plots colored "
+        "by a column, bands between two columns; axes labelled with units, angles in degrees",
+        series_params(),
+        CallShape::options,
+        "the path written",
+        nullptr,
+        nullptr,
+        "hop.plot{trace = run.trace, x = \"knee_deflection\", y = \"tau_knee\",\n"
+        "         where = \"phase\", out = \"knee.png\"}"};
+    for (Param& p : s.params)
+      if (p.name == "trace" || p.name == "y") p.fallback = "required unless series=";
+    const std::vector<Param> figure = {
+        value("series", "list of {trace=, x=, y=, ...}", "none",
+              "more series, each with the options above"),
+        text("out", Param::kRequired, "the image file (.png or .svg)"),
+        text("title", "none", "title"),
+        text("xlabel", "the x column and unit", "x axis label"),
+        text("ylabel", "the y columns and units", "y axis label"),
+        numbers("xrange", "", "automatic", "{low, high} of the x axis", Rule::finite(), 2),
+        numbers("yrange", "", "automatic", "{low, high} of the y axis", Rule::finite(), 2),
+        text("key", "top right",
+             "legend: \"top right\", \"top left\", \"bottom right\", \"bottom left\", "
+             "\"outside\", \"below\" or \"off\""),
+        boolean("degrees", "true", "draw columns in rad in degrees"),
+        integer("width", "900", "pixels", Rule::whole(100, 10000)),
+        integer("height", "600", "pixels", Rule::whole(100, 10000))};
+    s.params.insert(s.params.end(), figure.begin(), figure.end());
+    return s;
+  }();
+  return spec;
+}
 
 // A string or a list of strings (y = "y" or y = {"y", "vx"}).
 std::vector<std::string> read_names(Options& options, const char* key) {
   lua_State* L = options.state();
   std::vector<std::string> names;
-  int type = options.push(key);
+  const int type = options.push(key);
   if (type == LUA_TSTRING) {
     names.emplace_back(lua_tostring(L, -1));
   } else if (type == LUA_TTABLE) {
-    lua_Integer count = luaL_len(L, -1);
+    const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L, -1));
     for (lua_Integer i = 1; i <= count; ++i) {
-      if (lua_geti(L, -1, i) != LUA_TSTRING)
-        throw InputError(std::string(key) + "[" + std::to_string(i) + "]", "a column name",
+      if (lua_rawgeti(L, -1, i) != LUA_TSTRING)
+        throw InputError(options.prefix() + key + "[" + std::to_string(i) + "]", "a column name",
                          describe_value(L, -1));
       names.emplace_back(lua_tostring(L, -1));
       lua_pop(L, 1);
     }
   } else {
-    throw InputError(key, "a column name or a list of them", describe_value(L, -1));
+    throw InputError(options.prefix() + key, "a column name or a list of them",
+                     describe_value(L, -1));
   }
   lua_pop(L, 1);
   return names;
 }
 
-std::array<double, 2> read_range(Options& options, const char* key) {
-  lua_State* L = options.state();
-  options.push(key);
-  std::vector<double> range = check_number_list(L, -1, key, 2);
-  lua_pop(L, 1);
+std::optional<std::array<double, 2>> read_range(Options& options, const char* key) {
+  std::vector<double> range = options.numbers(key);
+  if (range.empty()) return std::nullopt;
   if (!(range[0] < range[1]))
     throw InputError(key, "{low, high} with low < high",
                      "{" + format_number(range[0]) + ", " + format_number(range[1]) + "}");
-  return {range[0], range[1]};
+  return std::array<double, 2>{range[0], range[1]};
 }
 
-bool read_flag(Options& options, const char* key, bool fallback) {
-  lua_State* L = options.state();
-  int type = options.push(key);
-  bool value = fallback;
-  if (type == LUA_TBOOLEAN)
-    value = lua_toboolean(L, -1);
-  else if (type != LUA_TNIL)
-    throw InputError(key, "true or false", describe_value(L, -1));
-  lua_pop(L, 1);
-  return value;
-}
-
-// The series keys of an options table (the top level, or an entry of series=).
+// The series keys of an options table (the top level, or an entry of series=). The trace stays
+// anchored by `options` for the whole call.
 PlotSeries read_series(Options& options) {
   lua_State* L = options.state();
   PlotSeries series;
-  if (options.push("trace") == LUA_TNIL) throw InputError("trace", "a trace", "nil");
-  series.trace = &check_trace(L, -1, "trace");
+  options.push("trace");
+  if (lua_isnil(L, -1)) throw InputError(options.prefix() + "trace", "a trace", "nil");
+  series.trace = &check_trace(L, -1, (options.prefix() + "trace").c_str());
   lua_pop(L, 1);
   series.x = options.string("x").value_or("t");
-  if (!options.has("y")) throw InputError("y", "a column name", "nil");
+  if (!options.has("y")) throw InputError(options.prefix() + "y", "a column name", "nil");
   series.y = read_names(options, "y");
-  series.kind = plot_kind_from_name(options.string("kind").value_or("lines"));
+  series.kind = plot_kind_from_name(options.choice("kind"));
   series.label = options.string("label").value_or("");
-  series.legend = read_flag(options, "legend", true);
+  series.legend = options.boolean("legend");
   series.group = options.string("group").value_or("");
   series.color = options.string("color").value_or("");
   series.where = options.string("where").value_or("");
   return series;
 }
 
-int plot(lua_State* L) {
-  Options options(L, 1);
-  PlotSpec spec;
-  // Traces stay referenced by the options table (and its series) during the call.
-  if (options.has("trace")) spec.series.push_back(read_series(options));
-  if (options.push("series") != LUA_TNIL) {
-    if (!lua_istable(L, -1))
-      throw InputError("series", "a list of {trace=, x=, y=, ...}", describe_value(L, -1));
-    lua_Integer count = luaL_len(L, -1);
-    for (lua_Integer i = 1; i <= count; ++i) {
-      lua_geti(L, -1, i);
-      Options entry(L, lua_gettop(L), false, "series[" + std::to_string(i) + "].");
-      spec.series.push_back(read_series(entry));
-      entry.finish();
-      lua_pop(L, 1);
-    }
+// series = {{trace=, ...}, ...}: their Options stay alive (anchoring their traces) in `kept`.
+void read_series_list(Options& options, PlotSpec& spec, std::vector<Options>& kept) {
+  lua_State* L = options.state();
+  if (options.push("series") == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
+  if (!lua_istable(L, -1))
+    throw InputError("series", "a list of {trace=, x=, y=, ...}", describe_value(L, -1));
+  const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L, -1));
+  kept.reserve(static_cast<std::size_t>(count));
+  for (lua_Integer i = 1; i <= count; ++i) {
+    lua_rawgeti(L, -1, i);
+    kept.emplace_back(L, -1, series_entry_params(), "series[" + std::to_string(i) + "].");
+    lua_pop(L, 1);
+    spec.series.push_back(read_series(kept.back()));
+    kept.back().finish();
   }
   lua_pop(L, 1);
+}
+
+int plot(lua_State* L) {
+  Options options(L, 1, plot_spec());
+  PlotSpec spec;
+  if (options.has("trace")) spec.series.push_back(read_series(options));
+  std::vector<Options> entries;
+  read_series_list(options, spec, entries);
   if (spec.series.empty())
     throw InputError("trace", "a trace (or series = {{trace=, ...}, ...})", "nil");
   std::optional<std::string> out = options.string("out");
@@ -101,16 +154,12 @@ int plot(lua_State* L) {
   spec.title = options.string("title").value_or("");
   spec.xlabel = options.string("xlabel").value_or("");
   spec.ylabel = options.string("ylabel").value_or("");
-  if (options.has("xrange")) spec.xrange = read_range(options, "xrange");
-  if (options.has("yrange")) spec.yrange = read_range(options, "yrange");
+  spec.xrange = read_range(options, "xrange");
+  spec.yrange = read_range(options, "yrange");
   spec.key = options.string("key").value_or(spec.key);
-  spec.degrees = read_flag(options, "degrees", true);
-  for (const char* key : {"width", "height"}) {
-    double pixels = options.number(key, key[0] == 'w' ? spec.width : spec.height);
-    if (pixels != static_cast<int>(pixels) || pixels < 100 || pixels > 10000)
-      throw InputError(key, "a whole number of pixels in [100, 10000]", format_number(pixels));
-    (key[0] == 'w' ? spec.width : spec.height) = static_cast<int>(pixels);
-  }
+  spec.degrees = options.boolean("degrees");
+  spec.width = options.integer("width");
+  spec.height = options.integer("height");
   options.finish();
 
   RunContext& context = run_context(L);
@@ -124,16 +173,7 @@ int plot(lua_State* L) {
 }  // namespace
 
 void open_plot(lua_State* L, int hop) {
-  set_function(
-      L, hop, "plot", protected_function<plot>,
-      {"hop.plot{trace=, x=\"t\", y=name|{names}, kind=\"lines\"|\"points\"|\"linespoints\"|"
-       "\"band\", label=, group=, color=, where=, legend=true, series={{trace=, x=, y=, ...}}, "
-       "out=\"file.png\"|\"file.svg\", title=, xlabel=, ylabel=, xrange=, yrange=, key=\"top "
-       "right\", "
-       "degrees=true, "
-       "width=900, height=600} -> path",
-       "draw columns with gnuplot (lines, scatter colored by a column, bands lower..upper); "
-       "one curve per value of group=, rows where where= is nonzero; angles in deg"});
+  set_function(L, hop, "plot", protected_function<plot>, plot_spec());
 }
 
 }  // namespace hoplab::lua

@@ -1,7 +1,6 @@
 // hop.range(a, b, n): n evenly spaced numbers from a to b, both ends included.
 #include <cmath>
 
-#include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -9,17 +8,34 @@
 namespace hoplab::lua {
 namespace {
 
+const FunctionSpec& range_spec() {
+  static const FunctionSpec spec{
+      "hop.range",
+      "n evenly spaced numbers from a to b, both included (sweep axes, heights)",
+      {number("a", "", Param::kRequired, "the first value"),
+       number("b", "", Param::kRequired, "the last value"),
+       integer("n", Param::kRequired, "how many", Rule::whole(2, 1e7))},
+      CallShape::positional,
+      "a list {a, ..., b}",
+      nullptr,
+      nullptr,
+      "alphas = hop.range(hop.deg(15), hop.deg(30), 16)"};
+  return spec;
+}
+
 int range(lua_State* L) {
-  const double a = check_number(L, 1, "a");
-  const double b = check_number(L, 2, "b");
-  const double n = check_number(L, 3, "n");
-  if (n != std::floor(n) || n < 2 || n > 1e7)
-    throw InputError("n", "a whole number in [2, 1e7]", format_number(n));
-  const auto count = static_cast<lua_Integer>(n);
-  lua_createtable(L, static_cast<int>(count), 0);
-  for (lua_Integer i = 0; i < count; ++i) {
+  Arguments args(L, range_spec());
+  const double a = args.number(1);
+  const double b = args.number(2);
+  const int n = args.integer(3);
+  // When b - a overflows (a = -1e308, b = 1e308), the spacing comes from each end's share.
+  const double width = b - a;
+  const double step = b / (n - 1) - a / (n - 1);
+  lua_createtable(L, n, 0);
+  for (int i = 0; i < n; ++i) {
     // The last value is b itself, not a + (b - a) rounded.
-    lua_pushnumber(L, i == count - 1 ? b : a + (b - a) * static_cast<double>(i) / (n - 1));
+    const double value = std::isfinite(width) ? a + width * i / (n - 1) : a + step * i;
+    lua_pushnumber(L, i == n - 1 ? b : value);
     lua_rawseti(L, -2, i + 1);
   }
   return 1;
@@ -28,9 +44,7 @@ int range(lua_State* L) {
 }  // namespace
 
 void open_range(lua_State* L, int hop) {
-  set_function(L, hop, "range", protected_function<range>,
-               {"hop.range(a, b, n) -> {a, ..., b}",
-                "n evenly spaced numbers from a to b, both included (sweep axes, heights)"});
+  set_function(L, hop, "range", protected_function<range>, range_spec());
 }
 
 }  // namespace hoplab::lua

@@ -32,9 +32,32 @@ class LineReader {
   virtual void remember(const std::string&) {}
 };
 
+// SIGINT at the prompt only flags the interrupt; the line being typed is dropped.
+extern "C" void on_prompt_sigint(int) {
+  request_interrupt();
+}
+
+// Installs on_prompt_sigint while a line is read (no default action: the REPL survives).
+class PromptSignal {
+ public:
+  PromptSignal() {
+    struct sigaction action {};
+    action.sa_handler = on_prompt_sigint;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_);
+  }
+  ~PromptSignal() { sigaction(SIGINT, &previous_, nullptr); }
+  PromptSignal(const PromptSignal&) = delete;
+  PromptSignal& operator=(const PromptSignal&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
 class PlainReader : public LineReader {
  public:
   std::optional<std::string> read(const char* prompt) override {
+    PromptSignal signal;
     std::fputs(prompt, stdout);
     std::fflush(stdout);
     std::string line;
@@ -45,11 +68,35 @@ class PlainReader : public LineReader {
 
 lua_State* completion_state = nullptr;
 
+struct CompletionRequest {
+  const char* text;
+  std::vector<std::string>* matches;
+};
+
+int complete_protected(lua_State* L) {
+  auto* request = static_cast<CompletionRequest*>(lua_touserdata(L, 1));
+  *request->matches = completions(L, request->text);
+  return 0;
+}
+
+// The completions of `text`, none when looking them up raises (an __index that errors).
+std::vector<std::string> safe_completions(lua_State* L, const char* text) {
+  std::vector<std::string> matches;
+  CompletionRequest request{text, &matches};
+  lua_pushcfunction(L, complete_protected);
+  lua_pushlightuserdata(L, &request);
+  if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
+    lua_pop(L, 1);
+    matches.clear();
+  }
+  return matches;
+}
+
 char* completion_generator(const char* text, int state) {
   static std::vector<std::string> matches;
   static std::size_t next = 0;
   if (state == 0) {
-    matches = completions(completion_state, text);
+    matches = safe_completions(completion_state, text);
     next = 0;
   }
   if (next >= matches.size()) return nullptr;
@@ -59,11 +106,6 @@ char* completion_generator(const char* text, int state) {
 char** complete(const char* text, int, int) {
   rl_attempted_completion_over = 1;  // never fall back to file names
   return rl_completion_matches(text, completion_generator);
-}
-
-// SIGINT at the prompt only flags the interrupt; readline returns and the line is dropped.
-extern "C" void on_prompt_sigint(int) {
-  request_interrupt();
 }
 
 class EditlineReader : public LineReader {
@@ -85,13 +127,11 @@ class EditlineReader : public LineReader {
   }
 
   std::optional<std::string> read(const char* prompt) override {
-    struct sigaction action {
-    }, previous{};
-    action.sa_handler = on_prompt_sigint;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous);
-    char* line = readline(prompt);
-    sigaction(SIGINT, &previous, nullptr);
+    char* line = nullptr;
+    {
+      PromptSignal signal;
+      line = readline(prompt);
+    }
     if (interrupt_requested()) {
       std::free(line);
       std::fputs("\n", stdout);
@@ -136,10 +176,10 @@ ChunkRead read_chunk(lua_State* L, LineReader& reader, std::string& chunk) {
   while (true) {
     if (interrupt_requested()) return ChunkRead::dropped;
     std::string as_expression = "return " + chunk + ";";
-    if (luaL_loadbuffer(L, as_expression.data(), as_expression.size(), "=stdin") == LUA_OK)
+    if (luaL_loadbufferx(L, as_expression.data(), as_expression.size(), "=stdin", "t") == LUA_OK)
       return ChunkRead::compiled;
     lua_pop(L, 1);
-    int status = luaL_loadbuffer(L, chunk.data(), chunk.size(), "=stdin");
+    int status = luaL_loadbufferx(L, chunk.data(), chunk.size(), "=stdin", "t");
     if (status == LUA_OK) return ChunkRead::compiled;
     if (!incomplete(L, status)) return ChunkRead::syntax_error;
     auto more = reader.read(kContinuation);
@@ -149,13 +189,24 @@ ChunkRead read_chunk(lua_State* L, LineReader& reader, std::string& chunk) {
   }
 }
 
-void print_results(lua_State* L, int base) {
-  int count = lua_gettop(L) - base;
-  if (count == 0) return;
+// Prints its arguments readably, tab-separated, on one line.
+int print_values(lua_State* L) {
   std::string line;
-  for (int i = 1; i <= count; ++i) line += (i > 1 ? "\t" : "") + pretty(L, base + i);
+  for (int i = 1; i <= lua_gettop(L); ++i) line += (i > 1 ? "\t" : "") + pretty(L, i);
   std::printf("%s\n", line.c_str());
   std::fflush(stdout);
+  return 0;
+}
+
+// The chunk's results, printed in protected mode (a __tostring may raise, or loop until
+// Ctrl-C); a failure is reported and the session goes on.
+void print_results(Runtime& runtime, int base) {
+  lua_State* L = runtime.state();
+  const int count = lua_gettop(L) - base;
+  if (count == 0) return;
+  lua_pushcfunction(L, print_values);
+  lua_insert(L, base + 1);
+  runtime.report(runtime.call(count, 0), "error printing the result: ");
   lua_settop(L, base);
 }
 
@@ -177,10 +228,12 @@ void run_repl(Runtime& runtime, const ReplOptions& options) {
     if (read == ChunkRead::end_of_input) break;
     if (read == ChunkRead::dropped) continue;
     reader->remember(chunk);
-    if (read == ChunkRead::compiled && runtime.call(0, LUA_MULTRET) == LUA_OK)
-      print_results(L, base);
+    if (read != ChunkRead::compiled)
+      runtime.report(LUA_ERRSYNTAX, "");
+    else if (int status = runtime.call(0, LUA_MULTRET); status == LUA_OK)
+      print_results(runtime, base);
     else
-      runtime.report_error("");
+      runtime.report(status, "");
     lua_settop(L, base);
   }
   if (options.line_editing) std::fputs("\n", stdout);

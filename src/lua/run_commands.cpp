@@ -1,23 +1,15 @@
 #include "hoplab/lua/run_commands.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/lua/callback.hpp"
 #include "hoplab/lua/planner_arg.hpp"
 #include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
 namespace {
-
-// Holds the value on top of the stack (popped) in the registry until destroyed.
-struct RegistryRef {
-  explicit RegistryRef(lua_State* state) : L(state), ref(luaL_ref(state, LUA_REGISTRYINDEX)) {}
-  ~RegistryRef() { luaL_unref(L, LUA_REGISTRYINDEX, ref); }
-  RegistryRef(const RegistryRef&) = delete;
-  RegistryRef& operator=(const RegistryRef&) = delete;
-  lua_State* L;
-  int ref;
-};
 
 // alpha = number, or function(hop, apex) -> number called before each touchdown.
 CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
@@ -32,24 +24,35 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
   if (type != LUA_TFUNCTION)
     throw InputError("alpha", "a number (rad) or a function(hop, apex) returning one",
                      describe_value(L, -1));
-  // The function stays referenced from the registry while the law exists.
-  auto function = std::make_shared<RegistryRef>(L);
-  return [L, fixed, function](int hop, const Apex& apex) {
-    lua_rawgeti(L, LUA_REGISTRYINDEX, function->ref);
-    lua_pushinteger(L, hop);
-    push_record(L, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
-    lua_call(L, 2, 1);
-    if (lua_type(L, -1) != LUA_TNUMBER)
-      throw InputError("alpha", "a function returning a number (rad)",
-                       describe_value(L, -1) + " at hop " + std::to_string(hop));
+  auto function = std::make_shared<LuaCallback>(L, -1);
+  lua_pop(L, 1);
+  return [fixed, function](int hop, const Apex& apex) {
     StepCommand command = fixed;
-    command.alpha = lua_tonumber(L, -1);
-    lua_pop(L, 1);
+    command.alpha = function->call_number(
+        [&](lua_State* state) {
+          lua_pushinteger(state, hop);
+          push_record(state, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
+          return 2;
+        },
+        "alpha", "a function returning a number (rad)", "at hop " + std::to_string(hop));
     return command;
   };
 }
 
 }  // namespace
+
+std::vector<Param> run_command_params() {
+  return {
+      value("alpha", "number (rad) | function(hop, apex)", "the planner's",
+            "angle of attack of every hop, or a law called before each touchdown with the hop "
+            "number and its start apex {x=, y=, vx=}"),
+      number("k", "N/m", "the model's", "leg stiffness of every stance", Rule::positive()),
+      number("dE", "J", "0", "energy added at every stance (SLIPic)"),
+      value("planner", "hop.Deadbeat", "none", "plan each hop's alpha (or k) dead-beat"),
+      value("commands", "list of {hop=, y=, vx= | dE=}", "hold the start apex",
+            "the planner's targets from the given hop on"),
+  };
+}
 
 RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain) {
   lua_State* L = options.state();
@@ -63,13 +66,15 @@ RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& ter
     options.push("commands");
     commands_.emplace(read_commands(L, -1, start));
     lua_pop(L, 1);
+    default_k_ = planner->model().stiffness();
     law_ = planned_command_law(*planner, *commands_, terrain, &plans_);
   } else {
     if (options.has("commands"))
       throw InputError("commands", "given with a planner (planner=)", "no planner");
+    if (!options.has("alpha")) throw InputError("alpha", "given (or planner=)", "nil");
     StepCommand fixed;
-    fixed.k = options.number("k");
-    fixed.dE = options.number("dE", 0.0);
+    fixed.k = options.optional_number("k");
+    fixed.dE = options.number("dE");
     law_ = read_command_law(options, fixed);
   }
   recorded_ = [this](int hop, const Apex& apex) {
@@ -85,20 +90,8 @@ void RunCommands::set_hop_fields(lua_State* L, std::size_t index) const {
     if (used_[index].k) set_number(L, "k", *used_[index].k);
   }
   if (index < plans_.size()) {
-    push_plan(L, plans_[index]);
+    push_plan(L, plans_[index], default_k_);
     lua_setfield(L, -2, "plan");
-  }
-}
-
-void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail) {
-  lua_createtable(L, 0, 4);
-  lua_pushboolean(L, ok);
-  lua_setfield(L, -2, "ok");
-  if (!ok) {
-    lua_pushstring(L, failure_name(failure));
-    lua_setfield(L, -2, "failure");
-    lua_pushstring(L, detail.c_str());
-    lua_setfield(L, -2, "reason");
   }
 }
 

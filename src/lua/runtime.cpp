@@ -6,12 +6,20 @@
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/interrupt_hook.hpp"
+#include "hoplab/lua/safe_loading.hpp"
 
 namespace hoplab::lua {
 namespace {
 
-// lua.c's message handler: the message plus a traceback.
+// lua.c's message handler: the message plus a traceback. An interrupt error stays as it is, so
+// the runtime can tell it from other errors.
 int traceback_handler(lua_State* L) {
+  if (is_interrupt_error(L, 1)) {
+    lua_getfield(L, 1, "message");
+    luaL_traceback(L, L, lua_tostring(L, -1), 1);
+    push_interrupt_error(L, lua_tostring(L, -1));
+    return 1;
+  }
   const char* message = lua_tostring(L, 1);
   if (!message) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
@@ -19,6 +27,25 @@ int traceback_handler(lua_State* L) {
   }
   luaL_traceback(L, L, message, 1);
   return 1;
+}
+
+int to_text(lua_State* L) {
+  luaL_tolstring(L, 1, nullptr);
+  return 1;
+}
+
+// The text of the value on top of the stack, made in protected mode (a __tostring may raise).
+std::string error_text(lua_State* L) {
+  if (lua_type(L, -1) == LUA_TSTRING) return lua_tostring(L, -1);
+  lua_pushcfunction(L, to_text);
+  lua_pushvalue(L, -2);
+  if (lua_pcall(L, 1, 1, 0) != LUA_OK || lua_type(L, -1) != LUA_TSTRING) {
+    lua_pop(L, 1);
+    return std::string("(error object is a ") + luaL_typename(L, -1) + " value)";
+  }
+  std::string text = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  return text;
 }
 
 void open_hop(lua_State* L) {
@@ -45,8 +72,10 @@ void open_hop(lua_State* L) {
 Runtime::Runtime(RunContext context) : L_(luaL_newstate()), context_(std::move(context)) {
   if (!L_) throw std::runtime_error("hoplab: cannot create the Lua state (out of memory)");
   luaL_openlibs(L_);
+  restrict_chunk_loading(L_);
   set_run_context(L_, &context_);
   open_hop(L_);
+  install_interrupt_hook(L_);
 }
 
 Runtime::~Runtime() {
@@ -57,6 +86,8 @@ void Runtime::set_params(const std::map<std::string, std::string>& params) {
   lua_getglobal(L_, "params");
   for (const auto& [name, value] : params) {
     if (lua_stringtonumber(L_, value.c_str()) == 0) lua_pushstring(L_, value.c_str());
+    context_.params[name] = lua_type(L_, -1) == LUA_TNUMBER ? nlohmann::json(lua_tonumber(L_, -1))
+                                                            : nlohmann::json(value);
     lua_setfield(L_, -2, name.c_str());
   }
   lua_pop(L_, 1);
@@ -82,45 +113,41 @@ int Runtime::call(int nargs, int nresults) {
   lua_insert(L_, base);
   int status;
   {
-    InterruptScope interrupt(L_);
+    InterruptScope interrupt;
     status = lua_pcall(L_, nargs, nresults, base);
   }
   lua_remove(L_, base);
   return status;
 }
 
-RunStatus Runtime::status_of(int lua_status) const {
+RunStatus Runtime::report(int lua_status, const char* prefix) {
   if (lua_status == LUA_OK) return RunStatus::ok;
-  return interrupt_requested() ? RunStatus::interrupted : RunStatus::error;
-}
-
-void Runtime::report_error(const char* prefix) {
-  const char* message = lua_tostring(L_, -1);
+  const bool interrupted = is_interrupt_error(L_, -1);
+  const std::string message = error_text(L_);  // an interrupt error prints its message
   std::fflush(stdout);
-  std::fprintf(stderr, "%s%s\n", prefix, message ? message : "(error object is not a string)");
+  std::fprintf(stderr, "%s%s\n", prefix, message.c_str());
   std::fflush(stderr);
   lua_pop(L_, 1);
+  return interrupted ? RunStatus::interrupted : RunStatus::error;
 }
 
 RunStatus Runtime::run_file(const std::string& path, const std::vector<std::string>& args) {
-  int status = luaL_loadfile(L_, path == "-" ? nullptr : path.c_str());
+  int status = luaL_loadfilex(L_, path == "-" ? nullptr : path.c_str(), "t");
   if (status == LUA_ERRFILE) {
-    report_error("hoplab: ");
+    report(status, "hoplab: ");
     return RunStatus::cannot_open;
   }
   if (status == LUA_OK) {
     for (const auto& value : args) lua_pushstring(L_, value.c_str());
     status = call(static_cast<int>(args.size()), 0);
   }
-  if (status != LUA_OK) report_error("hoplab: ");
-  return status_of(status);
+  return report(status, "hoplab: ");
 }
 
 RunStatus Runtime::run_chunk(const std::string& chunk, const std::string& chunk_name) {
-  int status = luaL_loadbuffer(L_, chunk.data(), chunk.size(), chunk_name.c_str());
+  int status = luaL_loadbufferx(L_, chunk.data(), chunk.size(), chunk_name.c_str(), "t");
   if (status == LUA_OK) status = call(0, 0);
-  if (status != LUA_OK) report_error("hoplab: ");
-  return status_of(status);
+  return report(status, "hoplab: ");
 }
 
 }  // namespace hoplab::lua

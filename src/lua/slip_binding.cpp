@@ -1,8 +1,10 @@
 // hop.slip: the SLIP model (src/slip) with the shared model methods (model_binding.hpp).
 #include "hoplab/lua/args.hpp"
+#include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/spring_options.hpp"
+#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace hoplab::lua {
@@ -10,30 +12,53 @@ namespace {
 
 constexpr const char* kSlipClass = "hop.Slip";
 
+const FunctionSpec& slip_spec() {
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{
+        "hop.slip",
+        "the SLIP model (paper sec. II.A): a point mass on a massless spring leg",
+        {number("m", "kg", "5.4", "body mass", Rule::positive()),
+         number("k", "N/m", "4000", "leg stiffness (the stiffness at rest when rectified)",
+                Rule::positive()),
+         number("l0", "m", "0.3", "rest length of the leg (= touchdown length)", Rule::positive()),
+         number("g", "m/s^2", "9.81", "gravity", Rule::positive())},
+        CallShape::options,
+        "a hop.Slip model (help(hop.slip{}) lists its methods)",
+        nullptr,
+        nullptr,
+        "s = hop.slip{k = 5000}\nr = s:step{y = 0.5, vx = 2.5, alpha = hop.deg(24.3)}"};
+    for (auto group : {spring_law_params(), integrator_params()})
+      s.params.insert(s.params.end(), group.begin(), group.end());
+    s.params.push_back(terrain_param("0", "the default ground of every call"));
+    return s;
+  }();
+  return spec;
+}
+
 int slip_new(lua_State* L) {
-  Options options(L, 1, true);
+  Options options(L, 1, slip_spec(), true);
   SlipParams params;
-  params.m = options.number("m", params.m);
-  params.k = options.number("k", params.k);
-  params.l0 = options.number("l0", params.l0);
-  params.g = options.number("g", params.g);
+  params.m = options.number("m");
+  params.k = options.number("k");
+  params.l0 = options.number("l0");
+  params.g = options.number("g");
   read_spring_options(options, params);
+  options.push("terrain");
+  read_terrain(L, -1);  // checked now, kept as the model's default
   options.finish();
-  push_model(L, std::make_unique<SlipModel>(params), kSlipClass);
+  push_model(L, std::make_unique<SlipModel>(params), kSlipClass, -1);
   return 1;
 }
 
 }  // namespace
 
 void open_slip(lua_State* L, int hop) {
-  define_model_class(L, kSlipClass, "slip",
-                     {"hop.Slip",
-                      "spring-loaded inverted pendulum: point mass m on a massless "
-                      "spring leg (rest length l0, stiffness k)"});
-  set_function(L, hop, "slip", protected_function<slip_new>,
-               {"hop.slip{m=5.4, k=4000, l0=0.30, g=9.81, spring=\"linear\"|\"rectified\", "
-                "c_rot=, s_seg=0.2, integrator=\"odeint\"|\"cvode\", rtol=, atol=} -> model",
-                "the SLIP model (paper sec. II.A); rectified: knee torsion spring, eq. 13-14"});
+  static const ClassSpec slip_class{
+      kSlipClass,
+      "spring-loaded inverted pendulum: point mass m on a massless spring leg (rest length l0, "
+      "stiffness k)"};
+  define_model_class(L, slip_class, "slip");
+  set_function(L, hop, "slip", protected_function<slip_new>, slip_spec());
 }
 
 }  // namespace hoplab::lua

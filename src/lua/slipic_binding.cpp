@@ -1,8 +1,10 @@
 // hop.slipic: SLIP with impact compensation (src/slipic) with the shared model methods.
 #include "hoplab/lua/args.hpp"
+#include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/spring_options.hpp"
+#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab::lua {
@@ -10,33 +12,57 @@ namespace {
 
 constexpr const char* kSlipicClass = "hop.Slipic";
 
+const FunctionSpec& slipic_spec() {
+  static const FunctionSpec spec = [] {
+    FunctionSpec s{
+        "hop.slipic",
+        "SLIP with impact compensation (paper sec. II.G): the leg's impact map at touchdown "
+        "(eq. 15), the loss put back as pre-compression (eq. 16-17)",
+        {value("leg", "hop.Leg", "hop.leg{}", "the articulated leg (its mass is the model's)"),
+         number("k", "N/m", "4000", "leg stiffness (the stiffness at rest when rectified)",
+                Rule::positive()),
+         number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
+         number("g", "m/s^2", "9.81", "gravity", Rule::positive())},
+        CallShape::options,
+        "a hop.Slipic model (help(hop.slipic{}) lists its methods); steps report dl, loss and "
+        "l0_stance = l0+",
+        nullptr,
+        nullptr,
+        "s = hop.slipic{leg = hop.leg{knee = \"backward\"}}\n"
+        "p = s:periodic_alpha{y = 0.5, vx = 2.5}"};
+    for (auto group : {spring_law_params(), integrator_params()})
+      s.params.insert(s.params.end(), group.begin(), group.end());
+    s.params.push_back(terrain_param("0", "the default ground of every call"));
+    return s;
+  }();
+  return spec;
+}
+
 int slipic_new(lua_State* L) {
-  Options options(L, 1, true);
+  Options options(L, 1, slipic_spec(), true);
   SlipicParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.k = options.number("k", params.k);
-  params.l0 = options.number("l0", params.l0);
-  params.g = options.number("g", params.g);
+  params.k = options.number("k");
+  params.l0 = options.number("l0");
+  params.g = options.number("g");
   read_spring_options(options, params);
+  options.push("terrain");
+  read_terrain(L, -1);  // checked now, kept as the model's default
   options.finish();
-  push_model(L, std::make_unique<SlipicModel>(params), kSlipicClass);
+  push_model(L, std::make_unique<SlipicModel>(params), kSlipicClass, -1);
   return 1;
 }
 
 }  // namespace
 
 void open_slipic(lua_State* L, int hop) {
-  define_model_class(L, kSlipicClass, "slipic",
-                     {"hop.Slipic",
-                      "SLIP with impact compensation: the leg's impact map at "
-                      "touchdown (eq. 15), the loss put back as pre-compression "
-                      "(eq. 16-17)"});
-  set_function(L, hop, "slipic", protected_function<slipic_new>,
-               {"hop.slipic{leg=hop.leg{}, k=4000, l0=0.30, g=9.81, spring=, c_rot=, s_seg=, "
-                "integrator=, rtol=, atol=} -> model",
-                "SLIPic (paper sec. II.G); l0 is the touchdown length l0-, steps report dl, loss "
-                "and l0_stance = l0+"});
+  static const ClassSpec slipic_class{
+      kSlipicClass,
+      "SLIP with impact compensation: the leg's impact map at touchdown (eq. 15), the loss put "
+      "back as pre-compression (eq. 16-17); l0 is the touchdown length l0-"};
+  define_model_class(L, slipic_class, "slipic");
+  set_function(L, hop, "slipic", protected_function<slipic_new>, slipic_spec());
 }
 
 }  // namespace hoplab::lua

@@ -8,6 +8,7 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/context.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
@@ -17,26 +18,49 @@
 namespace hoplab::lua {
 namespace {
 
-constexpr const char* kFunction = "hop.sweep";
+const FunctionSpec& sweep_spec() {
+  static const FunctionSpec spec{
+      "hop.sweep",
+      "fixed points and basins of every (knee, alpha, k, E) cell (paper Fig. 3), on every core; "
+      "the result is the same for any thread count, and Ctrl-C keeps the cells done",
+      {value("model", "hopping model", Param::kRequired, "the model swept"),
+       value("alpha", "number | list (rad)", Param::kRequired, "angles of attack"),
+       value("k", "number | list (N/m)", "the model's", "leg stiffnesses"),
+       value("E", "number | list (J)", Param::kRequired, "energy levels"),
+       numbers("y", "m", "hop.range(l0 cos(alpha), E / (m g), 200)",
+               "apex heights scanned, evenly spaced (hop.range)"),
+       value("knee", "\"forward\" | \"backward\" | list", "the model's",
+             "knee directions (SLIPic models only); adds a knee column"),
+       integer("threads", "0", "worker threads (0: every core)", Rule::whole(0, 1024)),
+       value("progress", "boolean", "on a terminal, after 1 s",
+             "draw a progress bar on stderr (batch mode: only when true)"),
+       integer("max_iterations", "1000", "basin: iterations for an apex to return",
+               Rule::whole(1, 1e6)),
+       terrain_param("the model's (flat at 0)", "the ground")},
+      CallShape::options,
+      "a hop.Trace with one row per cell and fixed point (sidecar: complete, cells_done, "
+      "cells_total)",
+      nullptr,
+      &sweep_trace_columns(),
+      "tr = hop.sweep{model = hop.slipic{}, alpha = hop.range(hop.deg(9), hop.deg(15), 7),\n"
+      "               E = 35, knee = {\"forward\", \"backward\"}}\ntr:csv(\"sweep.csv\")"};
+  return spec;
+}
 
 // A number or a list of numbers; `fallback` when nil and given.
 std::vector<double> read_axis(Options& options, const char* key,
                               std::optional<double> fallback = std::nullopt) {
   lua_State* L = options.state();
-  int type = options.push(key);
+  const int type = options.push(key);
   std::vector<double> values;
   if (type == LUA_TNIL && fallback) {
     values.push_back(*fallback);
+  } else if (type == LUA_TNIL) {
+    throw InputError(key, "given (a number or a list of numbers)", "nil");
   } else if (type == LUA_TNUMBER) {
     values.push_back(check_number(L, -1, key));
   } else if (type == LUA_TTABLE) {
-    lua_Integer count = luaL_len(L, -1);
-    for (lua_Integer i = 1; i <= count; ++i) {
-      lua_geti(L, -1, i);
-      std::string parameter = std::string(key) + "[" + std::to_string(i) + "]";
-      values.push_back(check_number(L, -1, parameter.c_str()));
-      lua_pop(L, 1);
-    }
+    values = check_number_list(L, -1, key);
     if (values.empty()) throw InputError(key, "a non-empty list", "an empty one");
   } else {
     throw InputError(key, "a number or a list of numbers (hop.range(a, b, n))",
@@ -48,9 +72,11 @@ std::vector<double> read_axis(Options& options, const char* key,
 
 // y = hop.range(y_min, y_max, n): ascending, evenly spaced heights.
 void read_heights(Options& options, SweepSpec& spec) {
-  std::vector<double> y = read_axis(options, "y");
-  const std::string shown = "{" + format_number(y.front()) + ", ..., " + format_number(y.back()) +
-                            "} (" + std::to_string(y.size()) + " values)";
+  std::vector<double> y = options.numbers("y");
+  const std::string shown = y.empty() ? "{}"
+                                      : "{" + format_number(y.front()) + ", ..., " +
+                                            format_number(y.back()) + "} (" +
+                                            std::to_string(y.size()) + " values)";
   if (y.size() < 2 || !(y.back() > y.front()))
     throw InputError("y", "at least 2 ascending heights (hop.range(y_min, y_max, n))", shown);
   const double spacing = (y.back() - y.front()) / static_cast<double>(y.size() - 1);
@@ -62,18 +88,11 @@ void read_heights(Options& options, SweepSpec& spec) {
   spec.n_heights = static_cast<int>(y.size());
 }
 
-int read_whole(Options& options, const char* key, int fallback, int lowest, const char* rule) {
-  double value = options.number(key, fallback);
-  if (value != std::floor(value) || value < lowest || value > 1e6)
-    throw InputError(key, rule, format_number(value));
-  return static_cast<int>(value);
-}
-
 // knee = {"forward", "backward"}: one SLIPic per knee direction, labelled 0 and 1.
 std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepModel& model) {
   lua_State* L = options.state();
   std::vector<std::unique_ptr<StepModel>> models;
-  int type = options.push("knee");
+  const int type = options.push("knee");
   if (type == LUA_TNIL) {
     lua_pop(L, 1);
     return models;
@@ -89,10 +108,10 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
   } else if (type != LUA_TTABLE) {
     throw InputError("knee", "a list of \"forward\" and \"backward\"", describe_value(L, -1));
   }
-  lua_Integer count = luaL_len(L, -1);
+  const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L, -1));
   if (count == 0) throw InputError("knee", "a non-empty list", "an empty one");
   for (lua_Integer i = 1; i <= count; ++i) {
-    lua_geti(L, -1, i);
+    lua_rawgeti(L, -1, i);
     std::string name = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
     if (name != "forward" && name != "backward")
       throw InputError("knee[" + std::to_string(i) + "]", "\"forward\" or \"backward\"",
@@ -108,7 +127,7 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
 
 ProgressBar::Mode read_progress(Options& options) {
   lua_State* L = options.state();
-  int type = options.push("progress");
+  const int type = options.push("progress");
   ProgressBar::Mode mode = ProgressBar::Mode::automatic;
   if (type == LUA_TBOOLEAN)
     mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
@@ -121,25 +140,28 @@ ProgressBar::Mode read_progress(Options& options) {
   return mode;
 }
 
+// Every height from the lowest touchdown to the highest apex the largest energy allows.
+void default_heights(SweepSpec& spec, const StepModel& model) {
+  double widest = 0;
+  for (double alpha : spec.alpha) widest = std::max(widest, std::abs(alpha));
+  spec.y_min = model.touchdown_length() * std::cos(std::min(widest, M_PI / 2));
+  spec.y_max = *std::max_element(spec.E.begin(), spec.E.end()) / (model.mass() * model.gravity());
+  spec.n_heights = 200;
+}
+
 int sweep(lua_State* L) {
-  Options options(L, 1);
-  if (options.push("model") == LUA_TNIL) throw InputError("model", "a model", "nil");
-  const StepModel& model = check_model(L, -1, "model");
-  lua_pop(L, 1);
+  Options options(L, 1, sweep_spec());
+  options.push("model");
+  const int model_index = lua_gettop(L);
+  const StepModel& model = check_model(L, model_index, "model");
   SweepSpec spec;
   spec.alpha = read_axis(options, "alpha");
   spec.k = read_axis(options, "k", model.stiffness());
   spec.E = read_axis(options, "E");
-  if (options.has("y")) {
+  if (options.has("y"))
     read_heights(options, spec);
-  } else {
-    // From the lowest touchdown height to the highest apex the largest energy allows.
-    double widest = 0;
-    for (double alpha : spec.alpha) widest = std::max(widest, std::abs(alpha));
-    spec.y_min = model.touchdown_length() * std::cos(std::min(widest, M_PI / 2));
-    spec.y_max = *std::max_element(spec.E.begin(), spec.E.end()) / (model.mass() * model.gravity());
-    spec.n_heights = 200;
-  }
+  else
+    default_heights(spec, model);
   std::vector<std::unique_ptr<StepModel>> knees = read_knees(options, model);
   if (knees.empty()) {
     spec.variants.push_back({&model, 0.0});
@@ -150,33 +172,30 @@ int sweep(lua_State* L) {
       spec.variants.push_back({knee_model.get(), params.leg.knee == Knee::forward ? 0.0 : 1.0});
     }
   }
-  spec.threads = read_whole(options, "threads", 0, 0, "a whole number >= 0 (0: every core)");
-  spec.max_iterations = read_whole(options, "max_iterations", 1000, 1, "a whole number >= 1");
+  spec.threads = options.integer("threads");
+  spec.max_iterations = options.integer("max_iterations");
   ProgressBar::Mode progress = read_progress(options);
-  auto terrain = read_terrain_option(options);
+  push_model_terrain(L, model_index);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
   options.finish();
 
   SweepResult result;
   {
-    ProgressBar bar(kFunction, progress);
+    ProgressBar bar("hop.sweep", progress);
     result = hoplab::sweep(
         spec, *terrain, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
   }
   Trace trace = sweep_trace(spec, result);
+  trace.metadata()["call"] = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
   if (!result.complete) {
-    // Ctrl-C: the interrupt hook would raise "interrupted" at the next call (a finalizer run by
-    // the allocations below, or the return) and lose the rows done. This raises it instead, as
-    // the hook does (once, then removed), after keeping the rows where the user can get them.
-    lua_sethook(L, nullptr, 0, 0);
-    lua_getglobal(L, "hop");
-    if (lua_istable(L, -1)) {
-      push_trace(L, std::move(trace));
-      lua_setfield(L, -2, "interrupted_sweep");
-    }
+    // Ctrl-C: the cells done are kept where the user can get them, then the interrupt error.
+    push_hop_table(L);
+    push_trace(L, std::move(trace));
+    lua_setfield(L, -2, "interrupted_sweep");
     lua_pop(L, 1);
-    throw std::runtime_error("hop.sweep: interrupted after " + std::to_string(result.cells_done) +
-                             " of " + std::to_string(result.cells.size()) +
-                             " cells; their rows are in hop.interrupted_sweep");
+    throw Interrupted("interrupted after " + std::to_string(result.cells_done) + " of " +
+                      std::to_string(result.cells.size()) +
+                      " cells; their rows are in hop.interrupted_sweep");
   }
   push_trace(L, std::move(trace));
   return 1;
@@ -185,14 +204,7 @@ int sweep(lua_State* L) {
 }  // namespace
 
 void open_sweep(lua_State* L, int hop) {
-  set_function(
-      L, hop, "sweep", protected_function<sweep>,
-      {"hop.sweep{model=, alpha=, k=model's, E=, y=hop.range(l0 cos(alpha), E/(m g), 200), "
-       "knee={\"forward\", \"backward\"}, threads=0, progress=, max_iterations=1000, terrain=0} "
-       "-> trace",
-       "fixed points and basins of every (knee, alpha, k, E) cell on every core; one row per "
-       "fixed point: [knee,] alpha, k, E, y, vx, slope, stable, basin_lower, basin_upper, "
-       "basin_measure, n_fixed"});
+  set_function(L, hop, "sweep", protected_function<sweep>, sweep_spec());
 }
 
 }  // namespace hoplab::lua

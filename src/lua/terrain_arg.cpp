@@ -4,33 +4,24 @@
 #include <string>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
+#include "hoplab/lua/callback.hpp"
 
 namespace hoplab::lua {
 namespace {
 
-// h(x) evaluated by calling back into Lua; only usable on the thread that runs the script.
+// h(x) evaluated by calling back into Lua (callback.hpp): only on the thread that runs Lua.
 class LuaFunctionTerrain final : public Terrain {
  public:
-  LuaFunctionTerrain(lua_State* L, int index) : L_(L) {
-    lua_pushvalue(L, index);
-    ref_ = luaL_ref(L, LUA_REGISTRYINDEX);
-  }
-  ~LuaFunctionTerrain() override { luaL_unref(L_, LUA_REGISTRYINDEX, ref_); }
+  LuaFunctionTerrain(lua_State* L, int index) : function_(L, index) {}
 
   double height(double x) const override {
-    lua_rawgeti(L_, LUA_REGISTRYINDEX, ref_);
-    lua_pushnumber(L_, x);
-    lua_call(L_, 1, 1);  // errors propagate to the script
-    if (lua_type(L_, -1) != LUA_TNUMBER) {
-      std::string got = describe_value(L_, -1);
-      lua_pop(L_, 1);
-      throw InputError("terrain", "a function returning a number (height in m)",
-                       got + " at x = " + format_number(x));
-    }
-    double h = lua_tonumber(L_, -1);
-    lua_pop(L_, 1);
+    const double h = function_.call_number(
+        [x](lua_State* L) {
+          lua_pushnumber(L, x);
+          return 1;
+        },
+        "terrain", "a function returning a number (height in m)", "at x = " + format_number(x));
     if (!std::isfinite(h))
       throw InputError("terrain", "a function returning a finite height",
                        format_number(h) + " at x = " + format_number(x));
@@ -39,8 +30,7 @@ class LuaFunctionTerrain final : public Terrain {
   bool thread_safe() const override { return false; }
 
  private:
-  lua_State* L_;
-  int ref_;
+  LuaCallback function_;
 };
 
 }  // namespace
@@ -60,25 +50,26 @@ std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index) {
       return std::make_shared<FlatTerrain>(check_number(L, index, "terrain"));
     case LUA_TFUNCTION:
       return std::make_shared<LuaFunctionTerrain>(L, index);
-    case LUA_TUSERDATA:
-      if (auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass))
-        return *terrain;
-      [[fallthrough]];
     default:
+      if (auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index)) return *terrain;
       throw InputError("terrain", "a number (flat ground height), a hop.Terrain or a function h(x)",
                        describe_value(L, index));
   }
 }
 
-}  // namespace hoplab::lua
-
-namespace hoplab::lua {
-
-std::shared_ptr<const Terrain> read_terrain_option(Options& options) {
-  options.push("terrain");
-  auto terrain = read_terrain(options.state(), -1);
-  lua_pop(options.state(), 1);
+std::shared_ptr<const Terrain> read_terrain_option(Options& options, int fallback_index) {
+  lua_State* L = options.state();
+  if (options.push("terrain") == LUA_TNIL && fallback_index != 0) {
+    lua_pop(L, 1);
+    lua_pushvalue(L, fallback_index);
+  }
+  auto terrain = read_terrain(L, -1);
+  lua_pop(L, 1);
   return terrain;
+}
+
+Param terrain_param(const std::string& fallback, const std::string& doc) {
+  return value("terrain", "number | hop.Terrain | function h(x)", fallback, doc);
 }
 
 }  // namespace hoplab::lua

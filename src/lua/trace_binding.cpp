@@ -1,8 +1,10 @@
 // hop.trace and the Trace class: tr:push, tr:column, tr:columns, tr:row, #tr, tr:csv.
+#include <algorithm>
 #include <cmath>
 
 #include "hoplab/core/csv.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/units.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -12,113 +14,186 @@
 namespace hoplab::lua {
 namespace {
 
-// A list of strings at the top of the stack (e.g. columns = {"t", "y"}).
-std::vector<std::string> read_string_list(lua_State* L, int index, const char* parameter) {
-  index = lua_absindex(L, index);
-  if (!lua_istable(L, index))
-    throw InputError(parameter, "a list of strings", describe_value(L, index));
-  std::vector<std::string> names;
-  lua_Integer count = luaL_len(L, index);
-  for (lua_Integer i = 1; i <= count; ++i) {
-    lua_geti(L, index, i);
-    if (lua_type(L, -1) != LUA_TSTRING)
-      throw InputError(std::string(parameter) + "[" + std::to_string(i) + "]", "a string",
-                       describe_value(L, -1));
-    names.emplace_back(lua_tostring(L, -1));
-    lua_pop(L, 1);
-  }
-  return names;
+std::string join(const std::vector<std::string>& names) {
+  std::string text;
+  for (const auto& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
 }
 
 std::string join_names(const Trace& trace) {
-  std::string text;
-  for (const auto& name : trace.names()) text += (text.empty() ? "" : ", ") + name;
-  return text;
+  return join(trace.names());
 }
 
 // A number that may be NaN or infinite (trace values record what happened).
 double trace_value(lua_State* L, int index, const std::string& name) {
-  if (lua_type(L, index) != LUA_TNUMBER)
-    throw InputError(name, "a number", describe_value(L, index));
-  return lua_tonumber(L, index);
+  return check_number(L, index, name, Rule::any_number());
+}
+
+const FunctionSpec& trace_spec() {
+  static const FunctionSpec spec{
+      "hop.trace",
+      "a new Trace: named columns of equal length, written to CSV with a JSON sidecar",
+      {strings("columns", Param::kRequired, "the column names, in order"),
+       value("units", "table {name = unit}", "the documented unit of each column",
+             "units of some columns (the others keep their documented units)"),
+       value("data", "table {name = {numbers}}", "no rows", "whole columns, of equal length"),
+       value("parameters", "table", "none", "what made the data, kept in the CSV sidecar")},
+      CallShape::options,
+      "a hop.Trace",
+      nullptr,
+      nullptr,
+      "tr = hop.trace{columns = {\"t\", \"y\"}, units = {y = \"m\"}}\ntr:push{t = 0, y = 1}"};
+  return spec;
+}
+
+// units = {name = unit}: the given ones, the documented unit for the rest.
+std::vector<std::string> read_units(lua_State* L, Options& options,
+                                    const std::vector<std::string>& names) {
+  std::vector<std::string> units;
+  for (const auto& name : names) units.push_back(unit_of_column(name));
+  if (options.push("units") == LUA_TNIL) {
+    lua_pop(L, 1);
+    return units;
+  }
+  if (!lua_istable(L, -1))
+    throw InputError("units", "a table {name = unit}", describe_value(L, -1));
+  lua_pushnil(L);
+  while (lua_next(L, -2)) {
+    const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "";
+    auto it = std::find(names.begin(), names.end(), key);
+    if (it == names.end())
+      throw InputError("units", "keyed by column names (" + join(names) + ")",
+                       key.empty() ? describe_value(L, -2) : "\"" + key + "\"");
+    if (lua_type(L, -1) != LUA_TSTRING)
+      throw InputError("units." + key, "a string", describe_value(L, -1));
+    units[static_cast<std::size_t>(it - names.begin())] = lua_tostring(L, -1);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return units;
+}
+
+// data = {name = {values}}: one list per column, no other keys.
+std::vector<std::vector<double>> read_data(lua_State* L, const std::vector<std::string>& names) {
+  if (!lua_istable(L, -1)) throw InputError("data", "a table of columns", describe_value(L, -1));
+  std::vector<std::vector<double>> data;
+  for (const auto& name : names) {
+    lua_pushstring(L, name.c_str());
+    if (lua_rawget(L, -2) != LUA_TTABLE)
+      throw InputError("data." + name, "a list of numbers", describe_value(L, -1));
+    data.push_back(check_number_list(L, -1, "data." + name, Rule::any_number()));
+    lua_pop(L, 1);
+  }
+  lua_pushnil(L);
+  while (lua_next(L, -2)) {
+    lua_pop(L, 1);
+    const std::string key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+    if (std::find(names.begin(), names.end(), key) == names.end())
+      throw InputError("data", "keyed by the column names (" + join(names) + ")",
+                       key.empty() ? describe_value(L, -1) : "a column \"" + key + "\"");
+  }
+  return data;
 }
 
 int trace_new(lua_State* L) {
-  Options options(L, 1);
-  if (options.push("columns") == LUA_TNIL) throw InputError("columns", "a list of strings", "nil");
-  std::vector<std::string> names = read_string_list(L, -1, "columns");
-  lua_pop(L, 1);
-  std::vector<std::string> units;
-  if (options.push("units") != LUA_TNIL) {
-    for (const auto& name : names) {
-      lua_getfield(L, -1, name.c_str());
-      units.push_back(lua_isstring(L, -1) ? lua_tostring(L, -1) : "");
-      lua_pop(L, 1);
-    }
-  }
-  lua_pop(L, 1);
+  Options options(L, 1, trace_spec());
+  std::vector<std::string> names = options.strings("columns");
+  std::vector<std::string> units = read_units(L, options, names);
+  const bool has_data = options.push("data") != LUA_TNIL;
   std::vector<std::vector<double>> data;
-  bool has_data = options.push("data") != LUA_TNIL;
-  if (has_data) {
-    if (!lua_istable(L, -1)) throw InputError("data", "a table of columns", describe_value(L, -1));
-    for (const auto& name : names) {
-      std::string parameter = "data." + name;
-      if (lua_getfield(L, -1, name.c_str()) != LUA_TTABLE)
-        throw InputError(parameter, "a list of numbers", describe_value(L, -1));
-      std::vector<double> column;
-      lua_Integer count = luaL_len(L, -1);
-      for (lua_Integer i = 1; i <= count; ++i) {
-        lua_geti(L, -1, i);
-        column.push_back(trace_value(L, -1, parameter + "[" + std::to_string(i) + "]"));
-        lua_pop(L, 1);
-      }
-      data.push_back(std::move(column));
-      lua_pop(L, 1);
-    }
-  }
+  if (has_data) data = read_data(L, names);
   lua_pop(L, 1);
+  nlohmann::json parameters;
+  if (options.has("parameters")) parameters = options.inputs()["parameters"];
   options.finish();
-  if (has_data)
-    push_trace(L, Trace::from_columns(std::move(names), std::move(data), std::move(units)));
-  else
-    push_trace(L, Trace(std::move(names), std::move(units)));
+  Trace trace = has_data ? Trace::from_columns(std::move(names), std::move(data), std::move(units))
+                         : Trace(std::move(names), std::move(units));
+  if (!parameters.is_null()) trace.metadata()["parameters"] = parameters;
+  push_trace(L, std::move(trace));
   return 1;
+}
+
+const FunctionSpec& push_spec() {
+  static const FunctionSpec spec{
+      "trace:push",
+      "append one row: {name = value, ...} with every column, or a list of values in column "
+      "order (not both); NaN and infinities are allowed",
+      {value("row", "table", Param::kRequired, "the row")},
+      CallShape::positional,
+      "the trace"};
+  return spec;
 }
 
 int trace_push(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
+  Arguments(L, push_spec(), 2);
   if (!lua_istable(L, 2))
     throw InputError("row", "a table {name = value, ...} or a list", describe_value(L, 2));
-  std::vector<double> row(trace.column_count());
-  bool positional = luaL_len(L, 2) > 0;
-  for (std::size_t c = 0; c < row.size(); ++c) {
+  const std::size_t columns = trace.column_count();
+  const std::size_t listed = lua_rawlen(L, 2);
+  lua_pushnil(L);
+  while (lua_next(L, 2)) {
+    lua_pop(L, 1);
+    if (listed > 0 && !(lua_isinteger(L, -1) && lua_tointeger(L, -1) >= 1 &&
+                        lua_tointeger(L, -1) <= static_cast<lua_Integer>(listed)))
+      throw InputError("row", "a list of values or a table of named values, not both",
+                       "a mixed table");
+    if (listed == 0 && (lua_type(L, -1) != LUA_TSTRING || !trace.find(lua_tostring(L, -1))))
+      throw InputError("row", "keyed by the trace's columns (" + join_names(trace) + ")",
+                       lua_type(L, -1) == LUA_TSTRING
+                           ? "a column \"" + std::string(lua_tostring(L, -1)) + "\""
+                           : describe_value(L, -1));
+  }
+  if (listed > 0 && listed != columns)
+    throw InputError("row", std::to_string(columns) + " values", std::to_string(listed));
+  std::vector<double> row(columns);
+  for (std::size_t c = 0; c < columns; ++c) {
     const std::string& name = trace.names()[c];
-    if (positional)
-      lua_geti(L, 2, static_cast<lua_Integer>(c) + 1);
-    else
-      lua_getfield(L, 2, name.c_str());
+    if (listed > 0) {
+      lua_rawgeti(L, 2, static_cast<lua_Integer>(c) + 1);
+    } else {
+      lua_pushstring(L, name.c_str());
+      lua_rawget(L, 2);
+    }
     if (lua_isnil(L, -1))
       throw InputError("row is missing column \"" + name + "\" (columns: " + join_names(trace) +
                        ")");
     row[c] = trace_value(L, -1, name);
     lua_pop(L, 1);
   }
-  if (positional && luaL_len(L, 2) != static_cast<lua_Integer>(row.size()))
-    throw InputError("row", std::to_string(row.size()) + " values", std::to_string(luaL_len(L, 2)));
   trace.push(row);
   lua_settop(L, 1);
   return 1;
 }
 
+const FunctionSpec& column_spec() {
+  static const FunctionSpec spec{"trace:column",
+                                 "the values of one column",
+                                 {text("name", Param::kRequired, "the column")},
+                                 CallShape::positional,
+                                 "a list of numbers"};
+  return spec;
+}
+
 int trace_column(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
-  if (lua_type(L, 2) != LUA_TSTRING) throw InputError("name", "a string", describe_value(L, 2));
-  push_numbers(L, trace.column(lua_tostring(L, 2)));
+  const std::string name = Arguments(L, column_spec(), 2).string(2);
+  if (!trace.find(name))
+    throw InputError("name", "a column of this trace (" + join_names(trace) + ")",
+                     "\"" + name + "\"");
+  push_numbers(L, trace.column(name));
   return 1;
+}
+
+const FunctionSpec& columns_spec() {
+  static const FunctionSpec spec{
+      "trace:columns", "the column names in order", {}, CallShape::positional, "a list of strings"};
+  return spec;
 }
 
 int trace_columns(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
+  Arguments(L, columns_spec(), 2);
   lua_createtable(L, static_cast<int>(trace.column_count()), 0);
   for (std::size_t c = 0; c < trace.column_count(); ++c) {
     lua_pushstring(L, trace.names()[c].c_str());
@@ -127,18 +202,35 @@ int trace_columns(lua_State* L) {
   return 1;
 }
 
+const FunctionSpec& row_spec() {
+  static const FunctionSpec spec{
+      "trace:row",
+      "one row as {name = value}; counts (hop, phase, stable, ...) are integers",
+      {integer("i", Param::kRequired, "the row, from 1 (negative: from the end, -1 the last)",
+               Rule::whole(-1e15, 1e15))},
+      CallShape::positional,
+      "a table {name = value}"};
+  return spec;
+}
+
 int trace_row(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
-  lua_Integer rows = static_cast<lua_Integer>(trace.row_count());
-  lua_Integer i = luaL_checkinteger(L, 2);
-  if (i < 0) i += rows + 1;  // -1 is the last row
+  const auto rows = static_cast<long long>(trace.row_count());
+  const auto given = static_cast<long long>(check_number(L, 2, "i", row_spec().params[0].rule));
+  const long long i = given < 0 ? given + rows + 1 : given;  // -1 is the last row
   if (i < 1 || i > rows)
-    throw InputError("i", "between 1 and " + std::to_string(rows) + " (or -1)",
-                     std::to_string(luaL_checkinteger(L, 2)));
+    throw InputError(
+        "i", "between 1 and " + std::to_string(rows) + " (or -1 .. -" + std::to_string(rows) + ")",
+        std::to_string(given));
   lua_createtable(L, 0, static_cast<int>(trace.column_count()));
   for (std::size_t c = 0; c < trace.column_count(); ++c) {
-    lua_pushnumber(L, trace.column(c)[static_cast<std::size_t>(i - 1)]);
-    lua_setfield(L, -2, trace.names()[c].c_str());
+    const double value = trace.column(c)[static_cast<std::size_t>(i - 1)];
+    const std::string& name = trace.names()[c];
+    if (is_count_column(name) && std::abs(value) < 1e15 && value == std::floor(value))
+      lua_pushinteger(L, static_cast<lua_Integer>(value));
+    else
+      lua_pushnumber(L, value);
+    lua_setfield(L, -2, name.c_str());
   }
   return 1;
 }
@@ -148,12 +240,37 @@ int trace_len(lua_State* L) {
   return 1;
 }
 
+const std::vector<Param>& csv_options() {
+  static const std::vector<Param> options = {
+      value("parameters", "table", "none", "what made the data, added to the sidecar")};
+  return options;
+}
+
+const FunctionSpec& csv_spec() {
+  static const FunctionSpec spec{
+      "trace:csv",
+      "write PATH (CSV) and PATH.json (units, parameters, what made it, version, command); "
+      "relative paths go under --out in batch mode",
+      {text("path", Param::kRequired, "the file name"),
+       value("options", "table {parameters=}", "none", "parameters = {...} for the sidecar")},
+      CallShape::positional,
+      "the path written",
+      nullptr,
+      nullptr,
+      "run.trace:csv(\"run.csv\", {parameters = {seed = 7}})"};
+  return spec;
+}
+
 int trace_csv(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
-  if (lua_type(L, 2) != LUA_TSTRING || lua_rawlen(L, 2) == 0)
-    throw InputError("path", "a file name", describe_value(L, 2));
+  const std::string given = Arguments(L, csv_spec(), 2).string(2);
+  if (given.empty()) throw InputError("path", "a file name", "\"\"");
+  Options options(L, 3, csv_options(), "", true);
+  if (options.has("parameters")) trace.metadata()["parameters"] = options.inputs()["parameters"];
+  options.finish();
   RunContext& context = run_context(L);
-  std::string path = context.output_path(lua_tostring(L, 2));
+  if (!context.params.empty()) trace.metadata()["script_params"] = context.params;
+  std::string path = context.output_path(given);
   write_csv(trace, path, {context.command_line});
   context.written.push_back(path);
   lua_pushstring(L, path.c_str());
@@ -168,6 +285,12 @@ int trace_tostring(lua_State* L) {
   return 1;
 }
 
+const FunctionSpec& len_spec() {
+  static const FunctionSpec spec{
+      "#trace", "the number of rows", {}, CallShape::positional, "an integer"};
+  return spec;
+}
+
 }  // namespace
 
 Trace& push_trace(lua_State* L, Trace trace) {
@@ -179,34 +302,17 @@ Trace& check_trace(lua_State* L, int index, const char* parameter) {
 }
 
 void open_trace(lua_State* L, int hop) {
-  define_class<Trace>(
-      L, kTraceClass, "trace",
-      {"hop.Trace", "a table of named, equal-length number columns; tr:csv(path) writes it"},
-      {
-          {"push",
-           protected_function<trace_push>,
-           {"tr:push{name = value, ...} or tr:push{v1, v2, ...}",
-            "append one row (every column; NaN allowed)"}},
-          {"column",
-           protected_function<trace_column>,
-           {"tr:column(name) -> {numbers}", "the values of one column"}},
-          {"columns",
-           protected_function<trace_columns>,
-           {"tr:columns() -> {names}", "the column names in order"}},
-          {"row",
-           protected_function<trace_row>,
-           {"tr:row(i) -> {name = value}", "one row (i = -1 for the last)"}},
-          {"csv",
-           protected_function<trace_csv>,
-           {"tr:csv(path) -> path",
-            "write CSV and PATH.json (units, parameters, version, command); relative paths go "
-            "under --out in batch mode"}},
-          {"__len", protected_function<trace_len>, {"#tr", "number of rows"}},
-      },
-      protected_function<trace_tostring>);
-  set_function(L, hop, "trace", protected_function<trace_new>,
-               {"hop.trace{columns = {names}, units = {name = unit}, data = {name = {values}}}",
-                "a new Trace (units default to the documented column units)"});
+  static const ClassSpec trace_class{
+      kTraceClass, "a table of named, equal-length number columns; tr:csv(path) writes it"};
+  define_class<Trace>(L, trace_class, "trace",
+                      {{"push", protected_function<trace_push>, &push_spec()},
+                       {"column", protected_function<trace_column>, &column_spec()},
+                       {"columns", protected_function<trace_columns>, &columns_spec()},
+                       {"row", protected_function<trace_row>, &row_spec()},
+                       {"csv", protected_function<trace_csv>, &csv_spec()},
+                       {"__len", protected_function<trace_len>, &len_spec()}},
+                      protected_function<trace_tostring>);
+  set_function(L, hop, "trace", protected_function<trace_new>, trace_spec());
 }
 
 }  // namespace hoplab::lua

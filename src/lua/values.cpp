@@ -1,5 +1,7 @@
 #include "hoplab/lua/values.hpp"
 
+#include <cstdio>
+
 namespace hoplab::lua {
 
 void push_numbers(lua_State* L, const double* values, std::size_t count) {
@@ -15,9 +17,30 @@ void set_number(lua_State* L, const char* name, double value) {
   lua_setfield(L, -2, name);
 }
 
+void set_integer(lua_State* L, const char* name, long long value) {
+  lua_pushinteger(L, static_cast<lua_Integer>(value));
+  lua_setfield(L, -2, name);
+}
+
+void set_string(lua_State* L, const char* name, const std::string& value) {
+  lua_pushlstring(L, value.data(), value.size());
+  lua_setfield(L, -2, name);
+}
+
+void set_boolean(lua_State* L, const char* name, bool value) {
+  lua_pushboolean(L, value);
+  lua_setfield(L, -2, name);
+}
+
 void push_record(lua_State* L, std::initializer_list<std::pair<const char*, double>> fields) {
   lua_createtable(L, 0, static_cast<int>(fields.size()));
   for (const auto& [name, value] : fields) set_number(L, name, value);
+}
+
+std::string display_number(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.14g", value);
+  return text;
 }
 
 void push_json(lua_State* L, const nlohmann::json& value) {
@@ -46,6 +69,8 @@ void push_json(lua_State* L, const nlohmann::json& value) {
       break;
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
+      lua_pushinteger(L, value.get<lua_Integer>());
+      break;
     case nlohmann::json::value_t::number_float:
       lua_pushnumber(L, value.get<double>());
       break;

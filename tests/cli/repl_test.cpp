@@ -42,8 +42,10 @@ TEST_F(ReplTest, SyntaxErrorIsReportedAndTheSessionGoesOn) {
 
 TEST_F(ReplTest, HelpListsHopFunctions) {
   auto result = session("help()\nhelp(hop.trace{columns = {'t'}})\n");
-  EXPECT_TRUE(Contains(result.out, "hop.deg(degrees) -> radians"));
-  EXPECT_TRUE(Contains(result.out, "tr:csv(path) -> path"));
+  EXPECT_TRUE(Contains(result.out, "  hop.deg  "));
+  EXPECT_TRUE(Contains(result.out, "  hop.terrain.steps  "));
+  EXPECT_TRUE(Contains(result.out, "  hop.version  "));
+  EXPECT_TRUE(Contains(result.out, "  trace:csv  "));
 }
 
 TEST_F(ReplTest, CtrlCStopsARunAndTheSessionGoesOn) {

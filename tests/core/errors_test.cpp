@@ -13,10 +13,13 @@ TEST(FormatNumber, ShortestRoundTrip) {
   EXPECT_EQ(format_number(0.1), "0.1");
   EXPECT_EQ(format_number(4000), "4000");
   EXPECT_EQ(format_number(1e-300), "1e-300");
+  EXPECT_EQ(format_number(3e9), "3e9");
+  EXPECT_EQ(format_number(1e7), "1e7");
+  EXPECT_EQ(format_number(-2.5e-7), "-2.5e-7");
   EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(format_number(std::nan("")), "nan");
   EXPECT_EQ(format_number(-std::numeric_limits<double>::infinity()), "-inf");
-  for (double v : {1e-300, 123456.789, -2.5e17, M_PI})
+  for (double v : {1e-300, 123456.789, -2.5e17, M_PI, 3e9, 1e100})
     EXPECT_EQ(std::strtod(format_number(v).c_str(), nullptr), v);
 }
 

@@ -47,21 +47,21 @@ TEST_F(LegBindingTest, ImpactLossMatchesTheImpactMap) {
 
 TEST_F(LegBindingTest, BadInput) {
   EXPECT_EQ(error_of("hop.leg{thigh = {mass = -1}}"),
-            "test:1: hop.leg: thigh.mass must be > 0 and finite, got -1");
+            "test:1: hop.leg: thigh.mass must be > 0, got -1");
   EXPECT_EQ(error_of("hop.leg{thigh = 3}"),
             "test:1: hop.leg: thigh must be a table of options, got 3");
   EXPECT_EQ(error_of("hop.leg{shank = {lenght = 1}}"),
             "test:1: hop.leg: unknown option shank.lenght (known: mass, length, com, inertia)");
   EXPECT_EQ(error_of("hop.leg{knee = 'sideways'}"),
-            "test:1: hop.leg: knee must be \"forward\" or \"backward\", got \"sideways\"");
+            "test:1: hop.leg: knee must be one of \"forward\", \"backward\", got \"sideways\"");
   EXPECT_EQ(error_of("hop.leg{}:cog({1, 2, 3})"),
             "test:1: leg:cog: q must be a list of 4 numbers, got a list of 3");
   EXPECT_EQ(error_of("hop.leg{}:posture{alpha = 0}"),
-            "test:1: leg:posture: l must be given (a number), got nil");
+            "test:1: leg:posture: l must be given (a number, m), got nil");
   EXPECT_EQ(error_of("hop.leg{}:osc_torque{q = {0, 0, 0.5, -1}, qd = {0, 0, 0, 0}}"),
-            "test:1: leg:osc_torque: F must be given (a list {Fx, Fy} in N), got nil");
+            "test:1: leg:osc_torque: F must be given (a list of numbers, N), got nil");
   EXPECT_EQ(error_of("local leg = hop.leg{} leg.cog(5, {0, 0, 0, 0})"),
-            "test:1: leg:cog: self must be a hop.Leg, got number");
+            "test:1: leg:cog: self must be a hop.Leg, got 5");
 }
 
 }  // namespace

@@ -20,40 +20,51 @@ TEST_F(PlannerBindingTest, TerrainObjects) {
   EXPECT_EQ(eval("return fig4:height(3) .. ' ' .. fig4:height(-1) .. ' ' .. fig4:height(7)"),
             "0.08 0.0 -0.08");
   EXPECT_EQ(eval("return hop.terrain.flat(0.1):height(5)"), "0.1");
-  EXPECT_EQ(eval("local a = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, "
-                 "max_height = 0.05} local b = hop.terrain.random_steps{seed = 3, length = 5, "
-                 "width = 0.5, max_height = 0.05} return a:height(2.2) == b:height(2.2) and "
-                 "math.abs(a:height(2.2)) <= 0.05"),
-            "true");
+  Results random = results(
+      "local a = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, max_height = 0.05} "
+      "local b = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, max_height = 0.05} "
+      "return {a = a:height(2.2), b = b:height(2.2)}");
+  EXPECT_EQ(random.num("a"), random.num("b"));
+  EXPECT_LE(std::abs(random.num("a")), 0.05);
   EXPECT_EQ(eval("return #fig4:profile{x_min = 0, x_max = 8}"), "12");
   // A terrain object and a Lua function of the same profile give the same step.
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local s = hop.slip{}
     local a = s:step{y = 0.55, vx = 2.5, x = 1.0, alpha = 0.4, terrain = fig4}
     local b = s:step{y = 0.55, vx = 2.5, x = 1.0, alpha = 0.4,
                      terrain = function(x) return fig4:height(x) end}
-    return a.ok and math.abs(a.y - b.y) < 1e-9 and math.abs(a.touchdown.foot_y + 0.08) < 1e-12)"),
-            "true");
+    return {ok = a.ok, dy = a.y - b.y, foot_y = a.touchdown.foot_y})");
+  EXPECT_TRUE(r.flag("ok"));
+  EXPECT_LT(std::abs(r.num("dy")), 1e-9);
+  EXPECT_NEAR(r.num("foot_y"), -0.08, 1e-12);
 }
 
 TEST_F(PlannerBindingTest, PlannedSlipicHoldsTheApexAndTakesTheEnergyStep) {
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     -- 0.25 m segments reach far enough to store the 11.5 J step.
     local model = hop.slipic{leg = hop.leg{thigh = {length = 0.25}, shank = {length = 0.25}}}
     local planner = hop.deadbeat{model = model}
-    local tr, res = model:trajectory{y = 0.5, vx = 2.5, steps = 6, terrain = fig4,
+    local run = model:trajectory{y = 0.5, vx = 2.5, steps = 6, terrain = fig4,
       planner = planner, commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 4, dE = 11.5}}}
     local m, g = 5.4, 9.81
     local E = m * g * 0.5 + 0.5 * m * 2.5^2 + 11.5
     local vx_after = math.sqrt(2 * (E - m * g * 0.5) / m)
-    local ok = res.ok and #res.hops == 6
-    for i, h in ipairs(res.hops) do
-      ok = ok and math.abs(h.y - 0.5) < 1e-6 and h.plan.feasible
-      if i >= 4 then ok = ok and math.abs(h.vx - vx_after) < 1e-6 end
-      ok = ok and (i == 4) == (h.dE == 11.5)
+    local worst_y, worst_vx, infeasible, dE_hops = 0, 0, 0, ""
+    for i, h in ipairs(run.hops) do
+      worst_y = math.max(worst_y, math.abs(h.y - 0.5))
+      if not h.plan.feasible then infeasible = infeasible + 1 end
+      if i >= 4 then worst_vx = math.max(worst_vx, math.abs(h.vx - vx_after)) end
+      if h.dE ~= 0 then dE_hops = dE_hops .. i end
     end
-    return ok)"),
-            "true");
+    return {ok = run.ok, hops = #run.hops, worst_y = worst_y, worst_vx = worst_vx,
+            infeasible = infeasible, dE_hops = dE_hops, plan_k = run.hops[1].plan.k})");
+  EXPECT_TRUE(r.flag("ok"));
+  EXPECT_EQ(r.num("hops"), 6);
+  EXPECT_LT(r.num("worst_y"), 1e-6);
+  EXPECT_LT(r.num("worst_vx"), 1e-6);
+  EXPECT_EQ(r.num("infeasible"), 0);
+  EXPECT_EQ(r.str("dE_hops"), "4");
+  EXPECT_EQ(r.num("plan_k"), 4000);  // the model's k, also with control = "alpha"
 }
 
 TEST_F(PlannerBindingTest, InfeasibleTargets) {
@@ -61,10 +72,12 @@ TEST_F(PlannerBindingTest, InfeasibleTargets) {
                      "target = {y = 0.15}}")
                 .find("deadbeat:plan: target.y must be reachable"),
             std::string::npos);
-  EXPECT_EQ(eval("local p = hop.deadbeat{model = hop.slip{}, on_infeasible = 'closest'}:plan{"
-                 "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return tostring(p.feasible) "
-                 ".. ' ' .. tostring(p.miss > 0)"),
-            "false true");
+  Results closest = results(
+      "local p = hop.deadbeat{model = hop.slip{}, on_infeasible = 'closest'}:plan{"
+      "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return {feasible = p.feasible, "
+      "miss = p.miss}");
+  EXPECT_FALSE(closest.flag("feasible"));
+  EXPECT_GT(closest.num("miss"), 0);
   // More energy than the leg's reach can store as pre-compression.
   EXPECT_NE(error_of("hop.deadbeat{model = hop.slipic{}}:plan{apex = {y = 0.5, vx = 2.5}, "
                      "target = {y = 0.5, dE = 11.5}}")
@@ -84,9 +97,8 @@ TEST_F(PlannerBindingTest, InfeasibleTargets) {
 }
 
 TEST_F(PlannerBindingTest, BadInput) {
-  EXPECT_EQ(
-      error_of("hop.deadbeat{}"),
-      "test:1: hop.deadbeat: model must be given (hop.slip{...} or hop.slipic{...}), got nil");
+  EXPECT_EQ(error_of("hop.deadbeat{}"),
+            "test:1: hop.deadbeat: model must be a hopping model, got nil");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, control = 'x'}"),
             "test:1: hop.deadbeat: control must be one of \"alpha\", \"k\", got \"x\"");
   EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4, planner = "
@@ -98,10 +110,12 @@ TEST_F(PlannerBindingTest, BadInput) {
             "test:1: slip:trajectory: commands[1].hop must be 1 (the first command sets hop 1's "
             "target), got 2");
   EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1}}"),
-            "test:1: hop.terrain.steps: steps[2].h must be given (a number), got nil");
-  EXPECT_EQ(error_of("hop.terrain.random_steps{seed = -1, length = 1, width = 0.1, "
-                     "max_height = 0.1}"),
-            "test:1: hop.terrain.random_steps: seed must be a whole number >= 0, got -1");
+            "test:1: hop.terrain.steps: steps[2].h must be given (a number, m), got nil");
+  EXPECT_EQ(
+      error_of("hop.terrain.random_steps{seed = -1, length = 1, width = 0.1, "
+               "max_height = 0.1}"),
+      "test:1: hop.terrain.random_steps: seed must be a whole number in [0, 9007199254740992], "
+      "got -1");
   EXPECT_NE(error_of("hop.terrain.from_csv('/nonexistent.csv')")
                 .find("hop.terrain.from_csv: path must be a readable CSV file"),
             std::string::npos);

@@ -39,7 +39,8 @@ int spin_until_interrupted(lua_State*) {
 
 TEST_F(RuntimeTest, CtrlCStopsALongCppLoopAndLuaLoops) {
   clear_interrupt();
-  lua_register(L(), "spin", protected_function<spin_until_interrupted>);
+  lua_pushcfunction(L(), protected_function<spin_until_interrupted>);
+  lua_setglobal(L(), "spin");
   for (const char* chunk : {"spin()", "while true do end"}) {
     std::thread sender([] {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -48,8 +49,7 @@ TEST_F(RuntimeTest, CtrlCStopsALongCppLoopAndLuaLoops) {
     std::string error = error_of(chunk);
     sender.join();
     EXPECT_NE(error.find("interrupted"), std::string::npos) << chunk << ": " << error;
-    EXPECT_EQ(runtime_.status_of(LUA_ERRRUN), RunStatus::interrupted);
-    clear_interrupt();
+    EXPECT_FALSE(interrupt_requested());   // raising the interrupt error cleared the request
     EXPECT_EQ(eval("return 1 + 1"), "2");  // the state is usable again
   }
 }

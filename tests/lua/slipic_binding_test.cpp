@@ -33,9 +33,8 @@ TEST_F(SlipicBindingTest, EnergyChangeRaisesTheApexEnergyByDE) {
 }
 
 TEST_F(SlipicBindingTest, BadInput) {
-  EXPECT_EQ(error_of("hop.slipic{leg = 5}"),
-            "test:1: hop.slipic: leg must be a hop.Leg, got number");
-  EXPECT_EQ(error_of("hop.slipic{k = 0}"), "test:1: hop.slipic: k must be > 0 and finite, got 0");
+  EXPECT_EQ(error_of("hop.slipic{leg = 5}"), "test:1: hop.slipic: leg must be a hop.Leg, got 5");
+  EXPECT_EQ(error_of("hop.slipic{k = 0}"), "test:1: hop.slipic: k must be > 0, got 0");
   EXPECT_NE(error_of("hop.slipic{}:step{y = 0.5, vx = 2.5, alpha = 0.3, dE = -100}")
                 .find("slipic:step: dE must be >= -loss"),
             std::string::npos);

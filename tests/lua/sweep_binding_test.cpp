@@ -79,9 +79,9 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
   EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
             "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
   EXPECT_EQ(error_of(base + ", threads = -1}"),
-            "test:1: hop.sweep: threads must be a whole number >= 0 (0: every core), got -1");
+            "test:1: hop.sweep: threads must be a whole number in [0, 1024], got -1");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
-            "test:1: hop.sweep: model must be a model, got nil");
+            "test:1: hop.sweep: model must be a hopping model, got nil");
 }
 
 TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
@@ -139,7 +139,8 @@ TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
             "test:1: hop.plot: out must be a file name ending in .png or .svg, got \"a.jpg\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', kind = 'pie', "
                      "out = 'a.png'}"),
-            "test:1: hop.plot: kind must be one of lines, points, linespoints, band, got \"pie\"");
+            "test:1: hop.plot: kind must be one of \"lines\", \"points\", \"linespoints\", "
+            "\"band\", got \"pie\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'vz', out = 'a.png'}"),
             "test:1: hop.plot: y must be a column of the trace (t, y), got \"vz\"");
   std::filesystem::remove_all(folder);

@@ -24,7 +24,7 @@ class InputError : public std::invalid_argument {
 // Thrown by poll_interrupt() when the user pressed Ctrl-C.
 class Interrupted : public std::runtime_error {
  public:
-  Interrupted() : std::runtime_error("interrupted") {}
+  explicit Interrupted(const std::string& message = "interrupted") : std::runtime_error(message) {}
 };
 
 inline constexpr std::size_t kMaxShownValue = 60;  // characters of a value echoed in a message

@@ -6,5 +6,8 @@
 namespace hoplab {
 
 std::string unit_of_column(const std::string& name);
+// True for columns that hold counts, indices or flags (hop, phase, stable, n_fixed, ...): their
+// values are whole numbers, shown as integers.
+bool is_count_column(const std::string& name);
 
 }  // namespace hoplab

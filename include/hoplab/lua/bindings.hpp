@@ -19,6 +19,9 @@ void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain c
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class
 void open_legsim(lua_State* L, int hop);      // hop.legsim, hop.knee_torque
 
+// Pushes the hop table (kept by the runtime, whatever the script does to the global `hop`).
+void push_hop_table(lua_State* L);
+
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);
 Trace& check_trace(lua_State* L, int index, const char* parameter);

@@ -3,6 +3,7 @@
 // land (batch mode's --out DIR), the command line for CSV sidecars, and the files written.
 #include <filesystem>
 #include <lua.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@ namespace hoplab::lua {
 struct RunContext {
   std::filesystem::path out_dir;  // empty: relative paths are relative to the working directory
   std::string command_line;
-  std::vector<std::string> written;  // every file a trace wrote, in order
+  std::vector<std::string> written;                  // every file a trace wrote, in order
+  nlohmann::json params = nlohmann::json::object();  // batch mode's --set values, for sidecars
 
   // An output path: absolute as given, relative ones under out_dir; parent folders created.
   std::string output_path(const std::string& path) const;

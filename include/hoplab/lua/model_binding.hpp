@@ -1,24 +1,27 @@
 #pragma once
-// The methods every hopping model shares (hop.slip, hop.slipic, ...), bound once against the
-// step interface: step, trajectory, apex_map, fixed_points, periodic_alpha, periodic_k, basin,
-// params.
+// The methods every hopping model shares (hop.slip, hop.slipic, the simulated leg's
+// sim:model()), bound once against the step interface: step, trajectory, apex_map,
+// fixed_points, periodic_alpha, periodic_k, basin, stability_map, params. A model object keeps
+// its default terrain (the constructor's terrain= option), which calls use when they are not
+// given one.
 #include <lua.hpp>
 #include <memory>
+#include <vector>
 
 #include "hoplab/lua/binding.hpp"
+#include "hoplab/lua/spec.hpp"
 #include "hoplab/model/step_model.hpp"
 
 namespace hoplab::lua {
 
-// Defines a model class (e.g. "hop.Slip") with the shared methods.
-void define_model_class(lua_State* L, const char* class_name, const char* prefix,
-                        const FunctionDoc& class_doc);
-StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name);
-// {t=, x=, y=, vx=, vy=, foot_x=, foot_y=}
-void push_event(lua_State* L, const EventState& event);
-// {ok=true, y=, vx=, x=, stance_time=, ..., touchdown=, liftoff=} or {ok=false, failure=, reason=}
-void push_step_result(lua_State* L, const StepResult& result);
-// Any model object, or an error "function: parameter must be a hopping model, got ...".
+// Defines a model class (e.g. "hop.Slip", errors named "slip:step") with the shared methods.
+void define_model_class(lua_State* L, const ClassSpec& spec, const char* prefix);
+// Pushes a model object; the value at `terrain_index` (0: none) is its default terrain.
+StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name,
+                      int terrain_index = 0);
+// Any model object, or an error "parameter must be a hopping model, got ...".
 StepModel& check_model(lua_State* L, int index, const char* parameter);
+// Pushes the default terrain of the model at `index` (nil when it has none).
+void push_model_terrain(lua_State* L, int index);
 
 }  // namespace hoplab::lua

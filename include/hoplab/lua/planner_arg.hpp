@@ -1,8 +1,7 @@
 #pragma once
-// Planner arguments shared by model:trajectory and sim:run: planner = hop.deadbeat{...},
+// Planner arguments shared by m:trajectory and sim:run: planner = hop.deadbeat{...},
 // commands = {{hop=, y=, vx= | dE=}, ...}, and the per-hop plans pushed into a result.
 #include <lua.hpp>
-#include <vector>
 
 #include "hoplab/plan/commands.hpp"
 #include "hoplab/plan/deadbeat.hpp"
@@ -14,7 +13,8 @@ inline constexpr const char* kDeadbeatClass = "hop.Deadbeat";
 DeadbeatPlanner& check_planner(lua_State* L, int index);
 // A command list at `index`; nil holds the start apex: {{hop = 1, y = start.y, vx = start.vx}}.
 CommandSequence read_commands(lua_State* L, int index, const Apex& start);
-// {alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}
-void push_plan(lua_State* L, const Plan& plan);
+// {alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}; k is `default_k` (the model's)
+// when the plan leaves it to the model.
+void push_plan(lua_State* L, const Plan& plan, double default_k);
 
 }  // namespace hoplab::lua

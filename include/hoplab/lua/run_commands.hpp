@@ -1,5 +1,5 @@
 #pragma once
-// The hop commands of a run (model:trajectory, sim:run): alpha as a number or a
+// The hop commands of a run (m:trajectory, sim:run): alpha as a number or a
 // function(hop, apex), with optional k and dE; or planner = hop.deadbeat{...} with its
 // commands = {{hop=, y=, vx= | dE=}, ...}. Records each hop's command and plan for the result.
 #include <lua.hpp>
@@ -13,6 +13,9 @@
 
 namespace hoplab::lua {
 
+// The options a run reads for its commands: alpha, k, dE, planner, commands.
+std::vector<Param> run_command_params();
+
 class RunCommands {
  public:
   // Reads alpha/k/dE or planner/commands from `options`; `terrain` must outlive the run.
@@ -21,7 +24,7 @@ class RunCommands {
   RunCommands& operator=(const RunCommands&) = delete;
 
   const CommandLaw& law() const { return recorded_; }
-  // Sets alpha, dE (and k, plan) of hop `index` (0-based) on the table on top of the stack.
+  // Sets alpha, dE, k (and plan) of hop `index` (0-based) on the table on top of the stack.
   void set_hop_fields(lua_State* L, std::size_t index) const;
 
  private:
@@ -29,10 +32,8 @@ class RunCommands {
   std::vector<Plan> plans_;
   std::vector<StepCommand> used_;
   CommandLaw law_;
-  CommandLaw recorded_;  // law_, recording each command in used_
+  CommandLaw recorded_;   // law_, recording each command in used_
+  double default_k_ = 0;  // the model's k, reported when a hop sets none
 };
-
-// {ok=} and, when not ok, failure= and reason=, as a new table on the stack.
-void push_run_outcome(lua_State* L, bool ok, Failure failure, const std::string& detail);
 
 }  // namespace hoplab::lua

@@ -36,9 +36,10 @@ class Runtime {
   // Runs the function on top of the stack (with `nargs` arguments above it) under a traceback
   // handler and the Ctrl-C hook; leaves `nresults` results or the error message.
   int call(int nargs, int nresults);
-  // Prints the error message on top of the stack (and pops it).
-  void report_error(const char* prefix);
-  RunStatus status_of(int lua_status) const;
+  // How a call that returned `lua_status` ended; an error's message (on top of the stack,
+  // popped) is printed on stderr after `prefix`. Only an interrupt error that nobody caught
+  // is RunStatus::interrupted.
+  RunStatus report(int lua_status, const char* prefix);
 
  private:
   lua_State* L_;

@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <lua.hpp>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -16,9 +17,15 @@ inline void push_numbers(lua_State* L, const std::vector<double>& values) {
 }
 // {name = value, ...}
 void push_record(lua_State* L, std::initializer_list<std::pair<const char*, double>> fields);
-// Sets t[name] = value on the table on top of the stack.
+// Set t[name] = value on the table on top of the stack.
 void set_number(lua_State* L, const char* name, double value);
+void set_integer(lua_State* L, const char* name, long long value);  // counts print as integers
+void set_string(lua_State* L, const char* name, const std::string& value);
+void set_boolean(lua_State* L, const char* name, bool value);
 void push_json(lua_State* L, const nlohmann::json& value);
+// A number as the REPL shows it (Lua's "%.14g"): parameters print as given (5.4, not
+// 5.3999999999999995).
+std::string display_number(double value);
 
 template <typename Derived>
 void push_matrix(lua_State* L, const Eigen::MatrixBase<Derived>& matrix) {

@@ -1,0 +1,38 @@
+#pragma once
+// The one result shape of a run (m:trajectory, sim:run): a table
+//   {ok=, failure=, reason=, hop=, hops={...}, trace=, [ode_steps=]}
+// where hop is the index of the hop that failed (nil when ok), hops holds every hop attempted
+// (the failed one last) and trace every row recorded, also when the run stopped early. The
+// table's metatable (hop.Run) prints it as a per-hop summary in the REPL.
+#include <cstddef>
+#include <functional>
+#include <lua.hpp>
+#include <string>
+#include <vector>
+
+#include "hoplab/core/trace.hpp"
+#include "hoplab/lua/spec.hpp"
+#include "hoplab/model/step_model.hpp"
+
+namespace hoplab::lua {
+
+struct RunOutcome {
+  bool ok = true;
+  Failure failure = Failure::none;
+  std::string reason;
+  int failed_hop = 0;  // 1-based; 0 when ok
+};
+
+// Pushes the run result; `push_hop(i)` pushes the record of hop i (0-based) as a table.
+void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_count,
+                     const std::function<void(std::size_t)>& push_hop, Trace trace);
+
+// {ok=true, y=, vx=, x=, E=, stance_time=, ..., touchdown=, liftoff=} or
+// {ok=false, failure=, reason=}; E is the energy level of the apex reached (m g y + m vx^2/2).
+void push_step_result(lua_State* L, const StepResult& result, double mass, double gravity);
+
+// The fields of a step result and of a run result, for specs.
+const std::vector<Field>& step_result_fields();
+const std::vector<Field>& run_result_fields();
+
+}  // namespace hoplab::lua
