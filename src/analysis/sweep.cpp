@@ -6,6 +6,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -96,7 +97,9 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
   std::mutex mutex;
   std::condition_variable finished;
   std::size_t running = 0;
-  auto work = [&] {
+  // `between_cells` runs after each cell on the working thread (the calling thread reports
+  // progress there when it does the work itself).
+  auto work = [&](const std::function<void()>& between_cells) {
     try {
       std::vector<std::unique_ptr<StepModel>> models(spec.variants.size());
       for (std::size_t cell = next++; cell < total && !stop; cell = next++) {
@@ -105,6 +108,7 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
         if (!models[c.variant]) models[c.variant] = spec.variants[c.variant].model->clone();
         compute_cell(*models[c.variant], spec, terrain, c);
         ++done;
+        if (between_cells) between_cells();
       }
     } catch (const Interrupted&) {
       interrupted = true;
@@ -127,10 +131,22 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
   if (!terrain.thread_safe() || !models_thread_safe) threads = 1;
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
   std::vector<std::thread> pool;
-  {
+  if (threads <= 1) {
+    // One thread: the calling thread works, so a terrain or model that must stay on it (a Lua
+    // function) can, and reports progress between cells.
+    auto last = std::chrono::steady_clock::now();
+    running = 1;
+    work([&] {
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && now - last > std::chrono::milliseconds(100)) {
+        progress(done, total);
+        last = now;
+      }
+    });
+  } else {
     std::unique_lock<std::mutex> lock(mutex);
     running = threads;
-    for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work);
+    for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work, std::function<void()>());
     while (running > 0) {
       finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; });
       if (progress && running > 0) {

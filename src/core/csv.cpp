@@ -42,11 +42,15 @@ nlohmann::json csv_sidecar(const Trace& trace, const CsvProvenance& provenance) 
   nlohmann::json columns = nlohmann::json::array();
   for (std::size_t c = 0; c < trace.column_count(); ++c)
     columns.push_back({{"name", trace.names()[c]}, {"unit", trace.units()[c]}});
-  return {{"hoplab_version", kVersion},
-          {"command", provenance.command},
-          {"rows", trace.row_count()},
-          {"columns", columns},
-          {"parameters", trace.metadata()}};
+  // What made the data (trace metadata: "model", "call", the user's "parameters", ...) sits
+  // beside what the file is.
+  nlohmann::json sidecar =
+      trace.metadata().is_object() ? trace.metadata() : nlohmann::json::object();
+  sidecar["hoplab_version"] = kVersion;
+  sidecar["command"] = provenance.command;
+  sidecar["rows"] = trace.row_count();
+  sidecar["columns"] = columns;
+  return sidecar;
 }
 
 void write_csv(const Trace& trace, const std::string& path, const CsvProvenance& provenance) {

@@ -55,7 +55,7 @@ const FunctionSpec& todeg_spec() {
       "degrees",
       nullptr,
       nullptr,
-      "print(hop.todeg(p.alpha))"};
+      "print(hop.todeg(math.pi / 2))"};
   return spec;
 }
 

@@ -93,4 +93,31 @@ std::vector<std::string> completions(lua_State* L, const std::string& word) {
   return out;
 }
 
+namespace {
+
+struct CompletionRequest {
+  const std::string* word;
+  std::vector<std::string>* matches;
+};
+
+int complete_request(lua_State* L) {
+  auto* request = static_cast<CompletionRequest*>(lua_touserdata(L, 1));
+  *request->matches = completions(L, *request->word);
+  return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> protected_completions(lua_State* L, const std::string& word) {
+  std::vector<std::string> matches;
+  CompletionRequest request{&word, &matches};
+  lua_pushcfunction(L, complete_request);
+  lua_pushlightuserdata(L, &request);
+  if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
+    lua_pop(L, 1);
+    matches.clear();
+  }
+  return matches;
+}
+
 }  // namespace hoplab::lua

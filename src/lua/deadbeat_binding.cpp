@@ -109,8 +109,9 @@ const FunctionSpec& plan_spec() {
       "a plan",
       &plan_fields(),
       nullptr,
-      "p = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = "
-      "0.5}}\nprint(hop.todeg(p.alpha))"};
+      "planner = hop.deadbeat{model = hop.slipic{}}\n"
+      "p = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}\n"
+      "print(hop.todeg(p.alpha))"};
   return spec;
 }
 

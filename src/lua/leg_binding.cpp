@@ -129,7 +129,7 @@ const FunctionSpec& cog_spec() {
   static const FunctionSpec spec{"leg:cog",   "the centre of gravity at posture q",
                                  {q_param()}, CallShape::positional,
                                  "{x=, y=}",  &fields,
-                                 nullptr,     "c = leg:cog{0, 0.3, 0.9, -1.1}"};
+                                 nullptr,     "c = hop.leg{}:cog{0, 0.3, 0.9, -1.1}"};
   return spec;
 }
 

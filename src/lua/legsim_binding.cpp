@@ -219,6 +219,7 @@ const FunctionSpec& knee_torque_spec() {
       "the curve's work, hysteresis and fitted stiffness",
       &knee_torque_fields(),
       nullptr,
+      "run = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = hop.deg(18.5), steps = 2}\n"
       "c = hop.knee_torque{trace = run.trace, hop = 2}\nprint(c.stiffness, c.hysteresis)"};
   return spec;
 }

@@ -41,6 +41,7 @@ const FunctionSpec& plot_spec() {
         "the path written",
         nullptr,
         nullptr,
+        "run = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = hop.deg(18.5)}\n"
         "hop.plot{trace = run.trace, x = \"knee_deflection\", y = \"tau_knee\",\n"
         "         where = \"phase\", out = \"knee.png\"}"};
     for (Param& p : s.params)

@@ -61,42 +61,23 @@ class PlainReader : public LineReader {
     std::fputs(prompt, stdout);
     std::fflush(stdout);
     std::string line;
-    if (!std::getline(std::cin, line)) return std::nullopt;
-    return line;
+    if (std::getline(std::cin, line)) return line;
+    if (!interrupt_requested() || std::feof(stdin)) return std::nullopt;
+    // Ctrl-C interrupted the read: drop the line, keep reading.
+    std::clearerr(stdin);
+    std::cin.clear();
+    std::fputs("\n", stdout);
+    return std::string();
   }
 };
 
 lua_State* completion_state = nullptr;
 
-struct CompletionRequest {
-  const char* text;
-  std::vector<std::string>* matches;
-};
-
-int complete_protected(lua_State* L) {
-  auto* request = static_cast<CompletionRequest*>(lua_touserdata(L, 1));
-  *request->matches = completions(L, request->text);
-  return 0;
-}
-
-// The completions of `text`, none when looking them up raises (an __index that errors).
-std::vector<std::string> safe_completions(lua_State* L, const char* text) {
-  std::vector<std::string> matches;
-  CompletionRequest request{text, &matches};
-  lua_pushcfunction(L, complete_protected);
-  lua_pushlightuserdata(L, &request);
-  if (lua_pcall(L, 1, 0, 0) != LUA_OK) {
-    lua_pop(L, 1);
-    matches.clear();
-  }
-  return matches;
-}
-
 char* completion_generator(const char* text, int state) {
   static std::vector<std::string> matches;
   static std::size_t next = 0;
   if (state == 0) {
-    matches = safe_completions(completion_state, text);
+    matches = protected_completions(completion_state, text);
     next = 0;
   }
   if (next >= matches.size()) return nullptr;

@@ -257,7 +257,8 @@ const FunctionSpec& csv_spec() {
       "the path written",
       nullptr,
       nullptr,
-      "run.trace:csv(\"run.csv\", {parameters = {seed = 7}})"};
+      "tr = hop.trace{columns = {\"t\"}}\ntr:push{0}\n"
+      "tr:csv(\"t.csv\", {parameters = {seed = 7}})"};
   return spec;
 }
 

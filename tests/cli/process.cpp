@@ -36,10 +36,16 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
   close(out[1]);
   close(err[1]);
   signal(SIGPIPE, SIG_IGN);
-  if (!options.input.empty() &&
-      write(in[1], options.input.data(), options.input.size()) < 0) { /* child may have exited */
+  auto send = [&](const std::string& text) {
+    if (!text.empty() && write(in[1], text.data(), text.size()) < 0) { /* child may have exited */
+    }
+  };
+  send(options.input);
+  int stdin_fd = in[1];
+  if (options.hold_stdin <= 0) {
+    close(stdin_fd);
+    stdin_fd = -1;
   }
-  close(in[1]);
 
   ProcessResult result;
   auto start = std::chrono::steady_clock::now();
@@ -53,6 +59,11 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
     if (!signalled && elapsed >= options.sigint_after) {
       kill(pid, SIGINT);
       signalled = true;
+    }
+    if (stdin_fd >= 0 && elapsed >= options.hold_stdin) {
+      send(options.input_after_hold);
+      close(stdin_fd);
+      stdin_fd = -1;
     }
     if (elapsed > 60) kill(pid, SIGKILL);  // a hung child fails the test instead of the suite
     if (ready <= 0) continue;

@@ -11,10 +11,12 @@ struct ProcessResult {
 };
 
 struct ProcessOptions {
-  std::string input;             // written to stdin, then stdin is closed
-  double sigint_after = -1;      // seconds after start to send SIGINT (< 0: never)
+  std::string input;              // written to stdin, then stdin is closed
+  double sigint_after = -1;       // seconds after start to send SIGINT (< 0: never)
   std::string working_directory;  // empty: the test's own
   std::vector<std::string> env;   // extra NAME=VALUE entries
+  double hold_stdin = 0;          // seconds stdin stays open after `input` (a REPL waiting)
+  std::string input_after_hold;   // written when the hold ends, then stdin is closed
 };
 
 ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOptions& options = {});

@@ -1,7 +1,6 @@
 #include "hoplab/core/csv.hpp"
 
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <cmath>
@@ -39,7 +38,7 @@ TEST_F(CsvTest, FullPrecisionRoundTripWithSidecar) {
   const double third = 1.0 / 3.0;
   trace.push({0.0, third, std::nan("")});
   trace.push({1e-300, -2.5e17, INFINITY});
-  trace.metadata()["k"] = 4000;
+  trace.metadata()["model"] = {{"k", 4000}};
   auto path = (dir_ / "a.csv").string();
   write_csv(trace, path, {"hoplab run x.lua"});
 
@@ -59,7 +58,7 @@ TEST_F(CsvTest, FullPrecisionRoundTripWithSidecar) {
   EXPECT_EQ(sidecar["rows"], 2);
   EXPECT_EQ(sidecar["columns"][1]["unit"], "J");
   EXPECT_EQ(sidecar["columns"][2]["unit"], "");
-  EXPECT_EQ(sidecar["parameters"]["k"], 4000);
+  EXPECT_EQ(sidecar["model"]["k"], 4000);
 }
 
 TEST_F(CsvTest, FailureLeavesNoFileBehind) {

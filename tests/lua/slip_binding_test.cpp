@@ -1,5 +1,9 @@
 // hop.slip from Lua: results checked against closed-form flight and energy conservation, the
 // result shapes of each method, and bad input naming the parameter.
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {
@@ -201,6 +205,31 @@ TEST_F(SlipBindingTest, TheConstructorsTerrainIsTheDefaultOfEveryCall) {
   EXPECT_NEAR(r.num("a"), 0.05, 1e-12);
   EXPECT_EQ(r.num("a"), r.num("b"));
   EXPECT_NEAR(r.num("c"), 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace hoplab::lua
+
+namespace hoplab::lua {
+namespace {
+
+// The sidecar records what made the data: the call and its inputs, and parameters= given.
+TEST_F(SlipBindingTest, SidecarsCarryTheCallThatMadeTheTrace) {
+  const std::string path = std::filesystem::temp_directory_path() / "hoplab-sidecar-test.csv";
+  ASSERT_EQ(eval("local run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.42, steps = 2, "
+                 "terrain = hop.terrain.steps{{x = 0, h = 0}, {x = 5, h = 0.01}}} "
+                 "return run.trace:csv('" +
+                 path + "', {parameters = {seed = 7}})"),
+            path);
+  std::ifstream in(path + ".json");
+  const nlohmann::json sidecar = nlohmann::json::parse(in);
+  EXPECT_EQ(sidecar["call"]["function"], "slip:trajectory");
+  EXPECT_EQ(sidecar["call"]["inputs"]["y"], 0.5);
+  EXPECT_EQ(sidecar["call"]["inputs"]["steps"], 2);
+  EXPECT_EQ(sidecar["call"]["inputs"]["terrain"], "hop.Terrain");
+  EXPECT_EQ(sidecar["parameters"]["seed"], 7);
+  std::filesystem::remove(path);
+  std::filesystem::remove(path + ".json");
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+// Ctrl-C as a user meets it, through the built executable: inside coroutines, after a pcall that
+// caught it, at the REPL prompt of hoplab -i, while printing a value, and in a sweep over a Lua
+// terrain (which keeps the cells it finished).
+#include "cli_fixture.hpp"
+
+namespace hoplab::test {
+namespace {
+
+using InterruptTest = CliTest;
+
+ProcessResult interrupted(const std::vector<std::string>& args, const std::string& input,
+                          double after) {
+  ProcessOptions options;
+  options.input = input;
+  options.sigint_after = after;
+  return run_hoplab(args, options);
+}
+
+TEST_F(InterruptTest, CtrlCStopsLuaCodeInsideACoroutine) {
+  auto script = write("co.lua",
+                      "print('started') io.stdout:flush()\n"
+                      "coroutine.wrap(function() while true do end end)()\n");
+  auto result = interrupted({script}, "", 0.3);
+  EXPECT_EQ(result.exit_code, 130);
+  EXPECT_TRUE(Contains(result.err, "interrupted"));
+}
+
+TEST_F(InterruptTest, ARealErrorAfterACaughtCtrlCExitsOne) {
+  auto script = write("caught.lua",
+                      "print('started') io.stdout:flush()\n"
+                      "local ok = pcall(function() while true do end end)\n"
+                      "print('caught', ok) io.stdout:flush()\n"
+                      "error('a real error')\n");
+  auto result = interrupted({script}, "", 0.3);
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_TRUE(Contains(result.out, "caught\tfalse"));
+  EXPECT_TRUE(Contains(result.err, "a real error"));
+}
+
+TEST_F(InterruptTest, AfterACaughtCtrlCTheScriptWritesItsFilesAndExitsZero) {
+  auto script = write("keep.lua",
+                      "print('started') io.stdout:flush()\n"
+                      "pcall(function() while true do end end)\n"
+                      "local tr = hop.trace{columns = {'t'}} tr:push{1}\n"
+                      "tr:csv('kept.csv')\n");
+  auto result = interrupted({"run", script, "--out", (dir_ / "out").string()}, "", 0.3);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "kept.csv"));
+}
+
+TEST_F(InterruptTest, DashISurvivesCtrlCAtThePrompt) {
+  // Nothing runs when the signal comes: the REPL waits at its prompt for the next line.
+  ProcessOptions options;
+  options.input = "";
+  options.sigint_after = 0.3;
+  options.hold_stdin = 0.8;
+  options.input_after_hold = "print('alive')\n";
+  auto result = run_hoplab({"-i"}, options);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(Contains(result.out, "alive"));
+}
+
+TEST_F(InterruptTest, AToStringThatLoopsStopsAndTheSessionGoesOn) {
+  auto result = interrupted(
+      {"-i"},
+      "x = setmetatable({}, {__tostring = function() while true do end end})\nx\nprint('next')\n",
+      0.5);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(Contains(result.err, "interrupted"));
+  EXPECT_TRUE(Contains(result.out, "next"));
+}
+
+TEST_F(InterruptTest, ASweepOverALuaTerrainKeepsTheCellsItFinished) {
+  auto script = write("sweep.lua",
+                      "local ok, e = pcall(hop.sweep, {model = hop.slip{}, threads = 1,\n"
+                      "  alpha = hop.range(0.3, 0.5, 400), E = 35, y = hop.range(0.28, 0.6, 40),\n"
+                      "  terrain = function(x) return 0 end})\n"
+                      "print(tostring(e))\n"
+                      "print('kept', #hop.interrupted_sweep)\n");
+  auto result = interrupted({script}, "", 0.5);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(Contains(result.out, "hop.sweep: interrupted after "));
+  EXPECT_TRUE(Contains(result.out, "kept\t"));
+  EXPECT_FALSE(Contains(result.out, "kept\t0\n"));
+}
+
+}  // namespace
+}  // namespace hoplab::test
