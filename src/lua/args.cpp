@@ -353,6 +353,50 @@ Options Options::table(const char* key) {
   return nested;
 }
 
+template <typename Read>
+void Options::for_each_name(const char* key, const std::vector<std::string>& names,
+                            const Read& read) {
+  if (push(key) == LUA_TNIL) {
+    lua_pop(L_, 1);
+    return;
+  }
+  if (!lua_istable(L_, -1))
+    throw InputError(name(key), "a table keyed by name", describe_value(L_, -1));
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  lua_pushnil(L_);
+  while (lua_next(L_, -2)) {
+    const bool named = lua_type(L_, -2) == LUA_TSTRING;
+    const std::string entry = named ? lua_tostring(L_, -2) : "";
+    if (!named || std::find(names.begin(), names.end(), entry) == names.end())
+      throw InputError(name(key), "keyed by the names " + known,
+                       named ? "\"" + entry + "\"" : describe_value(L_, -2));
+    read(entry);
+    lua_pop(L_, 1);
+  }
+  lua_pop(L_, 1);
+}
+
+std::map<std::string, std::string> Options::strings_by_name(const char* key,
+                                                            const std::vector<std::string>& names) {
+  std::map<std::string, std::string> out;
+  for_each_name(key, names, [&](const std::string& entry) {
+    if (lua_type(L_, -1) != LUA_TSTRING)
+      throw InputError(name(key) + "." + entry, "a string", describe_value(L_, -1));
+    out[entry] = lua_tostring(L_, -1);
+  });
+  return out;
+}
+
+std::map<std::string, std::vector<double>> Options::numbers_by_name(
+    const char* key, const std::vector<std::string>& names, const Rule& rule) {
+  std::map<std::string, std::vector<double>> out;
+  for_each_name(key, names, [&](const std::string& entry) {
+    out[entry] = check_number_list(L_, -1, name(key) + "." + entry, rule);
+  });
+  return out;
+}
+
 void Options::finish() {
   if (table_ == LUA_NOREF) return;
   lua_rawgeti(L_, LUA_REGISTRYINDEX, table_);

@@ -46,67 +46,27 @@ const FunctionSpec& trace_spec() {
   return spec;
 }
 
-// units = {name = unit}: the given ones, the documented unit for the rest.
-std::vector<std::string> read_units(lua_State* L, Options& options,
-                                    const std::vector<std::string>& names) {
-  std::vector<std::string> units;
-  for (const auto& name : names) units.push_back(unit_of_column(name));
-  if (options.push("units") == LUA_TNIL) {
-    lua_pop(L, 1);
-    return units;
-  }
-  if (!lua_istable(L, -1))
-    throw InputError("units", "a table {name = unit}", describe_value(L, -1));
-  lua_pushnil(L);
-  while (lua_next(L, -2)) {
-    const std::string key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "";
-    auto it = std::find(names.begin(), names.end(), key);
-    if (it == names.end())
-      throw InputError("units", "keyed by column names (" + join(names) + ")",
-                       key.empty() ? describe_value(L, -2) : "\"" + key + "\"");
-    if (lua_type(L, -1) != LUA_TSTRING)
-      throw InputError("units." + key, "a string", describe_value(L, -1));
-    units[static_cast<std::size_t>(it - names.begin())] = lua_tostring(L, -1);
-    lua_pop(L, 1);
-  }
-  lua_pop(L, 1);
-  return units;
-}
-
-// data = {name = {values}}: one list per column, no other keys.
-std::vector<std::vector<double>> read_data(lua_State* L, const std::vector<std::string>& names) {
-  if (!lua_istable(L, -1)) throw InputError("data", "a table of columns", describe_value(L, -1));
-  std::vector<std::vector<double>> data;
-  for (const auto& name : names) {
-    lua_pushstring(L, name.c_str());
-    if (lua_rawget(L, -2) != LUA_TTABLE)
-      throw InputError("data." + name, "a list of numbers", describe_value(L, -1));
-    data.push_back(check_number_list(L, -1, "data." + name, Rule::any_number()));
-    lua_pop(L, 1);
-  }
-  lua_pushnil(L);
-  while (lua_next(L, -2)) {
-    lua_pop(L, 1);
-    const std::string key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
-    if (std::find(names.begin(), names.end(), key) == names.end())
-      throw InputError("data", "keyed by the column names (" + join(names) + ")",
-                       key.empty() ? describe_value(L, -1) : "a column \"" + key + "\"");
-  }
-  return data;
-}
-
 int trace_new(lua_State* L) {
   Options options(L, 1, trace_spec());
   std::vector<std::string> names = options.strings("columns");
-  std::vector<std::string> units = read_units(L, options, names);
-  const bool has_data = options.push("data") != LUA_TNIL;
-  std::vector<std::vector<double>> data;
-  if (has_data) data = read_data(L, names);
-  lua_pop(L, 1);
+  std::vector<std::string> units;
+  const auto given_units = options.strings_by_name("units", names);
+  for (const auto& name : names) {
+    auto it = given_units.find(name);
+    units.push_back(it != given_units.end() ? it->second : unit_of_column(name));
+  }
+  const bool has_data = options.has("data");
+  const auto data = options.numbers_by_name("data", names, Rule::any_number());
+  std::vector<std::vector<double>> columns;
+  for (const auto& name : names) {
+    auto it = data.find(name);
+    if (has_data && it == data.end()) throw InputError("data." + name, "a list of numbers", "nil");
+    if (has_data) columns.push_back(it->second);
+  }
   nlohmann::json parameters;
   if (options.has("parameters")) parameters = options.inputs()["parameters"];
   options.finish();
-  Trace trace = has_data ? Trace::from_columns(std::move(names), std::move(data), std::move(units))
+  Trace trace = has_data ? Trace::from_columns(std::move(names), std::move(columns), std::move(units))
                          : Trace(std::move(names), std::move(units));
   if (!parameters.is_null()) trace.metadata()["parameters"] = parameters;
   push_trace(L, std::move(trace));

@@ -143,9 +143,9 @@ TEST_F(HardeningTest, TraceOptionsAndRowsTakeOnlyWhatTheyName) {
       "units = {speed = 'km/h'}} tr:csv('/dev/null') return {n = #tr}");
   EXPECT_EQ(units.num("n"), 0);
   EXPECT_EQ(error_of("hop.trace{columns = {'t'}, units = {y = 'm'}}"),
-            "test:1: hop.trace: units must be keyed by column names (t), got \"y\"");
+            "test:1: hop.trace: units must be keyed by the names t, got \"y\"");
   EXPECT_EQ(error_of("hop.trace{columns = {'t'}, data = {t = {1}, z = {2}}}"),
-            "test:1: hop.trace: data must be keyed by the column names (t), got a column \"z\"");
+            "test:1: hop.trace: data must be keyed by the names t, got \"z\"");
   EXPECT_EQ(error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{t = 1, y = 2, z = 3}"),
             "test:1: trace:push: row must be keyed by the trace's columns (t, y), got a column "
             "\"z\"");

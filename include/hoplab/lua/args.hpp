@@ -5,6 +5,7 @@
 // option that the spec does not declare is a programming error (std::logic_error), so help()
 // always lists every option a function reads.
 #include <lua.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -49,6 +50,12 @@ class Options {
   std::vector<std::string> strings(const char* key);
   // The nested options table `key` (absent and optional: an empty one).
   Options table(const char* key);
+  // A table {name = string} or {name = {numbers}} whose names must be among `names` (hop.trace's
+  // units and data); absent: empty.
+  std::map<std::string, std::string> strings_by_name(const char* key,
+                                                     const std::vector<std::string>& names);
+  std::map<std::string, std::vector<double>> numbers_by_name(
+      const char* key, const std::vector<std::string>& names, const Rule& rule);
   // Pushes the raw field (anchored) and returns its Lua type.
   int push(const char* key);
   // Throws on keys that were never read.
@@ -64,6 +71,9 @@ class Options {
   const Param& param(const char* key, ParamType type) const;
   std::string name(const char* key) const { return prefix_ + key; }
   void anchor();  // keeps the value on top of the stack alive while this Options lives
+  // Calls read(name) for each entry of the table `key` (pushed, value on top of the stack).
+  template <typename Read>
+  void for_each_name(const char* key, const std::vector<std::string>& names, const Read& read);
   double checked_number(const Param& param, int index) const;
 
   lua_State* L_;

@@ -28,7 +28,7 @@ struct SlipParams {
 double default_rtol(StanceIntegratorKind integrator);
 double default_atol(StanceIntegratorKind integrator);
 
-// `function` names the model in the errors (SLIPic validates its SLIP part as "hop.slipic").
+// Throws InputError naming the first bad parameter.
 void validate(const SlipParams& params);
 // The leg spring of a stance with stiffness k (N/m; for the rectified law, the stiffness at
 // rest, which scales c_rot).

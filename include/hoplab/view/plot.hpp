@@ -49,7 +49,7 @@ std::string gnuplot_script(const PlotSpec& spec, const std::string& output);
 
 // Renders to `path` (.png or .svg) through a gnuplot subprocess. The image is written under a
 // temporary name in the same folder and renamed, so a failure leaves no file behind.
-// std::runtime_error naming "hop.plot" when gnuplot is missing or fails (with its message).
+// std::runtime_error when gnuplot is missing or fails (with its message).
 void render_plot(const PlotSpec& spec, const std::string& path);
 
 }  // namespace hoplab
