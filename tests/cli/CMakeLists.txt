@@ -1,5 +1,6 @@
 hoplab_gtest(cli_test
-  SOURCES cli_test.cpp batch_test.cpp repl_test.cpp interrupt_test.cpp process.cpp
+  SOURCES cli_test.cpp batch_test.cpp repl_test.cpp repl_api_test.cpp interrupt_test.cpp
+          process.cpp
   DEPS hoplab_core)
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
