@@ -9,6 +9,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(HOPLAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# Tests need GoogleTest, benchmarks Google Benchmark; users who only build and install hoplab
+# need neither.
+option(HOPLAB_BUILD_TESTS "Build the test suite (GoogleTest)" ON)
+option(HOPLAB_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+include(GNUInstallDirs)
 if(HOPLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -25,8 +30,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4-c++)
 pkg_check_modules(EDIT REQUIRED IMPORTED_TARGET libedit)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(HOPLAB_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(HOPLAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 
 # Our own code gets warnings; system headers are included as -isystem by the imported targets.
 set(HOPLAB_WARNINGS -Wall -Wextra -Wpedantic)
@@ -34,18 +43,26 @@ set(HOPLAB_WARNINGS -Wall -Wextra -Wpedantic)
 configure_file(include/hoplab/core/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/hoplab/core/version.hpp @ONLY)
 
-# One library per layer (docs/ARCHITECTURE.md); data flows top to bottom.
+# One library per layer (docs/ARCHITECTURE.md); data flows top to bottom. Each is installed
+# and exported as hoplab::<layer> (find_package(hoplab), cmake/hoplabConfig.cmake.in).
 function(hoplab_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
   add_library(hoplab_${name} STATIC ${L_SOURCES})
-  target_include_directories(hoplab_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                                   ${PROJECT_BINARY_DIR}/generated)
+  add_library(hoplab::${name} ALIAS hoplab_${name})
+  set_target_properties(hoplab_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(
+    hoplab_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                          $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(hoplab_${name} PRIVATE ${HOPLAB_WARNINGS})
   target_link_libraries(hoplab_${name} PUBLIC ${L_DEPS})
+  install(TARGETS hoplab_${name} EXPORT hoplabTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endfunction()
 
 enable_testing()
-include(GoogleTest)
+if(HOPLAB_BUILD_TESTS)
+  include(GoogleTest)
+endif()
 function(hoplab_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -67,11 +84,18 @@ set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis view lua cli)
 foreach(layer ${HOPLAB_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()
-foreach(layer ${HOPLAB_LAYERS})
-  add_subdirectory(tests/${layer})
-endforeach()
-# A lower layer never includes a higher one (the order above).
-add_test(NAME layers.include_graph
-         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_subdirectory(bench)
+if(HOPLAB_BUILD_TESTS)
+  foreach(layer ${HOPLAB_LAYERS})
+    add_subdirectory(tests/${layer})
+  endforeach()
+  add_subdirectory(tests/package)
+  # A lower layer never includes a higher one (the order above).
+  add_test(NAME layers.include_graph
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+if(HOPLAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)
