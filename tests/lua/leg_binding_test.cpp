@@ -7,15 +7,19 @@ namespace {
 using LegBindingTest = LuaTest;
 
 TEST_F(LegBindingTest, ParametersRoundTrip) {
-  EXPECT_EQ(eval("local p = hop.leg{body_mass = 4, thigh = {mass = 1}, knee = 'backward'}:params() "
-                 "return p.body_mass .. ' ' .. p.thigh.mass .. ' ' .. p.knee .. ' ' .. "
-                 "p.shank.length"),
-            "4.0 1.0 backward 0.2");
+  Results p = results("local p = hop.leg{body_mass = 4, thigh = {mass = 1}, knee = 'backward'}"
+                      ":params() return {body = p.body_mass, thigh = p.thigh.mass, knee = p.knee, "
+                      "shank = p.shank.length, total = p.total_mass}");
+  EXPECT_EQ(p.num("body"), 4);
+  EXPECT_EQ(p.num("thigh"), 1);
+  EXPECT_EQ(p.str("knee"), "backward");
+  EXPECT_EQ(p.num("shank"), 0.2);        // the default segment kept
+  EXPECT_EQ(p.num("total"), 4 + 1 + 0.6);  // with the default shank mass
 }
 
 TEST_F(LegBindingTest, PostureFootIsAtAlphaAndLFromTheCog) {
   // The foot is at the end of the shank: hip + thigh + shank, written out here.
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local leg = hop.leg{}
     local p = leg:posture{alpha = hop.deg(17.8), l = 0.3, x = 1, y = 0.5}
     local q = p.q
@@ -23,26 +27,30 @@ TEST_F(LegBindingTest, PostureFootIsAtAlphaAndLFromTheCog) {
     local foot_y = q[2] - 0.2 * math.cos(q[3]) - 0.2 * math.cos(q[3] + q[4])
     local cog = leg:cog(q)
     local dx, dy = foot_x - cog.x, foot_y - cog.y
-    return math.abs(cog.x - 1) < 1e-12 and math.abs(cog.y - 0.5) < 1e-12 and
-           math.abs(math.sqrt(dx * dx + dy * dy) - 0.3) < 1e-12 and
-           math.abs(math.atan(dx, -dy) - hop.deg(17.8)) < 1e-12 and
-           math.abs(p.inner_knee - (math.pi - math.abs(q[4]))) < 1e-15)"),
-            "true");
+    return {cog_x = cog.x, cog_y = cog.y, l = math.sqrt(dx * dx + dy * dy),
+            alpha = math.atan(dx, -dy), inner = p.inner_knee, knee = q[4]})");
+  EXPECT_NEAR(r.num("cog_x"), 1, 1e-12);
+  EXPECT_NEAR(r.num("cog_y"), 0.5, 1e-12);
+  EXPECT_NEAR(r.num("l"), 0.3, 1e-12);
+  EXPECT_NEAR(r.num("alpha"), 17.8 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(r.num("inner"), M_PI - std::abs(r.num("knee")), 1e-15);
 }
 
 TEST_F(LegBindingTest, ImpactLossMatchesTheImpactMap) {
   // v+ = C v-, and dE = m/2 (|v-|^2 - |v+|^2) with m the leg's total mass.
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local leg = hop.leg{}
     local C = leg:impact_map{alpha = 0.3, l = 0.3}
     local loss = leg:impact_loss{alpha = 0.3, l = 0.3, vx = 2.5, vy = -2}
     local vx = C[1][1] * 2.5 + C[1][2] * -2
     local vy = C[2][1] * 2.5 + C[2][2] * -2
     local m = leg:params().total_mass
-    local dE = 0.5 * m * (2.5^2 + 2^2 - vx^2 - vy^2)
-    return math.abs(loss.vx - vx) < 1e-12 and math.abs(loss.vy - vy) < 1e-12 and
-           math.abs(loss.dE - dE) < 1e-10 and loss.dE > 0)"),
-            "true");
+    return {vx = loss.vx, vy = loss.vy, dE = loss.dE, vx_map = vx, vy_map = vy,
+            dE_map = 0.5 * m * (2.5^2 + 2^2 - vx^2 - vy^2)})");
+  EXPECT_NEAR(r.num("vx"), r.num("vx_map"), 1e-12);
+  EXPECT_NEAR(r.num("vy"), r.num("vy_map"), 1e-12);
+  EXPECT_NEAR(r.num("dE"), r.num("dE_map"), 1e-10);
+  EXPECT_GT(r.num("dE"), 0);
 }
 
 TEST_F(LegBindingTest, BadInput) {

@@ -7,29 +7,40 @@ namespace {
 using SlipicBindingTest = LuaTest;
 
 TEST_F(SlipicBindingTest, ResetIsTheImpactMapAndTheLossIsStoredInTheSpring) {
-  EXPECT_EQ(eval(R"(
-    local leg, k, alpha = hop.leg{knee = "backward"}, 3500, hop.deg(15)
-    local s = hop.slipic{leg = leg, k = k}
+  Results r = results(R"(
+    local leg, alpha = hop.leg{knee = "backward"}, hop.deg(15)
+    local s = hop.slipic{leg = leg, k = 3500}
     local r = s:step{y = 0.5, vx = 2.5, alpha = alpha}
-    local td = r.touchdown  -- the pre-impact CoG state
+    local td, lo = r.touchdown, r.liftoff  -- td: the pre-impact CoG state
     local loss = leg:impact_loss{alpha = alpha, l = 0.3, vx = td.vx, vy = td.vy}
+    -- The trajectory's rows: at touchdown a pre-impact and a post-impact row share the time;
+    -- the post-impact one's spring energy is what the pre-compression stored.
+    local tr = s:trajectory{y = 0.5, vx = 2.5, alpha = alpha}.trace
+    local t, spring = tr:column("t"), tr:column("E_spring")
+    local stored
+    for i = 2, #t do if t[i] == t[i - 1] then stored = spring[i] end end
     local m = leg:params().total_mass
-    local E0 = m * 9.81 * 0.5 + 0.5 * m * 2.5^2
-    local E1 = m * 9.81 * r.y + 0.5 * m * r.vx^2
-    return math.abs(r.loss - loss.dE) < 1e-12 and math.abs(0.5 * k * r.dl^2 - r.loss) < 1e-12
-       and math.abs(r.l0_stance - 0.3 - r.dl) < 1e-15 and math.abs(E1 - E0) / E0 < 1e-9)"),
-            "true");
+    return {loss = r.loss, impact_loss = loss.dE, stored = stored,
+            liftoff_length = math.sqrt((lo.x - lo.foot_x)^2 + (lo.y - lo.foot_y)^2),
+            l0_stance = r.l0_stance,
+            drift = (m * 9.81 * r.y + 0.5 * m * r.vx^2 - (m * 9.81 * 0.5 + 0.5 * m * 2.5^2))})");
+  EXPECT_NEAR(r.num("loss"), r.num("impact_loss"), 1e-12);
+  EXPECT_NEAR(r.num("stored"), r.num("loss"), 1e-9);
+  // Lift-off comes when the leg is back at its stance rest length l0+ (eq. 16).
+  EXPECT_NEAR(r.num("liftoff_length"), r.num("l0_stance"), 1e-9);
+  EXPECT_GT(r.num("l0_stance"), 0.3);
+  EXPECT_LT(std::abs(r.num("drift")), 1e-8);  // the loss is put back: the apex energy holds
 }
 
 TEST_F(SlipicBindingTest, EnergyChangeRaisesTheApexEnergyByDE) {
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local s = hop.slipic{}
-    local m = s:params().leg.body_mass + s:params().leg.thigh.mass + s:params().leg.shank.mass
+    local m = s:params().m
     local r = s:step{y = 0.5, vx = 2.5, alpha = hop.deg(18), dE = 2}
-    local E0 = m * 9.81 * 0.5 + 0.5 * m * 2.5^2
-    local E1 = m * 9.81 * r.y + 0.5 * m * r.vx^2
-    return math.abs(E1 - E0 - 2) < 1e-8)"),
-            "true");
+    return {gain = m * 9.81 * r.y + 0.5 * m * r.vx^2 - (m * 9.81 * 0.5 + 0.5 * m * 2.5^2),
+            E = r.E, E0 = m * 9.81 * 0.5 + 0.5 * m * 2.5^2})");
+  EXPECT_NEAR(r.num("gain"), 2, 1e-8);
+  EXPECT_NEAR(r.num("E") - r.num("E0"), 2, 1e-8);
 }
 
 TEST_F(SlipicBindingTest, BadInput) {

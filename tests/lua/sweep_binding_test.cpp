@@ -18,7 +18,9 @@ using SweepBindingTest = LuaTest;
 TEST_F(SweepBindingTest, RangeHasEvenlySpacedValuesWithExactEnds) {
   EXPECT_EQ(eval("local r = hop.range(0, 1, 5) return #r .. ' ' .. r[2] .. ' ' .. r[5]"),
             "5 0.25 1.0");
-  EXPECT_EQ(eval("local r = hop.range(0.1, 0.7, 7) return r[7] == 0.7 and r[1] == 0.1"), "true");
+  Results ends = results("local r = hop.range(0.1, 0.7, 7) return {first = r[1], last = r[7]}");
+  EXPECT_EQ(ends.num("first"), 0.1);
+  EXPECT_EQ(ends.num("last"), 0.7);
   EXPECT_EQ(eval("local r = hop.range(3, 1, 3) return r[2]"), "2.0");
   EXPECT_EQ(error_of("hop.range(0, 1, 1)"),
             "test:1: hop.range: n must be a whole number in [2, 1e7], got 1");
@@ -29,7 +31,7 @@ TEST_F(SweepBindingTest, RangeHasEvenlySpacedValuesWithExactEnds) {
 
 // The Lua result against the model methods called cell by cell.
 TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local m = hop.slipic{}
     local y = hop.range(0.25, 0.6, 71)
     local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
@@ -55,9 +57,9 @@ TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
         end
       end
     end
-    return checked > 0
-  )"),
-            "true");
+    return {checked = checked}
+  )");
+  EXPECT_GE(r.num("checked"), 2);  // the cells with a stable point, each basin edge the same
 }
 
 TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
@@ -117,7 +119,9 @@ TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
       << error;
   EXPECT_LT(seconds, 3.0);
   clear_interrupt();
-  EXPECT_EQ(eval("local t = hop.interrupted_sweep return #t > 0 and #t < 4000"), "true");
+  Results kept = results("return {rows = #hop.interrupted_sweep}");
+  EXPECT_GT(kept.num("rows"), 0);
+  EXPECT_LT(kept.num("rows"), 4000);
 }
 
 TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
