@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hoplab/core/atomic_file.hpp"
+#include "hoplab/core/csv_format.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/core/version.hpp"
 
@@ -23,7 +24,8 @@ void write_table(const Trace& trace, std::FILE* out) {
   const auto& names = trace.names();
   for (std::size_t c = 0; c < names.size(); ++c) {
     if (c) std::fputc(',', out);
-    std::fputs(names[c].c_str(), out);
+    const std::string field = csv_field(names[c]);
+    std::fwrite(field.data(), 1, field.size(), out);
   }
   std::fputc('\n', out);
   for (std::size_t r = 0; r < trace.row_count(); ++r) {
@@ -50,10 +52,16 @@ nlohmann::json csv_sidecar(const Trace& trace, const CsvProvenance& provenance) 
 }
 
 void write_csv(const Trace& trace, const std::string& path, const CsvProvenance& provenance) {
-  const std::string sidecar = csv_sidecar(trace, provenance).dump(2) + "\n";
+  // Text that is not UTF-8 (a Latin-1 file name in the command, a column name with a stray
+  // byte) is written with U+FFFD in place of each invalid sequence, so the sidecar is always
+  // valid JSON.
+  const std::string sidecar =
+      csv_sidecar(trace, provenance).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+      "\n";
   write_files_atomically({
       {path, [&](std::FILE* out) { write_table(trace, out); }},
-      {path + ".json", [&](std::FILE* out) { std::fputs(sidecar.c_str(), out); }},
+      {path + ".json",
+       [&](std::FILE* out) { std::fwrite(sidecar.data(), 1, sidecar.size(), out); }},
   });
 }
 

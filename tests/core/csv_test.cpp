@@ -1,7 +1,6 @@
 #include "hoplab/core/csv.hpp"
 
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <cmath>
@@ -10,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "hoplab/core/csv_format.hpp"
 #include "hoplab/core/version.hpp"
 
 namespace hoplab {
@@ -88,6 +88,39 @@ TEST_F(CsvTest, ReplacesAnOldFileWhole) {
   int files = 0;
   for (auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file();
   EXPECT_EQ(files, 2);  // b.csv and b.csv.json, no temporaries
+}
+
+TEST_F(CsvTest, ColumnNamesWithCommasQuotesAndLineBreaksAreQuoted) {
+  Trace trace({"t", "a,b", "say \"hi\"", "two\nlines"});
+  trace.push({1, 2, 3, 4});
+  auto path = (dir_ / "q.csv").string();
+  write_csv(trace, path, {});
+  const std::string text = slurp(path);
+  EXPECT_EQ(text, "t,\"a,b\",\"say \"\"hi\"\"\",\"two\nlines\"\n1,2,3,4\n");
+  CsvReader reader(text, path);
+  std::vector<std::string> header, row;
+  ASSERT_TRUE(reader.next(header));
+  EXPECT_EQ(header, trace.names());
+  ASSERT_TRUE(reader.next(row));
+  EXPECT_EQ(row.size(), 4u);
+}
+
+TEST_F(CsvTest, SidecarIsValidJsonWhateverTheBytes) {
+  // Latin-1 and stray bytes in a column name, the command line and a metadata string.
+  Trace trace({"t", "caf\xe9", "\xff"});
+  trace.push({1, 2, 3});
+  trace.metadata()["label"] = std::string("bad \xc3\x28 utf-8");
+  auto path = (dir_ / "u.csv").string();
+  ASSERT_NO_THROW(write_csv(trace, path, {"hoplab run 'd\xe9j\xe0.lua' --set name=\xfe"}));
+  auto sidecar = nlohmann::json::parse(slurp(path + ".json"));  // throws on invalid UTF-8
+  EXPECT_EQ(sidecar["columns"][1]["name"], "caf\xef\xbf\xbd");  // U+FFFD for the stray byte
+  EXPECT_EQ(sidecar["columns"][2]["name"], "\xef\xbf\xbd");
+  EXPECT_EQ(sidecar["command"],
+            "hoplab run 'd\xef\xbf\xbdj\xef\xbf\xbd.lua' --set name=\xef\xbf\xbd");
+  EXPECT_EQ(sidecar["parameters"]["label"], "bad \xef\xbf\xbd( utf-8");
+  EXPECT_EQ(sidecar["rows"], 1);
+  // The CSV keeps the bytes as given.
+  EXPECT_EQ(slurp(path).substr(0, 9), "t,caf\xe9,\xff\n");
 }
 
 }  // namespace

@@ -1,3 +1,3 @@
 hoplab_gtest(plan_test
-  SOURCES polyline_terrain_test.cpp commands_test.cpp deadbeat_test.cpp
+  SOURCES polyline_terrain_test.cpp terrain_csv_test.cpp commands_test.cpp deadbeat_test.cpp
   DEPS hoplab_plan hoplab_slip hoplab_slipic hoplab_analysis)

@@ -1,7 +1,9 @@
 #pragma once
-// CSV output of a Trace: a header of column names, one row per sample, "%.17g" numbers
+// CSV output of a Trace: a header of column names (quoted per RFC 4180 when a name holds a
+// comma, a quote or a line break; core/csv_format.hpp), one row per sample, "%.17g" numbers
 // ("nan" and "inf" as such), and a sidecar PATH.json with each column's unit, the trace's
-// metadata (model parameters), the hoplab version and the command that made it.
+// metadata (model parameters), the hoplab version and the command that made it. The sidecar is
+// valid JSON whatever the bytes: invalid UTF-8 becomes U+FFFD.
 #include <string>
 
 #include "hoplab/core/trace.hpp"
