@@ -1,6 +1,8 @@
 // Batch mode: hoplab run FILE.lua --out DIR --set name=value.
+#include <signal.h>
 #include <sys/stat.h>
 
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
@@ -24,9 +26,8 @@ print(tr:csv(params.name .. ".csv"))
 TEST_F(BatchTest, WritesCsvUnderOutWithParams) {
   auto script = write("fall.lua", kTraceScript);
   auto out = dir_ / "out";
-  auto result = run_hoplab(
-      {"run", script, "--out", out.string(), "--set", "n=4", "--set", "dt=0.1", "--set", "E=35",
-       "--set", "name=sub/fall"});
+  auto result = run_hoplab({"run", script, "--out", out.string(), "--set", "n=4", "--set", "dt=0.1",
+                            "--set", "E=35", "--set", "name=sub/fall"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.out, (out / "sub" / "fall.csv").string() + "\n");
   EXPECT_TRUE(Contains(result.err, "1 file written"));
@@ -93,8 +94,8 @@ tr:push{t = "oops"}
 
 TEST_F(BatchTest, CsvToAnUnwritablePathIsALuaError) {
   auto file = write("plain-file", "");
-  auto script = write("w.lua", "local tr = hop.trace{columns = {'t'}} tr:csv('" + file +
-                                   "/x.csv')");
+  auto script =
+      write("w.lua", "local tr = hop.trace{columns = {'t'}} tr:csv('" + file + "/x.csv')");
   auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()});
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_TRUE(Contains(result.err, "cannot write " + file + "/x.csv"));
@@ -106,6 +107,34 @@ TEST_F(BatchTest, SigintStopsTheRunWith130) {
   options.sigint_after = 0.3;
   auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()}, options);
   EXPECT_EQ(result.exit_code, 130);
+}
+
+// A signal that ends the run while a large tr:csv is being written leaves neither the CSV nor
+// its temporaries (.big.csv.tmp-XXXXXX); before, SIGTERM and SIGHUP left the temporaries.
+TEST_F(BatchTest, SignalsDuringALargeCsvLeaveNoFiles) {
+  auto script = write("big.lua", R"(
+local t, y = {}, {}
+for i = 1, 2000000 do t[i] = i * 1e-3; y[i] = math.sin(i) end
+local tr = hop.trace{columns = {"t", "y"}, data = {t = t, y = y}}
+print("writing") io.stdout:flush()
+tr:csv("big.csv")
+print("written")
+)");
+  for (int signal_number : {SIGTERM, SIGHUP, SIGINT}) {
+    auto out = dir_ / ("out-" + std::to_string(signal_number));
+    ProcessOptions options;
+    options.signal_on_output = "writing";
+    options.sigint_after = 0.15;
+    options.signal_number = signal_number;
+    auto result = run_hoplab({"run", script, "--out", out.string()}, options);
+    EXPECT_EQ(result.exit_code, signal_number == SIGINT ? 130 : 128 + signal_number)
+        << strsignal(signal_number) << "\n"
+        << result.err;
+    ASSERT_FALSE(Contains(result.out, "written")) << "the write finished before the signal";
+    std::vector<std::string> left;
+    for (auto& entry : fs::recursive_directory_iterator(out)) left.push_back(entry.path());
+    EXPECT_TRUE(left.empty()) << strsignal(signal_number) << " left " << left.front();
+  }
 }
 
 }  // namespace

@@ -44,14 +44,20 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
   ProcessResult result;
   auto start = std::chrono::steady_clock::now();
   bool signalled = options.sigint_after < 0;
+  bool armed = options.signal_on_output.empty();
+  double armed_at = 0;
   pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
   int open_streams = 2;
   while (open_streams > 0) {
     int ready = poll(fds, 2, 10);
     double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!signalled && elapsed >= options.sigint_after) {
-      kill(pid, SIGINT);
+    if (!signalled && !armed && result.out.find(options.signal_on_output) != std::string::npos) {
+      armed = true;
+      armed_at = elapsed;
+    }
+    if (!signalled && armed && elapsed >= armed_at + options.sigint_after) {
+      kill(pid, options.signal_number);
       signalled = true;
     }
     if (elapsed > 60) kill(pid, SIGKILL);  // a hung child fails the test instead of the suite

@@ -1,5 +1,7 @@
 #pragma once
 // Runs the built hoplab as a child process, feeding stdin and capturing stdout and stderr.
+#include <signal.h>
+
 #include <string>
 #include <vector>
 
@@ -11,8 +13,10 @@ struct ProcessResult {
 };
 
 struct ProcessOptions {
-  std::string input;             // written to stdin, then stdin is closed
-  double sigint_after = -1;      // seconds after start to send SIGINT (< 0: never)
+  std::string input;              // written to stdin, then stdin is closed
+  double sigint_after = -1;       // seconds after start to send the signal (< 0: never)
+  int signal_number = SIGINT;     // the signal sent then
+  std::string signal_on_output;   // if set, the clock starts when stdout first contains it
   std::string working_directory;  // empty: the test's own
   std::vector<std::string> env;   // extra NAME=VALUE entries
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -121,6 +122,38 @@ TEST_F(CsvTest, SidecarIsValidJsonWhateverTheBytes) {
   EXPECT_EQ(sidecar["rows"], 1);
   // The CSV keeps the bytes as given.
   EXPECT_EQ(slurp(path).substr(0, 9), "t,caf\xe9,\xff\n");
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The sidecar's rename is made to fail (a folder sits where PATH.json goes) after the CSV's has
+// succeeded: the CSV must get its old content back, so the pair on disk never disagrees.
+TEST_F(CsvTest, FailedSecondRenameRollsTheFirstBack) {
+  auto path = (dir_ / "pair.csv").string();
+  Trace old_trace({"t"});
+  old_trace.push({1.0});
+  write_csv(old_trace, path, {});
+  fs::remove(path + ".json");
+  fs::create_directories(path + ".json/blocker");
+  Trace new_trace({"t"});
+  for (int i = 0; i < 20; ++i) new_trace.push({double(i)});
+  EXPECT_THROW(write_csv(new_trace, path, {}), std::runtime_error);
+  EXPECT_EQ(slurp(path), "t\n1\n");
+  EXPECT_EQ(entries(dir_), (std::vector<std::string>{"pair.csv", "pair.csv.json"}));
+  EXPECT_TRUE(fs::is_directory(path + ".json"));
+
+  // A CSV that did not exist before is removed again.
+  auto fresh = (dir_ / "fresh.csv").string();
+  fs::create_directories(fresh + ".json/blocker");
+  EXPECT_THROW(write_csv(new_trace, fresh, {}), std::runtime_error);
+  EXPECT_FALSE(fs::exists(fresh));
+  EXPECT_EQ(entries(dir_),
+            (std::vector<std::string>{"fresh.csv.json", "pair.csv", "pair.csv.json"}));
 }
 
 }  // namespace
