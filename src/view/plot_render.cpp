@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/signal_cleanup.hpp"
 #include "hoplab/view/plot.hpp"
 
 extern char** environ;
@@ -27,7 +28,7 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 }
 
 // A file created by mkstemps from `pattern` (XXXXXX, then `suffix`), removed when this goes out
-// of scope unless released.
+// of scope (or at SIGTERM/SIGHUP, core/signal_cleanup.hpp) unless released.
 class TemporaryFile {
  public:
   explicit TemporaryFile(const std::string& pattern, const std::string& suffix = "") {
@@ -40,6 +41,7 @@ class TemporaryFile {
                                std::strerror(errno));
     close(fd);
     path_ = name.data();
+    cleanup_ = SignalCleanup::remove(path_);
   }
   ~TemporaryFile() {
     if (!path_.empty()) unlink(path_.c_str());
@@ -47,10 +49,14 @@ class TemporaryFile {
   TemporaryFile(const TemporaryFile&) = delete;
   TemporaryFile& operator=(const TemporaryFile&) = delete;
   const std::string& path() const { return path_; }
-  void release() { path_.clear(); }
+  void release() {
+    cleanup_.release();
+    path_.clear();
+  }
 
  private:
   std::string path_;
+  SignalCleanup cleanup_;
 };
 
 std::string temporary_folder() {
@@ -59,10 +65,24 @@ std::string temporary_folder() {
 }
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// gnuplot exits 0 even when it could not finish the file (a full disk): a PNG is whole when it
+// has the signature and ends with the IEND chunk, an SVG when it ends with its closing tag.
+bool image_complete(const std::string& image, bool svg) {
+  if (svg) {
+    std::size_t end = image.find_last_not_of(" \t\r\n");
+    return end != std::string::npos && end + 1 >= 6 && image.compare(end - 5, 6, "</svg>") == 0;
+  }
+  static const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return image.size() >= signature.size() + iend.size() &&
+         image.compare(0, signature.size(), signature) == 0 &&
+         image.compare(image.size() - iend.size(), iend.size(), iend) == 0;
 }
 
 // gnuplot's complaint, trimmed to a few lines.
@@ -104,8 +124,9 @@ int run_gnuplot(const std::string& script, const std::string& log) {
 void render_plot(const PlotSpec& spec, const std::string& path) {
   if (!ends_with(path, ".png") && !ends_with(path, ".svg"))
     throw InputError("out", "a file name ending in .png or .svg", "\"" + path + "\"");
-  std::filesystem::path target(path);
-  std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+  // gnuplot gets an absolute path: `set output '|cmd'` would open a pipe to a command.
+  std::filesystem::path target = std::filesystem::absolute(path);
+  std::filesystem::path folder = target.parent_path();
   // The image is drawn into a temporary next to the target, so the rename is atomic; it keeps
   // the extension, which selects gnuplot's terminal.
   TemporaryFile image((folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string(),
@@ -126,6 +147,9 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
   if (stat(image.path().c_str(), &info) != 0 || info.st_size == 0)
     throw std::runtime_error(std::string("gnuplot wrote no image for ") + path + ": " +
                              gnuplot_message(read_text(log.path())));
+  if (!image_complete(read_text(image.path()), ends_with(path, ".svg")))
+    throw std::runtime_error("gnuplot wrote an incomplete image for " + path +
+                             " (the disk may be full): " + gnuplot_message(read_text(log.path())));
   chmod(image.path().c_str(), 0644);  // mkstemp made it private
   if (std::rename(image.path().c_str(), path.c_str()) != 0)
     throw std::runtime_error(std::string("cannot write ") + path + ": " + std::strerror(errno));

@@ -12,18 +12,27 @@
 namespace hoplab {
 namespace {
 
-// A gnuplot double-quoted string: backslash escapes, a line break as \n.
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '\n')
-      out += "\\n";
-    else if (c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else
+// A user's text (a title, a label, a column name, the output path) as a gnuplot string
+// expression that gnuplot never substitutes or executes. Single-quoted strings get no backquote
+// substitution (`cmd`), no macro expansion (@name) and no backslash escapes. A line break cannot
+// appear raw (it would end the command and start another), and gnuplot 5.4 misreads a doubled
+// quote at the start of a string ('''b'), so the text is cut at line breaks and quotes and the
+// pieces are joined with constant double-quoted strings: 'it'."'".'s'."\n".'line 2'.
+// NUL bytes, which would cut gnuplot's line short, are dropped.
+std::string gnuplot_string(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) {
+    if (c == '\n') {
+      out += "'.\"\\n\".'";
+    } else if (c == '\r') {
+      out += "'.\"\\r\".'";
+    } else if (c == '\'') {
+      out += "'.\"'\".'";
+    } else if (c != '\0') {
       out += c;
+    }
   }
-  return out + "\"";
+  return out + "'";
 }
 
 std::string number_text(double value) {
@@ -94,14 +103,14 @@ class ScriptBuilder {
     s << "set terminal " << (svg ? "svg" : "pngcairo") << " size " << spec_.width << ","
       << spec_.height << (svg ? " dynamic" : "") << " noenhanced font 'Sans,12'"
       << (svg ? " background rgb 'white'" : "") << "\n";
-    s << "set output " << quoted(output) << "\n";
+    s << "set output " << gnuplot_string(output) << "\n";
     s << "set encoding utf8\nset grid\nset border lw 1.2\nset tics out nomirror\n";
     s << key_command() << "\n";
-    if (!spec_.title.empty()) s << "set title " << quoted(spec_.title) << "\n";
-    s << "set xlabel " << quoted(spec_.xlabel.empty() ? x_label_ : spec_.xlabel) << "\n";
-    s << "set ylabel " << quoted(spec_.ylabel.empty() ? y_label() : spec_.ylabel) << "\n";
+    if (!spec_.title.empty()) s << "set title " << gnuplot_string(spec_.title) << "\n";
+    s << "set xlabel " << gnuplot_string(spec_.xlabel.empty() ? x_label_ : spec_.xlabel) << "\n";
+    s << "set ylabel " << gnuplot_string(spec_.ylabel.empty() ? y_label() : spec_.ylabel) << "\n";
     if (colored_) {
-      s << "set cblabel " << quoted(color_label_) << "\n";
+      s << "set cblabel " << gnuplot_string(color_label_) << "\n";
       s << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', "
            "4 '#fde725')\n";
     }
@@ -116,7 +125,7 @@ class ScriptBuilder {
     s << "plot ";
     for (std::size_t i = 0; i < drawn.size(); ++i) {
       s << (i ? ", \\\n     " : "") << "$d" << i << " " << drawn[i]->style << " "
-        << (drawn[i]->title.empty() ? "notitle" : "title " + quoted(drawn[i]->title));
+        << (drawn[i]->title.empty() ? "notitle" : "title " + gnuplot_string(drawn[i]->title));
     }
     s << "\n";
     return s.str();

@@ -109,6 +109,27 @@ TEST_F(BatchTest, SigintStopsTheRunWith130) {
   EXPECT_EQ(result.exit_code, 130);
 }
 
+// A --set value reaches gnuplot as text only: the backquotes and system() below ran before.
+TEST_F(BatchTest, SetValuesInPlotTextRunNoCommand) {
+  auto script = write("plot.lua", R"(
+local tr = hop.trace{columns = {"t", params.column}, data = {t = {0, 1}, [params.column] = {1, 2}}}
+hop.plot{trace = tr, y = params.column, title = params.title, xlabel = params.title,
+         label = params.title, out = params.out})");
+  auto out = dir_ / "out";
+  ProcessOptions options;
+  options.working_directory = dir_.string();
+  auto result =
+      run_hoplab({"run", script, "--out", out.string(), "--set", "title=`touch pwn1`", "--set",
+                  "column=y'.system('touch pwn2').'", "--set", "out=`touch pwn3`.svg"},
+                 options);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* marker : {"pwn1", "pwn2", "pwn3"}) {
+    EXPECT_FALSE(fs::exists(dir_ / marker)) << marker;
+    EXPECT_FALSE(fs::exists(out / marker)) << marker;
+  }
+  EXPECT_TRUE(fs::exists(out / "`touch pwn3`.svg"));
+}
+
 // A signal that ends the run while a large tr:csv is being written leaves neither the CSV nor
 // its temporaries (.big.csv.tmp-XXXXXX); before, SIGTERM and SIGHUP left the temporaries.
 TEST_F(BatchTest, SignalsDuringALargeCsvLeaveNoFiles) {

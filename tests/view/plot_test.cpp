@@ -84,10 +84,10 @@ TEST(PlotScript, LabelsAxesWithUnitsAndAnglesInDegrees) {
   series.group = "alpha";
   series.where = "stable";
   std::string script = script_of(series);
-  EXPECT_TRUE(contains(script, "set xlabel \"k (N/m)\"")) << script;
-  EXPECT_TRUE(contains(script, "set ylabel \"y (m)\"")) << script;
-  EXPECT_TRUE(contains(script, "title \"alpha = 9 deg\"")) << script;
-  EXPECT_TRUE(contains(script, "title \"alpha = 11 deg\"")) << script;
+  EXPECT_TRUE(contains(script, "set xlabel 'k (N/m)'")) << script;
+  EXPECT_TRUE(contains(script, "set ylabel 'y (m)'")) << script;
+  EXPECT_TRUE(contains(script, "title 'alpha = 9 deg'")) << script;
+  EXPECT_TRUE(contains(script, "title 'alpha = 11 deg'")) << script;
   // where= keeps the stable rows only: y = 0.5 (unstable) is not in the data.
   EXPECT_FALSE(contains(script, " 0.5\n")) << script;
   EXPECT_TRUE(contains(script, "1000 0.29999999999999999\n")) << script;
@@ -95,7 +95,7 @@ TEST(PlotScript, LabelsAxesWithUnitsAndAnglesInDegrees) {
   series.x = "alpha";
   series.group = "";
   std::string in_degrees = script_of(series);
-  EXPECT_TRUE(contains(in_degrees, "set xlabel \"alpha (deg)\"")) << in_degrees;
+  EXPECT_TRUE(contains(in_degrees, "set xlabel 'alpha (deg)'")) << in_degrees;
   EXPECT_TRUE(contains(in_degrees, "\n9 0.29999999999999999\n")) << in_degrees;
 }
 
@@ -104,8 +104,7 @@ TEST(PlotScript, BandsAndBadColumnsAreChecked) {
   PlotSeries band = series_of(trace, "k", {"basin_lower", "basin_upper"}, PlotKind::band);
   EXPECT_TRUE(contains(script_of(band), "with filledcurves"));
   band.y = {"basin_lower"};
-  EXPECT_EQ(input_error(band),
-            "y must be two columns {lower, upper} for a band, got 1 columns");
+  EXPECT_EQ(input_error(band), "y must be two columns {lower, upper} for a band, got 1 columns");
   PlotSeries unknown = series_of(trace, "k", {"vy"});
   EXPECT_EQ(input_error(unknown),
             "y must be a column of the trace (alpha, k, y, stable, basin_lower, "
