@@ -2,16 +2,15 @@
 // and batch mode for CI (hoplab run FILE.lua --out DIR --set name=value).
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <system_error>
 #include <vector>
 
+#include "hoplab/cli/command_line.hpp"
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
@@ -22,7 +21,7 @@ namespace fs = std::filesystem;
 using hoplab::lua::RunStatus;
 
 constexpr int kExitError = 1;
-constexpr int kExitUsage = 2;
+using hoplab::cli::kExitUsage;
 constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
 int exit_code(RunStatus status) {
@@ -67,17 +66,29 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
-// Batch mode: --out DIR must be a folder we can write; --set values become params.
-int run_batch(const std::string& program, const std::string& script, const std::string& out_dir,
-              const std::vector<std::string>& sets, const std::vector<std::string>& args,
-              const std::string& command) {
-  std::map<std::string, std::string> params;
-  for (const auto& set : sets) {
-    auto equals = set.find('=');
-    if (equals == std::string::npos || equals == 0)
-      return usage_error("run: --set expects name=value, got '" + set + "'");
-    params[set.substr(0, equals)] = set.substr(equals + 1);
+// "2 files written under OUT (a.csv, fig/b.png)", then ", 1 outside it (/tmp/c.csv)" for the
+// absolute paths a script chose.
+std::string written_summary(const hoplab::lua::RunContext& context, const std::string& out_dir) {
+  std::string under, outside;
+  std::size_t n_under = 0, n_outside = 0;
+  for (const std::string& path : context.written) {
+    if (context.under_out_dir(path)) {
+      under +=
+          (n_under++ ? ", " : "") + fs::path(path).lexically_relative(context.out_dir).string();
+    } else {
+      outside += (n_outside++ ? ", " : "") + path;
+    }
   }
+  std::string text = std::to_string(n_under) + (n_under == 1 ? " file" : " files") +
+                     " written under " + out_dir + (n_under ? " (" + under + ")" : "");
+  if (n_outside) text += ", " + std::to_string(n_outside) + " outside it (" + outside + ")";
+  return text;
+}
+
+// Batch mode: --out DIR must be a folder we can write; --set values become params.
+int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
+              const std::string& command) {
+  const std::string& out_dir = line.out_dir;
   std::error_code error;
   fs::create_directories(out_dir, error);
   if (!error && (!fs::is_directory(out_dir, error) || access(out_dir.c_str(), W_OK) != 0))
@@ -85,16 +96,41 @@ int run_batch(const std::string& program, const std::string& script, const std::
   if (error) return usage_error("run: --out " + out_dir + " cannot be written: " + error.message());
 
   hoplab::lua::Runtime runtime({fs::absolute(out_dir), command, {}});
-  runtime.set_params(params);
-  runtime.set_args(program, script, args);
+  runtime.set_params(line.params);
+  runtime.set_args(program, line.script, line.script_args);
   auto start = std::chrono::steady_clock::now();
-  RunStatus status = runtime.run_file(script, args);
+  RunStatus status = runtime.run_file(line.script, line.script_args);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto& written = runtime.context().written;
-  std::fprintf(stderr, "hoplab run: %s %s in %.2f s, %zu file%s written under %s\n", script.c_str(),
-               status == RunStatus::ok ? "finished" : "FAILED", seconds, written.size(),
-               written.size() == 1 ? "" : "s", out_dir.c_str());
+  std::fprintf(stderr, "hoplab run: %s %s in %.2f s, %s\n", line.script.c_str(),
+               status == RunStatus::ok ? "finished" : "FAILED", seconds,
+               written_summary(runtime.context(), out_dir).c_str());
   return exit_code(status);
+}
+
+// Script modes: -e chunks, then the script, then the REPL (-i, or nothing else to do on a tty).
+int run_script(const std::string& program, const hoplab::cli::CommandLine& line,
+               const std::string& command) {
+  hoplab::lua::Runtime runtime({{}, command, {}});
+  runtime.set_args(program, line.script, line.script_args);
+  for (const auto& chunk : line.chunks) {
+    RunStatus status = runtime.run_chunk(chunk, "=(command line)");
+    if (status != RunStatus::ok) return exit_code(status);
+  }
+  bool interactive = line.interactive;
+  bool stdin_is_tty = isatty(STDIN_FILENO);
+  if (!line.script.empty()) {
+    RunStatus status = runtime.run_file(line.script, line.script_args);
+    if (status != RunStatus::ok) return exit_code(status);
+  } else if (line.chunks.empty() && !interactive) {
+    if (!stdin_is_tty) return exit_code(runtime.run_file("-", {}));
+    interactive = true;
+  }
+  if (interactive) {
+    if (stdin_is_tty)
+      std::printf("hoplab %s  (help() for help, Ctrl-D to leave)\n", hoplab::kVersion);
+    hoplab::lua::run_repl(runtime, {stdin_is_tty, stdin_is_tty ? history_path() : ""});
+  }
+  return 0;
 }
 
 }  // namespace
@@ -102,75 +138,16 @@ int run_batch(const std::string& program, const std::string& script, const std::
 int main(int argc, char** argv) {
   const std::string program = argv[0];
   const std::string command = command_line(argc, argv);
-
-  CLI::App app{"hoplab " + std::string(hoplab::kVersion) +
-                   ": spring-mass (SLIP) running experiments with an embedded Lua 5.4",
-               "hoplab"};
-  app.footer(
-      "Modes:\n"
-      "  hoplab                         interactive REPL (prompt hop> ; help() inside)\n"
-      "  hoplab FILE.lua [ARGS...]      run a script; arg[1..] = ARGS\n"
-      "      e.g. hoplab examples/quickstart.lua\n"
-      "  hoplab -e 'CHUNK'              run a chunk\n"
-      "      e.g. hoplab -e 'print(hop.deg(17.8))'\n"
-      "  hoplab -                       run a script read from standard input\n"
-      "  hoplab -i                      REPL even on a pipe: printf '1+1\\n' | hoplab -i\n"
-      "  hoplab run FILE.lua --out DIR --set name=value ...\n"
-      "                                 batch mode for CI: CSV under DIR, params.name = value\n"
-      "      e.g. hoplab run examples/quickstart.lua --out out/quickstart --set steps=5\n"
-      "Exit status: 0 success, 1 Lua error, 2 usage error or missing script, 130 Ctrl-C.\n");
-  app.prefix_command();
-  app.set_version_flag("-v,--version", std::string("hoplab ") + hoplab::kVersion);
-
-  std::vector<std::string> chunks;
-  bool interactive = false;
-  app.add_option("-e", chunks, "run CHUNK (may be repeated)")->type_name("CHUNK");
-  app.add_flag("-i", interactive, "enter the REPL (after any script or chunk)");
-
-  auto* run = app.add_subcommand("run", "batch mode: run FILE.lua writing CSV under --out DIR");
-  std::string batch_script, out_dir;
-  std::vector<std::string> sets, batch_args;
-  run->add_option("script", batch_script, "the experiment script")->required();
-  run->add_option("--out", out_dir, "folder for the CSV files (created)")->required();
-  run->add_option("--set", sets, "name=value, readable in the script as params.name")
-      ->type_name("NAME=VALUE");
-  run->add_option("args", batch_args, "arguments for the script (after --)");
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    int code = app.exit(error);
-    return code == 0 ? 0 : kExitUsage;
+  hoplab::cli::ParseResult parsed =
+      hoplab::cli::parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+  if (!parsed.command) {
+    std::fputs(parsed.output.c_str(), stdout);
+    if (!parsed.error.empty()) std::fprintf(stderr, "%s\n", parsed.error.c_str());
+    return parsed.exit_code;
   }
-
   try {
-    if (*run) return run_batch(program, batch_script, out_dir, sets, batch_args, command);
-
-    std::vector<std::string> rest = app.remaining();
-    hoplab::lua::Runtime runtime({{}, command, {}});
-    std::string script = rest.empty() ? std::string() : rest.front();
-    std::vector<std::string> script_args(rest.empty() ? rest.begin() : rest.begin() + 1,
-                                         rest.end());
-    runtime.set_args(program, script, script_args);
-
-    for (const auto& chunk : chunks) {
-      RunStatus status = runtime.run_chunk(chunk, "=(command line)");
-      if (status != RunStatus::ok) return exit_code(status);
-    }
-    bool stdin_is_tty = isatty(STDIN_FILENO);
-    if (!script.empty()) {
-      RunStatus status = runtime.run_file(script, script_args);
-      if (status != RunStatus::ok) return exit_code(status);
-    } else if (chunks.empty() && !interactive) {
-      if (!stdin_is_tty) return exit_code(runtime.run_file("-", {}));
-      interactive = true;
-    }
-    if (interactive) {
-      if (stdin_is_tty)
-        std::printf("hoplab %s  (help() for help, Ctrl-D to leave)\n", hoplab::kVersion);
-      hoplab::lua::run_repl(runtime, {stdin_is_tty, stdin_is_tty ? history_path() : ""});
-    }
-    return 0;
+    if (parsed.command->batch) return run_batch(program, *parsed.command, command);
+    return run_script(program, *parsed.command, command);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "hoplab: %s\n", error.what());
     return kExitError;

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "hoplab/core/errors.hpp"
+
 namespace hoplab::lua {
 namespace {
 constexpr const char* kContextKey = "hoplab.context";
@@ -10,13 +12,30 @@ constexpr const char* kContextKey = "hoplab.context";
 
 std::string RunContext::output_path(const std::string& path) const {
   std::filesystem::path target(path);
-  if (target.is_relative() && !out_dir.empty()) target = out_dir / target;
+  if (!out_dir.empty()) {
+    if (target.is_absolute() && confined)
+      throw InputError("path", "a relative path (this run may write under its folder only)",
+                       "\"" + path + "\"");
+    if (target.is_relative()) {
+      target = (out_dir / target).lexically_normal();
+      if (!under_out_dir(target.string()))
+        throw InputError("path", "inside --out " + out_dir.string() + " (no .. out of it)",
+                         "\"" + path + "\"");
+    }
+  }
   if (target.has_parent_path()) {
     std::error_code error;
     std::filesystem::create_directories(target.parent_path(), error);
     if (error) throw std::runtime_error("cannot write " + target.string() + ": " + error.message());
   }
   return target.string();
+}
+
+bool RunContext::under_out_dir(const std::string& path) const {
+  if (out_dir.empty()) return false;
+  const std::filesystem::path relative =
+      std::filesystem::path(path).lexically_normal().lexically_relative(out_dir.lexically_normal());
+  return !relative.empty() && *relative.begin() != ".." && relative != ".";
 }
 
 RunContext& run_context(lua_State* L) {

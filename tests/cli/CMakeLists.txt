@@ -1,6 +1,6 @@
 hoplab_gtest(cli_test
-  SOURCES cli_test.cpp batch_test.cpp repl_test.cpp process.cpp
-  DEPS hoplab_core)
+  SOURCES cli_test.cpp batch_test.cpp repl_test.cpp command_line_test.cpp process.cpp
+  DEPS hoplab_core hoplab_cli_args)
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test hoplab)

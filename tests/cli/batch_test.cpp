@@ -109,6 +109,35 @@ TEST_F(BatchTest, SigintStopsTheRunWith130) {
   EXPECT_EQ(result.exit_code, 130);
 }
 
+// --out's rule: relative paths stay under OUT (.. out of it is an error), absolute paths are
+// written where they say and the summary names them as outside. Before, ../ escaped OUT and the
+// summary claimed every file was under it.
+TEST_F(BatchTest, RelativePathsStayUnderOutAndTheSummarySaysWhereEachFileWent) {
+  auto elsewhere = dir_ / "elsewhere.csv";
+  auto script = write("paths.lua", R"(
+local tr = hop.trace{columns = {"t"}, data = {t = {1}}}
+tr:csv("a.csv")
+tr:csv("sub/../b.csv")
+tr:csv(params.absolute)
+print(pcall(tr.csv, tr, "../escaped.csv"))
+print(pcall(tr.csv, tr, "sub/../../escaped.csv"))
+)");
+  auto out = dir_ / "out";
+  auto result =
+      run_hoplab({"run", script, "--out", out.string(), "--set", "absolute=" + elsewhere.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(out / "a.csv"));
+  EXPECT_TRUE(fs::exists(out / "b.csv"));
+  EXPECT_TRUE(fs::exists(elsewhere));
+  EXPECT_FALSE(fs::exists(dir_ / "escaped.csv"));
+  EXPECT_TRUE(Contains(result.out, "false\ttrace:csv: path must be inside --out " + out.string() +
+                                       " (no .. out of it), got \"../escaped.csv\""));
+  EXPECT_TRUE(Contains(result.out, "got \"sub/../../escaped.csv\""));
+  EXPECT_TRUE(Contains(result.err, "2 files written under " + out.string() +
+                                       " (a.csv, b.csv), 1 outside it (" + elsewhere.string() +
+                                       ")"));
+}
+
 // A --set value reaches gnuplot as text only: the backquotes and system() below ran before.
 TEST_F(BatchTest, SetValuesInPlotTextRunNoCommand) {
   auto script = write("plot.lua", R"(

@@ -10,8 +10,8 @@ TEST_F(CliTest, VersionAndHelp) {
   EXPECT_EQ(version.out, "hoplab " HOPLAB_VERSION "\n");
   auto help = run_hoplab({"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* mode : {"hoplab FILE.lua", "hoplab -e", "hoplab -i", "hoplab run FILE.lua",
-                           "e.g. hoplab run"})
+  for (const char* mode :
+       {"hoplab FILE.lua", "hoplab -e", "hoplab -i", "hoplab run FILE.lua", "e.g. hoplab run"})
     EXPECT_TRUE(Contains(help.out, mode));
 }
 
@@ -40,8 +40,7 @@ TEST_F(CliTest, MissingScriptExits2WithAClearMessage) {
   auto result = run_hoplab({(dir_ / "nope.lua").string()});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_TRUE(Contains(result.err, "hoplab: cannot open " + (dir_ / "nope.lua").string()));
-  EXPECT_EQ(run_hoplab({"run", (dir_ / "nope.lua").string(), "--out", dir_.string()}).exit_code,
-            2);
+  EXPECT_EQ(run_hoplab({"run", (dir_ / "nope.lua").string(), "--out", dir_.string()}).exit_code, 2);
 }
 
 TEST_F(CliTest, SyntaxErrorNamesFileAndLine) {
@@ -55,8 +54,8 @@ TEST_F(CliTest, RuntimeErrorPrintsLocationAndTraceback) {
   auto script = write("err.lua", "local function f()\n  hop.deg('x')\nend\nf()\n");
   auto result = run_hoplab({script});
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_TRUE(
-      Contains(result.err, "hoplab: " + script + ":2: hop.deg: degrees must be a number, got \"x\""));
+  EXPECT_TRUE(Contains(result.err,
+                       "hoplab: " + script + ":2: hop.deg: degrees must be a number, got \"x\""));
   EXPECT_TRUE(Contains(result.err, "stack traceback:"));
   EXPECT_TRUE(Contains(result.err, "in local 'f'"));
   EXPECT_EQ(run_hoplab({"-e", "error('x')"}).exit_code, 1);
@@ -76,6 +75,26 @@ TEST_F(CliTest, UnknownOptionIsAUsageError) {
   auto result = run_hoplab({"--frobnicate"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_FALSE(result.err.empty());
+}
+
+// Through the executable: the script after -e runs as a script (before, as a second chunk),
+// and arguments after "--" in batch mode reach it.
+TEST_F(CliTest, ChunkThenScript) {
+  auto script = write("s.lua", "print('script', x, ...)");
+  auto result = run_hoplab({"-e", "x = 1", script, "--not-an-option"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.out, "script\t1\t--not-an-option\n");
+}
+
+TEST_F(CliTest, BatchTypoIsAUsageErrorAndDoubleDashPassesArguments) {
+  auto script = write("s.lua", "print('ran', ...)");
+  auto typo = run_hoplab({"run", script, "--out", (dir_ / "o").string(), "--sett", "k=5"});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.out, "");  // the script did not run
+  EXPECT_TRUE(Contains(typo.err, "--sett"));
+  auto passed = run_hoplab({"run", script, "--out", (dir_ / "o").string(), "--", "--sett", "k=5"});
+  EXPECT_EQ(passed.exit_code, 0) << passed.err;
+  EXPECT_EQ(passed.out, "ran\t--sett\tk=5\n");
 }
 
 }  // namespace

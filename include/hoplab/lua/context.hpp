@@ -11,10 +11,17 @@ namespace hoplab::lua {
 struct RunContext {
   std::filesystem::path out_dir;  // empty: relative paths are relative to the working directory
   std::string command_line;
-  std::vector<std::string> written;  // every file a trace wrote, in order
+  std::vector<std::string> written;  // every file a trace or plot wrote, in order
+  // With out_dir: refuse absolute paths too, so nothing is written outside out_dir (the fuzzer).
+  bool confined = false;
 
-  // An output path: absolute as given, relative ones under out_dir; parent folders created.
+  // An output path, its parent folders created. Without out_dir, the path as given. With
+  // out_dir (batch mode's --out), a relative path lands under out_dir and may not climb out of
+  // it (InputError for "../x.csv" or "a/../../x.csv", judged on the path's text); an absolute
+  // path is used as given (and reported as outside by the batch summary) unless `confined`.
   std::string output_path(const std::string& path) const;
+  // True when `path` (as output_path returned it) lies inside out_dir.
+  bool under_out_dir(const std::string& path) const;
 };
 
 // The context of the runtime that owns L (set by Runtime).

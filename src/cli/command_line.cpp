@@ -1,0 +1,132 @@
+#include "hoplab/cli/command_line.hpp"
+
+#include <CLI/CLI.hpp>
+#include <sstream>
+
+#include "hoplab/core/version.hpp"
+
+namespace hoplab::cli {
+namespace {
+
+const char* const kUsage =
+    "Usage:\n"
+    "  hoplab                         interactive REPL (prompt hop> ; help() inside)\n"
+    "  hoplab FILE.lua [ARGS...]      run a script; arg[1..] = ARGS\n"
+    "      e.g. hoplab examples/quickstart.lua\n"
+    "  hoplab -e 'CHUNK'              run a chunk (-e may be repeated)\n"
+    "      e.g. hoplab -e 'print(hop.deg(17.8))'\n"
+    "  hoplab -                       run a script read from standard input\n"
+    "  hoplab -i                      REPL even on a pipe: printf '1+1\\n' | hoplab -i\n"
+    "  hoplab run FILE.lua --out DIR --set name=value ... [-- ARGS...]\n"
+    "                                 batch mode for CI: CSV under DIR, params.name = value\n"
+    "      e.g. hoplab run examples/quickstart.lua --out out/quickstart --set steps=5\n"
+    "Options (before the script; every argument after the script goes to it):\n"
+    "  -e CHUNK      run CHUNK before the script\n"
+    "  -i            enter the REPL after any script or chunk\n"
+    "  -v, --version print the version\n"
+    "  -h, --help    print this help\n"
+    "  --            end of options: the next argument is the script\n"
+    "Exit status: 0 success, 1 Lua error, 2 usage error or missing script, 130 Ctrl-C,\n"
+    "128+N killed by signal N.\n";
+
+ParseResult usage_error(const std::string& message) {
+  ParseResult result;
+  result.exit_code = kExitUsage;
+  result.error = "hoplab: " + message + " (hoplab --help for usage)";
+  return result;
+}
+
+ParseResult exit_with(const std::string& output) {
+  ParseResult result;
+  result.output = output;
+  return result;
+}
+
+std::string version_text() {
+  return std::string("hoplab ") + kVersion + "\n";
+}
+
+// --set NAME=VALUE into params; a usage error for a missing name or "=".
+std::optional<std::string> read_sets(const std::vector<std::string>& sets,
+                                     std::map<std::string, std::string>& params) {
+  for (const auto& set : sets) {
+    auto equals = set.find('=');
+    if (equals == std::string::npos || equals == 0)
+      return "run: --set expects name=value, got '" + set + "'";
+    params[set.substr(0, equals)] = set.substr(equals + 1);
+  }
+  return std::nullopt;
+}
+
+// hoplab run FILE.lua --out DIR --set ... [-- ARGS]: CLI11 parses the part before "--".
+ParseResult parse_batch(std::vector<std::string> args) {
+  CommandLine command;
+  command.batch = true;
+  auto dashes = std::find(args.begin(), args.end(), "--");
+  if (dashes != args.end()) {
+    command.script_args.assign(dashes + 1, args.end());
+    args.erase(dashes, args.end());
+  }
+  CLI::App app{"hoplab run: batch mode for CI, CSV files under --out DIR", "hoplab run"};
+  std::vector<std::string> sets;
+  app.add_option("script", command.script, "the experiment script")->required();
+  app.add_option("--out", command.out_dir, "folder for the output files (created)")->required();
+  app.add_option("--set", sets, "name=value, readable in the script as params.name")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+  app.footer("Arguments after -- go to the script (arg[1..]).");
+  std::reverse(args.begin(), args.end());  // CLI11 takes them last first
+  try {
+    app.parse(args);
+  } catch (const CLI::CallForHelp&) {
+    return exit_with(app.help());
+  } catch (const CLI::ParseError& error) {
+    return usage_error("run: " + std::string(error.what()));
+  }
+  if (auto message = read_sets(sets, command.params)) return usage_error(*message);
+  ParseResult result;
+  result.command = std::move(command);
+  return result;
+}
+
+}  // namespace
+
+ParseResult parse_command_line(const std::vector<std::string>& args) {
+  if (!args.empty() && args.front() == "run")
+    return parse_batch(std::vector<std::string>(args.begin() + 1, args.end()));
+  CommandLine command;
+  std::size_t i = 0;
+  for (; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--") {
+      ++i;
+      break;
+    }
+    if (arg.size() < 2 || arg[0] != '-') break;  // the script (or "-")
+    if (arg == "-h" || arg == "--help") return exit_with(kUsage);
+    if (arg == "-v" || arg == "--version") return exit_with(version_text());
+    if (arg == "-i") {
+      command.interactive = true;
+    } else if (arg.compare(0, 2, "-e") == 0) {
+      // -e CHUNK or -eCHUNK, as lua.c takes it; the chunk may start with "-".
+      if (arg.size() > 2) {
+        command.chunks.push_back(arg.substr(2));
+      } else if (i + 1 < args.size()) {
+        command.chunks.push_back(args[++i]);
+      } else {
+        return usage_error("-e needs a chunk");
+      }
+    } else {
+      return usage_error("unknown option '" + arg + "'");
+    }
+  }
+  if (i < args.size()) {
+    command.script = args[i];
+    command.script_args.assign(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+  }
+  ParseResult result;
+  result.command = std::move(command);
+  return result;
+}
+
+}  // namespace hoplab::cli
