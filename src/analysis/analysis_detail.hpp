@@ -7,6 +7,10 @@
 
 namespace hoplab::analysis_detail {
 
+// A fixed point or periodic solution is kept only if a step from it returns within this many
+// metres (times max(1, |y|)) of its apex height; the map's integration noise is ~1e-11 m.
+inline constexpr double kMaxApexResidual = 1e-8;
+
 // P(y) without input checks: failures (including an apex below touchdown or an energy too low
 // for the height) come back as !ok.
 ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepCommand& command,

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "analysis_detail.hpp"
@@ -41,7 +42,9 @@ std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& comman
     return r.ok ? r.y - y : NAN;
   };
   std::vector<FixedPoint> out;
-  for (double y : grid_roots(excess, heights, 1e-10)) {
+  RootTolerance tolerance{1e-10};
+  tolerance.max_residual = analysis_detail::kMaxApexResidual * std::max(1.0, std::abs(y_max));
+  for (double y : grid_roots(excess, heights, tolerance)) {
     FixedPoint p;
     p.y = y;
     p.vx = apex_speed(model, y, E);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "analysis_detail.hpp"
@@ -7,10 +8,15 @@
 namespace hoplab {
 namespace {
 
+constexpr int kScanPerDecade = 10;  // periodic_k: stiffness values scanned per decade at least
+
 // Roots over `grid` of P(y) - y, where the command at each value comes from `command_at`.
+// Every root is checked by a step from it: a sign change across a jump of the map (a change of
+// failure mode, a different foothold) is no periodic solution.
 std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
                                              const Terrain& terrain,
-                                             const std::vector<double>& grid, double width,
+                                             const std::vector<double>& grid,
+                                             RootTolerance tolerance,
                                              const std::function<StepCommand(double)>& command_at) {
   require_finite("y", apex.y);
   require_nonnegative("vx", apex.vx);
@@ -21,7 +27,8 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
     below_touchdown += r.failure == Failure::apex_below_touchdown;
     return r.ok ? r.y - apex.y : NAN;
   };
-  std::vector<double> roots = grid_roots(excess, grid, width);
+  tolerance.max_residual = analysis_detail::kMaxApexResidual * std::max(1.0, std::abs(apex.y));
+  std::vector<double> roots = grid_roots(excess, grid, tolerance);
   if (below_touchdown >= static_cast<int>(grid.size()))
     throw InputError("y", "above the touchdown height (leg placed at alpha)",
                      format_number(apex.y));
@@ -49,7 +56,7 @@ std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex,
   }
   std::vector<double> grid(n);
   for (int i = 0; i < n; ++i) grid[i] = alpha_min + (alpha_max - alpha_min) * i / (n - 1);
-  return periodic_roots(model, apex, terrain, grid, 1e-13, [&](double alpha) {
+  return periodic_roots(model, apex, terrain, grid, RootTolerance{1e-13}, [&](double alpha) {
     StepCommand c = base;
     c.alpha = alpha;
     return c;
@@ -64,9 +71,16 @@ std::vector<PeriodicSolution> periodic_k(StepModel& model, const Apex& apex, dou
   StepCommand base;
   base.alpha = alpha;
   analysis_detail::check_command(base);
-  std::vector<double> grid(n);
-  for (int i = 0; i < n; ++i) grid[i] = k_min * std::pow(k_max / k_min, double(i) / (n - 1));
-  return periodic_roots(model, apex, terrain, grid, 1e-12 * k_max, [&](double k) {
+  // Log-spaced, with at least kScanPerDecade values per decade: 64 values over 300 decades step
+  // past a root next to a failing stiffness. Brackets are refined relative to k (an absolute
+  // width of 1e-12 k_max stopped at once for k_max = 9.2e18 and returned a non-root).
+  const double decades = std::log10(k_max) - std::log10(k_min);
+  const int scan = std::max(n, static_cast<int>(std::ceil(decades * kScanPerDecade)) + 1);
+  std::vector<double> grid(scan);
+  for (int i = 0; i < scan; ++i)
+    grid[i] = std::pow(10.0, std::log10(k_min) + decades * i / (scan - 1));
+  grid.back() = k_max;
+  return periodic_roots(model, apex, terrain, grid, RootTolerance{0, 1e-12}, [&](double k) {
     StepCommand c = base;
     c.k = k;
     return c;

@@ -1,7 +1,8 @@
 #include "hoplab/core/grid_roots.hpp"
 
+#include <algorithm>
 #include <boost/math/tools/roots.hpp>
-#include <cmath>
+#include <limits>
 
 #include "hoplab/core/interrupt.hpp"
 
@@ -11,24 +12,44 @@ struct FailedInside {};  // f failed inside a bracket: the bracket is dropped
 }  // namespace
 
 std::vector<double> grid_roots(const std::function<double(double)>& f,
-                               const std::vector<double>& grid, double width) {
+                               const std::vector<double>& grid, const RootTolerance& tolerance) {
   std::vector<double> values(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) {
     poll_interrupt();  // scans can be long: Ctrl-C stops them
     values[i] = f(grid[i]);
   }
-  return grid_roots(f, grid, values, width);
+  return grid_roots(f, grid, values, tolerance);
+}
+
+std::vector<double> grid_roots(const std::function<double(double)>& f,
+                               const std::vector<double>& grid, double width) {
+  return grid_roots(f, grid, RootTolerance{width});
 }
 
 std::vector<double> grid_roots(const std::function<double(double)>& f,
                                const std::vector<double>& grid, const std::vector<double>& values,
                                double width) {
+  return grid_roots(f, grid, values, RootTolerance{width});
+}
+
+std::vector<double> grid_roots(const std::function<double(double)>& f,
+                               const std::vector<double>& grid, const std::vector<double>& values,
+                               const RootTolerance& tolerance) {
   auto checked = [&](double x) {
     double v = f(x);
     if (!std::isfinite(v)) throw FailedInside{};
     return v;
   };
-  auto narrow = [width](double a, double b) { return std::abs(b - a) <= width; };
+  auto narrow = [&tolerance](double a, double b) {
+    const double scale = std::max(std::abs(a), std::abs(b));
+    const double floor = 8 * std::numeric_limits<double>::epsilon() * scale;
+    return std::abs(b - a) <= std::max({tolerance.width, tolerance.relative * scale, floor});
+  };
+  auto genuine = [&](double root) {
+    if (tolerance.max_residual == INFINITY) return true;
+    const double residual = f(root);
+    return std::isfinite(residual) && std::abs(residual) <= tolerance.max_residual;
+  };
   std::vector<double> roots;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (values[i] == 0) {
@@ -42,7 +63,8 @@ std::vector<double> grid_roots(const std::function<double(double)>& f,
       boost::uintmax_t iterations = 100;
       auto bracket = boost::math::tools::toms748_solve(checked, grid[i], grid[i + 1], values[i],
                                                        values[i + 1], narrow, iterations);
-      roots.push_back(0.5 * (bracket.first + bracket.second));
+      const double root = 0.5 * (bracket.first + bracket.second);
+      if (genuine(root)) roots.push_back(root);
     } catch (const FailedInside&) {
     }
   }

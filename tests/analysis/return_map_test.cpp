@@ -83,6 +83,32 @@ TEST(Analysis, PeriodicAlphaReproducesFig2) {
   EXPECT_THROW(periodic_k(model, {0, 0.5, 2.5}, alpha, -1, 8000, ground), InputError);
 }
 
+// Wide stiffness brackets: k_max = 9.2e18 returned a k that is not periodic (its bracket was
+// "refined" to 1e-12 k_max = 9e6 N/m at once), and k_max = 1e308 found nothing (64 values over
+// 305 decades step from a failing k = 400 straight to 2.8e7). Every k returned must bring the
+// reference SLIP back to its apex, and the wide searches must find the narrow search's root.
+TEST(Analysis, PeriodicKOverWideBracketsReturnsOnlyVerifiedRoots) {
+  SlipModel model;
+  const double alpha = 24.3 * deg;
+  auto narrow = periodic_k(model, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
+  ASSERT_EQ(narrow.size(), 1u);
+  for (double k_max : {9.2e18, 1e308}) {
+    SCOPED_TRACE(k_max);
+    auto wide = periodic_k(model, {0, 0.5, 2.5}, alpha, 400, k_max, ground);
+    ASSERT_FALSE(wide.empty());
+    bool has_narrow_root = false;
+    for (const auto& s : wide) {
+      auto ref = reference::step(reference::linear_leg(5.4, s.value, 0.3), 0.5, 2.5, alpha);
+      ASSERT_TRUE(ref.ok) << s.value;
+      EXPECT_NEAR(ref.y, 0.5, 1e-8) << s.value;
+      has_narrow_root |= std::abs(s.value - narrow.front().value) < 1e-9 * s.value;
+    }
+    EXPECT_TRUE(has_narrow_root);
+  }
+  // Bounds whose ratio overflows a double still scan (no k = inf).
+  EXPECT_NO_THROW(periodic_k(model, {0, 0.5, 2.5}, alpha, 1e-300, 1e308, ground));
+}
+
 TEST(Analysis, HumanScalePeriodicAlpha) {
   SlipParams p;
   p.m = 80;
