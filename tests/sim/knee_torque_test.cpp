@@ -36,6 +36,33 @@ TEST(KneeTorqueCurve, MeasuresAKnownLoopAndLine) {
   EXPECT_THROW(knee_torque_curve(loop_trace(0), 2), InputError);
 }
 
+std::string input_error(const Trace& trace) {
+  try {
+    knee_torque_curve(trace, 1);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+// NaN data gave r^2 = 1, and a constant deflection a stiffness of 21.33 N m/rad from rounding.
+TEST(KneeTorqueCurve, RefusesNanDataAndConstantDeflection) {
+  Trace nan_torque = loop_trace(0);
+  Trace with_nan(nan_torque.names());
+  for (std::size_t r = 0; r < nan_torque.row_count(); ++r)
+    with_nan.push({1, 1, nan_torque.column(2)[r], r == 7 ? NAN : nan_torque.column(3)[r]});
+  EXPECT_NE(input_error(with_nan).find("trace must be finite knee_deflection and tau_knee on the "
+                                       "stance rows of hop 1, got knee_deflection"),
+            std::string::npos)
+      << input_error(with_nan);
+  EXPECT_NE(input_error(with_nan).find("stance row 8"), std::string::npos);
+
+  Trace constant({"hop", "phase", "knee_deflection", "tau_knee"});
+  for (int i = 0; i < 50; ++i) constant.push({1, 1, -0.3, 10.0 + 0.1 * i});
+  EXPECT_NE(input_error(constant).find("a stance whose knee deflection varies"), std::string::npos)
+      << input_error(constant);
+}
+
 KneeTorqueCurve fig5_hop(const LegSimParams& params, double E, double y, double alpha) {
   LegSim sim(params);
   const double m = params.leg.total_mass(), g = params.g;

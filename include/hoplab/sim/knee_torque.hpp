@@ -18,7 +18,8 @@ struct KneeTorqueCurve {
 // From the stance rows (phase 1) of `hop` in a legsim trace (columns hop, phase,
 // knee_deflection, tau_knee). The loading branch runs from touchdown to the extreme deflection
 // on the side of the mid-stance deflection, the unloading branch from there to lift-off. Throws
-// InputError when the hop has fewer than 3 stance rows.
+// InputError when the hop has fewer than 3 stance rows, a NaN or infinite deflection or torque,
+// or a deflection that does not vary (no line can be fitted).
 KneeTorqueCurve knee_torque_curve(const Trace& trace, int hop);
 
 }  // namespace hoplab
