@@ -1,5 +1,8 @@
 #include "hoplab/leg/impact.hpp"
 
+#include <cmath>
+#include <utility>
+
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/dynamics.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
@@ -18,8 +21,9 @@ Mat2 cog_impact_map(const LegParams& p, double alpha, double l) {
 }
 
 ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy) {
-  require_finite("vx", vx);
-  require_finite("vy", vy);
+  for (auto [name, v] : {std::pair<const char*, double>{"vx", vx}, {"vy", vy}})
+    if (!(std::abs(v) <= kMaxLegSpeed))
+      throw InputError(name, "a speed within +-1000 m/s", format_number(v));
   ImpactLoss result;
   result.q = posture_at_cog(p, alpha, l, Vec2::Zero()).q;
   const Vec2 v_minus(vx, vy);

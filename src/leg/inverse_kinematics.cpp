@@ -30,7 +30,9 @@ LegLengthRange leg_length_range(const LegParams& p) {
 }
 
 Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog) {
-  require_finite("alpha", alpha);
+  if (!(std::abs(alpha) < M_PI / 2))
+    throw InputError("alpha", "in (-pi/2, pi/2) rad (the foot below the CoG)",
+                     format_number(alpha));
   const LegLengthRange range = leg_length_range(p);
   if (!(l >= range.l_min && l <= range.l_max))
     throw InputError("l",

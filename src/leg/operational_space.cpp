@@ -9,7 +9,24 @@
 
 namespace hoplab {
 
+namespace {
+
+void check_state(const Vec4& q, const Vec4& qd, double g) {
+  static const char* const q_names[] = {"q[1]", "q[2]", "q[3]", "q[4]"};
+  static const char* const qd_names[] = {"qd[1]", "qd[2]", "qd[3]", "qd[4]"};
+  for (int i = 0; i < 4; ++i) {
+    require_finite(q_names[i], q[i]);
+    if (!(std::abs(qd[i]) <= kMaxLegSpeed))
+      throw InputError(qd_names[i], "within +-1000 (m/s, rad/s)", format_number(qd[i]));
+  }
+  if (!(g > 0 && g <= kMaxLegGravity))
+    throw InputError("g", "in (0, 1000] m/s^2", format_number(g));
+}
+
+}  // namespace
+
 OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g) {
+  check_state(q, qd, g);
   const SupportTerms s = support_terms(p, q);
   const Mat24 J_cog = cog_jacobian(p, q);
   const Mat24 SN = selection_matrix() * s.N_s;
@@ -39,6 +56,9 @@ OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g) 
 
 Vec2 slip_control_torque(const LegParams& p, const Vec4& q, const Vec4& qd, const Vec2& F_leg,
                          double g) {
+  for (int i = 0; i < 2; ++i)
+    if (!(std::abs(F_leg[i]) <= kMaxLegForce))
+      throw InputError(i == 0 ? "F[1]" : "F[2]", "within +-1e7 N", format_number(F_leg[i]));
   const OscTerms t = osc_terms(p, q, qd, g);
   const double m = p.total_mass();
   const Vec2 cog_acceleration = (F_leg + m * Vec2(0, -g)) / m;  // eq. 1

@@ -25,6 +25,7 @@ struct ImpactLoss {
   // [0, dE]: the rest of dE stays as kinetic energy of the segments relative to the CoG.
   double dissipated;
 };
+// InputError for a speed |vx| or |vy| above kMaxLegSpeed, or a posture out of range.
 ImpactLoss impact_loss(const LegParams& p, double alpha, double l, double vx, double vy);
 
 }  // namespace hoplab

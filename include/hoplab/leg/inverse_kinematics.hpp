@@ -22,7 +22,8 @@ struct LegLengthRange {
 LegLengthRange leg_length_range(const LegParams& p);
 
 // Posture with the CoG at `cog`, or with the body (hip) at `body`. Throws InputError("l", ...)
-// when l is outside leg_length_range, and InputError("alpha", ...) when alpha is not finite.
+// when l is outside leg_length_range, and InputError("alpha", ...) unless alpha is in
+// (-pi/2, pi/2).
 Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog);
 Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body);
 

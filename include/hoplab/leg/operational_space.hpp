@@ -13,12 +13,13 @@ struct OscTerms {
 };
 
 // Throws InputError("q", ...) when the CoG task is singular at q (stretched or fully
-// folded knee: the joints cannot move the CoG along the leg).
+// folded knee: the joints cannot move the CoG along the leg), for a non-finite q, a rate
+// |qd| above kMaxLegSpeed, or g outside (0, kMaxLegGravity].
 OscTerms osc_terms(const LegParams& p, const Vec4& q, const Vec4& qd, double g);
 
 // SLIP control law (eq. 12): tau = J*^T (Lambda* (F_leg + m g_vec) / m + mu* + p*), the joint
 // torques [tau_hip, tau_knee] that give the CoG of the supported leg the acceleration of a SLIP
-// point mass pushed by the leg force F_leg (N, acting on the CoG).
+// point mass pushed by the leg force F_leg (N, acting on the CoG; |F| within kMaxLegForce).
 Vec2 slip_control_torque(const LegParams& p, const Vec4& q, const Vec4& qd, const Vec2& F_leg,
                          double g);
 

@@ -30,6 +30,12 @@ using Mat42 = Eigen::Matrix<double, 4, 2>;
 
 inline constexpr double kStandardGravity = 9.81;  // m/s^2, DESIGN.md default
 
+// Physical bounds of the leg's inputs (posture, impact and control functions), far beyond any
+// legged robot or animal, so no product in M, b, g or the impact map can overflow to NaN.
+inline constexpr double kMaxLegSpeed = 1e3;    // m/s of the CoG or body, rad/s of a joint
+inline constexpr double kMaxLegGravity = 1e3;  // m/s^2 (about 100 g)
+inline constexpr double kMaxLegForce = 1e7;    // N, a leg force on the CoG
+
 enum class Knee { forward, backward };
 const char* knee_name(Knee knee);
 // "forward" / "backward"; anything else is an InputError of hop.leg naming "knee".
