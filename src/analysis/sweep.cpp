@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -42,6 +43,18 @@ void check_spec(const SweepSpec& spec) {
   if (spec.max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
   if (spec.threads < 0) throw InputError("threads", ">= 0", std::to_string(spec.threads));
+  // In doubles: the product of four list lengths can overflow std::size_t.
+  const double cells = double(spec.variants.size()) * double(spec.alpha.size()) *
+                       double(spec.k.size()) * double(spec.E.size());
+  if (cells > double(kMaxSweepCells)) {
+    char count[64];
+    std::snprintf(count, sizeof count, "%.0f", cells);
+    throw InputError("alpha x k x E", "at most " + std::to_string(kMaxSweepCells) + " cells",
+                     std::string(count) + " (" + std::to_string(spec.variants.size()) +
+                         " models x " + std::to_string(spec.alpha.size()) + " x " +
+                         std::to_string(spec.k.size()) + " x " + std::to_string(spec.E.size()) +
+                         ")");
+  }
 }
 
 // Fixed points and basins of one cell; heights above the energy level are not scanned.
@@ -68,22 +81,33 @@ void compute_cell(StepModel& model, const SweepSpec& spec, const Terrain& terrai
   cell.done = true;
 }
 
-}  // namespace
-
-SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProgress& progress) {
-  check_spec(spec);
-  SweepResult result;
+// The cell list, variant-major; Ctrl-C is polled while it is built (millions of cells take
+// seconds).
+std::vector<SweepCell> cell_list(const SweepSpec& spec) {
+  std::vector<SweepCell> cells;
+  cells.reserve(spec.variants.size() * spec.alpha.size() * spec.k.size() * spec.E.size());
   for (std::size_t v = 0; v < spec.variants.size(); ++v)
     for (std::size_t a = 0; a < spec.alpha.size(); ++a)
-      for (std::size_t k = 0; k < spec.k.size(); ++k)
+      for (std::size_t k = 0; k < spec.k.size(); ++k) {
+        poll_interrupt();
         for (std::size_t e = 0; e < spec.E.size(); ++e) {
           SweepCell cell;
           cell.variant = v;
           cell.alpha = a;
           cell.k = k;
           cell.E = e;
-          result.cells.push_back(cell);
+          cells.push_back(cell);
         }
+      }
+  return cells;
+}
+
+}  // namespace
+
+SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProgress& progress) {
+  check_spec(spec);
+  SweepResult result;
+  result.cells = cell_list(spec);
   const std::size_t total = result.cells.size();
 
   // Workers take cells in turn, each with its own copy of the cell's model, so no result depends

@@ -162,11 +162,30 @@ TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
   EXPECT_EQ(trace.metadata()["complete"], false);
   EXPECT_EQ(trace.metadata()["cells_done"], result.cells_done);
 
-  request_interrupt();  // pending before the start: nothing is computed
-  SweepResult none = sweep(spec, ground);
+  // Pending before the start: it stops while building the cell list, before any cell runs.
+  request_interrupt();
+  EXPECT_THROW(sweep(spec, ground), Interrupted);
   clear_interrupt();
-  EXPECT_FALSE(none.complete);
-  EXPECT_EQ(none.cells_done, 0u);
+}
+
+// 2000 x 2000 cells took 18 s to list before Ctrl-C was seen, and 10000 x 10000 ended in
+// std::bad_alloc: the count is capped with a message naming it, and Ctrl-C is polled while the
+// list is built.
+TEST(Sweep, TooManyCellsIsAnInputErrorAndBuildingTheListPollsCtrlC) {
+  SlipModel model;
+  SweepSpec spec = small_spec(model);
+  spec.alpha.assign(10000, 10 * deg);
+  spec.k.assign(10000, 4000);
+  EXPECT_EQ(message_of(spec),
+            "alpha x k x E must be at most 1000000 cells, got 200000000 (1 models x 10000 x 10000 "
+            "x 2)");
+  spec.alpha.assign(1000, 10 * deg);
+  spec.k.assign(1000, 4000);
+  spec.E = {30};  // 1e6 cells: allowed
+  clear_interrupt();
+  request_interrupt();
+  EXPECT_THROW(sweep(spec, ground), Interrupted);
+  clear_interrupt();
 }
 
 TEST(Sweep, BadInputNamesTheParameter) {
@@ -177,8 +196,7 @@ TEST(Sweep, BadInputNamesTheParameter) {
   EXPECT_EQ(message_of(bad), "alpha must be a non-empty list, got an empty one");
   bad = spec;
   bad.alpha[1] = M_PI / 2;
-  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"),
-            std::string::npos);
+  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"), std::string::npos);
   bad = spec;
   bad.k[0] = -5;
   EXPECT_EQ(message_of(bad), "k[1] must be a finite number > 0 (N/m), got -5");

@@ -38,6 +38,10 @@ struct SweepSpec {
   int threads = 0;  // 0: every core; one thread when the terrain or a model is not thread_safe()
 };
 
+// Most cells one sweep takes (models x alpha x k x E): about 90 MB of cell list, and days of
+// work at a few milliseconds a cell. More is an InputError naming the count.
+inline constexpr std::size_t kMaxSweepCells = 1'000'000;
+
 // A cell: indices into the spec's lists.
 struct SweepCell {
   std::size_t variant = 0, alpha = 0, k = 0, E = 0;
@@ -55,9 +59,10 @@ struct SweepResult {
 // Called from the calling thread only, about ten times a second and once at the end.
 using SweepProgress = std::function<void(std::size_t cells_done, std::size_t cells_total)>;
 
-// Runs the sweep. InputError(...) for an empty list, a value out of range, a bad
-// height scan or thread count. An interrupt (Ctrl-C) stops it with complete = false; the cells
-// being computed then are not done. Other errors in a cell are rethrown.
+// Runs the sweep. InputError(...) for an empty list, a value out of range, more than
+// kMaxSweepCells cells, a bad height scan or thread count. An interrupt (Ctrl-C) stops it with
+// complete = false; the cells being computed then are not done. An interrupt while the cell list
+// is being built, before any cell runs, throws Interrupted. Other errors in a cell are rethrown.
 SweepResult sweep(const SweepSpec& spec, const Terrain& terrain,
                   const SweepProgress& progress = {});
 
