@@ -13,6 +13,17 @@ if(HOPLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libFuzzer build (scripts/fuzz, build-fuzz/): clang, every library instrumented for
+# coverage and built under ASan+UBSan; the fuzz targets instead of the tests and benchmarks.
+option(HOPLAB_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
+if(HOPLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOPLAB_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Libraries (Debian 12 packages; see scripts/setup)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -67,11 +78,14 @@ set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis view lua cli)
 foreach(layer ${HOPLAB_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()
-foreach(layer ${HOPLAB_LAYERS})
-  add_subdirectory(tests/${layer})
-endforeach()
-# A lower layer never includes a higher one (the order above).
-add_test(NAME layers.include_graph
-         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-add_subdirectory(bench)
+add_subdirectory(fuzz)
+if(NOT HOPLAB_FUZZ)
+  foreach(layer ${HOPLAB_LAYERS})
+    add_subdirectory(tests/${layer})
+  endforeach()
+  # A lower layer never includes a higher one (the order above).
+  add_test(NAME layers.include_graph
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_subdirectory(bench)
+endif()

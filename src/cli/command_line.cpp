@@ -83,6 +83,8 @@ ParseResult parse_batch(std::vector<std::string> args) {
   } catch (const CLI::ParseError& error) {
     return usage_error("run: " + std::string(error.what()));
   }
+  if (command.script.empty()) return usage_error("run: the script name is empty");
+  if (command.out_dir.empty()) return usage_error("run: --out is empty");
   if (auto message = read_sets(sets, command.params)) return usage_error(*message);
   ParseResult result;
   result.command = std::move(command);
@@ -121,6 +123,8 @@ ParseResult parse_command_line(const std::vector<std::string>& args) {
     }
   }
   if (i < args.size()) {
+    // An empty name would read as "no script" (the REPL or standard input).
+    if (args[i].empty()) return usage_error("the script name is empty");
     command.script = args[i];
     command.script_args.assign(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
   }

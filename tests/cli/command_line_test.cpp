@@ -66,6 +66,15 @@ TEST(CommandLine, BatchModeTakesScriptArgumentsAfterDoubleDashOnly) {
             std::string::npos);
 }
 
+// Found by fuzz_cli: an empty script or --out was accepted; an empty script then meant "no
+// script" (the REPL, or standard input) and an empty --out no batch folder at all.
+TEST(CommandLine, EmptyScriptOrOutIsAUsageError) {
+  EXPECT_NE(usage_error({"run", "", "--out", "o"}).find("script name is empty"), std::string::npos);
+  EXPECT_NE(usage_error({"run", "s.lua", "--out", ""}).find("--out is empty"), std::string::npos);
+  EXPECT_NE(usage_error({"", "a"}).find("script name is empty"), std::string::npos);
+  EXPECT_NE(usage_error({"-i", "--", ""}).find("script name is empty"), std::string::npos);
+}
+
 TEST(CommandLine, HelpAndVersionExitZero) {
   for (const Args& args :
        {Args{"--help"}, Args{"-h"}, Args{"-v"}, Args{"--version"}, Args{"run", "--help"}}) {

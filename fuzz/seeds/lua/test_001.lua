@@ -1,0 +1,1 @@
+return select(1, example{})

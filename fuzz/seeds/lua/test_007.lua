@@ -1,0 +1,1 @@
+example{kk = 1}

@@ -1,0 +1,1 @@
+return tostring(hop.trace{columns = {'t', 'y'}})

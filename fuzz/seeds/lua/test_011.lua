@@ -1,0 +1,1 @@
+return getmetatable(hop.trace{columns = {'a'}}).__name

@@ -1,0 +1,1 @@
+hop.trace{columns = 5}

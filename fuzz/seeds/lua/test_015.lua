@@ -1,0 +1,1 @@
+local t = hop.trace{columns = {'a', 'b'}} t:push{a = 1}

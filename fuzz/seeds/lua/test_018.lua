@@ -1,0 +1,1 @@
+local t = hop.trace{columns = {'a'}} t.push(5, {})

@@ -1,0 +1,1 @@
+t = hop.trace{columns = {'a'}} return 1

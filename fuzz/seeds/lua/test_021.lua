@@ -1,0 +1,1 @@
+tr = hop.trace{columns = {'a'}} return 1

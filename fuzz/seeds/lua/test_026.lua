@@ -1,0 +1,1 @@
+hop.leg{thigh = 3}

@@ -1,0 +1,1 @@
+hop.leg{shank = {lenght = 1}}

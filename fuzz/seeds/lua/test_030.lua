@@ -1,0 +1,1 @@
+hop.leg{}:posture{alpha = 0}

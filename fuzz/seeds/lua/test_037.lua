@@ -1,0 +1,1 @@
+hop.legsim{dt = 0.05}

@@ -1,0 +1,1 @@
+hop.legsim{l0 = 0.5}

@@ -1,0 +1,1 @@
+hop.knee_torque{hop = 1}

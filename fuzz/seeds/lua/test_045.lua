@@ -1,0 +1,1 @@
+return hop.terrain.flat(0.1):height(5)

@@ -1,0 +1,1 @@
+local a = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, max_height = 0.05} local b = hop.terrain.random_steps{seed = 3, length = 5, width = 0.5, max_height = 0.05} return a:height(2.2) == b:height(2.2) and math.abs(a:height(2.2)) <= 0.05

@@ -1,0 +1,1 @@
+hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5, dE = 3}}

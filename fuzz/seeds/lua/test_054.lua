@@ -1,0 +1,1 @@
+hop.deadbeat{model = hop.slip{}, control = 'x'}

@@ -1,0 +1,1 @@
+hop.terrain.steps{{x = 0, h = 0}, {x = 1}}

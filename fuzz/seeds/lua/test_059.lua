@@ -1,0 +1,1 @@
+hop.terrain.from_csv('/nonexistent.csv')

@@ -1,0 +1,1 @@
+return hop.deg(180) == math.pi

@@ -1,0 +1,1 @@
+return math.abs(hop.todeg(hop.deg(17.8)) - 17.8) < 1e-12

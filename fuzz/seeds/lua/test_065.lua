@@ -1,0 +1,1 @@
+return math.type(params.k)

@@ -1,0 +1,1 @@
+return params.tiny * 1000

@@ -1,0 +1,1 @@
+local ok, e = pcall(hop.trace, {columns = {}}) return e

@@ -1,0 +1,1 @@
+return select('#', pcall(hop.deg))

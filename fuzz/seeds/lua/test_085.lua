@@ -1,0 +1,1 @@
+hop.slip{spring = 'cubic'}

@@ -1,0 +1,1 @@
+local s = hop.slip{} s.step(hop.leg{}, {})

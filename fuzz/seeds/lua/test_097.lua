@@ -1,0 +1,1 @@
+hop.slipic{leg = 5}

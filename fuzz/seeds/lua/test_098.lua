@@ -1,0 +1,1 @@
+hop.slipic{k = 0}

@@ -1,0 +1,1 @@
+hop.slipic{l0 = 0.5}

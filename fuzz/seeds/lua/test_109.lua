@@ -1,0 +1,1 @@
+hop.sweep{alpha = 0.2, E = 35}

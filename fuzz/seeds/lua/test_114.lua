@@ -1,0 +1,1 @@
+local tr = hop.sweep{model = hop.slipic{}, alpha = hop.range(0.15, 0.25, 3), k = hop.range(3000, 6000, 4), E = 35} return hop.plot{trace = tr, x = 'k', y = {'basin_lower', 'basin_upper'}, kind = 'band', group = 'alpha', where = 'stable', out = '
