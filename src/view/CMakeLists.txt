@@ -1,3 +1,3 @@
 hoplab_layer(view
-  SOURCES plot_script.cpp plot_render.cpp progress_bar.cpp
+  SOURCES plot_style.cpp plot_script.cpp plot_render.cpp progress_bar.cpp
   DEPS hoplab_core)

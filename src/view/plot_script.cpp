@@ -8,32 +8,10 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/view/plot.hpp"
+#include "hoplab/view/plot_style.hpp"
 
 namespace hoplab {
 namespace {
-
-// A user's text (a title, a label, a column name, the output path) as a gnuplot string
-// expression that gnuplot never substitutes or executes. Single-quoted strings get no backquote
-// substitution (`cmd`), no macro expansion (@name) and no backslash escapes. A line break cannot
-// appear raw (it would end the command and start another), and gnuplot 5.4 misreads a doubled
-// quote at the start of a string ('''b'), so the text is cut at line breaks and quotes and the
-// pieces are joined with constant double-quoted strings: 'it'."'".'s'."\n".'line 2'.
-// NUL bytes, which would cut gnuplot's line short, are dropped.
-std::string gnuplot_string(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) {
-    if (c == '\n') {
-      out += "'.\"\\n\".'";
-    } else if (c == '\r') {
-      out += "'.\"\\r\".'";
-    } else if (c == '\'') {
-      out += "'.\"'\".'";
-    } else if (c != '\0') {
-      out += c;
-    }
-  }
-  return out + "'";
-}
 
 std::string number_text(double value) {
   std::ostringstream out;
@@ -85,19 +63,50 @@ struct Curve {
   bool has_points = false;
 };
 
+// The columns of one series, found and checked.
+struct SeriesColumns {
+  Column x;
+  std::vector<Column> ys;
+  std::optional<Column> where, group, color;
+};
+
+// The lowest and highest value drawn on the y axis.
+struct Span {
+  double lo = INFINITY, hi = -INFINITY;
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return !(lo <= hi); }
+};
+
 class ScriptBuilder {
  public:
   explicit ScriptBuilder(const PlotSpec& spec) : spec_(spec) {}
 
   std::string build(const std::string& output) {
     if (spec_.series.empty()) throw InputError("y", "at least one series to plot", "none");
-    for (std::size_t i = 0; i < spec_.series.size(); ++i) add_series(spec_.series[i], i);
+    for (const PlotSeries& series : spec_.series) add_series(series);
     std::vector<const Curve*> drawn;
     for (const Curve& curve : curves_)
       if (curve.has_points) drawn.push_back(&curve);
     if (drawn.empty())
       throw InputError("y", "columns with finite values to plot", "no finite point (after where=)");
+    std::ostringstream s;
+    s << preamble(output);
+    for (std::size_t i = 0; i < drawn.size(); ++i)
+      s << "$d" << i << " << EOD\n" << drawn[i]->data << "EOD\n";
+    s << "plot ";
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      s << (i ? ", \\\n     " : "") << "$d" << i << " " << drawn[i]->style << " "
+        << (drawn[i]->title.empty() ? "notitle" : "title " + gnuplot_string(drawn[i]->title));
+    }
+    s << "\n";
+    return s.str();
+  }
 
+ private:
+  std::string preamble(const std::string& output) const {
     std::ostringstream s;
     const bool svg = output.size() >= 4 && output.compare(output.size() - 4, 4, ".svg") == 0;
     s << "set terminal " << (svg ? "svg" : "pngcairo") << " size " << spec_.width << ","
@@ -117,175 +126,210 @@ class ScriptBuilder {
     if (spec_.xrange)
       s << "set xrange [" << number_text((*spec_.xrange)[0]) << ":"
         << number_text((*spec_.xrange)[1]) << "]\n";
-    if (spec_.yrange)
-      s << "set yrange [" << number_text((*spec_.yrange)[0]) << ":"
-        << number_text((*spec_.yrange)[1]) << "]\n";
-    for (std::size_t i = 0; i < drawn.size(); ++i)
-      s << "$d" << i << " << EOD\n" << drawn[i]->data << "EOD\n";
-    s << "plot ";
-    for (std::size_t i = 0; i < drawn.size(); ++i) {
-      s << (i ? ", \\\n     " : "") << "$d" << i << " " << drawn[i]->style << " "
-        << (drawn[i]->title.empty() ? "notitle" : "title " + gnuplot_string(drawn[i]->title));
-    }
-    s << "\n";
+    s << y_range();
     return s.str();
   }
 
- private:
-  void add_series(const PlotSeries& series, std::size_t index) {
+  // The asked range, or the data's with 5 % headroom on each side, so no point sits on the
+  // frame (an apex at exactly the top of the data was clipped).
+  std::string y_range() const {
+    double lo, hi;
+    if (spec_.yrange) {
+      lo = (*spec_.yrange)[0];
+      hi = (*spec_.yrange)[1];
+    } else if (!span_.empty()) {
+      const double margin = span_.hi > span_.lo ? 0.05 * (span_.hi - span_.lo)
+                                                : std::max(0.05 * std::abs(span_.hi), 1e-3);
+      lo = span_.lo - margin;
+      hi = span_.hi + margin;
+    } else {
+      return "";
+    }
+    return "set yrange [" + number_text(lo) + ":" + number_text(hi) + "]\n";
+  }
+
+  SeriesColumns columns_of(const PlotSeries& series) {
     if (!series.trace) throw InputError("trace", "a trace", "none");
     const Trace& trace = *series.trace;
     const bool degrees = spec_.degrees;
-    Column x = find_column(trace, series.x, "x", degrees);
-    if (x_label_.empty()) x_label_ = x.label();
+    SeriesColumns c{find_column(trace, series.x, "x", degrees), {}, {}, {}, {}};
+    if (x_label_.empty()) x_label_ = c.x.label();
     if (series.y.empty()) throw InputError("y", "one or more column names", "none");
     if (series.kind == PlotKind::band && series.y.size() != 2)
       throw InputError("y", "two columns {lower, upper} for a band",
                        std::to_string(series.y.size()) + " columns");
-    std::vector<Column> ys;
-    for (const auto& name : series.y) ys.push_back(find_column(trace, name, "y", degrees));
-    for (const Column& y : ys) {
-      if (std::find(y_names_.begin(), y_names_.end(), y.name) == y_names_.end())
-        y_names_.push_back(y.name);
-      y_units_.insert(y.unit);
-    }
-    std::optional<Column> where, group, color;
-    if (!series.where.empty()) where = find_column(trace, series.where, "where", false);
-    if (!series.group.empty()) group = find_column(trace, series.group, "group", degrees);
+    for (const auto& name : series.y) c.ys.push_back(find_column(trace, name, "y", degrees));
+    for (const Column& y : c.ys)
+      if (std::none_of(y_columns_.begin(), y_columns_.end(),
+                       [&](const Column& known) { return known.name == y.name; }))
+        y_columns_.push_back(y);
+    if (!series.keep.empty() && series.keep.size() != trace.row_count())
+      throw InputError("where", "one flag per row (" + std::to_string(trace.row_count()) + ")",
+                       std::to_string(series.keep.size()));
+    if (!series.where.empty()) c.where = find_column(trace, series.where, "where", false);
+    if (!series.group.empty()) c.group = find_column(trace, series.group, "group", degrees);
     if (!series.color.empty()) {
-      color = find_column(trace, series.color, "color", degrees);
+      c.color = find_column(trace, series.color, "color", degrees);
       colored_ = true;
-      color_label_ = color->label();
+      color_label_ = c.color->label();
     }
-
-    auto kept = [&](std::size_t row) {
-      return !where || (std::isfinite(where->at(row)) && where->at(row) != 0);
-    };
-    std::vector<double> groups;
-    if (group) {
-      std::set<double> values;
-      for (std::size_t row = 0; row < trace.row_count(); ++row)
-        if (kept(row) && std::isfinite(group->at(row))) values.insert(group->at(row));
-      groups.assign(values.begin(), values.end());
-    } else {
-      groups.push_back(NAN);
-    }
-
-    const bool band = series.kind == PlotKind::band;
-    for (double g : groups) {
-      auto in_group = [&](std::size_t row) { return !group || group->at(row) == g; };
-      std::string group_text = group ? group->name + " = " + legend_number(g) +
-                                           (group->unit.empty() ? "" : " ") + group->unit
-                                     : "";
-      // One curve per y column (a band is one curve of both).
-      for (std::size_t c = 0; c < (band ? 1 : ys.size()); ++c) {
-        Curve curve;
-        std::ostringstream data;
-        // A row left out breaks the curve unless it shares x with a point on either side (an
-        // unstable fixed point next to a stable one of the same sweep cell).
-        std::optional<double> last_x;
-        std::vector<double> gap_x;
-        for (std::size_t row = 0; row < trace.row_count(); ++row) {
-          if (!in_group(row)) continue;
-          std::vector<double> values = {x.at(row)};
-          if (band) {
-            values.push_back(ys[0].at(row));
-            values.push_back(ys[1].at(row));
-          } else {
-            values.push_back(ys[c].at(row));
-          }
-          if (color) values.push_back(color->at(row));
-          bool finite = kept(row) && std::all_of(values.begin(), values.end(),
-                                                 [](double v) { return std::isfinite(v); });
-          if (!finite) {
-            gap_x.push_back(values[0]);
-            continue;
-          }
-          if (last_x && std::any_of(gap_x.begin(), gap_x.end(),
-                                    [&](double g) { return g != *last_x && g != values[0]; }))
-            data << "\n";
-          gap_x.clear();
-          for (std::size_t v = 0; v < values.size(); ++v)
-            data << (v ? " " : "") << number_text(values[v]);
-          data << "\n";
-          last_x = values[0];
-          curve.has_points = true;
-        }
-        curve.data = data.str();
-        const std::string key = group ? series.group + "=" + legend_number(g)
-                                      : std::to_string(index) + ":" + ys[c].name;
-        const int lc = color_index(key);
-        const std::string using_ = band ? "using 1:2:3" : color ? "using 1:2:3" : "using 1:2";
-        const std::string paint = color ? "lc palette" : "lc " + std::to_string(lc);
-        switch (series.kind) {
-          case PlotKind::lines:
-            curve.style = using_ + " with lines lw 2 " + paint;
-            break;
-          case PlotKind::points:
-            curve.style = using_ + " with points pt 7 ps 0.9 " + paint;
-            break;
-          case PlotKind::linespoints:
-            curve.style = using_ + " with linespoints lw 2 pt 7 ps 0.7 " + paint;
-            break;
-          case PlotKind::band:
-            curve.style = "using 1:2:3 with filledcurves fs transparent solid 0.25 noborder lc " +
-                          std::to_string(lc);
-            break;
-        }
-        if (series.legend) curve.title = curve_title(series, ys, c, group_text);
-        curves_.push_back(std::move(curve));
-      }
-    }
+    return c;
   }
 
-  // "label", "label column" for one of several columns, then ", group = value unit"; a single
-  // unlabelled column in groups is named by its group alone.
-  static std::string curve_title(const PlotSeries& series, const std::vector<Column>& ys,
-                                 std::size_t c, const std::string& group_text) {
+  static bool kept(const PlotSeries& series, const SeriesColumns& c, std::size_t row) {
+    if (!series.keep.empty() && !series.keep[row]) return false;
+    return !c.where || (std::isfinite(c.where->at(row)) && c.where->at(row) != 0);
+  }
+
+  // The distinct group values of the rows kept (one NaN, standing for all, without group=).
+  static std::vector<double> groups_of(const PlotSeries& series, const SeriesColumns& c) {
+    if (!c.group) return {NAN};
+    std::set<double> values;
+    for (std::size_t row = 0; row < series.trace->row_count(); ++row)
+      if (kept(series, c, row) && std::isfinite(c.group->at(row))) values.insert(c.group->at(row));
+    return {values.begin(), values.end()};
+  }
+
+  void add_series(const PlotSeries& series) {
+    const SeriesColumns c = columns_of(series);
+    const bool band = series.kind == PlotKind::band;
+    for (double g : groups_of(series, c))
+      for (std::size_t y = 0; y < (band ? 1 : c.ys.size()); ++y) {  // a band is one curve
+        Curve curve = curve_data(series, c, g, y);
+        curve.style = curve_style(series, c, y, g);
+        if (series.legend && !(c.color && series.label.empty()))
+          curve.title = curve_title(series, c, y, group_text(series, c, g));
+        curves_.push_back(std::move(curve));
+      }
+  }
+
+  // The rows of group g (all without group=) for y column `y` (both for a band).
+  Curve curve_data(const PlotSeries& series, const SeriesColumns& c, double g, std::size_t y) {
+    const bool band = series.kind == PlotKind::band;
+    Curve curve;
+    std::ostringstream data;
+    // A row left out breaks the curve unless it shares x with a point on either side (an
+    // unstable fixed point next to a stable one of the same sweep cell).
+    std::optional<double> last_x;
+    std::vector<double> gap_x;
+    for (std::size_t row = 0; row < series.trace->row_count(); ++row) {
+      if (c.group && c.group->at(row) != g) continue;
+      std::vector<double> values = {c.x.at(row), c.ys[band ? 0 : y].at(row)};
+      if (band) values.push_back(c.ys[1].at(row));
+      if (c.color) values.push_back(c.color->at(row));
+      const bool finite =
+          kept(series, c, row) &&
+          std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+      if (!finite) {
+        gap_x.push_back(values[0]);
+        continue;
+      }
+      if (last_x && std::any_of(gap_x.begin(), gap_x.end(),
+                                [&](double gx) { return gx != *last_x && gx != values[0]; }))
+        data << "\n";
+      gap_x.clear();
+      for (std::size_t v = 0; v < values.size(); ++v)
+        data << (v ? " " : "") << number_text(values[v]);
+      data << "\n";
+      span_.add(values[1]);
+      if (band) span_.add(values[2]);
+      last_x = values[0];
+      curve.has_points = true;
+    }
+    curve.data = data.str();
+    return curve;
+  }
+
+  std::string curve_style(const PlotSeries& series, const SeriesColumns& c, std::size_t y,
+                          double g) {
+    const std::string key =
+        c.group ? std::to_string(series_index(series)) + ":" + series.group + "=" + number_text(g)
+                : std::to_string(series_index(series)) + ":" + c.ys[y].name;
+    const std::size_t index = curve_index(key);
+    const std::string paint =
+        c.color ? "lc palette" : line_color_option(series.line_color, index, "line_color");
+    const std::string dash = dash_option(series.dash, index, "dash");
+    const std::string using_ =
+        series.kind == PlotKind::band || c.color ? "using 1:2:3" : "using 1:2";
+    switch (series.kind) {
+      case PlotKind::lines:
+        return using_ + " with lines lw 2 " + paint + " " + dash;
+      case PlotKind::points:
+        return using_ + " with points pt 7 ps 0.9 " + paint;
+      case PlotKind::linespoints:
+        return using_ + " with linespoints lw 2 pt 7 ps 0.7 " + paint + " " + dash;
+      case PlotKind::band:
+        return "using 1:2:3 with filledcurves fs transparent solid 0.25 noborder " + paint;
+    }
+    return using_;
+  }
+
+  // "group = value unit", or the name label= gives that value.
+  static std::string group_text(const PlotSeries& series, const SeriesColumns& c, double g) {
+    if (!c.group) return "";
+    auto named = series.group_names.find(g);
+    if (named != series.group_names.end()) return named->second;
+    return c.group->name + " = " + legend_number(g) + (c.group->unit.empty() ? "" : " ") +
+           c.group->unit;
+  }
+
+  // "label", "label column" for one of several columns, then ", group"; a single unlabelled
+  // column in groups is named by its group alone.
+  static std::string curve_title(const PlotSeries& series, const SeriesColumns& c, std::size_t y,
+                                 const std::string& group) {
     const bool band = series.kind == PlotKind::band;
     std::string title = series.label;
     if (title.empty())
-      title = band ? ys[0].name + " .. " + ys[1].name : ys[c].name;
-    else if (!band && ys.size() > 1)
-      title += " " + ys[c].name;
-    if (group_text.empty()) return title;
-    if (series.label.empty() && !band && ys.size() == 1) return group_text;
-    return title + ", " + group_text;
+      title = band ? c.ys[0].name + " .. " + c.ys[1].name : c.ys[y].name;
+    else if (!band && c.ys.size() > 1)
+      title += " " + c.ys[y].name;
+    if (group.empty()) return title;
+    if (series.label.empty() && !band && c.ys.size() == 1) return group;
+    return title + ", " + group;
+  }
+
+  std::size_t series_index(const PlotSeries& series) const {
+    return static_cast<std::size_t>(&series - spec_.series.data());
   }
 
   std::string key_command() const {
     const std::string& key = spec_.key;
     if (key == "off") return "unset key";
+    if (key == "below" || (colored_ && key == "outside")) return "set key below";
     if (key == "outside") return "set key outside right top";
-    if (key == "below" || (colored_ && key == "top right")) return "set key below";
     for (const char* corner : {"top right", "top left", "bottom right", "bottom left"})
       if (key == corner) return "set key inside " + key + " box opaque";
     throw InputError("key",
-                     "one of top right, top left, bottom right, bottom left, outside, below, off",
+                     "one of \"outside\", \"top right\", \"top left\", \"bottom right\", "
+                     "\"bottom left\", \"below\", \"off\"",
                      "\"" + key + "\"");
   }
 
-  int color_index(const std::string& key) {
-    auto it = colors_.find(key);
-    if (it != colors_.end()) return it->second;
-    int index = static_cast<int>(colors_.size()) % 8 + 1;
-    colors_[key] = index;
+  std::size_t curve_index(const std::string& key) {
+    auto it = curve_indices_.find(key);
+    if (it != curve_indices_.end()) return it->second;
+    const std::size_t index = curve_indices_.size();
+    curve_indices_[key] = index;
     return index;
   }
 
+  // "y (m)" for one unit, "y, vx (m/s)" when they share one, "y (m), vx (m/s)" otherwise.
   std::string y_label() const {
-    std::string names = join(y_names_);
-    if (y_units_.size() == 1 && !y_units_.begin()->empty())
-      return names + " (" + *y_units_.begin() + ")";
-    return names;
+    std::set<std::string> units;
+    for (const Column& y : y_columns_) units.insert(y.unit);
+    std::vector<std::string> names;
+    for (const Column& y : y_columns_) names.push_back(units.size() == 1 ? y.name : y.label());
+    const std::string text = join(names);
+    if (units.size() == 1 && !units.begin()->empty()) return text + " (" + *units.begin() + ")";
+    return text;
   }
 
   const PlotSpec& spec_;
   std::vector<Curve> curves_;
-  std::map<std::string, int> colors_;
+  std::map<std::string, std::size_t> curve_indices_;
   std::string x_label_, color_label_;
-  std::vector<std::string> y_names_;
-  std::set<std::string> y_units_;
+  std::vector<Column> y_columns_;
+  Span span_;
   bool colored_ = false;
 };
 

@@ -152,3 +152,44 @@ TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
 
 }  // namespace
 }  // namespace hoplab::lua
+
+namespace hoplab::lua {
+namespace {
+
+// The comparison options from Lua: named groups, every where= form (a knee = 0 selection among
+// them), colours and dashes; each plot is drawn by gnuplot.
+TEST_F(SweepBindingTest, PlotsCompareGroupsAndRowsTheScriptChooses) {
+  const std::string out = std::filesystem::temp_directory_path() / "hoplab-plot-compare.png";
+  const std::string chunk = R"(
+    local tr = hop.trace{columns = {"knee", "alpha", "y"}}
+    for knee = 0, 1 do for a = 1, 3 do tr:push{knee, a / 10, knee + a} end end
+    local drawn = 0
+    for _, where in ipairs{{knee = 0}, {{knee = 0}, {knee = 1, alpha = 0.2}},
+                           function(row) return row.alpha > 0.15 end, "knee"} do
+      hop.plot{trace = tr, x = "alpha", y = "y", group = "knee",
+               label = {[0] = "forward", [1] = "backward"}, where = where,
+               line_color = "navy", dash = "dashed", out = OUT}
+      drawn = drawn + 1
+    end
+    return {drawn = drawn})";
+  Results r = results("OUT = '" + out + "'" + chunk);
+  EXPECT_EQ(r.num("drawn"), 4);
+  EXPECT_TRUE(std::filesystem::exists(out));
+  std::filesystem::remove(out);
+  EXPECT_NE(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', out = 'a.png', "
+                     "where = {z = 1}}")
+                .find("hop.plot: where must be keyed by columns of the trace, got \"z\""),
+            std::string::npos);
+  EXPECT_NE(error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{0, 1} "
+                     "hop.plot{trace = tr, y = 'y', out = 'a.png', line_color = 'plaid'}")
+                .find("hop.plot: line_color must be \"#rrggbb\" or a colour name"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{0, 1} "
+               "hop.plot{trace = tr, y = 'y', out = 'a.png', where = function() return 1 end}")
+          .find("hop.plot: where must be a function returning true or false, got 1 at row 1"),
+      std::string::npos);
+}
+
+}  // namespace
+}  // namespace hoplab::lua

@@ -4,6 +4,7 @@
 // bands between two columns (basins of attraction). Axes are labelled with the columns' units;
 // angles (unit rad) are shown in degrees unless asked otherwise.
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,8 +17,8 @@ enum class PlotKind { lines, points, linespoints, band };
 // "lines", "points", "linespoints", "band"; InputError("kind", ...) otherwise.
 PlotKind plot_kind_from_name(const std::string& name);
 
-// One thing drawn from one trace. Rows where a value is NaN, or where the `where` column is 0 or
-// NaN, are left out (and break a line or band there).
+// One thing drawn from one trace. Rows where a value is NaN, where the `where` column is 0 or
+// NaN, or that `keep` leaves out, are not drawn (and break a line or band there).
 struct PlotSeries {
   const Trace* trace = nullptr;
   std::string x;
@@ -26,18 +27,29 @@ struct PlotSeries {
   std::string label;  // legend text; default: the y column (with group: prefix of each entry)
   bool legend = true;
   std::string group;  // column: one curve per distinct value, "label group = value unit"
-  std::string color;  // column: points and lines colored by its value (palette and color bar)
-  std::string where;  // column: keep rows where it is nonzero (e.g. "stable")
+  std::map<double, std::string> group_names;  // legend name of a group value ({0: "forward"})
+  std::string color;       // column: points and lines colored by its value (palette and color bar)
+  std::string where;       // column: keep rows where it is nonzero (e.g. "stable")
+  std::vector<char> keep;  // per row, nonzero to draw it (empty: every row)
+  // The curves' colour ("#rrggbb" or a name of plot_color_names()) and dash ("solid",
+  // "dashed", "dotted", "dashdot"); empty: the palette's next colour and solid lines.
+  std::string line_color, dash;
 };
+
+// The 12 colours curves take in turn, then again with the next dash style.
+const std::vector<std::string>& plot_palette();
+// Colour names line_color accepts besides "#rrggbb".
+const std::vector<std::string>& plot_color_names();
 
 struct PlotSpec {
   std::vector<PlotSeries> series;
   std::string title;
   std::string xlabel, ylabel;  // default: the columns' names with their units
   std::optional<std::array<double, 2>> xrange, yrange;
-  // Legend: "top right" (inside, boxed), "top left", "bottom right", "bottom left", "outside"
-  // (right of the plot), "below" or "off". A color bar moves the default "top right" below.
-  std::string key = "top right";
+  // Legend: "outside" (right of the plot, clear of the data), "top right", "top left",
+  // "bottom right", "bottom left" (inside, boxed), "below" or "off". A colour bar moves the
+  // default legend below.
+  std::string key = "outside";
   bool degrees = true;            // columns in rad are drawn in deg
   int width = 900, height = 600;  // pixels
 };
