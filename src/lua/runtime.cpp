@@ -35,6 +35,7 @@ void open_hop(lua_State* L) {
   open_terrain(L, hop);
   open_deadbeat(L, hop);
   open_legsim(L, hop);
+  open_animate(L, hop);
   lua_setglobal(L, "hop");
   lua_newtable(L);
   lua_setglobal(L, "params");

@@ -2,5 +2,5 @@ hoplab_gtest(lua_test
   SOURCES runtime_test.cpp binding_test.cpp pretty_test.cpp completion_test.cpp
           leg_binding_test.cpp slip_binding_test.cpp slipic_binding_test.cpp
           planner_binding_test.cpp legsim_binding_test.cpp
-          sweep_binding_test.cpp
+          sweep_binding_test.cpp animate_binding_test.cpp
   DEPS hoplab_lua)

@@ -1,3 +1,4 @@
 hoplab_gtest(view_test
-  SOURCES plot_test.cpp
-  DEPS hoplab_view)
+  SOURCES plot_test.cpp animation_test.cpp scene_test.cpp gif_test.cpp map_viewer_test.cpp
+          view_support.cpp
+  DEPS hoplab_view hoplab_sim hoplab_slip)

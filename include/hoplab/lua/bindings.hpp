@@ -18,6 +18,7 @@ void open_plot(lua_State* L, int hop);        // hop.plot
 void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain class
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class
 void open_legsim(lua_State* L, int hop);      // hop.legsim, hop.knee_torque
+void open_animate(lua_State* L, int hop);     // hop.animate, hop.view
 
 // Pushes a Trace object made by C++ (e.g. a model's trajectory).
 Trace& push_trace(lua_State* L, Trace trace);

@@ -1,0 +1,325 @@
+// hop.animate: a run drawn as an animated SVG, a self-contained HTML viewer or a GIF
+// (view/animation.hpp); hop.view: a map of a sweep whose cells can be hovered and clicked to
+// animate a run of each cell (view/map_viewer.hpp). This file only translates Lua values into
+// the view layer's plain data.
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/lua/args.hpp"
+#include "hoplab/lua/binding.hpp"
+#include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/context.hpp"
+#include "hoplab/lua/model_binding.hpp"
+#include "hoplab/lua/terrain_arg.hpp"
+#include "hoplab/model/trajectory.hpp"
+#include "hoplab/view/animation.hpp"
+#include "hoplab/view/map_viewer.hpp"
+#include "hoplab/view/terrain_profile.hpp"
+
+namespace hoplab::lua {
+namespace {
+
+double field_number(lua_State* L, int table, const char* key) {
+  lua_getfield(L, table, key);
+  double value = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : NAN;
+  lua_pop(L, 1);
+  return value;
+}
+
+std::string field_string(lua_State* L, int table, const char* key) {
+  lua_getfield(L, table, key);
+  std::string value = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+  lua_pop(L, 1);
+  return value;
+}
+
+// ok, failure, reason and hops of a run's result table at `index`.
+void read_result(lua_State* L, int index, RunInput& run) {
+  index = lua_absindex(L, index);
+  if (!lua_istable(L, index)) return;
+  lua_getfield(L, index, "ok");
+  run.ok = lua_isnil(L, -1) || lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  run.failure = field_string(L, index, "failure");
+  run.reason = field_string(L, index, "reason");
+  if (lua_getfield(L, index, "hops") == LUA_TTABLE) {
+    const lua_Integer count = luaL_len(L, -1);
+    for (lua_Integer i = 1; i <= count; ++i) {
+      lua_geti(L, -1, i);
+      const int hop = lua_gettop(L);
+      HopSummary s;
+      if (lua_istable(L, hop)) {
+        s.alpha = field_number(L, hop, "alpha");
+        s.dE = field_number(L, hop, "dE");
+        s.apex_x = field_number(L, hop, "x");
+        s.apex_y = field_number(L, hop, "y");
+        s.apex_vx = field_number(L, hop, "vx");
+        lua_getfield(L, hop, "ok");
+        s.ok = lua_isnil(L, -1) || lua_toboolean(L, -1);
+        lua_pop(L, 1);
+        s.failure = field_string(L, hop, "failure");
+      }
+      run.hops.push_back(s);
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+}
+
+// A run from today's shapes: a table with .trace (and .hops, .ok, ...: sim:run), a Trace with
+// its result table (m:trajectory's two values), or both in a list ({m:trajectory{...}}).
+// Values it points into stay on the Lua stack.
+RunInput read_run(lua_State* L, int value, int result, const char* parameter) {
+  value = lua_absindex(L, value);
+  RunInput run;
+  if (Trace* trace = test_object<Trace>(L, value, kTraceClass)) {
+    run.trace = trace;
+    if (result) read_result(L, result, run);
+    return run;
+  }
+  if (lua_istable(L, value)) {
+    lua_getfield(L, value, "trace");
+    if (lua_isnil(L, -1)) {
+      lua_pop(L, 1);
+      lua_geti(L, value, 1);
+    }
+    if (Trace* trace = test_object<Trace>(L, -1, kTraceClass)) {
+      run.trace = trace;
+      lua_pop(L, 1);
+      lua_geti(L, value, 2);
+      read_result(L, lua_istable(L, -1) ? -1 : value, run);
+      lua_pop(L, 1);
+      return run;
+    }
+    lua_pop(L, 1);
+  }
+  throw InputError(parameter,
+                   "a run: sim:run{...}, {m:trajectory{...}}, or a trace with result = its result",
+                   describe_value(L, value));
+}
+
+int read_pixels(Options& options, const char* key, int fallback) {
+  const double value = options.number(key, fallback);
+  if (value != std::floor(value) || std::abs(value) > 1e5)
+    throw InputError(key, "a whole number of pixels", format_number(value));
+  return static_cast<int>(value);
+}
+
+AnimationOptions read_animation_options(Options& options) {
+  AnimationOptions o;
+  o.speed = options.number("speed", o.speed);
+  o.fps = options.number("fps", o.fps);
+  o.width = read_pixels(options, "width", o.width);
+  o.height = read_pixels(options, "height", o.height);
+  return o;
+}
+
+// `out` through the run context (relative paths land under --out DIR), its folders created.
+std::string output_path(lua_State* L, const std::string& out) {
+  try {
+    return run_context(L).output_path(out);
+  } catch (const std::runtime_error& e) {
+    throw InputError("out", "a path that can be written", "\"" + out + "\" (" + e.what() + ")");
+  }
+}
+
+std::vector<ViewPoint> run_terrain(const Terrain& terrain, const Trace& trace) {
+  const auto [x_min, x_max] = run_x_range(trace);
+  return terrain_profile(terrain, x_min, x_max);
+}
+
+int animate(lua_State* L) {
+  Options options(L, 1);
+  if (options.push("run") == LUA_TNIL) throw InputError("run", "a run (sim:run{...}, ...)", "nil");
+  const int run_value = lua_gettop(L);
+  const int result = options.push("result") == LUA_TNIL ? 0 : lua_gettop(L);
+  RunInput run = read_run(L, run_value, result, "run");
+  if (options.push("leg") != LUA_TNIL) run.leg = check_leg(L, -1, "leg");
+  lua_pop(L, 1);
+  auto terrain = read_terrain_option(options);
+  std::optional<std::string> out = options.string("out");
+  if (!out || out->empty()) throw InputError("out", "a file name (.html, .svg or .gif)", "nil");
+  run.title = options.string("title").value_or("");
+  const AnimationOptions animation = read_animation_options(options);
+  options.finish();
+  animation_format(*out);  // a bad extension fails before any folder is made
+  validate(animation);
+  if (run.trace->row_count() == 0)
+    throw InputError("run.trace", "a trace with at least one row", "0 rows");
+  run.terrain = run_terrain(*terrain, *run.trace);
+  const std::string path = output_path(L, *out);
+  write_animation(run, animation, path);
+  run_context(L).written.push_back(path);
+  lua_pushstring(L, path.c_str());
+  return 1;
+}
+
+// The row of a trace as a table {column = value, ...}.
+void push_row(lua_State* L, const Trace& trace, std::size_t row) {
+  lua_createtable(L, 0, static_cast<int>(trace.column_count()));
+  for (std::size_t c = 0; c < trace.column_count(); ++c) {
+    lua_pushnumber(L, trace.column(c)[row]);
+    lua_setfield(L, -2, trace.names()[c].c_str());
+  }
+}
+
+// What computes a cell's run: a Lua function(row) or a model stepped from the row's fixed point.
+struct CellRuns {
+  int function = 0;  // stack index of run=
+  StepModel* model = nullptr;
+  int steps = 3;
+  double dt = 1e-3;
+  std::shared_ptr<const Terrain> terrain;
+  int anchor = 0;                        // a Lua table keeping the returned runs alive
+  std::deque<TrajectoryResult> results;  // model runs (stable addresses)
+};
+
+std::optional<RunInput> function_run(lua_State* L, CellRuns& cells, const Trace& trace,
+                                     std::size_t row) {
+  const int top = lua_gettop(L);
+  lua_pushvalue(L, cells.function);
+  push_row(L, trace, row);
+  lua_call(L, 1, 2);
+  if (lua_isnil(L, top + 1)) {
+    lua_settop(L, top);
+    return std::nullopt;
+  }
+  RunInput run = read_run(L, top + 1, lua_istable(L, top + 2) ? top + 2 : 0, "run(row)");
+  for (int i = top + 1; i <= top + 2; ++i) {  // keep both values referenced
+    lua_pushvalue(L, i);
+    lua_rawseti(L, cells.anchor, static_cast<lua_Integer>(luaL_len(L, cells.anchor)) + 1);
+  }
+  lua_settop(L, top);
+  return run;
+}
+
+// The model's trajectory from the row's apex (y, vx) at its alpha (and k): the fixed point's
+// hop sequence for a sweep row. Rows without a finite apex have no run.
+std::optional<RunInput> model_run(CellRuns& cells, const Trace& trace, std::size_t row) {
+  auto value = [&](const char* name) {
+    auto index = trace.find(name);
+    return index ? trace.column(*index)[row] : NAN;
+  };
+  for (const char* name : {"y", "vx", "alpha"})
+    if (!trace.find(name))
+      throw InputError("model", "a trace with columns y, vx and alpha to run from",
+                       "no " + std::string(name));
+  const double y = value("y"), vx = value("vx"), alpha = value("alpha"), k = value("k");
+  if (!std::isfinite(y) || !std::isfinite(vx) || !std::isfinite(alpha)) return std::nullopt;
+  StepCommand command;
+  command.alpha = alpha;
+  if (std::isfinite(k)) command.k = k;
+  cells.results.push_back(run_trajectory(
+      *cells.model, Apex{0, y, vx}, [command](int, const Apex&) { return command; }, cells.steps,
+      *cells.terrain, cells.dt));
+  const TrajectoryResult& result = cells.results.back();
+  RunInput run;
+  run.trace = &result.trace;
+  run.ok = result.ok;
+  run.failure = result.ok ? "" : failure_name(result.failure);
+  run.reason = result.detail;
+  for (const StepResult& step : result.steps)
+    run.hops.push_back({alpha, 0.0, step.apex.x, step.apex.y, step.apex.vx, step.ok,
+                        step.ok ? "" : failure_name(step.failure)});
+  return run;
+}
+
+void read_cell_runs(Options& options, CellRuns& cells) {
+  lua_State* L = options.state();
+  const int type = options.push("run");
+  if (type == LUA_TFUNCTION)
+    cells.function = lua_gettop(L);
+  else if (type != LUA_TNIL)
+    throw InputError("run", "a function(row) returning the cell's run", describe_value(L, -1));
+  if (options.push("model") != LUA_TNIL) cells.model = &check_model(L, -1, "model");
+  if (cells.function && cells.model)
+    throw InputError("model", "not given together with run=", "both");
+  const double steps = options.number("steps", cells.steps);
+  if (steps != std::floor(steps) || steps < 1 || steps > 20)
+    throw InputError("steps", "a whole number in [1, 20]", format_number(steps));
+  cells.steps = static_cast<int>(steps);
+  cells.dt = options.number("dt", cells.dt);
+  if (!(cells.dt >= 1e-4 && cells.dt <= 0.05))
+    throw InputError("dt", "in [1e-4, 0.05] s", format_number(cells.dt));
+  cells.terrain = read_terrain_option(options);
+  lua_newtable(L);
+  cells.anchor = lua_gettop(L);
+}
+
+// One run per cell with rows, from run= or model=; none without either.
+std::vector<std::optional<RunInput>> compute_cell_runs(lua_State* L, CellRuns& cells,
+                                                       const Trace& trace, const MapGrid& grid,
+                                                       double max_runs) {
+  std::vector<std::optional<RunInput>> runs;
+  if (!cells.function && !cells.model) return runs;
+  std::size_t filled = 0;
+  for (const MapCell& cell : grid.cells) filled += cell.representative ? 1 : 0;
+  if (static_cast<double>(filled) > max_runs)
+    throw InputError("max_runs",
+                     ">= the " + std::to_string(filled) +
+                         " cells with rows, one run each (or give no run=/model=)",
+                     format_number(max_runs));
+  for (const MapCell& cell : grid.cells) {
+    std::optional<RunInput> run;
+    if (cell.representative)
+      run = cells.function ? function_run(L, cells, trace, *cell.representative)
+                           : model_run(cells, trace, *cell.representative);
+    if (run) run->terrain = run_terrain(*cells.terrain, *run->trace);
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+int view(lua_State* L) {
+  Options options(L, 1);
+  if (options.push("trace") == LUA_TNIL)
+    throw InputError("trace", "a trace (hop.sweep, ...)", "nil");
+  MapInput input;
+  input.trace = &check_trace(L, -1, "trace");
+  std::optional<std::string> out = options.string("out");
+  if (!out || out->empty()) throw InputError("out", "a file name (.html)", "nil");
+  for (auto [key, target] :
+       {std::pair{"x", &input.x}, std::pair{"y", &input.y}, std::pair{"color", &input.color}}) {
+    std::optional<std::string> name = options.string(key);
+    if (!name) throw InputError(key, "a column name", "nil");
+    *target = *name;
+  }
+  input.title = options.string("title").value_or("");
+  MapOptions map;
+  map.width = read_pixels(options, "width", map.width);
+  map.height = read_pixels(options, "height", map.height);
+  map.run = AnimationOptions{options.number("speed", 1.0), 30.0, 720, 300};
+  const double max_runs = options.number("max_runs", 400);
+  CellRuns cells;
+  read_cell_runs(options, cells);
+  options.finish();
+  validate(map.run);
+  const MapGrid grid = map_grid(*input.trace, input.x, input.y, input.color);
+  input.runs = compute_cell_runs(L, cells, *input.trace, grid, max_runs);
+  const std::string path = output_path(L, *out);
+  write_map_viewer(input, map, path);
+  run_context(L).written.push_back(path);
+  lua_pushstring(L, path.c_str());
+  return 1;
+}
+
+}  // namespace
+
+void open_animate(lua_State* L, int hop) {
+  set_function(L, hop, "animate", protected_function<animate>,
+               {"hop.animate{run=sim:run{...}|{m:trajectory{...}}|trace, result=, leg=, "
+                "terrain=0, out=\"run.html\"|\"run.svg\"|\"run.gif\", speed=1, fps=30, "
+                "width=960, height=420, title=} -> path",
+                "animate a run: the leg (or point mass on its spring), CoG path, SLIPic ghost, "
+                "terrain and hop labels; .html is an interactive viewer with linked plots"});
+  set_function(L, hop, "view", protected_function<view>,
+               {"hop.view{trace=, x=, y=, color=, out=\"map.html\", run=function(row)|model=, "
+                "steps=3, dt=1e-3, terrain=0, max_runs=400, title=, width=760, height=520, "
+                "speed=1} -> path",
+                "a map of a trace's grid (a sweep): hover a cell for its rows, click it to "
+                "animate its run"});
+}
+
+}  // namespace hoplab::lua
