@@ -91,3 +91,5 @@ hop.plot{out = "fig2_cog.png", title = "Fig. 2: CoG of the articulated leg, SLIP
            {trace = legsim.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)"},
            {trace = slip_trace, x = "x", y = "y", label = "SLIP"},
          }}
+hop.animate{run = legsim, out = "run.html",
+            title = "Fig. 2: the articulated leg in ODE under the SLIPic controller (ghost: SLIPic)"}

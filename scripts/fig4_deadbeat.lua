@@ -104,3 +104,5 @@ hop.plot{out = "fig4_speed.png", title = "Fig. 4b: apex speed per hop", xlabel =
            {trace = leg_apexes, x = "hop", y = "vx", label = "articulated leg (ODE)",
             kind = "linespoints"},
          }}
+hop.animate{run = run, terrain = terrain, out = "run.html",
+            title = "Fig. 4: dead-beat hopping of the ODE leg, +11.5 J at the fourth stance"}

@@ -121,7 +121,9 @@ std::string output_path(lua_State* L, const std::string& out) {
   try {
     return run_context(L).output_path(out);
   } catch (const std::runtime_error& e) {
-    throw InputError("out", "a path that can be written", "\"" + out + "\" (" + e.what() + ")");
+    // Free-form, so the system's reason is not cut like a long value.
+    throw InputError("out must be a path whose folders can be made, got \"" + out + "\" (" +
+                     e.what() + ")");
   }
 }
 

@@ -96,6 +96,13 @@ TEST_F(AnimateBindingTest, BadInputNamesTheFunctionOptionRuleAndValue) {
   EXPECT_EQ(error_of("hop.animate{run = {hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4}}, "
                      "out = 'x.svg', speed = -1}"),
             "test:1: hop.animate: speed must be in (0, 100] (1 is real time), got -1");
+  fs::create_directories(out_);
+  std::ofstream(out_ / "file.txt") << "a file, not a folder";
+  EXPECT_EQ(error_of("hop.animate{run = {hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4}}, "
+                     "out = 'file.txt/x.svg'}"),
+            "test:1: hop.animate: out must be a path whose folders can be made, got "
+            "\"file.txt/x.svg\" (cannot write " +
+                (out_ / "file.txt/x.svg").string() + ": Not a directory)");
   EXPECT_FALSE(fs::exists(out_ / "x.svg"));
   EXPECT_FALSE(fs::exists(out_ / "x.html"));
 }
