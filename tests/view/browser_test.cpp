@@ -130,6 +130,20 @@ TEST_F(BrowserTest, TheRunViewerDrawsTheLegWhereTheTraceSays) {
   expect_clean_page(page);
 }
 
+TEST_F(BrowserTest, AFailedRunEndsWithItsMark) {
+  const fs::path page = artefacts() / "failed_run.html";
+  write_animation(test::failed_input(), {}, page.string());
+  open(page, 1000, 760);
+  const nlohmann::json state = browser_->evaluate("hoplab.seek(1e9)");
+  EXPECT_EQ(state["frame"].get<int>() + 1, state["frames"].get<int>()) << "the last frame";
+  const test::RgbaImage image = screenshot("failed_run_end.png");
+  // The red cross is drawn over the mass: its arm 5 px down and right of the CoG.
+  const ViewPoint cog = page_pixel(state, "cog");
+  EXPECT_TRUE(test::near_color(image.at(cog.x + 5, cog.y + 5),
+                               test::hex_color(state["colors"]["failure"]), 40));
+  expect_clean_page(page);
+}
+
 TEST_F(BrowserTest, TheMapViewerHoversAndOpensACellsRun) {
   Trace trace({"alpha", "k", "slope"});
   for (double a : {10.0, 12.0, 14.0})
