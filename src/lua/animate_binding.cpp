@@ -297,6 +297,7 @@ int view(lua_State* L) {
   CellRuns cells;
   read_cell_runs(options, cells);
   options.finish();
+  check_map_extension(*out);  // before any folder is made
   validate(map.run);
   const MapGrid grid = map_grid(*input.trace, input.x, input.y, input.color);
   input.runs = compute_cell_runs(L, cells, *input.trace, grid, max_runs);

@@ -83,7 +83,8 @@ std::string names_json(const std::vector<std::string>& names) {
 // The cells' runs as scenes (JSON), and each cell's index into them (-1: none).
 std::pair<std::string, std::vector<double>> runs_json(const MapInput& input,
                                                       const MapOptions& options,
-                                                      std::size_t cells) {
+                                                      const MapGrid& grid) {
+  const std::size_t cells = grid.cells.size();
   std::string out = "[";
   std::vector<double> index(cells, -1);
   if (!input.runs.empty() && input.runs.size() != cells)
@@ -91,7 +92,14 @@ std::pair<std::string, std::vector<double>> runs_json(const MapInput& input,
   int count = 0;
   for (std::size_t c = 0; c < input.runs.size(); ++c) {
     if (!input.runs[c]) continue;
-    const RunScene scene = build_run_scene(*input.runs[c], options.run_scene);
+    RunScene scene;
+    try {
+      scene = build_run_scene(*input.runs[c], options.run_scene);
+    } catch (const InputError& e) {  // say which cell's run it was
+      const MapCell& cell = grid.cells[c];
+      throw InputError("the run of the cell " + input.x + " = " + format_number(grid.x[cell.ix]) +
+                       ", " + input.y + " = " + format_number(grid.y[cell.iy]) + ": " + e.what());
+    }
     out += (count ? "," : "") + detail::run_json(scene, options.run);
     index[c] = count++;
   }
@@ -142,7 +150,7 @@ std::string map_viewer(const MapInput& input, const MapGrid& grid, const MapOpti
     if (std::isfinite(value[c])) lo = std::min(lo, value[c]), hi = std::max(hi, value[c]);
   }
   if (!(lo <= hi)) lo = 0, hi = 1;
-  auto [runs, run_index] = runs_json(input, options, grid.cells.size());
+  auto [runs, run_index] = runs_json(input, options, grid);
   const std::string map =
       "{\"title\":" + detail::json_string(input.title) +
       ",\"xname\":" + detail::json_string(input.x) + ",\"yname\":" + detail::json_string(input.y) +
@@ -162,13 +170,17 @@ std::string map_viewer(const MapInput& input, const MapGrid& grid, const MapOpti
                              "{\"kind\":\"map\",\"map\":" + map + ",\"runs\":" + runs + "}");
 }
 
-void write_map_viewer(const MapInput& input, const MapOptions& options, const std::string& path) {
+void check_map_extension(const std::string& path) {
   std::string lower = path;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   const bool html = (lower.size() > 5 && lower.compare(lower.size() - 5, 5, ".html") == 0) ||
                     (lower.size() > 4 && lower.compare(lower.size() - 4, 4, ".htm") == 0);
   if (!html) throw InputError("out", "a file name ending in .html", "\"" + path + "\"");
+}
+
+void write_map_viewer(const MapInput& input, const MapOptions& options, const std::string& path) {
+  check_map_extension(path);
   check_output_path(path);
   if (!input.trace) throw InputError("trace", "a trace", "none");
   if (options.width < 300 || options.width > 4000)

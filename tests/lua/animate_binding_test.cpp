@@ -142,6 +142,10 @@ TEST_F(AnimateBindingTest, TheMapRunsOneFixedPointPerCell) {
                      "model = hop.slip{}, max_runs = 2}"),
             "test:1: hop.view: max_runs must be >= the 6 cells with rows, one run each (or give "
             "no run=/model=), got 2");
+  EXPECT_EQ(error_of("hop.view{trace = sweep, x = 'alpha', y = 'k', color = 'y', "
+                     "out = 'maps/m.svg'}"),
+            "test:1: hop.view: out must be a file name ending in .html, got \"maps/m.svg\"");
+  EXPECT_FALSE(fs::exists(out_ / "maps")) << "no folder made for a bad name";
   EXPECT_EQ(error_of("hop.view{trace = sweep, x = 'alpha', y = 'kk', color = 'y', out = 'm.html'}"),
             "test:1: hop.view: y must be a column of the trace (alpha, k, E, y, vx, slope, "
             "stable, basin_lower, basin_upper, basin_measure, n_fixed), got \"kk\"");

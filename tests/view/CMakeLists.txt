@@ -4,9 +4,14 @@ hoplab_gtest(view_test
   DEPS hoplab_view hoplab_sim hoplab_slip)
 
 # The viewers in headless Chromium (Debian chromium), screenshots decoded with libpng; the
-# screenshots stay in build/out/view/.
+# screenshots stay in build/out/view/. One ctest test runs the whole suite, so the browser
+# starts once.
 find_package(PNG REQUIRED)
-hoplab_gtest(browser_test
-  SOURCES browser_test.cpp headless_chromium.cpp view_support.cpp
-  DEPS hoplab_view hoplab_sim hoplab_slip PNG::PNG)
-target_compile_definitions(browser_test PRIVATE HOPLAB_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/out/view")
+add_executable(browser_test browser_test.cpp headless_chromium.cpp view_support.cpp)
+target_compile_options(browser_test PRIVATE ${HOPLAB_WARNINGS})
+target_include_directories(browser_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(browser_test PRIVATE hoplab_view hoplab_sim hoplab_slip PNG::PNG
+                                           GTest::gtest_main)
+target_compile_definitions(browser_test PRIVATE
+                           HOPLAB_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/out/view")
+add_test(NAME view.browser COMMAND browser_test)

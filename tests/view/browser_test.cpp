@@ -10,7 +10,6 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <thread>
 
 #include "headless_chromium.hpp"
@@ -32,17 +31,25 @@ fs::path artefacts() {
   return folder;
 }
 
+// One browser for the whole suite (the suite runs as one ctest test, view.browser); each test
+// opens its own tab.
 class BrowserTest : public ::testing::Test {
  protected:
+  static void SetUpTestSuite() {
+    if (const auto chromium = HeadlessChromium::find()) {
+      std::signal(SIGPIPE, SIG_IGN);
+      shared_ = new HeadlessChromium(*chromium, artefacts() / "chromium.log");
+    }
+  }
+  static void TearDownTestSuite() {
+    delete shared_;
+    shared_ = nullptr;
+  }
   void SetUp() override {
-    const auto chromium = HeadlessChromium::find();
-    if (!chromium)
+    if (!shared_)
       GTEST_SKIP() << "chromium not found at /usr/bin/chromium or $HOPLAB_CHROMIUM (scripts/setup "
                       "installs the Debian package chromium)";
-    std::signal(SIGPIPE, SIG_IGN);
-    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    browser_ =
-        std::make_unique<HeadlessChromium>(*chromium, artefacts() / (name + ".chromium.log"));
+    browser_ = shared_;
   }
 
   // Opens `file` and checks the page loaded without errors and fetched nothing else.
@@ -61,8 +68,10 @@ class BrowserTest : public ::testing::Test {
     return test::decode_png(png);
   }
 
-  std::unique_ptr<HeadlessChromium> browser_;
+  static HeadlessChromium* shared_;
+  HeadlessChromium* browser_ = nullptr;
 };
+HeadlessChromium* BrowserTest::shared_ = nullptr;
 
 // The middle stance row of hop 2 (on the lower ground).
 std::size_t mid_stance_row(const Trace& trace) {

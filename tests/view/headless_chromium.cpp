@@ -153,6 +153,7 @@ nlohmann::json HeadlessChromium::next_message(double timeout_s) {
 }
 
 void HeadlessChromium::record_event(const nlohmann::json& message) {
+  if (message.value("sessionId", "") != session_) return;  // another (earlier) page
   const std::string method = message.value("method", "");
   const nlohmann::json& p = message.contains("params") ? message["params"] : nlohmann::json();
   if (method == "Runtime.exceptionThrown")
@@ -198,6 +199,8 @@ void HeadlessChromium::open(const std::string& url, int width, int height) {
       command("Target.createTarget", {{"url", "about:blank"}}, false)["targetId"];
   session_ = command("Target.attachToTarget", {{"targetId", target}, {"flatten", true}},
                      false)["sessionId"];
+  errors_.clear();
+  urls_.clear();
   for (const char* domain : {"Runtime.enable", "Log.enable", "Page.enable", "Network.enable"})
     command(domain);
   command("Emulation.setDeviceMetricsOverride",

@@ -25,7 +25,8 @@ class HeadlessChromium {
   HeadlessChromium(const HeadlessChromium&) = delete;
   HeadlessChromium& operator=(const HeadlessChromium&) = delete;
 
-  // A new tab of width x height CSS pixels (device scale 1) showing `url`, loaded.
+  // A new tab of width x height CSS pixels (device scale 1) showing `url`, loaded; page_errors()
+  // and requested_urls() then report on this page only.
   void open(const std::string& url, int width, int height);
   // The value of a JavaScript expression (returnByValue); throws with the page's exception.
   nlohmann::json evaluate(const std::string& expression);

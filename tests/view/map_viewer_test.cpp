@@ -100,6 +100,22 @@ TEST(MapViewer, BadInputIsNamed) {
   }
   input.y = "k";
   EXPECT_THROW(write_map_viewer(input, {}, (folder / "map.svg").string()), InputError);
+  const MapGrid grid = map_grid(trace, "alpha", "k", "slope");
+  input.runs.resize(grid.cells.size());
+  RunInput off_ground = test::leg_input();
+  off_ground.terrain.clear();  // flat at 0: the second stance is 4 cm below it
+  input.runs[grid.cell_index(0, 1)] = off_ground;
+  try {
+    write_map_viewer(input, {}, path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the run of the cell alpha = " +
+                                              format_number(10 * kDeg) + ", k = 4000: terrain must",
+                                          0),
+              0u)
+        << e.what();
+  }
+  input.runs.clear();
   Trace empty({"alpha", "k", "slope"});
   input.trace = &empty;
   EXPECT_THROW(write_map_viewer(input, {}, path), InputError);

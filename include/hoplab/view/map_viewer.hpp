@@ -53,7 +53,10 @@ struct MapOptions {
 
 std::string map_viewer(const MapInput& input, const MapGrid& grid, const MapOptions& options);
 
-// Checks the path (animation.hpp's check_output_path; .html or .htm only) before any work, then
+// InputError("out", ...) unless `path` ends in .html or .htm.
+void check_map_extension(const std::string& path);
+
+// Checks the path (the extension, and animation.hpp's check_output_path) before any work, then
 // writes the page atomically.
 void write_map_viewer(const MapInput& input, const MapOptions& options, const std::string& path);
 
