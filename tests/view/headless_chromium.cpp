@@ -33,11 +33,12 @@ std::string base64_decode(const std::string& text) {
     return -1;
   };
   std::string out;
-  int bits = 0, buffer = 0;
+  int bits = 0;
+  unsigned buffer = 0;  // at most the last 14 bits matter
   for (char c : text) {
     const int v = value(c);
     if (v < 0) continue;
-    buffer = (buffer << 6) | v;
+    buffer = ((buffer << 6) | static_cast<unsigned>(v)) & 0xFFFFu;
     bits += 6;
     if (bits >= 8) {
       bits -= 8;

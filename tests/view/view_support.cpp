@@ -4,8 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "hoplab/slip/slip_model.hpp"
@@ -125,10 +126,19 @@ double polyline_distance(const std::vector<ViewPoint>& line, const ViewPoint& p)
 
 std::vector<double> numbers(const std::string& text) {
   std::vector<double> out;
-  std::regex number(R"([-+]?[0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), number);
-       it != std::sregex_iterator(); ++it)
-    out.push_back(std::stod(it->str()));
+  const char* p = text.c_str();
+  while (*p) {
+    const bool start =
+        std::isdigit(static_cast<unsigned char>(*p)) || *p == '-' || *p == '+' || *p == '.';
+    char* end = nullptr;
+    const double value = start ? std::strtod(p, &end) : 0.0;
+    if (start && end != p) {
+      out.push_back(value);
+      p = end;
+    } else {
+      ++p;
+    }
+  }
   return out;
 }
 
