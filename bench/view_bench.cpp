@@ -45,6 +45,7 @@ void write_viewer(benchmark::State& state, const std::string& file) {
   const auto path = runtime.context().out_dir / file;
   state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
   std::filesystem::remove(path);
+  std::filesystem::remove(runtime.context().out_dir);  // empty now; made again when needed
 }
 BENCHMARK_CAPTURE(write_viewer, html, "fig4_run.html")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(write_viewer, svg, "fig4_run.svg")->Unit(benchmark::kMillisecond);

@@ -212,7 +212,8 @@ std::string input_error(const std::function<void()>& call) {
 }
 
 TEST(WriteAnimation, BadInputIsAnInputErrorAndWritesNothing) {
-  const fs::path folder = test::fresh_folder("bad-input");
+  const test::ScratchFolder scratch("bad-input");
+  const std::filesystem::path& folder = scratch.path();
   RunInput run = test::leg_input();
   const std::string html = (folder / "run.html").string();
   EXPECT_EQ(input_error([&] { write_animation(run, {}, (folder / "run.png").string()); }),
@@ -251,7 +252,8 @@ TEST(WriteAnimation, BadInputIsAnInputErrorAndWritesNothing) {
 }
 
 TEST(WriteAnimation, WritesEachFormatWhole) {
-  const fs::path folder = test::fresh_folder("formats");
+  const test::ScratchFolder scratch("formats");
+  const std::filesystem::path& folder = scratch.path();
   for (const char* name : {"run.svg", "run.html", "run.HTM"}) {
     write_animation(test::leg_input(), {}, (folder / name).string());
     const std::string text = test::read_file(folder / name);

@@ -57,7 +57,8 @@ GifInfo read_gif(const std::string& bytes) {
 }
 
 TEST(GifAnimation, OneImagePerFrameAtTheFrameRate) {
-  const std::filesystem::path folder = test::fresh_folder("gif");
+  const test::ScratchFolder scratch("gif");
+  const std::filesystem::path& folder = scratch.path();
   AnimationOptions options;
   options.fps = 20;
   options.speed = 0.5;

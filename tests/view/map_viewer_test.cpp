@@ -89,7 +89,8 @@ TEST(MapViewer, BadInputIsNamed) {
   input.x = "alpha";
   input.y = "kk";
   input.color = "slope";
-  const auto folder = test::fresh_folder("map-bad");
+  const test::ScratchFolder scratch("map-bad");
+  const std::filesystem::path& folder = scratch.path();
   const std::string path = (folder / "map.html").string();
   try {
     write_map_viewer(input, {}, path);

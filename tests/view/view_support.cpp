@@ -199,13 +199,17 @@ nlohmann::json viewer_data(const std::string& html) {
   return nlohmann::json::parse(html.substr(start, html.find("</script>", start) - start));
 }
 
-std::filesystem::path fresh_folder(const std::string& name) {
+ScratchFolder::ScratchFolder(const std::string& name) {
   const char* base = std::getenv("TMPDIR");
-  std::filesystem::path folder = std::filesystem::path(base && *base ? base : "/tmp") /
-                                 ("hoplab-view-test-" + std::to_string(getpid()) + "-" + name);
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
+  path_ = std::filesystem::path(base && *base ? base : "/tmp") /
+          ("hoplab-view-test-" + std::to_string(getpid()) + "-" + name);
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
 }
 
 }  // namespace hoplab::test

@@ -61,7 +61,17 @@ std::string read_file(const std::filesystem::path& path);
 // The JSON the HTML viewer embeds in <script id="hoplab-data">.
 nlohmann::json viewer_data(const std::string& html);
 
-// A fresh, empty folder under the test's temporary directory.
-std::filesystem::path fresh_folder(const std::string& name);
+// A fresh, empty folder under the temporary directory, removed with its files at the end.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(const std::string& name);
+  ~ScratchFolder();
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 }  // namespace hoplab::test
