@@ -147,7 +147,7 @@ int legsim_run(lua_State* L) {
         set_integer(L, "slipping_steps", hop.slipping_steps);
         set_number(L, "max_friction_ratio", hop.max_friction_ratio);
       },
-      std::move(result.trace));
+      std::move(result.trace), terrain);
   set_integer(L, "ode_steps", result.ode_steps);
   return 1;
 }

@@ -141,7 +141,7 @@ int model_trajectory(lua_State* L) {
         push_step_result(L, result.steps[i], model.mass(), model.gravity());
         commands.set_hop_fields(L, i);
       },
-      std::move(result.trace));
+      std::move(result.trace), terrain);
   return 1;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
@@ -108,7 +109,8 @@ void push_step_result(lua_State* L, const StepResult& r, double mass, double gra
 }
 
 void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_count,
-                     const std::function<void(std::size_t)>& push_hop, Trace trace) {
+                     const std::function<void(std::size_t)>& push_hop, Trace trace,
+                     std::shared_ptr<const Terrain> terrain) {
   lua_createtable(L, 0, 8);
   set_boolean(L, "ok", outcome.ok);
   if (!outcome.ok) {
@@ -125,6 +127,8 @@ void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_co
   lua_setfield(L, -2, "hops");
   push_trace(L, std::move(trace));
   lua_setfield(L, -2, "trace");
+  push_terrain(L, std::move(terrain));
+  lua_setfield(L, -2, "terrain");
   if (luaL_newmetatable(L, kRunClass)) {
     lua_pushcfunction(L, run_tostring);
     lua_setfield(L, -2, "__tostring");
@@ -157,6 +161,7 @@ const std::vector<Field>& run_result_fields() {
       {"hop", "", "when not ok: the index of the hop that failed"},
       {"hops", "", "one record per hop attempted (step result fields, alpha, dE, k, plan)"},
       {"trace", "", "every row recorded (hop.Trace), also when the run stopped early"},
+      {"terrain", "", "the ground it ran on (hop.Terrain)"},
   };
   return fields;
 }

@@ -1,15 +1,18 @@
 #pragma once
 // The one result shape of a run (m:trajectory, sim:run): a table
-//   {ok=, failure=, reason=, hop=, hops={...}, trace=, [ode_steps=]}
+//   {ok=, failure=, reason=, hop=, hops={...}, trace=, terrain=, [ode_steps=]}
 // where hop is the index of the hop that failed (nil when ok), hops holds every hop attempted
-// (the failed one last) and trace every row recorded, also when the run stopped early. The
+// (the failed one last), trace every row recorded, also when the run stopped early, and
+// terrain the ground it ran on (a hop.Terrain, so hop.animate can draw it). The
 // table's metatable (hop.Run) prints it as a per-hop summary in the REPL.
 #include <cstddef>
 #include <functional>
 #include <lua.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
 #include "hoplab/lua/spec.hpp"
 #include "hoplab/model/step_model.hpp"
@@ -25,7 +28,8 @@ struct RunOutcome {
 
 // Pushes the run result; `push_hop(i)` pushes the record of hop i (0-based) as a table.
 void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_count,
-                     const std::function<void(std::size_t)>& push_hop, Trace trace);
+                     const std::function<void(std::size_t)>& push_hop, Trace trace,
+                     std::shared_ptr<const Terrain> terrain);
 
 // {ok=true, y=, vx=, x=, E=, stance_time=, ..., touchdown=, liftoff=} or
 // {ok=false, failure=, reason=}; E is the energy level of the apex reached (m g y + m vx^2/2).
