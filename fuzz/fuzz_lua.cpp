@@ -132,6 +132,10 @@ void empty_work_dir() {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   char pattern[] = "/tmp/hoplab-fuzz-lua-XXXXXX";
   work_dir = mkdtemp(pattern);  // libFuzzer reads its corpus paths after this: no chdir
+  std::atexit([] {
+    std::error_code error;
+    fs::remove_all(work_dir, error);
+  });
   setenv("PATH", "/nonexistent-hoplab-fuzz", 1);
   std::thread(watchdog).detach();
   return 0;
