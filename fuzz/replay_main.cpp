@@ -30,9 +30,9 @@ int main(int argc, char** argv) {
     if (std::filesystem::is_directory(path)) {
       for (const auto& entry : std::filesystem::directory_iterator(path))
         if (entry.is_regular_file()) files.push_back(entry.path());
-    } else {
+    } else if (std::filesystem::exists(path)) {
       files.push_back(path);
-    }
+    }  // a missing folder (no regression inputs yet) is skipped
   }
   if (LLVMFuzzerInitialize) LLVMFuzzerInitialize(&argc, &argv);
   for (const auto& file : files) run_file(file);
