@@ -102,9 +102,10 @@ TEST_F(BatchTest, CsvToAnUnwritablePathIsALuaError) {
 }
 
 TEST_F(BatchTest, SigintStopsTheRunWith130) {
-  auto script = write("loop.lua", "while true do end");
+  auto script = write("loop.lua", "print('started') io.stdout:flush() while true do end");
   ProcessOptions options;
-  options.sigint_after = 0.3;
+  options.signal_on_output = "started";
+  options.sigint_after = 0.2;
   auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()}, options);
   EXPECT_EQ(result.exit_code, 130);
 }

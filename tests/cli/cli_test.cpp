@@ -64,7 +64,8 @@ TEST_F(CliTest, RuntimeErrorPrintsLocationAndTraceback) {
 TEST_F(CliTest, SigintStopsAScriptWithStatus130) {
   auto script = write("loop.lua", "print('started') io.stdout:flush()\nwhile true do end\n");
   ProcessOptions options;
-  options.sigint_after = 0.3;
+  options.signal_on_output = "started";  // not a fixed delay: a loaded machine starts slowly
+  options.sigint_after = 0.2;
   auto result = run_hoplab({script}, options);
   EXPECT_EQ(result.exit_code, 130);
   EXPECT_EQ(result.out, "started\n");

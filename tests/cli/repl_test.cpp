@@ -6,10 +6,14 @@ namespace {
 
 using ReplTest = CliTest;
 
-ProcessResult session(const std::string& input, double sigint_after = -1) {
+// With `marker`, SIGINT goes `sigint_after` seconds after the marker appears on stdout (a fixed
+// delay from the start fails on a loaded machine, where the process starts slowly).
+ProcessResult session(const std::string& input, double sigint_after = -1,
+                      const std::string& marker = "") {
   ProcessOptions options;
   options.input = input;
   options.sigint_after = sigint_after;
+  options.signal_on_output = marker;
   return run_hoplab({"-i"}, options);
 }
 
@@ -48,7 +52,8 @@ TEST_F(ReplTest, HelpListsHopFunctions) {
 
 TEST_F(ReplTest, CtrlCStopsARunAndTheSessionGoesOn) {
   // The loop is interrupted; the line after it still runs.
-  auto result = session("while true do end\nprint('after')\n", 0.5);
+  auto result = session("print('looping') io.stdout:flush() while true do end\nprint('after')\n",
+                        0.2, "looping");
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_TRUE(Contains(result.err, "interrupted"));
   EXPECT_TRUE(Contains(result.out, "after\n"));
@@ -57,7 +62,9 @@ TEST_F(ReplTest, CtrlCStopsARunAndTheSessionGoesOn) {
 TEST_F(ReplTest, CtrlCStopsALongCppComputation) {
   // A fixed-point scan over a million apex heights runs in C++ and polls the Ctrl-C flag.
   auto result = session(
-      "s = hop.slip{}\ns:fixed_points{alpha = 0.45, E = 35, n = 1000000}\nprint('after')\n", 1.0);
+      "s = hop.slip{}\nprint('scanning') io.stdout:flush() s:fixed_points{alpha = 0.45, E = 35, "
+      "n = 1000000}\nprint('after')\n",
+      0.3, "scanning");
   EXPECT_EQ(result.exit_code, 0);
   EXPECT_TRUE(Contains(result.err, "interrupted"));
   EXPECT_TRUE(Contains(result.err, "in method 'fixed_points'"));
