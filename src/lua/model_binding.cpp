@@ -214,7 +214,14 @@ HeightScan read_height_scan(lua_State* L, Options& options, const StepModel& mod
   scan.E = options.number("E");
   const double touchdown_height = model.touchdown_length() * std::cos(scan.command.alpha);
   scan.y_min = options.optional_number("y_min").value_or(touchdown_height);
-  scan.y_max = options.optional_number("y_max").value_or(scan.E / (model.mass() * model.gravity()));
+  const double weight = model.mass() * model.gravity();
+  const auto y_max = options.optional_number("y_max");
+  // Without y_max, the scan's top is E / (m g): an E too low for the scan is the E's fault.
+  if (!y_max && !(scan.E > weight * scan.y_min))
+    throw InputError("E", "> m g y_min = " + format_number(weight * scan.y_min) +
+                              " J (an apex above the lowest height scanned)",
+                     format_number(scan.E));
+  scan.y_max = y_max.value_or(scan.E / weight);
   scan.n = options.integer("n");
   scan.terrain = read_model_terrain(L, options);
   options.finish();

@@ -165,6 +165,10 @@ TEST_F(SlipBindingTest, BadInputNamesTheParameter) {
   EXPECT_NE(error_of("hop.slip{}:apex_map{y = 0.1, alpha = 0.3, E = 50}")
                 .find("slip:apex_map: y must be above the touchdown height"),
             std::string::npos);
+  // The parameter the user gave, not the one derived from it (y_max = E / (m g)).
+  EXPECT_NE(error_of("hop.slip{}:fixed_points{alpha = 0.3, E = 0}")
+                .find("slip:fixed_points: E must be > m g y_min = "),
+            std::string::npos);
   EXPECT_EQ(error_of("hop.slip{}:apex_map(0.5, {alpha = 0.3, E = 40})"),
             "test:1: slip:apex_map: argument #2 must be a table of options, got 0.5");
   EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 'steep'}"),
