@@ -19,9 +19,10 @@ local E0 = m * g * y0 + 0.5 * m * vx0 ^ 2
 local vx_after = math.sqrt(2 * (E0 + dE - m * g * y0) / m)  -- apex speed the new energy implies
 
 local planner = hop.deadbeat{model = model}
-local trace, result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-3,
+local result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-3,
                                        terrain = terrain, planner = planner, commands = commands}
 assert(result.ok, result.reason)
+local trace = result.trace
 
 local apexes = hop.trace{columns = {"hop", "alpha", "dE", "x", "y", "vx", "foot_x", "foot_y",
                                     "dl", "loss", "l0_stance"}}
@@ -104,3 +105,5 @@ hop.plot{out = "fig4_speed.png", title = "Fig. 4b: apex speed per hop", xlabel =
            {trace = leg_apexes, x = "hop", y = "vx", label = "articulated leg (ODE)",
             kind = "linespoints"},
          }}
+hop.animate{run = run, terrain = terrain, out = "run.html",
+            title = "Fig. 4: dead-beat hopping of the ODE leg, +11.5 J at the fourth stance"}

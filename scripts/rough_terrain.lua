@@ -56,8 +56,8 @@ end
 
 local function run_model(seed, max_height)
   local model = hop.slipic{leg = leg, edge_contact = "allow"}
-  local _, result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-2,
-                                     terrain = terrain(seed, max_height), planner = planner(false)}
+  local result = model:trajectory{y = y0, vx = vx0, steps = hops, dt = 1e-2,
+                                 terrain = terrain(seed, max_height), planner = planner(false)}
   return judge(result.ok, result.hops)
 end
 

@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -42,6 +44,18 @@ void check_spec(const SweepSpec& spec) {
   if (spec.max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
   if (spec.threads < 0) throw InputError("threads", ">= 0", std::to_string(spec.threads));
+  // In doubles: the product of four list lengths can overflow std::size_t.
+  const double cells = double(spec.variants.size()) * double(spec.alpha.size()) *
+                       double(spec.k.size()) * double(spec.E.size());
+  if (cells > double(kMaxSweepCells)) {
+    char count[64];
+    std::snprintf(count, sizeof count, "%.0f", cells);
+    throw InputError("alpha x k x E", "at most " + std::to_string(kMaxSweepCells) + " cells",
+                     std::string(count) + " (" + std::to_string(spec.variants.size()) +
+                         " models x " + std::to_string(spec.alpha.size()) + " x " +
+                         std::to_string(spec.k.size()) + " x " + std::to_string(spec.E.size()) +
+                         ")");
+  }
 }
 
 // Fixed points and basins of one cell; heights above the energy level are not scanned.
@@ -68,22 +82,33 @@ void compute_cell(StepModel& model, const SweepSpec& spec, const Terrain& terrai
   cell.done = true;
 }
 
-}  // namespace
-
-SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProgress& progress) {
-  check_spec(spec);
-  SweepResult result;
+// The cell list, variant-major; Ctrl-C is polled while it is built (millions of cells take
+// seconds).
+std::vector<SweepCell> cell_list(const SweepSpec& spec) {
+  std::vector<SweepCell> cells;
+  cells.reserve(spec.variants.size() * spec.alpha.size() * spec.k.size() * spec.E.size());
   for (std::size_t v = 0; v < spec.variants.size(); ++v)
     for (std::size_t a = 0; a < spec.alpha.size(); ++a)
-      for (std::size_t k = 0; k < spec.k.size(); ++k)
+      for (std::size_t k = 0; k < spec.k.size(); ++k) {
+        poll_interrupt();
         for (std::size_t e = 0; e < spec.E.size(); ++e) {
           SweepCell cell;
           cell.variant = v;
           cell.alpha = a;
           cell.k = k;
           cell.E = e;
-          result.cells.push_back(cell);
+          cells.push_back(cell);
         }
+      }
+  return cells;
+}
+
+}  // namespace
+
+SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProgress& progress) {
+  check_spec(spec);
+  SweepResult result;
+  result.cells = cell_list(spec);
   const std::size_t total = result.cells.size();
 
   // Workers take cells in turn, each with its own copy of the cell's model, so no result depends
@@ -96,7 +121,9 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
   std::mutex mutex;
   std::condition_variable finished;
   std::size_t running = 0;
-  auto work = [&] {
+  // `between_cells` runs after each cell on the working thread (the calling thread reports
+  // progress there when it does the work itself).
+  auto work = [&](const std::function<void()>& between_cells) {
     try {
       std::vector<std::unique_ptr<StepModel>> models(spec.variants.size());
       for (std::size_t cell = next++; cell < total && !stop; cell = next++) {
@@ -105,6 +132,7 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
         if (!models[c.variant]) models[c.variant] = spec.variants[c.variant].model->clone();
         compute_cell(*models[c.variant], spec, terrain, c);
         ++done;
+        if (between_cells) between_cells();
       }
     } catch (const Interrupted&) {
       interrupted = true;
@@ -127,10 +155,22 @@ SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProg
   if (!terrain.thread_safe() || !models_thread_safe) threads = 1;
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
   std::vector<std::thread> pool;
-  {
+  if (threads <= 1) {
+    // One thread: the calling thread works, so a terrain or model that must stay on it (a Lua
+    // function) can, and reports progress between cells.
+    auto last = std::chrono::steady_clock::now();
+    running = 1;
+    work([&] {
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && now - last > std::chrono::milliseconds(100)) {
+        progress(done, total);
+        last = now;
+      }
+    });
+  } else {
     std::unique_lock<std::mutex> lock(mutex);
     running = threads;
-    for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work);
+    for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work, std::function<void()>());
     while (running > 0) {
       finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; });
       if (progress && running > 0) {

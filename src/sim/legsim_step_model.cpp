@@ -4,11 +4,10 @@
 
 namespace hoplab {
 
-LegSimStepModel::LegSimStepModel(const LegSimParams& params, std::shared_ptr<const Terrain> terrain)
-    : sim_(params), terrain_(std::move(terrain)) {}
+LegSimStepModel::LegSimStepModel(const LegSimParams& params) : sim_(params) {}
 
 std::unique_ptr<StepModel> LegSimStepModel::clone() const {
-  return std::make_unique<LegSimStepModel>(sim_.params(), terrain_);
+  return std::make_unique<LegSimStepModel>(sim_.params());
 }
 
 StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,

@@ -1,6 +1,8 @@
 // Batch mode: hoplab run FILE.lua --out DIR --set name=value.
+#include <signal.h>
 #include <sys/stat.h>
 
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "cli_fixture.hpp"
@@ -24,9 +26,8 @@ print(tr:csv(params.name .. ".csv"))
 TEST_F(BatchTest, WritesCsvUnderOutWithParams) {
   auto script = write("fall.lua", kTraceScript);
   auto out = dir_ / "out";
-  auto result = run_hoplab(
-      {"run", script, "--out", out.string(), "--set", "n=4", "--set", "dt=0.1", "--set", "E=35",
-       "--set", "name=sub/fall"});
+  auto result = run_hoplab({"run", script, "--out", out.string(), "--set", "n=4", "--set", "dt=0.1",
+                            "--set", "E=35", "--set", "name=sub/fall"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.out, (out / "sub" / "fall.csv").string() + "\n");
   EXPECT_TRUE(Contains(result.err, "1 file written"));
@@ -93,19 +94,98 @@ tr:push{t = "oops"}
 
 TEST_F(BatchTest, CsvToAnUnwritablePathIsALuaError) {
   auto file = write("plain-file", "");
-  auto script = write("w.lua", "local tr = hop.trace{columns = {'t'}} tr:csv('" + file +
-                                   "/x.csv')");
+  auto script =
+      write("w.lua", "local tr = hop.trace{columns = {'t'}} tr:csv('" + file + "/x.csv')");
   auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()});
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_TRUE(Contains(result.err, "cannot write " + file + "/x.csv"));
 }
 
 TEST_F(BatchTest, SigintStopsTheRunWith130) {
-  auto script = write("loop.lua", "while true do end");
+  auto script = write("loop.lua", "print('started') io.stdout:flush() while true do end");
   ProcessOptions options;
-  options.sigint_after = 0.3;
+  options.signal_on_output = "started";
+  options.sigint_after = 0.2;
   auto result = run_hoplab({"run", script, "--out", (dir_ / "o").string()}, options);
   EXPECT_EQ(result.exit_code, 130);
+}
+
+// --out's rule: relative paths stay under OUT (.. out of it is an error), absolute paths are
+// written where they say and the summary names them as outside. Before, ../ escaped OUT and the
+// summary claimed every file was under it.
+TEST_F(BatchTest, RelativePathsStayUnderOutAndTheSummarySaysWhereEachFileWent) {
+  auto elsewhere = dir_ / "elsewhere.csv";
+  auto script = write("paths.lua", R"(
+local tr = hop.trace{columns = {"t"}, data = {t = {1}}}
+tr:csv("a.csv")
+tr:csv("sub/../b.csv")
+tr:csv(params.absolute)
+print(pcall(tr.csv, tr, "../escaped.csv"))
+print(pcall(tr.csv, tr, "sub/../../escaped.csv"))
+)");
+  auto out = dir_ / "out";
+  auto result =
+      run_hoplab({"run", script, "--out", out.string(), "--set", "absolute=" + elsewhere.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(fs::exists(out / "a.csv"));
+  EXPECT_TRUE(fs::exists(out / "b.csv"));
+  EXPECT_TRUE(fs::exists(elsewhere));
+  EXPECT_FALSE(fs::exists(dir_ / "escaped.csv"));
+  EXPECT_TRUE(Contains(result.out, "false\ttrace:csv: path must be inside --out " + out.string() +
+                                       " (no .. out of it), got \"../escaped.csv\""));
+  EXPECT_TRUE(Contains(result.out, "got \"sub/../../escaped.csv\""));
+  EXPECT_TRUE(Contains(result.err, "2 files written under " + out.string() +
+                                       " (a.csv, b.csv), 1 outside it (" + elsewhere.string() +
+                                       ")"));
+}
+
+// A --set value reaches gnuplot as text only: the backquotes and system() below ran before.
+TEST_F(BatchTest, SetValuesInPlotTextRunNoCommand) {
+  auto script = write("plot.lua", R"(
+local tr = hop.trace{columns = {"t", params.column}, data = {t = {0, 1}, [params.column] = {1, 2}}}
+hop.plot{trace = tr, y = params.column, title = params.title, xlabel = params.title,
+         label = params.title, out = params.out})");
+  auto out = dir_ / "out";
+  ProcessOptions options;
+  options.working_directory = dir_.string();
+  auto result =
+      run_hoplab({"run", script, "--out", out.string(), "--set", "title=`touch pwn1`", "--set",
+                  "column=y'.system('touch pwn2').'", "--set", "out=`touch pwn3`.svg"},
+                 options);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* marker : {"pwn1", "pwn2", "pwn3"}) {
+    EXPECT_FALSE(fs::exists(dir_ / marker)) << marker;
+    EXPECT_FALSE(fs::exists(out / marker)) << marker;
+  }
+  EXPECT_TRUE(fs::exists(out / "`touch pwn3`.svg"));
+}
+
+// A signal that ends the run while a large tr:csv is being written leaves neither the CSV nor
+// its temporaries (.big.csv.tmp-XXXXXX); before, SIGTERM and SIGHUP left the temporaries.
+TEST_F(BatchTest, SignalsDuringALargeCsvLeaveNoFiles) {
+  auto script = write("big.lua", R"(
+local t, y = {}, {}
+for i = 1, 2000000 do t[i] = i * 1e-3; y[i] = math.sin(i) end
+local tr = hop.trace{columns = {"t", "y"}, data = {t = t, y = y}}
+print("writing") io.stdout:flush()
+tr:csv("big.csv")
+print("written")
+)");
+  for (int signal_number : {SIGTERM, SIGHUP, SIGINT}) {
+    auto out = dir_ / ("out-" + std::to_string(signal_number));
+    ProcessOptions options;
+    options.signal_on_output = "writing";
+    options.sigint_after = 0.15;
+    options.signal_number = signal_number;
+    auto result = run_hoplab({"run", script, "--out", out.string()}, options);
+    EXPECT_EQ(result.exit_code, signal_number == SIGINT ? 130 : 128 + signal_number)
+        << strsignal(signal_number) << "\n"
+        << result.err;
+    ASSERT_FALSE(Contains(result.out, "written")) << "the write finished before the signal";
+    std::vector<std::string> left;
+    for (auto& entry : fs::recursive_directory_iterator(out)) left.push_back(entry.path());
+    EXPECT_TRUE(left.empty()) << strsignal(signal_number) << " left " << left.front();
+  }
 }
 
 }  // namespace

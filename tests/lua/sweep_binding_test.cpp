@@ -18,7 +18,9 @@ using SweepBindingTest = LuaTest;
 TEST_F(SweepBindingTest, RangeHasEvenlySpacedValuesWithExactEnds) {
   EXPECT_EQ(eval("local r = hop.range(0, 1, 5) return #r .. ' ' .. r[2] .. ' ' .. r[5]"),
             "5 0.25 1.0");
-  EXPECT_EQ(eval("local r = hop.range(0.1, 0.7, 7) return r[7] == 0.7 and r[1] == 0.1"), "true");
+  Results ends = results("local r = hop.range(0.1, 0.7, 7) return {first = r[1], last = r[7]}");
+  EXPECT_EQ(ends.num("first"), 0.1);
+  EXPECT_EQ(ends.num("last"), 0.7);
   EXPECT_EQ(eval("local r = hop.range(3, 1, 3) return r[2]"), "2.0");
   EXPECT_EQ(error_of("hop.range(0, 1, 1)"),
             "test:1: hop.range: n must be a whole number in [2, 1e7], got 1");
@@ -29,7 +31,7 @@ TEST_F(SweepBindingTest, RangeHasEvenlySpacedValuesWithExactEnds) {
 
 // The Lua result against the model methods called cell by cell.
 TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
-  EXPECT_EQ(eval(R"(
+  Results r = results(R"(
     local m = hop.slipic{}
     local y = hop.range(0.25, 0.6, 71)
     local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
@@ -55,9 +57,9 @@ TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
         end
       end
     end
-    return checked > 0
-  )"),
-            "true");
+    return {checked = checked}
+  )");
+  EXPECT_GE(r.num("checked"), 2);  // the cells with a stable point, each basin edge the same
 }
 
 TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
@@ -79,9 +81,9 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
   EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
             "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
   EXPECT_EQ(error_of(base + ", threads = -1}"),
-            "test:1: hop.sweep: threads must be a whole number >= 0 (0: every core), got -1");
+            "test:1: hop.sweep: threads must be a whole number in [0, 1024], got -1");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
-            "test:1: hop.sweep: model must be a model, got nil");
+            "test:1: hop.sweep: model must be a hopping model, got nil");
 }
 
 TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
@@ -117,7 +119,9 @@ TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
       << error;
   EXPECT_LT(seconds, 3.0);
   clear_interrupt();
-  EXPECT_EQ(eval("local t = hop.interrupted_sweep return #t > 0 and #t < 4000"), "true");
+  Results kept = results("return {rows = #hop.interrupted_sweep}");
+  EXPECT_GT(kept.num("rows"), 0);
+  EXPECT_LT(kept.num("rows"), 4000);
 }
 
 TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
@@ -139,10 +143,52 @@ TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
             "test:1: hop.plot: out must be a file name ending in .png or .svg, got \"a.jpg\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', kind = 'pie', "
                      "out = 'a.png'}"),
-            "test:1: hop.plot: kind must be one of lines, points, linespoints, band, got \"pie\"");
+            "test:1: hop.plot: kind must be one of \"lines\", \"points\", \"linespoints\", "
+            "\"band\", got \"pie\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'vz', out = 'a.png'}"),
             "test:1: hop.plot: y must be a column of the trace (t, y), got \"vz\"");
   std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace hoplab::lua
+
+namespace hoplab::lua {
+namespace {
+
+// The comparison options from Lua: named groups, every where= form (a knee = 0 selection among
+// them), colours and dashes; each plot is drawn by gnuplot.
+TEST_F(SweepBindingTest, PlotsCompareGroupsAndRowsTheScriptChooses) {
+  const std::string out = std::filesystem::temp_directory_path() / "hoplab-plot-compare.png";
+  const std::string chunk = R"(
+    local tr = hop.trace{columns = {"knee", "alpha", "y"}}
+    for knee = 0, 1 do for a = 1, 3 do tr:push{knee, a / 10, knee + a} end end
+    local drawn = 0
+    for _, where in ipairs{{knee = 0}, {{knee = 0}, {knee = 1, alpha = 0.2}},
+                           function(row) return row.alpha > 0.15 end, "knee"} do
+      hop.plot{trace = tr, x = "alpha", y = "y", group = "knee",
+               label = {[0] = "forward", [1] = "backward"}, where = where,
+               line_color = "navy", dash = "dashed", out = OUT}
+      drawn = drawn + 1
+    end
+    return {drawn = drawn})";
+  Results r = results("OUT = '" + out + "'" + chunk);
+  EXPECT_EQ(r.num("drawn"), 4);
+  EXPECT_TRUE(std::filesystem::exists(out));
+  std::filesystem::remove(out);
+  EXPECT_NE(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', out = 'a.png', "
+                     "where = {z = 1}}")
+                .find("hop.plot: where must be keyed by columns of the trace, got \"z\""),
+            std::string::npos);
+  EXPECT_NE(error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{0, 1} "
+                     "hop.plot{trace = tr, y = 'y', out = 'a.png', line_color = 'plaid'}")
+                .find("hop.plot: line_color must be \"#rrggbb\" or a colour name"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{0, 1} "
+               "hop.plot{trace = tr, y = 'y', out = 'a.png', where = function() return 1 end}")
+          .find("hop.plot: where must be a function returning true or false, got 1 at row 1"),
+      std::string::npos);
 }
 
 }  // namespace

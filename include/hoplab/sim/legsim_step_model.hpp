@@ -12,10 +12,8 @@ namespace hoplab {
 
 class LegSimStepModel final : public StepModel {
  public:
-  // Validates the parameters (InputError); `terrain` is the simulation's own ground, the
-  // default terrain of the model's methods (nullptr: flat at 0).
-  explicit LegSimStepModel(const LegSimParams& params,
-                           std::shared_ptr<const Terrain> terrain = nullptr);
+  // Validates the parameters (InputError).
+  explicit LegSimStepModel(const LegSimParams& params);
 
   StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                   StepRecorder* recorder = nullptr) override;
@@ -32,11 +30,9 @@ class LegSimStepModel final : public StepModel {
   nlohmann::json parameters() const override { return to_json(sim_.params()); }
   // Sweeps run it on one thread (each ODE world does step on its own thread, see leg_world.cpp).
   bool thread_safe() const override { return false; }
-  std::shared_ptr<const Terrain> default_terrain() const override { return terrain_; }
 
  private:
   LegSim sim_;
-  std::shared_ptr<const Terrain> terrain_;
 };
 
 }  // namespace hoplab

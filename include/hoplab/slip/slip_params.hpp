@@ -40,6 +40,7 @@ struct SlipParams {
 double default_rtol(StanceIntegratorKind integrator);
 double default_atol(StanceIntegratorKind integrator);
 
+// Each throws InputError naming the first bad parameter.
 void validate(const SlipParams& params);
 // rtol, atol: positive, below 0.01.
 void validate(const StanceSettings& settings);
