@@ -99,12 +99,13 @@ int model_step(lua_State* L) {
 
 const FunctionSpec& trajectory_spec() {
   static const std::vector<Param> params = [] {
-    std::vector<Param> p = {number("x", "m", "0", "start apex position"),
-                            apex_y(),
-                            apex_vx(),
-                            integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
-                            number("dt", "s", "0.001", "time between trace rows", Rule::positive()),
-                            terrain_option()};
+    std::vector<Param> p = {
+        number("x", "m", "0", "start apex position"),
+        apex_y(),
+        apex_vx(),
+        integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
+        number("dt", "s", "0.001", "time between trace rows", Rule::closed(1e-6, 1)),
+        terrain_option()};
     for (Param& command : run_command_params()) p.push_back(command);
     return p;
   }();

@@ -135,6 +135,14 @@ TEST_F(HardeningTest, NumbersAtTheEdgesOfTheirRangeAreRefusedOrExact) {
                      "F = {0, 100}, g = 1e308}"),
             "test:1: leg:osc_torque: g must be in (0, 1000], got 1e308");
   EXPECT_EQ(eval("return hop.todeg(0/0) ~= hop.todeg(0/0)"), "true");  // NaN stays NaN
+  // A trace row every 1e-200 s never ended; 1e308 s recorded nothing between events.
+  EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4, dt = 1e-200}"),
+            "test:1: slip:trajectory: dt must be in [1e-6, 1], got 1e-200");
+  EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4, dt = 1e308}"),
+            "test:1: slip:trajectory: dt must be in [1e-6, 1], got 1e308");
+  EXPECT_EQ(error_of("hop.slip{}:step{x = 1e300, y = 0.5, vx = 2.5, alpha = 0.4}"),
+            "test:1: slip:step: x must be within +-1e6 m (the models' absolute coordinates), got "
+            "1e300");
 }
 
 TEST_F(HardeningTest, TraceOptionsAndRowsTakeOnlyWhatTheyName) {
