@@ -12,6 +12,7 @@
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/leg/impact.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
@@ -133,10 +134,17 @@ TEST(LegSim, SlipicEnergyStaysWithinOnePercentOverFiveHops) {
   std::printf("E_kin_cog + E_pot + E_spring in [%.4f, %.4f] J (band %.3g %%)\n", lo, hi,
               100 * (hi - lo) / E0);
   EXPECT_LT((hi - lo) / E0, 0.01);
-  // The pre-compression replaces the impact loss at each touchdown.
+  // Each touchdown's loss is the kinetic energy the leg's impact map (eq. 15) takes from the
+  // pre-impact CoG velocity, to the few 1e-6 by which the simulated leg's touchdown posture
+  // (tracked in flight) differs from the commanded alpha.
+  const LegSimParams params;
   for (const HopRecord& hop : r.hops) {
+    const Vec2 v_minus(hop.step.touchdown.vx, hop.step.touchdown.vy);
+    const Vec2 v_plus = cog_impact_map(params.leg, hop.command.alpha, params.l0) * v_minus;
+    const double loss =
+        0.5 * params.leg.total_mass() * (v_minus.squaredNorm() - v_plus.squaredNorm());
     EXPECT_GT(hop.step.loss, 0);
-    EXPECT_NEAR(0.5 * 4000 * hop.step.dl * hop.step.dl, hop.step.loss, 1e-9);
+    EXPECT_NEAR(hop.step.loss, loss, 1e-4 * loss);
   }
 }
 

@@ -68,16 +68,19 @@ TEST(SlipModel, OdeintAndCvodeAgree) {
   HybridModel fast = slip_model(p);
   p.stance.integrator = StanceIntegratorKind::cvode;
   HybridModel reference = slip_model(p);
+  int checked = 0;
   for (double alpha : {18 * deg, 22 * deg, 26 * deg})
     for (double y : {0.4, 0.5, 0.6}) {
       StepResult a = fast.step({0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
       StepResult b = reference.step({0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
       ASSERT_EQ(a.ok, b.ok);
       if (!a.ok) continue;
+      ++checked;
       EXPECT_NEAR(a.apex.y, b.apex.y, 1e-9);
       EXPECT_NEAR(a.apex.vx, b.apex.vx, 1e-9);
       EXPECT_NEAR(a.liftoff.t, b.liftoff.t, 1e-12);
     }
+  EXPECT_GE(checked, 7);
 }
 
 TEST(SlipModel, RectifiedSpringMatchesEq14AndConservesEnergy) {

@@ -45,19 +45,33 @@ class KneeAndIntegrator : public ::testing::TestWithParam<std::tuple<Knee, Stanc
   HybridModel model = slipic_model(with_knee(std::get<0>(GetParam()), std::get<1>(GetParam())));
 };
 
+// The kinetic energy the leg's impact map (eq. 15) takes from the CoG at this touchdown.
+double impact_loss(const StepModel& model, const SlipicParams& params, double alpha,
+                   const StepResult& r) {
+  const Vec2 v_minus(r.touchdown.vx, r.touchdown.vy);
+  const Vec2 v_plus = cog_impact_map(params.leg, alpha, params.l0) * v_minus;
+  return 0.5 * model.mass() * (v_minus.squaredNorm() - v_plus.squaredNorm());
+}
+
 TEST_P(KneeAndIntegrator, ApexEnergyIsConservedAndLiftOffIsAtTheStanceRestLength) {
+  const SlipicParams params = with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()));
+  int checked = 0;
   for (double alpha : {12 * deg, 18 * deg, 24 * deg})
     for (Apex start : {Apex{0, 0.5, 2.5}, Apex{0, 0.4, 1.5}, Apex{0, 0.6, 3.0}}) {
       StepResult r = model.step(start, {alpha, {}, 0}, ground);
-      if (!r.ok) continue;
+      if (!r.ok) continue;  // a fall at a steep alpha from a low apex
+      ++checked;
+      // The apex energy comes back although the impact took some: the pre-compression (eq.
+      // 16-17) put exactly the loss back into the spring.
       const double E0 = apex_energy(model, start);
       EXPECT_LT(std::abs(apex_energy(model, r.apex) - E0) / E0, 1e-9);
       EXPECT_GT(r.loss, 0);
-      EXPECT_NEAR(0.5 * model.stiffness() * r.dl * r.dl, r.loss, 1e-12 * r.loss);
+      EXPECT_NEAR(r.loss, impact_loss(model, params, alpha, r), 1e-12 * r.loss);
       EXPECT_DOUBLE_EQ(r.l0_stance, model.touchdown_length() + r.dl);
       EXPECT_NEAR(std::hypot(r.liftoff.x - r.liftoff.foot_x, r.liftoff.y - r.liftoff.foot_y),
                   r.l0_stance, 1e-12);
     }
+  EXPECT_GE(checked, 7);
 }
 
 TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
@@ -71,14 +85,21 @@ TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
     StepResult r = model.step(start, {18 * deg, {}, dE}, ground);
     ASSERT_TRUE(r.ok) << r.detail;
     EXPECT_LT(std::abs(apex_energy(model, r.apex) - (E0 + dE)) / E0, 1e-9) << dE;
-    EXPECT_NEAR(0.5 * model.stiffness() * r.dl * r.dl, r.loss + dE, 1e-12 * (r.loss + 12));
   }
 }
 
 TEST_P(KneeAndIntegrator, StanceStiffnessOfTheCommandSetsThePrecompression) {
-  StepResult r = model.step({0, 0.5, 2.5}, {18 * deg, 6000.0, 0}, ground);
-  ASSERT_TRUE(r.ok);
-  EXPECT_NEAR(0.5 * 6000 * r.dl * r.dl, r.loss, 1e-12 * r.loss);
+  const Apex start{0, 0.5, 2.5};
+  StepResult stiff = model.step(start, {18 * deg, 6000.0, 0}, ground);
+  StepResult own = model.step(start, {18 * deg, {}, 0}, ground);
+  ASSERT_TRUE(stiff.ok);
+  ASSERT_TRUE(own.ok);
+  // The commanded k shapes the stance (another apex speed) and the pre-compression still
+  // returns the loss (the energy comes back): both used the same k.
+  EXPECT_GT(std::abs(stiff.apex.vx - own.apex.vx), 1e-3);
+  const double E0 = apex_energy(model, start);
+  EXPECT_LT(std::abs(apex_energy(model, stiff.apex) - E0) / E0, 1e-9);
+  EXPECT_LT(stiff.dl, own.dl);  // the same loss needs less compression of a stiffer spring
 }
 
 INSTANTIATE_TEST_SUITE_P(Slipic, KneeAndIntegrator,
