@@ -135,6 +135,12 @@ TEST_F(HardeningTest, NumbersAtTheEdgesOfTheirRangeAreRefusedOrExact) {
                      "F = {0, 100}, g = 1e308}"),
             "test:1: leg:osc_torque: g must be in (0, 1000], got 1e308");
   EXPECT_EQ(eval("return hop.todeg(0/0) ~= hop.todeg(0/0)"), "true");  // NaN stays NaN
+  // Random steps no leg could meet (max_height = 1e308 made infinite risers): the rule help()
+  // shows is the rule applied.
+  EXPECT_EQ(error_of("hop.terrain.random_steps{length = 10, width = 0.6, max_height = 50}"),
+            "test:1: hop.terrain.random_steps: max_height must be in [0, 10], got 50");
+  EXPECT_EQ(error_of("hop.terrain.random_steps{length = 1e7, width = 0.6, max_height = 0.05}"),
+            "test:1: hop.terrain.random_steps: length must be in (0, 1e6], got 1e7");
   // A trace row every 1e-200 s never ended; 1e308 s recorded nothing between events.
   EXPECT_EQ(error_of("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4, dt = 1e-200}"),
             "test:1: slip:trajectory: dt must be in [1e-6, 1], got 1e-200");
