@@ -140,10 +140,10 @@ const FunctionSpec& animate_spec() {
        value("result", "run result", "none", "the result of a trace given as run="),
        value("leg", "hop.Leg", "the trace's", "the leg drawn (a sim trace names its own)"),
        terrain_param("the run's", "the ground drawn"),
-       text("out", Param::kRequired, "the file: .html, .svg or .gif"),
+       text("out", Param::kRequired, "the file: .html, .svg, .gif or .mp4"),
        number("speed", "", "1", "run seconds per second shown (1: real time)",
               Rule::open_closed(0, 100)),
-       number("fps", "1/s", "30", "frames per second (SVG and GIF)", Rule::closed(1, 100)),
+       number("fps", "1/s", "30", "frames per second (SVG, GIF and MP4)", Rule::closed(1, 100)),
        integer("width", "960", "pixels", Rule::whole(100, 10000)),
        integer("height", "420", "pixels", Rule::whole(100, 10000)),
        text("title", "none", "the title shown")},
@@ -167,7 +167,7 @@ int animate(lua_State* L) {
   lua_pop(L, 1);
   auto terrain = run_ground(options, run_value);
   const std::string out = options.string("out").value_or("");
-  if (out.empty()) throw InputError("out", "a file name (.html, .svg or .gif)", "nil");
+  if (out.empty()) throw InputError("out", "a file name (.html, .svg, .gif or .mp4)", "nil");
   run.title = options.string("title").value_or("");
   const AnimationOptions animation = read_animation_options(options);
   options.finish();

@@ -35,24 +35,56 @@ void write_text(const std::string& path, const std::string& text) {
                            }}});
 }
 
-// gnuplot draws into a private folder; the finished GIF is then written atomically.
-void write_gif(const RunScene& scene, const AnimationOptions& options, const std::string& path) {
-  detail::TemporaryFolder folder;
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The bytes of the file `made` that a helper program wrote; its message when it failed.
+std::string program_result(const detail::ProgramOutcome& outcome, const std::string& made,
+                           const char* program, const std::string& path) {
+  std::string bytes = read_bytes(made);
+  if (!outcome.succeeded || bytes.empty())
+    throw std::runtime_error(std::string(program) + " failed to draw " + path + ": " +
+                             (outcome.output.empty() ? "(no message)" : outcome.output));
+  return bytes;
+}
+
+// gnuplot draws the GIF in `folder`; returns its path there.
+std::string draw_gif(const RunScene& scene, const AnimationOptions& options,
+                     const detail::TemporaryFolder& folder, const std::string& path) {
   const std::string gif = folder.path() + "/run.gif", script = folder.path() + "/run.gp";
   {
     std::ofstream out(script);
     out << gif_script(scene, options, gif);
     if (!out.flush()) throw std::runtime_error("cannot write " + script);
   }
-  detail::ProgramOutcome outcome = detail::run_program(
-      {"gnuplot", script}, "install the Debian package gnuplot-nox, e.g. with scripts/setup");
-  std::ifstream in(gif, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!outcome.succeeded || bytes.str().empty())
-    throw std::runtime_error("gnuplot failed to draw " + path + ": " +
-                             (outcome.output.empty() ? "(no message)" : outcome.output));
-  write_text(path, bytes.str());
+  program_result(detail::run_program({"gnuplot", script},
+                                     "install the Debian package "
+                                     "gnuplot-nox, e.g. with scripts/setup"),
+                 gif, "gnuplot", path);
+  return gif;
+}
+
+// gnuplot draws into a private folder; the finished GIF is then written atomically.
+void write_gif(const RunScene& scene, const AnimationOptions& options, const std::string& path) {
+  detail::TemporaryFolder folder;
+  write_text(path, read_bytes(draw_gif(scene, options, folder, path)));
+}
+
+// The GIF's frames, re-encoded by ffmpeg as H.264 in an MP4 (even frame sizes, yuv420p so every
+// player shows it, the index at the front), then written atomically.
+void write_mp4(const RunScene& scene, const AnimationOptions& options, const std::string& path) {
+  detail::TemporaryFolder folder;
+  const std::string gif = draw_gif(scene, options, folder, path);
+  const std::string mp4 = folder.path() + "/run.mp4";
+  const detail::ProgramOutcome outcome = detail::run_program(
+      {"ffmpeg", "-nostdin", "-loglevel", "error", "-i", gif, "-an", "-c:v", "libx264", "-pix_fmt",
+       "yuv420p", "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-movflags", "+faststart", mp4},
+      "install the Debian package ffmpeg, e.g. with scripts/setup");
+  write_text(path, program_result(outcome, mp4, "ffmpeg", path));
 }
 
 }  // namespace
@@ -64,7 +96,8 @@ AnimationFormat animation_format(const std::string& path) {
   if (ends_with(lower, ".svg")) return AnimationFormat::svg;
   if (ends_with(lower, ".html") || ends_with(lower, ".htm")) return AnimationFormat::html;
   if (ends_with(lower, ".gif")) return AnimationFormat::gif;
-  throw InputError("out", "a file name ending in .html, .svg or .gif", shown_path(path));
+  if (ends_with(lower, ".mp4")) return AnimationFormat::mp4;
+  throw InputError("out", "a file name ending in .html, .svg, .gif or .mp4", shown_path(path));
 }
 
 void validate(const AnimationOptions& o) {
@@ -108,6 +141,8 @@ void write_animation(const RunInput& run, const AnimationOptions& options,
   const RunScene scene = build_run_scene(run, scene_options);
   if (format == AnimationFormat::gif)
     write_gif(scene, options, path);
+  else if (format == AnimationFormat::mp4)
+    write_mp4(scene, options, path);
   else
     write_text(path, format == AnimationFormat::svg ? svg_animation(scene, options)
                                                     : html_viewer(scene, options));

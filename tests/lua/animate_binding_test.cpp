@@ -85,7 +85,7 @@ TEST_F(AnimateBindingTest, BadInputNamesTheFunctionOptionRuleAndValue) {
             "trace with result=, got 5");
   EXPECT_EQ(error_of("hop.animate{run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.4}, "
                      "out = 'x.png'}"),
-            "test:1: hop.animate: out must be a file name ending in .html, .svg or .gif, got "
+            "test:1: hop.animate: out must be a file name ending in .html, .svg, .gif or .mp4, got "
             "\"x.png\"");
   EXPECT_EQ(error_of("hop.animate{run = hop.trace{columns = {'t', 'x', 'y', 'phase', 'foot_x', "
                      "'foot_y'}}, out = 'x.svg'}"),

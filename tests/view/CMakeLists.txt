@@ -1,6 +1,6 @@
 hoplab_gtest(view_test
   SOURCES plot_test.cpp plot_compare_test.cpp plot_safety_test.cpp animation_test.cpp scene_test.cpp
-          gif_test.cpp map_viewer_test.cpp
+          gif_test.cpp mp4_test.cpp map_viewer_test.cpp
           view_support.cpp
   DEPS hoplab_view hoplab_sim hoplab_slip)
 

@@ -217,7 +217,7 @@ TEST(WriteAnimation, BadInputIsAnInputErrorAndWritesNothing) {
   RunInput run = test::leg_input();
   const std::string html = (folder / "run.html").string();
   EXPECT_EQ(input_error([&] { write_animation(run, {}, (folder / "run.png").string()); }),
-            "out must be a file name ending in .html, .svg or .gif, got \"" +
+            "out must be a file name ending in .html, .svg, .gif or .mp4, got \"" +
                 (folder / "run.png").string() + "\"");
   const fs::path blocked = folder / "file.txt";
   std::ofstream(blocked) << "not a folder";

@@ -5,7 +5,8 @@
 // - .html the self-contained viewer: one file with its script inline and no network use; the
 //         animation with play/pause, a time slider, step-by-hop buttons and a speed menu, and
 //         plots of the trace whose cursor follows it, and a page API for tests (README);
-// - .gif  an animated GIF drawn by gnuplot's gif terminal (Debian gnuplot-nox).
+// - .gif  an animated GIF drawn by gnuplot's gif terminal (Debian gnuplot-nox);
+// - .mp4  that GIF's frames encoded as H.264 by ffmpeg (Debian ffmpeg).
 // Time runs at `speed` times real time. The trace is decimated for display only: frames are
 // trace rows (every phase change kept), never resampled values.
 #include <string>
@@ -14,20 +15,20 @@
 
 namespace hoplab {
 
-enum class AnimationFormat { svg, html, gif };
-// From the extension (.svg, .html or .htm, .gif); InputError("out", ...) otherwise.
+enum class AnimationFormat { svg, html, gif, mp4 };
+// From the extension (.svg, .html or .htm, .gif, .mp4); InputError("out", ...) otherwise.
 AnimationFormat animation_format(const std::string& path);
 
 struct AnimationOptions {
   double speed = 1.0;  // run seconds per second shown; 1 is real time, in (0, 100]
-  double fps = 30.0;   // frames per second shown (SVG and GIF), in [1, 100]
+  double fps = 30.0;   // frames per second shown (SVG, GIF and MP4), in [1, 100]
   int width = 960;     // pixels of the animation (the HTML viewer puts its plots below)
   int height = 420;
 };
 // InputError("speed" | "fps" | "width" | "height", ...) on a bad field.
 void validate(const AnimationOptions& options);
 
-// The run time between frames an output needs: speed / fps for SVG and GIF; for the HTML
+// The run time between frames an output needs: speed / fps for SVG, GIF and MP4; for the HTML
 // viewer, whose speed can be lowered to 0.1x in the page, min(speed, 1) / 240.
 double frame_interval(AnimationFormat format, const AnimationOptions& options);
 
