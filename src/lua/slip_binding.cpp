@@ -27,9 +27,7 @@ const FunctionSpec& slip_spec() {
         nullptr,
         nullptr,
         "s = hop.slip{k = 5000}\nr = s:step{y = 0.5, vx = 2.5, alpha = hop.deg(24.3)}"};
-    for (auto group : {spring_law_params(), integrator_params(), edge_rule_params()})
-      s.params.insert(s.params.end(), group.begin(), group.end());
-    s.params.push_back(terrain_param("0", "the default ground of every call"));
+    for (Param& p : hybrid_model_params()) s.params.push_back(p);
     return s;
   }();
   return spec;
@@ -39,13 +37,7 @@ int slip_new(lua_State* L) {
   Options options(L, 1, slip_spec(), true);
   SlipParams params;
   params.m = options.number("m");
-  params.spring = read_spring_law(options);
-  params.l0 = options.number("l0");
-  params.g = options.number("g");
-  params.stance = read_stance_settings(options);
-  params.edge = read_edge_rule(options);
-  options.push("terrain");
-  read_terrain(L, -1);  // checked now, kept as the model's default
+  read_hybrid_model_options(options, params);
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slip_model(params)), kSlipClass, -1);
   return 1;

@@ -30,9 +30,7 @@ const FunctionSpec& slipic_spec() {
         nullptr,
         "s = hop.slipic{leg = hop.leg{knee = \"backward\"}}\n"
         "p = s:periodic_alpha{y = 0.5, vx = 2.5}"};
-    for (auto group : {spring_law_params(), integrator_params(), edge_rule_params()})
-      s.params.insert(s.params.end(), group.begin(), group.end());
-    s.params.push_back(terrain_param("0", "the default ground of every call"));
+    for (Param& p : hybrid_model_params()) s.params.push_back(p);
     return s;
   }();
   return spec;
@@ -43,13 +41,7 @@ int slipic_new(lua_State* L) {
   SlipicParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.spring = read_spring_law(options);
-  params.l0 = options.number("l0");
-  params.g = options.number("g");
-  params.stance = read_stance_settings(options);
-  params.edge = read_edge_rule(options);
-  options.push("terrain");
-  read_terrain(L, -1);  // checked now, kept as the model's default
+  read_hybrid_model_options(options, params);
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slipic_model(params)), kSlipicClass, -1);
   return 1;

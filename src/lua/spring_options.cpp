@@ -37,6 +37,14 @@ std::vector<Param> edge_rule_params() {
   };
 }
 
+std::vector<Param> hybrid_model_params() {
+  std::vector<Param> params;
+  for (auto group : {spring_law_params(), integrator_params(), edge_rule_params()})
+    params.insert(params.end(), group.begin(), group.end());
+  params.push_back(terrain_param("0", "the default ground of every call"));
+  return params;
+}
+
 SpringLaw read_spring_law(Options& options) {
   SpringLaw law;
   law.k = options.number("k");
