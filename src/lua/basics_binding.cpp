@@ -164,6 +164,13 @@ int help(lua_State* L) {
       std::fflush(stdout);
       return 0;
     }
+    const int type = lua_type(L, -1);
+    if (type != LUA_TFUNCTION && type != LUA_TTABLE && type != LUA_TUSERDATA) {
+      // A value such as hop.version: the name would otherwise be looked up again as its value.
+      std::printf("%s = %s\n", name.c_str(), describe_value(L, -1).c_str());
+      std::fflush(stdout);
+      return 0;
+    }
     lua_replace(L, 1);
     return help(L);
   } else if (Registered found = find_registered(L, 1); found.spec) {

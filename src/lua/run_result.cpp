@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -41,6 +42,8 @@ std::string cell(double value, const char* format) {
   if (std::isnan(value)) return "-";
   char text[32];
   std::snprintf(text, sizeof text, format, value);
+  // A value that rounds to zero prints as 0, not "-0.0000" (a foot a few nm below the ground).
+  if (text[0] == '-' && std::strspn(text + 1, "0.") == std::strlen(text + 1)) return text + 1;
   return text;
 }
 

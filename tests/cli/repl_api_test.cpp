@@ -24,6 +24,15 @@ TEST_F(ReplApiTest, ARunPrintsAsAPerHopSummary) {
   EXPECT_FALSE(Contains(result.out, "touchdown = {"));  // not the nested tables
 }
 
+TEST_F(ReplApiTest, AFootJustBelowZeroPrintsAsZero) {
+  // Ground at -1e-9 m: foot_y printed "-0.0000".
+  auto result = repl(
+      "hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = hop.deg(24.3), steps = 1, "
+      "terrain = -1e-9}\n");
+  EXPECT_TRUE(Contains(result.out, "      0.0000  ")) << result.out;
+  EXPECT_FALSE(Contains(result.out, "-0.0000"));
+}
+
 TEST_F(ReplApiTest, CountsPrintAsIntegersAndParametersAsGiven) {
   auto result = repl(
       "hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.ode_steps\n"
@@ -57,6 +66,13 @@ TEST_F(ReplApiTest, HelpSaysSoForUnknownNamesAndNil) {
   EXPECT_TRUE(Contains(result.out, "help: nil has nothing to describe"));
   EXPECT_TRUE(Contains(result.out, "help: no help for 42"));
   EXPECT_FALSE(Contains(result.out, "spring-mass running experiments"));  // not the overview
+}
+
+TEST_F(ReplApiTest, HelpOfAValueByNameShowsTheValue) {
+  // It looked the value "0.1.0" up as a name: "help: no such name: 0.1.0".
+  auto result = repl("help('hop.version')\n");
+  EXPECT_TRUE(Contains(result.out, "hop.version = \"")) << result.out;
+  EXPECT_FALSE(Contains(result.out, "no such name"));
 }
 
 TEST_F(ReplApiTest, HelpListsEverythingInHop) {

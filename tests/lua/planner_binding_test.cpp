@@ -181,9 +181,9 @@ TEST_F(PlannerBindingTest, BadInput) {
       "test:1: hop.terrain.random_steps: seed must be a whole number in [0, 9007199254740992], "
       "got -1");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, foothold_margin = -0.01}"),
-            "test:1: hop.deadbeat: foothold_margin must be >= 0, got -0.01");
+            "test:1: hop.deadbeat: foothold_margin must be in [0, 1], got -0.01");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, vx_tolerance = 0/0}"),
-            "test:1: hop.deadbeat: vx_tolerance must be finite and >= 0, got nan");
+            "test:1: hop.deadbeat: vx_tolerance must be finite and in [0, 10], got nan");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, continuity = 1}"),
             "test:1: hop.deadbeat: continuity must be true or false, got 1");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, lookahead = 3}"),
