@@ -1,3 +1,6 @@
 hoplab_layer(analysis
   SOURCES apex_map.cpp fixed_points.cpp periodic.cpp basin.cpp stability_map.cpp sweep.cpp
-  DEPS hoplab_model hoplab_core Boost::headers Threads::Threads)
+          least_squares.cpp stable_speed.cpp leg_targets.cpp leg_readouts.cpp
+          leg_coordinates.cpp leg_fit.cpp leg_fit_table.cpp
+  DEPS hoplab_plan hoplab_sim hoplab_slipic hoplab_leg hoplab_model hoplab_core Boost::headers
+       Threads::Threads NLopt::nlopt)

@@ -7,6 +7,7 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/leg/operational_space.hpp"
+#include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -17,24 +18,33 @@ namespace {
 
 const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
 
-std::vector<Param> segment_fields(const Segment& defaults, const char* which) {
-  return {number("mass", "kg", display_number(defaults.mass), std::string(which) + " mass",
-                 Rule::positive()),
-          number("length", "m", display_number(defaults.length), "joint to joint (or to the foot)",
-                 Rule::positive()),
-          number("com", "m", display_number(defaults.com),
-                 "distance of the CoM from the proximal joint, in [0, length]"),
-          number("inertia", "kg m^2", display_number(defaults.inertia),
-                 "rotational inertia about the segment's CoM", Rule::nonnegative())};
+// "the preset's (fig2: 1.2, paper: 0.4)": a field's default under each named leg.
+std::string preset_default(double (*field)(const LegParams&)) {
+  return "the preset's (fig2: " + display_number(field(leg_preset("fig2"))) +
+         ", paper: " + display_number(field(leg_preset("paper"))) + ")";
+}
+
+template <Segment LegParams::*segment>
+std::vector<Param> segment_fields(const char* which) {
+  return {
+      number("mass", "kg", preset_default([](const LegParams& p) { return (p.*segment).mass; }),
+             std::string(which) + " mass", Rule::positive()),
+      number("length", "m", preset_default([](const LegParams& p) { return (p.*segment).length; }),
+             "joint to joint (or to the foot)", Rule::positive()),
+      number("com", "m", preset_default([](const LegParams& p) { return (p.*segment).com; }),
+             "distance of the CoM from the proximal joint, in [0, length]"),
+      number("inertia", "kg m^2",
+             preset_default([](const LegParams& p) { return (p.*segment).inertia; }),
+             "rotational inertia about the segment's CoM", Rule::nonnegative())};
 }
 
 const std::vector<Param>& thigh_fields() {
-  static const std::vector<Param> fields = segment_fields(LegParams{}.thigh, "thigh");
+  static const std::vector<Param> fields = segment_fields<&LegParams::thigh>("thigh");
   return fields;
 }
 
 const std::vector<Param>& shank_fields() {
-  static const std::vector<Param> fields = segment_fields(LegParams{}.shank, "shank");
+  static const std::vector<Param> fields = segment_fields<&LegParams::shank>("shank");
   return fields;
 }
 
@@ -43,27 +53,32 @@ const FunctionSpec& leg_spec() {
       "hop.leg",
       "the planar articulated leg: a main body with fixed pitch (hip at its CoM), a thigh, a "
       "shank and a point foot; q = {x_body, y_body, phi_hip, phi_knee}",
-      {number("body_mass", "kg", display_number(LegParams{}.body_mass),
+      {choice("preset", "fig2", {"paper", "fig2", "default"},
+              "the named leg the other options change: paper (fitted to all of the paper's "
+              "read-outs, scripts/fit_leg.lua), fig2 or default (3.6/1.2/0.6 kg on 0.2 m "
+              "segments, forward knee, fitted to Fig. 2 alone)"),
+       number("body_mass", "kg", preset_default([](const LegParams& p) { return p.body_mass; }),
               "main body mass (motors, gearboxes, springs)", Rule::positive()),
        table("thigh", &thigh_fields(), "see below", "the thigh {mass=, length=, com=, inertia=}"),
        table("shank", &shank_fields(), "see below", "the shank {mass=, length=, com=, inertia=}"),
-       choice("knee", "forward", {"forward", "backward"},
-              "knee direction: forward (Fig. 1c, phi_knee < 0) or backward (Fig. 1b)")},
+       choice("knee", "the preset's", {"forward", "backward"},
+              "knee direction: forward (Fig. 1c, phi_knee < 0) or backward (Fig. 1b); the "
+              "preset's when absent (fig2: forward, paper: " +
+                  std::string(knee_name(leg_preset("paper").knee)) + ")")},
       CallShape::options,
       "a hop.Leg (help(hop.leg{}) lists its methods)",
       nullptr,
       nullptr,
-      "leg = hop.leg{knee = \"backward\", shank = {mass = 0.3}}\nprint(leg:params().total_mass)"};
+      "leg = hop.leg{preset = \"paper\", shank = {mass = 0.3}}\nprint(leg:params().total_mass)"};
   return spec;
 }
 
-Segment read_segment(Options& leg_options, const char* name) {
+Segment read_segment(Options& leg_options, const char* name, Segment segment) {
   Options options = leg_options.table(name);
-  Segment segment;
-  segment.mass = options.number("mass");
-  segment.length = options.number("length");
-  segment.com = options.number("com");
-  segment.inertia = options.number("inertia");
+  segment.mass = options.optional_number("mass").value_or(segment.mass);
+  segment.length = options.optional_number("length").value_or(segment.length);
+  segment.com = options.optional_number("com").value_or(segment.com);
+  segment.inertia = options.optional_number("inertia").value_or(segment.inertia);
   options.finish();
   return segment;
 }
@@ -81,11 +96,11 @@ Vec4 to_vec4(const std::vector<double>& values) {
 
 int leg_new(lua_State* L) {
   Options options(L, 1, leg_spec(), true);
-  LegParams params;
-  params.body_mass = options.number("body_mass");
-  params.thigh = read_segment(options, "thigh");
-  params.shank = read_segment(options, "shank");
-  params.knee = knee_from_name(options.choice("knee"));
+  LegParams params = leg_preset(options.choice("preset"));
+  params.body_mass = options.optional_number("body_mass").value_or(params.body_mass);
+  params.thigh = read_segment(options, "thigh", params.thigh);
+  params.shank = read_segment(options, "shank", params.shank);
+  if (options.has("knee")) params.knee = knee_from_name(options.choice("knee"));
   options.finish();
   validate(params);
   push_leg(L, params);

@@ -63,6 +63,8 @@ void open_hop(lua_State* L) {
   open_deadbeat(L, hop);
   open_legsim(L, hop);
   open_animate(L, hop);
+  open_fit(L, hop);
+  open_speeds(L, hop);
   lua_setglobal(L, "hop");
   lua_newtable(L);
   lua_setglobal(L, "params");

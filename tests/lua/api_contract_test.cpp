@@ -43,6 +43,11 @@ const std::map<std::string, std::string>& result_calls() {
       {"legsim:run", "return hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32, steps = 1}"},
       {"hop.knee_torque",
        "return hop.knee_torque{trace = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.trace}"},
+      {"hop.fit_leg",
+       "return hop.fit_leg{targets = {'fig2_alpha'}, free = {'shank.mass'}, max_evaluations = 3, "
+       "quiet = true}"},
+      {"hop.leg_readouts", "return hop.leg_readouts{targets = {'fig2_alpha'}}"},
+      {"hop.leg_targets", "return hop.leg_targets()[1]"},
       {"leg:params", "return hop.leg{}:params()"},
       {"leg:cog", "return hop.leg{}:cog{0, 0.3, 0.9, -1.1}"},
       {"leg:posture", "return hop.leg{}:posture{alpha = 0.3, l = 0.3}"},

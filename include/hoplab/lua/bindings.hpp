@@ -19,6 +19,8 @@ void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain c
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class
 void open_legsim(lua_State* L, int hop);      // hop.legsim, hop.knee_torque
 void open_animate(lua_State* L, int hop);     // hop.animate, hop.view
+void open_fit(lua_State* L, int hop);         // hop.fit_leg, leg_readouts, leg_targets, ...
+void open_speeds(lua_State* L, int hop);      // hop.largest_stable_speed
 
 // Pushes the hop table (kept by the runtime, whatever the script does to the global `hop`).
 void push_hop_table(lua_State* L);

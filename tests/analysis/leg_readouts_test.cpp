@@ -1,0 +1,227 @@
+// The paper's read-outs for a leg (analysis/leg_readouts.hpp) against computations made here:
+// ballistic flight, the massless-segment limit (SLIPic equals SLIP, and the knee torque is the
+// leg force times the knee's distance from the hip-foot line), the leg's geometry, and the
+// Fig. 4 energy step bracketed by dead-beat runs.
+#include "hoplab/analysis/leg_readouts.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hoplab/analysis/leg_targets.hpp"
+#include "hoplab/analysis/return_map.hpp"
+#include "hoplab/core/errors.hpp"
+#include "hoplab/leg/inverse_kinematics.hpp"
+#include "hoplab/leg/presets.hpp"
+#include "hoplab/model/trajectory.hpp"
+#include "hoplab/plan/deadbeat.hpp"
+#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/slip/slip_model.hpp"
+#include "hoplab/slipic/slipic_model.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr double deg = M_PI / 180;
+constexpr double g = 9.81;
+
+// The fig2 leg (0.2 m segments) with its segment masses scaled by `scale`, the total kept.
+LegParams light(double scale, Knee knee) {
+  LegParams leg = leg_preset("fig2");
+  const double total = leg.total_mass();
+  for (Segment* s : {&leg.thigh, &leg.shank}) {
+    s->mass *= scale;
+    s->inertia *= scale;
+  }
+  leg.body_mass = total - leg.thigh.mass - leg.shank.mass;
+  leg.knee = knee;
+  return leg;
+}
+
+double value(const std::vector<Readout>& r, std::size_t i) {
+  EXPECT_TRUE(std::isfinite(r[i].value)) << r[i].note;
+  return r[i].value;
+}
+
+TEST(LegReadouts, Fig2FlightIsTheBallisticArcToTheTouchdownHeight) {
+  const LegParams leg = leg_preset("paper");
+  auto r = leg_readouts(leg, {"fig2_alpha", "fig2_vy_before", "fig2_touchdown_x", "fig2_apex_x"});
+  const double alpha = value(r, 0);
+  const double drop = 0.5 - 0.30 * std::cos(alpha);  // apex 0.5 m to the touchdown height
+  EXPECT_NEAR(value(r, 1), -std::sqrt(2 * g * drop), 1e-9);
+  EXPECT_NEAR(value(r, 2), 2.5 * std::sqrt(2 * drop / g), 1e-9);
+  EXPECT_GT(value(r, 3), value(r, 2));
+}
+
+TEST(LegReadouts, MasslessSegmentsGiveSlipsHopAndNoLoss) {
+  SlipModel slip;
+  const double slip_alpha =
+      periodic_alpha(slip, {0, 0.5, 2.5}, 1 * deg, 60 * deg, FlatTerrain(0)).front().value;
+  ReadoutSetup setup;
+  setup.knee = Knee::forward;
+  auto r = leg_readouts(
+      light(1e-6, Knee::forward),
+      {"fig2_alpha", "fig2_l0_plus", "touchdown_loss", "fig2_vy_before", "fig2_vy_after"}, setup);
+  EXPECT_NEAR(value(r, 0), slip_alpha, 2e-4);
+  EXPECT_NEAR(value(r, 1), 0.30, 1e-4);
+  EXPECT_NEAR(value(r, 2), 0, 1e-5);
+  EXPECT_NEAR(value(r, 3), value(r, 4), 1e-4);
+}
+
+TEST(LegReadouts, TheInnerKneeAngleIsTheTriangleOfTheCogFootDistance) {
+  // foot - CoG = d1 e(a1) + d2 e(a2) with d1 = L1 - (m1 c1 + m2 L1) / m, d2 = L2 - m2 c2 / m,
+  // so at |foot - CoG| = l0 the angle between the segments follows from the law of cosines.
+  const LegParams leg = leg_preset("paper");
+  const double m = leg.total_mass();
+  const double d1 =
+      leg.thigh.length - (leg.thigh.mass * leg.thigh.com + leg.shank.mass * leg.thigh.length) / m;
+  const double d2 = leg.shank.length - leg.shank.mass * leg.shank.com / m;
+  const double inner = std::acos((d1 * d1 + d2 * d2 - 0.09) / (2 * d1 * d2));
+  for (Knee knee : {Knee::forward, Knee::backward}) {
+    ReadoutSetup setup;
+    setup.knee = knee;
+    EXPECT_NEAR(value(leg_readouts(leg, {"touchdown_inner_knee"}, setup), 0), inner, 1e-9);
+  }
+}
+
+TEST(LegReadouts, NearlyMasslessKneeTorqueIsTheLegForceTimesTheKneesLever) {
+  // With (nearly) massless segments the hip is the CoG and the knee torque holds the leg force
+  // F = k (l0 - l) along the hip-foot line: tau = F h, h = sqrt(s^2 - l^2 / 4) the knee's
+  // distance from that line for equal segments s. The SLIP stance of the same hop gives F(l).
+  const LegParams leg = light(1e-2, Knee::backward);
+  SlipModel slip;
+  const double m = slip.mass(), y = 0.7, vx = std::sqrt(2 * (50 - m * g * y) / m);
+  TrajectoryResult run = run_trajectory(
+      slip, {0, y, vx}, [](int, const Apex&) { return 10 * deg; }, 1, FlatTerrain(0), 1e-5);
+  ASSERT_TRUE(run.ok);
+  const auto &l = run.trace.column("l"), &F = run.trace.column("F_leg");
+  double peak = 0;
+  for (std::size_t i = 0; i < l.size(); ++i)
+    peak = std::max(peak, F[i] * std::sqrt(0.04 - 0.25 * l[i] * l[i]));
+  auto r =
+      leg_readouts(leg, {"fig5_peak_torque", "fig5_flexion", "fig5_extension", "fig5_hysteresis"});
+  EXPECT_NEAR(value(r, 0), peak, 0.02 * peak);
+  EXPECT_GT(value(r, 1), 0.2);  // the knee bends under load
+  EXPECT_LT(value(r, 3), 0.01);
+}
+
+TEST(LegReadouts, FlexionIsPositiveForEitherKnee) {
+  for (Knee knee : {Knee::forward, Knee::backward}) {
+    ReadoutSetup setup;
+    setup.knee = knee;
+    auto r = leg_readouts(leg_preset("paper"), {"fig5_flexion", "fig5_extension"}, setup);
+    EXPECT_GT(value(r, 0), 0.2) << knee_name(knee);
+    EXPECT_GT(value(r, 1), 0.0) << knee_name(knee);
+    EXPECT_LT(value(r, 1), value(r, 0)) << knee_name(knee);
+  }
+}
+
+TEST(LegReadouts, Fig3cUsesTheBackwardKneeWhateverTheSetup) {
+  ReadoutSetup forward, backward;
+  forward.knee = Knee::forward;
+  backward.knee = Knee::backward;
+  forward.fig3c_n_alpha = backward.fig3c_n_alpha = 9;
+  forward.fig3c_n_heights = backward.fig3c_n_heights = 40;
+  const LegParams leg = leg_preset("paper");
+  EXPECT_EQ(value(leg_readouts(leg, {"fig3c_speed_35"}, forward), 0),
+            value(leg_readouts(leg, {"fig3c_speed_35"}, backward), 0));
+}
+
+// Runs the first four hops of Fig. 4 with the energy step dE at the fourth, dead-beat planned.
+bool four_hops(const LegParams& leg, double dE, double* l0_plus) {
+  SlipicParams p;
+  p.leg = leg;
+  SlipicModel model(p);
+  const PolylineTerrain terrain = step_terrain(
+      {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
+  PlannerOptions options;
+  options.alpha_min = 0.5 * deg;
+  options.alpha_max = 45 * deg;
+  DeadbeatPlanner planner(model, options);
+  CommandEntry first, fourth;
+  first.y = 0.5;
+  first.vx = 2.5;
+  fourth.hop = 4;
+  fourth.dE = dE;
+  try {
+    TrajectoryResult run = run_trajectory(
+        model, {0, 0.5, 2.5},
+        planned_command_law(planner, CommandSequence({first, fourth}), terrain), 4, terrain, 0.05);
+    if (run.ok) *l0_plus = run.steps.back().l0_stance;
+    return run.ok;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+TEST(LegReadouts, TheFig4EnergyStepIsTheLargestTheFourthStanceStores) {
+  const LegParams leg = leg_preset("paper");
+  const double step = value(leg_readouts(leg, {"fig4_energy_step"}), 0);
+  double l0_plus = 0;
+  EXPECT_TRUE(four_hops(leg, step - 0.05, &l0_plus));
+  EXPECT_FALSE(four_hops(leg, step + 0.05, &l0_plus));
+  // The limit is the leg's reach: l0+ = l0- + dl meets the stretched leg.
+  EXPECT_TRUE(four_hops(leg, step, &l0_plus));
+  EXPECT_NEAR(l0_plus, leg_length_range(leg).l_max, 2e-3);
+}
+
+TEST(LegReadouts, ALegThatCannotStandIsAResultNotAnError) {
+  LegParams leg = leg_preset("paper");
+  leg.thigh.length = leg.shank.length = 0.12;  // cannot reach l0 = 0.30 m
+  auto r = leg_readouts(leg, {"fig2_alpha", "fig5_peak_torque"});
+  EXPECT_TRUE(std::isnan(r[0].value));
+  EXPECT_NE(r[0].note.find("l0"), std::string::npos) << r[0].note;
+  EXPECT_TRUE(std::isnan(r[1].value));
+}
+
+TEST(LegReadouts, BadInputNamesTheParameter) {
+  try {
+    leg_readouts(leg_preset("paper"), {"fig9_speed"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("targets must be names of hoplab's targets (fig2_alpha", 0), 0u)
+        << e.what();
+  }
+  ReadoutSetup setup;
+  setup.fig3c_n_alpha = 1;
+  EXPECT_THROW(leg_readouts(leg_preset("paper"), {"fig2_alpha"}, setup), InputError);
+  setup = {};
+  setup.sim_dt = 0.01;
+  try {
+    validate(setup);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "sim_dt must be in (0, 1e-3], got 0.01");
+  }
+}
+
+TEST(LegTargets, ResidualsCountTolerancesOnTheWrongSide) {
+  LegTarget equal{"t", "", "", "m", 1.0, 0.5, TargetSense::equal};
+  EXPECT_DOUBLE_EQ(target_residual(equal, 1.25), 0.5);
+  EXPECT_DOUBLE_EQ(target_residual(equal, 0.5), -1.0);
+  LegTarget least = equal;
+  least.sense = TargetSense::at_least;
+  EXPECT_DOUBLE_EQ(target_residual(least, 3), 0);
+  EXPECT_DOUBLE_EQ(target_residual(least, 0), -2);
+  LegTarget most = equal;
+  most.sense = TargetSense::at_most;
+  EXPECT_DOUBLE_EQ(target_residual(most, 0), 0);
+  EXPECT_DOUBLE_EQ(target_residual(most, 2), 2);
+  EXPECT_TRUE(std::isnan(target_residual(equal, NAN)));
+  EXPECT_TRUE(target_met(-1.0));
+  EXPECT_FALSE(target_met(1.0001));
+  EXPECT_FALSE(target_met(NAN));
+}
+
+TEST(LegTargets, TheCatalogueHoldsThePapersValues) {
+  EXPECT_NEAR(paper_target("fig2_alpha").paper, 17.8 * deg, 1e-15);
+  EXPECT_EQ(paper_target("fig2_l0_plus").paper, 0.336);
+  EXPECT_EQ(paper_target("fig3c_speed_50").paper, 3.52);
+  EXPECT_EQ(paper_target("fig4_energy_step").sense, TargetSense::at_least);
+  EXPECT_EQ(paper_target("fig5_hysteresis").sense, TargetSense::at_most);
+  for (const LegTarget& t : paper_targets()) EXPECT_GT(t.tolerance, 0) << t.name;
+}
+
+}  // namespace
+}  // namespace hoplab
