@@ -1,9 +1,11 @@
 -- Fig. 2: model equivalence (paper sec. III.A). The articulated leg simulated in ODE under the
 -- SLIPic operational space controller against its SLIPic model, and plain SLIP at its own
--- periodic angle, from the apex 0.5 m at 2.5 m/s (k = 4000 N/m, l0 = 0.30 m).
+-- periodic angle, from the apex 0.5 m at 2.5 m/s (k = 4000 N/m, l0 = 0.30 m). The leg is
+-- hop.leg{preset = "paper"}, fitted to all of the paper's read-outs (scripts/fit_leg.lua).
 -- Run: hoplab run scripts/fig2_equivalence.lua --out out/fig2_equivalence
 local y0, vx0, hops = 0.5, 2.5, params.hops or 5
-local leg = hop.leg{knee = "forward"}
+local leg = hop.leg{preset = "paper"}
+local knee = leg:params().knee
 local slipic = hop.slipic{leg = leg}
 local slip = hop.slip{m = leg:params().total_mass}
 local function periodic_alpha(model)
@@ -76,14 +78,37 @@ local function lowest(trace, column)
   for _, v in ipairs(trace:column(column)) do low = math.min(low, v) end
   return low
 end
-local function headline(quantity, paper, measured)
-  print(string.format("headline: | Fig. 2 | %s | %s | %s |", quantity, paper, measured))
+local function headline(quantity, paper, measured, residual)
+  print(string.format("headline: | Fig. 2 | %s | %s | %s | %s |", quantity, paper, measured,
+                      residual or "-"))
 end
+local function residual(name, value) return string.format("%+.2f", hop.target_residual(name, value)) end
+local slipic_hop = slipic:step{y = y0, vx = vx0, alpha = alpha}
+local td_loss = leg:impact_loss{alpha = alpha, l = 0.30, vx = slipic_hop.touchdown.vx,
+                                vy = slipic_hop.touchdown.vy}
+local cog_min = lowest(slipic_trace, "y")
+print(string.format("  SLIPic touchdown: vy %.3f -> %.3f m/s (paper -2.05 -> -1.9), impact loss " ..
+                    "%.1f %% (paper 12 +- 4 %%), inner knee %.1f deg (paper about 120)",
+                    slipic_hop.touchdown.vy, td_loss.vy, 100 * td_loss.fraction,
+                    hop.todeg(leg:posture{alpha = alpha, l = 0.30}.inner_knee)))
+local inner = leg:posture{alpha = alpha, l = 0.30}.inner_knee
 headline("SLIP periodic alpha (deg)", "24.3", string.format("%.2f", hop.todeg(alpha_slip)))
-headline("SLIPic periodic alpha, forward knee (deg)", "17.8", string.format("%.2f", hop.todeg(alpha)))
-headline("stance rest length l0+ (m)", "0.336", string.format("%.4f", legsim.hops[1].l0_stance))
+headline("SLIPic periodic alpha, paper leg (" .. knee .. " knee) (deg)", "17.8",
+         string.format("%.2f", hop.todeg(alpha)), residual("fig2_alpha", alpha))
+headline("stance rest length l0+, SLIPic / ODE leg (m)", "0.336",
+         string.format("%.4f / %.4f", slipic_hop.l0_stance, legsim.hops[1].l0_stance),
+         residual("fig2_l0_plus", slipic_hop.l0_stance))
 headline("CoG minimum SLIPic / SLIP (m)", "0.24 / 0.19",
-         string.format("%.3f / %.3f", lowest(slipic_trace, "y"), lowest(slip_trace, "y")))
+         string.format("%.3f / %.3f", cog_min, lowest(slip_trace, "y")),
+         residual("fig2_cog_min", cog_min))
+headline("vy across the impact, SLIPic (m/s)", "-2.05 -> -1.9",
+         string.format("%.2f -> %.2f", slipic_hop.touchdown.vy, td_loss.vy),
+         residual("fig2_vy_before", slipic_hop.touchdown.vy) .. " / " ..
+             residual("fig2_vy_after", td_loss.vy))
+headline("impact loss at the Fig. 2 touchdown (% of the CoG's kinetic energy)", "12 +- 4",
+         string.format("%.1f", 100 * td_loss.fraction), residual("touchdown_loss", td_loss.fraction))
+headline("inner knee angle at the Fig. 2 touchdown (deg)", "about 120",
+         string.format("%.1f", hop.todeg(inner)), residual("touchdown_inner_knee", inner))
 headline("leg CoG from SLIPic, each hop from its apex, dt 1e-4 (mm)", "same path (< 2 mm)",
          string.format("%.2f", 1e3 * deviations[2]))
 legsim.trace:csv("fig2_legsim.csv")

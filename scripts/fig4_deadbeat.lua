@@ -1,7 +1,9 @@
 -- Fig. 4: dead-beat hopping on uneven ground with angle-of-attack control (paper sec. III.C).
 -- SLIPic over the Fig. 4 terrain from the apex 0.5 m at 2.5 m/s, the apex held at 0.5 m, and
 -- an energy step at the fourth stance (about 43.5 J -> 55 J in the paper). Writes the per-hop
--- apex table and the energy-split trace, and checks the paper's claims.
+-- apex table and the energy-split trace, and checks the paper's claims. The leg is
+-- hop.leg{preset = "paper"}, fitted to all of the paper's read-outs (scripts/fit_leg.lua); its
+-- reach holds the stance rest length the 11.5 J step needs.
 -- Run: hoplab run scripts/fig4_deadbeat.lua --out out/fig4_deadbeat
 local y0, vx0, dE = 0.5, 2.5, params.dE or 11.5
 local hops = params.hops or 7
@@ -10,11 +12,9 @@ local terrain = hop.terrain.steps{
   {x = 4.85, h = 0.05}, {x = 6.35, h = -0.08}}
 local commands = {{hop = 1, y = y0, vx = vx0}, {hop = 4, dE = dE}}
 
--- The 11.5 J step needs a stance rest length l0+ of about 0.385 m, beyond the reach of the
--- default leg's 0.2 m segments (0.356 m); this leg has 0.25 m segments and the same masses.
-local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+local leg = hop.leg{preset = "paper"}
 local model = hop.slipic{leg = leg}
-local m, g = 5.4, 9.81
+local m, g = leg:params().total_mass, 9.81
 local E0 = m * g * y0 + 0.5 * m * vx0 ^ 2
 local vx_after = math.sqrt(2 * (E0 + dE - m * g * y0) / m)  -- apex speed the new energy implies
 
@@ -77,20 +77,60 @@ run.trace:csv("fig4_legsim_trace.csv")
 assert(leg_height < 5e-3, "the articulated leg's apex left 0.5 m by more than 5 mm")
 assert(leg_speed < 0.01, "the articulated leg's apex speed after the energy step is off")
 
-local function headline(quantity, paper, measured)
-  print(string.format("headline: | Fig. 4 | %s | %s | %s |", quantity, paper, measured))
+local step = hop.leg_readouts{leg = leg, targets = {"fig4_energy_step"}}.fig4_energy_step
+print(string.format("  the largest energy step the 4th stance can store: %.2f J (the leg's reach)",
+                    step.value))
+local function headline(quantity, paper, measured, residual)
+  print(string.format("headline: | Fig. 4 | %s | %s | %s | %s |", quantity, paper, measured,
+                      residual or "-"))
 end
 headline("apex height held, SLIPic / ODE leg (m)", "0.5",
          string.format("0.5 +- %.0e / 0.5 +- %.4f", worst_height, leg_height))
 headline("energy before -> after the 4th stance (J)", "43.5 -> 55",
          string.format("%.1f -> %.1f", E0, E0 + dE))
+headline("largest energy step the 4th stance can store (J)", ">= 11.5",
+         string.format("%.2f", step.value), string.format("%+.2f", step.residual))
 headline("apex speed after the energy step (m/s)", "3.27",
          string.format("%.3f / %.3f (SLIPic / ODE)", result.hops[hops].vx, run.hops[hops].vx))
 
 local profile = terrain:profile{x_min = 0, x_max = 9}
-hop.plot{out = "fig4_energy.png", trace = trace, x = "t",
-         y = {"E_kin", "E_pot", "E_spring", "E_total"},
-         title = "Fig. 4a: energy of SLIPic over the uneven ground", ylabel = "energy (J)"}
+-- Fig. 4a: the energy split of SLIPic (solid) and of the ODE leg (dashed: E_kin_cog, the CoG's
+-- kinetic energy, for E_kin), with the stance of the energy step shaded.
+-- The 4th stance in the trace: the 4th run of phase = 1 rows.
+local function stance_times(tr, n)
+  local t, phase, count, from = tr:column("t"), tr:column("phase"), 0, nil
+  for i = 1, #t do
+    if phase[i] == 1 and (i == 1 or phase[i - 1] ~= 1) then
+      count = count + 1
+      if count == n then from = t[i] end
+    end
+    if from and phase[i] == 1 and (i == #t or phase[i + 1] ~= 1) then return from, t[i] end
+  end
+  error("the trace has fewer than " .. n .. " stances")
+end
+local td, lo = stance_times(trace, 4)
+local E_top = E0 + dE + 5
+local marker = hop.trace{columns = {"t", "low", "high"}, units = {low = "J", high = "J"},
+                         data = {t = {td, lo}, low = {0, 0}, high = {E_top, E_top}}}
+local energy_series = {
+  {trace = marker, x = "t", y = {"low", "high"}, kind = "band", line_color = "grey",
+   label = string.format("4th stance: +%.1f J pre-compression", dE)},
+}
+local parts = {{"E_kin", "E_kin_cog", "kinetic"}, {"E_pot", "E_pot", "potential"},
+               {"E_spring", "E_spring", "virtual spring"}, {"E_total", "E_total", "total"}}
+local part_colours = {"blue", "red", "green", "black"}
+for i, part in ipairs(parts) do
+  energy_series[#energy_series + 1] = {trace = trace, x = "t", y = part[1],
+                                       line_color = part_colours[i],
+                                       label = part[3] .. ", SLIPic"}
+  energy_series[#energy_series + 1] = {trace = run.trace, x = "t", y = part[2],
+                                       line_color = part_colours[i], dash = "dashed",
+                                       label = part[3] .. ", ODE leg"}
+end
+hop.plot{out = "fig4_energy.png", series = energy_series, yrange = {0, E_top}, width = 1200,
+         height = 650, title = "Fig. 4a: energy split over the uneven ground\n" ..
+                               "SLIPic solid, the ODE leg dashed; shaded: the energy step",
+         xlabel = "t (s)", ylabel = "energy (J)"}
 hop.plot{out = "fig4_path.png", title = "Fig. 4c: CoG over the Fig. 4 terrain",
          xlabel = "x (m)", ylabel = "y (m)",
          series = {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "hoplab/core/errors.hpp"
@@ -24,6 +25,13 @@ void check_targets(const std::vector<LegTarget>& targets) {
   }
 }
 
+// The total mass as the user wrote it (4.295 + 1.055 + 0.05 kg reads 5.4, not 5.3999999999999995).
+std::string mass_text(double kg) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", kg);
+  return text;
+}
+
 // The physical limits a coordinate's bounds must respect.
 void check_physical(const std::string& name, double lo, double hi, double total) {
   const std::string field = name.substr(name.find('.') + 1);
@@ -31,7 +39,7 @@ void check_physical(const std::string& name, double lo, double hi, double total)
   bool ok = std::isfinite(lo) && std::isfinite(hi) && lo < hi;
   std::string rule;
   if (field == "mass") {
-    rule = "within (0, " + format_number(total) + ") kg (the total mass)";
+    rule = "within (0, " + mass_text(total) + ") kg (the total mass)";
     ok = ok && lo > 0 && hi < total;
   } else if (field == "length") {
     rule = "within (0, 10] m";

@@ -145,7 +145,7 @@ void fig4(const LegParams& leg, Values& out) {
     return;
   }
   double lo = 0, hi = kMost;
-  while (hi - lo > 0.01) {
+  while (hi - lo > 1e-3) {
     const double mid = 0.5 * (lo + hi);
     (fig4_step_fits(leg, mid) ? lo : hi) = mid;
   }

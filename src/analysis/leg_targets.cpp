@@ -38,9 +38,10 @@ std::vector<LegTarget> make_targets() {
        0.052, S::equal},
       {"fig3c_speed_50", "Fig. 3c", "largest stable apex speed at 50 J, backward knee", "m/s", 3.52,
        0.07, S::equal},
+      // The paper's leg makes this step (Fig. 4 runs it), so the bound is nearly hard: 0.02 J.
       {"fig4_energy_step", "Fig. 4",
        "largest energy step the 4th stance of Fig. 4 can store (the paper's is 11.5 J)", "J", 11.5,
-       0.5, S::at_least},
+       0.02, S::at_least},
       {"fig5_peak_torque", "Fig. 5a", "peak knee torque of the ODE leg at 50 J", "N m", 72, 3,
        S::equal},
       {"fig5_flexion", "Fig. 5a", "largest knee flexion from touchdown at 50 J", "rad", 0.6, 0.05,

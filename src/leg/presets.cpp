@@ -5,13 +5,13 @@
 namespace hoplab {
 namespace {
 
-// The result of the full fit (scripts/fit_leg.lua; its table is in the README): 5.4 kg in
-// all, light segments, the backward knee.
+// The result of the full fit (scripts/fit_leg.lua --set fit=1; its table is in the README),
+// to 4 significant digits: 5.4 kg in all, a nearly massless shank, the backward knee.
 LegParams paper_leg() {
   LegParams leg;
-  leg.body_mass = 4.8;
-  leg.thigh = {0.4, 0.2, 0.06, 0.0015};
-  leg.shank = {0.2, 0.2, 0.05, 0.0005};
+  leg.body_mass = 4.295;
+  leg.thigh = {1.055, 0.1693, 0.05097, 0.003041};
+  leg.shank = {0.05, 0.2275, 0.1477, 0.0005893};
   leg.knee = Knee::backward;
   return leg;
 }

@@ -197,7 +197,7 @@ std::map<std::string, std::pair<double, double>> read_bounds(Options& options) {
   for (const auto& [name, values] : options.numbers_by_name("bounds", names, Rule::finite())) {
     if (values.size() != 2)
       throw InputError("bounds." + name, "a list {lower, upper}",
-                       std::to_string(values.size()) + " numbers");
+                       "a list of " + std::to_string(values.size()));
     bounds[name] = {values[0], values[1]};
   }
   return bounds;

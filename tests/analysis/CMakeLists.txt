@@ -1,4 +1,4 @@
 hoplab_gtest(analysis_test
   SOURCES return_map_test.cpp sweep_test.cpp least_squares_test.cpp stable_speed_test.cpp
-          leg_readouts_test.cpp
+          leg_readouts_test.cpp leg_fit_test.cpp
   DEPS hoplab_analysis hoplab_slip hoplab_slipic)

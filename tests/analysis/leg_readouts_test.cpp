@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/analysis/leg_targets.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
@@ -120,7 +121,6 @@ TEST(LegReadouts, Fig3cUsesTheBackwardKneeWhateverTheSetup) {
   ReadoutSetup forward, backward;
   forward.knee = Knee::forward;
   backward.knee = Knee::backward;
-  forward.fig3c_n_alpha = backward.fig3c_n_alpha = 9;
   forward.fig3c_n_heights = backward.fig3c_n_heights = 40;
   const LegParams leg = leg_preset("paper");
   EXPECT_EQ(value(leg_readouts(leg, {"fig3c_speed_35"}, forward), 0),
@@ -165,9 +165,38 @@ TEST(LegReadouts, TheFig4EnergyStepIsTheLargestTheFourthStanceStores) {
   EXPECT_NEAR(l0_plus, leg_length_range(leg).l_max, 2e-3);
 }
 
+TEST(LegReadouts, NoLegThatStoresTheFig4StepHasA120DegreeKneeAtTouchdown) {
+  // foot - CoG is a two-link chain d1 e1 + d2 e2 (the inner knee angle theta between the links),
+  // so at |foot - CoG| = l0: l0^2 = d1^2 + d2^2 - 2 d1 d2 cos(theta), with the reach R = d1 + d2.
+  // For a given reach theta is largest for d1 = d2: cos(theta) >= 1 - 2 l0^2 / R^2. The 11.5 J
+  // step needs l0+ = l0 + dl <= R with k dl^2 / 2 >= 11.5 J, so R >= 0.30 + sqrt(23 / 4000) and
+  // theta <= 105.9 deg, whatever the masses and lengths: the paper's 120 deg is out of reach.
+  const double l0 = 0.30, R_step = l0 + std::sqrt(2 * 11.5 / 4000);
+  const double theta_step = std::acos(1 - 2 * l0 * l0 / (R_step * R_step));
+  EXPECT_NEAR(theta_step / deg, 105.9, 0.05);
+  int storing = 0;
+  for (double thigh_mass : {0.1, 1.0, 1.8})
+    for (double shank_length : {0.17, 0.22, 0.28})
+      for (double thigh_length : {0.17, 0.25}) {
+        LegParams leg = with_leg_coordinate(leg_preset("paper"), "thigh.mass", thigh_mass);
+        leg = with_leg_coordinate(leg, "shank.length", shank_length);
+        leg = with_leg_coordinate(leg, "thigh.length", thigh_length);
+        const std::vector<Readout> r =
+            leg_readouts(leg, {"touchdown_inner_knee", "fig4_energy_step"});
+        const double R = leg_length_range(leg).l_max;
+        EXPECT_LE(r[0].value, std::acos(1 - 2 * l0 * l0 / (R * R)) + 1e-9);
+        if (r[1].value >= 11.5) {
+          ++storing;
+          EXPECT_LT(r[0].value, theta_step);
+        }
+      }
+  EXPECT_GT(storing, 0);  // the claim was put to the test
+}
+
 TEST(LegReadouts, ALegThatCannotStandIsAResultNotAnError) {
   LegParams leg = leg_preset("paper");
   leg.thigh.length = leg.shank.length = 0.12;  // cannot reach l0 = 0.30 m
+  leg.thigh.com = leg.shank.com = 0.05;
   auto r = leg_readouts(leg, {"fig2_alpha", "fig5_peak_torque"});
   EXPECT_TRUE(std::isnan(r[0].value));
   EXPECT_NE(r[0].note.find("l0"), std::string::npos) << r[0].note;

@@ -10,7 +10,7 @@
 //             over alpha in [alpha_min, alpha_max] (analysis/stable_speed.hpp), apex heights
 //             0.2 .. 1.0 m as in Fig. 3b.
 //   Fig. 4    SLIPic planned dead-beat over the Fig. 4 steps from the apex 0.5 m at 2.5 m/s
-//             for three hops, then the largest energy step (bisected to 0.01 J in 0 .. 30 J)
+//             for three hops, then the largest energy step (bisected to 1e-3 J in 0 .. 30 J)
 //             whose fourth hop the planner can still plan and the leg can store.
 //   Fig. 5a   the ODE leg under the SLIPic controller, one hop from the apex 0.7 m at 50 J,
 //             alpha 10 deg, every step recorded: the peak |tau_knee| of the stance, the largest
