@@ -33,10 +33,10 @@ LegParams with_knee(LegParams leg, Knee knee) {
 }
 
 // SLIPic of the leg at the paper's conditions (k = 4000 N/m, l0- = 0.30 m, g = 9.81 m/s^2).
-SlipicModel slipic_of(const LegParams& leg) {
+HybridModel slipic_of(const LegParams& leg) {
   SlipicParams p;
   p.leg = leg;
-  return SlipicModel(p);
+  return slipic_model(p);
 }
 
 double apex_speed_at(double E, double m, double g, double y) {
@@ -52,7 +52,7 @@ void fig2(const LegParams& leg, Values& out) {
   const std::vector<const char*> names = {
       "fig2_alpha",  "fig2_l0_plus",     "fig2_cog_min", "fig2_vy_before",       "fig2_vy_after",
       "fig2_vx_min", "fig2_touchdown_x", "fig2_apex_x",  "touchdown_inner_knee", "touchdown_loss"};
-  SlipicModel model = slipic_of(leg);
+  HybridModel model = slipic_of(leg);
   const FlatTerrain ground(0);
   const Apex apex{0.0, 0.5, 2.5};
   auto solutions = periodic_alpha(model, apex, 1 * kDeg, 60 * kDeg, ground);
@@ -82,7 +82,7 @@ void fig2(const LegParams& leg, Values& out) {
 
 // Fig. 3c: the largest stable apex speed of the backward knee at each energy.
 void fig3c(const LegParams& leg, const ReadoutSetup& setup, Values& out) {
-  SlipicModel model = slipic_of(with_knee(leg, Knee::backward));
+  HybridModel model = slipic_of(with_knee(leg, Knee::backward));
   const FlatTerrain ground(0);
   for (int E : {25, 35, 50}) {
     StableSpeedSpec spec;
@@ -111,7 +111,7 @@ const std::vector<TerrainStep>& fig4_steps() {
 // True when the first four hops of Fig. 4 (dead-beat alpha, apex held at 0.5 m) succeed with
 // the energy step dE at the fourth.
 bool fig4_step_fits(const LegParams& leg, double dE) {
-  SlipicModel model = slipic_of(leg);
+  HybridModel model = slipic_of(leg);
   const PolylineTerrain terrain = step_terrain(fig4_steps());
   PlannerOptions options;
   options.alpha_min = 0.5 * kDeg;
@@ -192,8 +192,8 @@ void fig5b(const LegParams& leg, const ReadoutSetup& setup, Values& out) {
   params.leg = leg;
   params.dt = setup.sim_dt;
   params.trace_dt = 0;
-  params.spring = SpringKind::rectified;
-  params.s_seg = 0.5 * (leg.thigh.length + leg.shank.length);
+  params.spring.kind = SpringKind::rectified;
+  params.spring.s_seg = 0.5 * (leg.thigh.length + leg.shank.length);
   double sum = 0;
   for (int E : {25, 30, 40}) {
     LegSimResult run = one_hop(params, E, 0.45, 8 * kDeg);

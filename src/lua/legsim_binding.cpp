@@ -37,8 +37,8 @@ const FunctionSpec& legsim_spec() {
         {value("leg", "hop.Leg", "hop.leg{}", "the leg's bodies (masses, lengths, inertias, knee)"),
          number("k", "N/m", "4000", "stiffness of the virtual SLIP spring", Rule::positive()),
          number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
-         number("g", "m/s^2", "9.81", "gravity", Rule::positive()),
-         number("dt", "s", "0.0001", "ODE time step", Rule::open_closed(0, 0.01)),
+         number("g", "m/s^2", "9.81", "gravity", Rule::open_closed(0, 1000)),
+         number("dt", "s", "0.0001", "ODE time step", Rule::closed(1e-6, 0.01)),
          number("mu", "", "1",
                 "friction coefficient: stance steps with |F_t| > mu F_n are "
                 "reported as slipping",
@@ -47,10 +47,14 @@ const FunctionSpec& legsim_spec() {
                 Rule::open_closed(0, 0.05)),
          number("flight_bandwidth", "rad/s", "40",
                 "natural frequency of the flight joint tracking (critically damped)",
-                Rule::positive()),
+                Rule::open_closed(0, 1e5)),
          number("trace_dt", "s", "0.001", "time between trace rows (0: every ODE step)",
-                Rule::nonnegative()),
+                Rule::closed(0, 1)),
          number("flight_horizon", "s", "10", "longest flight before failure no_touchdown",
+                Rule::open_closed(0, 1000)),
+         number("max_torque", "N m", "none",
+                "largest joint torque the stance may demand; beyond it the hop fails with "
+                "torque_saturated (none: flagged in peak_torque only)",
                 Rule::positive())},
         CallShape::options,
         "a hop.LegSim simulation (help(hop.legsim{}) lists its methods)",
@@ -70,16 +74,16 @@ int legsim_new(lua_State* L) {
   LegSimParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.k = options.number("k");
+  params.spring = read_spring_law(options);
   params.l0 = options.number("l0");
   params.g = options.number("g");
   params.dt = options.number("dt");
   params.mu = options.number("mu");
-  read_spring_law(options, params);
   params.foot_radius = options.number("foot_radius");
   params.flight_bandwidth = options.number("flight_bandwidth");
   params.trace_dt = options.number("trace_dt");
   params.flight_horizon = options.number("flight_horizon");
+  params.max_torque = options.optional_number("max_torque");
   options.push("terrain");
   read_terrain(L, -1);  // checked now, kept as the default terrain
   options.finish();
@@ -94,8 +98,12 @@ const std::vector<Field>& legsim_hop_fields() {
     std::vector<Field> f = run_result_fields();
     f.push_back({"ode_steps", "", "ODE steps taken"});
     f.push_back({"hops[i]", "", "the step result fields, alpha, dE, k, plan, and:"});
-    f.push_back({"hops[i].slipping_steps", "", "stance steps with |F_t| > mu F_n"});
+    f.push_back({"hops[i].slipping_steps", "",
+                 "stance steps with |F_t| > mu F_n (judged while F_n >= 5 % of its peak)"});
     f.push_back({"hops[i].max_friction_ratio", "", "largest |F_t| / F_n of the stance"});
+    f.push_back({"hops[i].edge_contact", "", "the foot touched a step edge or a riser's face"});
+    f.push_back({"hops[i].early_liftoff", "", "the ground let go with the leg short of l0+"});
+    f.push_back({"hops[i].peak_torque", "N m", "largest joint torque the stance demanded"});
     return f;
   }();
   return fields;
@@ -130,7 +138,7 @@ int legsim_run(lua_State* L) {
   const int steps = options.integer("steps");
   lua_getiuservalue(L, 1, 1);
   auto terrain = read_terrain_option(options, lua_gettop(L));
-  RunCommands commands(options, start, *terrain);
+  RunCommands commands(options, start, *terrain, steps);
   options.finish();
   LegSimResult result = sim.run(start, commands.law(), steps, *terrain);
   result.trace.metadata()["call"] = {{"function", current_function_name(L)},
@@ -146,9 +154,13 @@ int legsim_run(lua_State* L) {
         commands.set_hop_fields(L, i);
         set_integer(L, "slipping_steps", hop.slipping_steps);
         set_number(L, "max_friction_ratio", hop.max_friction_ratio);
+        set_boolean(L, "edge_contact", hop.edge_contact);
+        set_boolean(L, "early_liftoff", hop.early_liftoff);
+        set_number(L, "peak_torque", hop.peak_torque);
       },
       std::move(result.trace), terrain);
   set_integer(L, "ode_steps", result.ode_steps);
+  raise_if_interrupted(L, outcome);
   return 1;
 }
 
@@ -188,8 +200,8 @@ int legsim_params(lua_State* L) {
 int legsim_tostring(lua_State* L) {
   const LegSimParams& p = check_sim(L, 1).params();
   std::string text = "hop.LegSim(" + std::string(knee_name(p.leg.knee)) +
-                     " knee, k=" + display_number(p.k) + ", l0=" + display_number(p.l0) +
-                     ", dt=" + display_number(p.dt) + ")";
+                     " knee, k=" + display_number(stiffness_at_rest(p.spring, p.l0)) +
+                     ", l0=" + display_number(p.l0) + ", dt=" + display_number(p.dt) + ")";
   lua_pushstring(L, text.c_str());
   return 1;
 }

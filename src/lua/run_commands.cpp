@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/callback.hpp"
@@ -19,6 +20,9 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
     StepCommand command = fixed;
     command.alpha = check_number(L, -1, "alpha");
     lua_pop(L, 1);
+    // A fixed alpha out of range is bad input, found before the run starts.
+    if (!(std::abs(command.alpha) < M_PI / 2))
+      throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
     return [command](int, const Apex&) { return command; };
   }
   if (type != LUA_TFUNCTION)
@@ -26,15 +30,22 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
                      describe_value(L, -1));
   auto function = std::make_shared<LuaCallback>(L, -1);
   lua_pop(L, 1);
+  // Its errors end the run at that hop (CommandFailure), with the hops before it kept.
   return [fixed, function](int hop, const Apex& apex) {
     StepCommand command = fixed;
-    command.alpha = function->call_number(
-        [&](lua_State* state) {
-          lua_pushinteger(state, hop);
-          push_record(state, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
-          return 2;
-        },
-        "alpha", "a function returning a number (rad)", "at hop " + std::to_string(hop));
+    try {
+      command.alpha = function->call_number(
+          [&](lua_State* state) {
+            lua_pushinteger(state, hop);
+            push_record(state, {{"x", apex.x}, {"y", apex.y}, {"vx", apex.vx}});
+            return 2;
+          },
+          "alpha", "a function returning a number (rad)", "at hop " + std::to_string(hop));
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::runtime_error& error) {  // the function raised (not InputError)
+      throw CommandFailure(Failure::command_error, error.what());
+    }
     return command;
   };
 }
@@ -54,7 +65,7 @@ std::vector<Param> run_command_params() {
   };
 }
 
-RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain) {
+RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& terrain, int hops) {
   lua_State* L = options.state();
   DeadbeatPlanner* planner = nullptr;
   if (options.push("planner") != LUA_TNIL) planner = &check_planner(L, -1);
@@ -67,7 +78,7 @@ RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& ter
     commands_.emplace(read_commands(L, -1, start));
     lua_pop(L, 1);
     default_k_ = planner->model().stiffness();
-    law_ = planned_command_law(*planner, *commands_, terrain, &plans_);
+    law_ = planned_command_law(*planner, *commands_, terrain, &plans_, hops);
   } else {
     if (options.has("commands"))
       throw InputError("commands", "given with a planner (planner=)", "no planner");

@@ -25,4 +25,41 @@ std::vector<Param> integrator_params() {
   };
 }
 
+std::vector<Param> edge_rule_params() {
+  return {
+      number("foot_radius", "m", "1e-3",
+             "radius of the foot: a touchdown within it of a step edge, or on a riser, is "
+             "edge_contact",
+             Rule::open_closed(0, 0.05)),
+      choice("edge_contact", "fail", {"fail", "allow"},
+             "fail: a touchdown at a step edge or on a riser ends the step with edge_contact; "
+             "allow: the point foot stands anywhere"),
+  };
+}
+
+SpringLaw read_spring_law(Options& options) {
+  SpringLaw law;
+  law.k = options.number("k");
+  law.kind = options.choice("spring") == "linear" ? SpringKind::linear : SpringKind::rectified;
+  law.s_seg = options.number("s_seg");
+  law.c_rot = options.optional_number("c_rot");
+  return law;
+}
+
+StanceSettings read_stance_settings(Options& options) {
+  StanceSettings settings;
+  settings.integrator = options.choice("integrator") == "odeint" ? StanceIntegratorKind::odeint
+                                                                 : StanceIntegratorKind::cvode;
+  settings.rtol = options.optional_number("rtol");
+  settings.atol = options.optional_number("atol");
+  return settings;
+}
+
+EdgeContactRule read_edge_rule(Options& options) {
+  EdgeContactRule rule;
+  rule.foot_radius = options.number("foot_radius");
+  rule.allow_edge_contact = options.choice("edge_contact") == "allow";
+  return rule;
+}
+
 }  // namespace hoplab::lua

@@ -66,8 +66,9 @@ int trace_new(lua_State* L) {
   nlohmann::json parameters;
   if (options.has("parameters")) parameters = options.inputs()["parameters"];
   options.finish();
-  Trace trace = has_data ? Trace::from_columns(std::move(names), std::move(columns), std::move(units))
-                         : Trace(std::move(names), std::move(units));
+  Trace trace = has_data
+                    ? Trace::from_columns(std::move(names), std::move(columns), std::move(units))
+                    : Trace(std::move(names), std::move(units));
   if (!parameters.is_null()) trace.metadata()["parameters"] = parameters;
   push_trace(L, std::move(trace));
   return 1;

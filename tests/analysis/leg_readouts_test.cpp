@@ -55,7 +55,7 @@ TEST(LegReadouts, Fig2FlightIsTheBallisticArcToTheTouchdownHeight) {
 }
 
 TEST(LegReadouts, MasslessSegmentsGiveSlipsHopAndNoLoss) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   const double slip_alpha =
       periodic_alpha(slip, {0, 0.5, 2.5}, 1 * deg, 60 * deg, FlatTerrain(0)).front().value;
   ReadoutSetup setup;
@@ -90,7 +90,7 @@ TEST(LegReadouts, NearlyMasslessKneeTorqueIsTheLegForceTimesTheKneesLever) {
   // F = k (l0 - l) along the hip-foot line: tau = F h, h = sqrt(s^2 - l^2 / 4) the knee's
   // distance from that line for equal segments s. The SLIP stance of the same hop gives F(l).
   const LegParams leg = light(1e-2, Knee::backward);
-  SlipModel slip;
+  HybridModel slip = slip_model();
   const double m = slip.mass(), y = 0.7, vx = std::sqrt(2 * (50 - m * g * y) / m);
   TrajectoryResult run = run_trajectory(
       slip, {0, y, vx}, [](int, const Apex&) { return 10 * deg; }, 1, FlatTerrain(0), 1e-5);
@@ -131,7 +131,7 @@ TEST(LegReadouts, Fig3cUsesTheBackwardKneeWhateverTheSetup) {
 bool four_hops(const LegParams& leg, double dE, double* l0_plus) {
   SlipicParams p;
   p.leg = leg;
-  SlipicModel model(p);
+  HybridModel model = slipic_model(p);
   const PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
   PlannerOptions options;

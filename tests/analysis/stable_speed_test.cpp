@@ -17,10 +17,10 @@ namespace {
 constexpr double deg = M_PI / 180;
 const FlatTerrain ground(0);
 
-SlipicModel backward_slipic() {
+HybridModel backward_slipic() {
   SlipicParams p;
   p.leg.knee = Knee::backward;
-  return SlipicModel(p);
+  return slipic_model(p);
 }
 
 StableSpeedSpec spec_at(double E, double alpha_min, double alpha_max, int n_alpha) {
@@ -53,7 +53,7 @@ double brute_force(StepModel& model, const StableSpeedSpec& spec, double lo, dou
 TEST(StableSpeed, TheRefinedScanFindsTheFineScansMaximum) {
   // Backward knee at 35 J: the stable branch ends near alpha = -10 deg, between scan points of
   // a 1.2 deg coarse scan; three refinements resolve it to 0.02 deg.
-  SlipicModel model = backward_slipic();
+  HybridModel model = backward_slipic();
   const StableSpeedSpec spec = spec_at(35, -12 * deg, 0, 11);
   const StableSpeed s = largest_stable_speed(model, spec, ground);
   ASSERT_TRUE(s.found);
@@ -72,7 +72,7 @@ TEST(StableSpeed, TheRefinedScanFindsTheFineScansMaximum) {
 }
 
 TEST(StableSpeed, WithoutRefinementItIsTheCoarseScansBest) {
-  SlipicModel model = backward_slipic();
+  HybridModel model = backward_slipic();
   StableSpeedSpec spec = spec_at(35, -12 * deg, 0, 7);
   spec.refinements = 0;
   const StableSpeed s = largest_stable_speed(model, spec, ground);
@@ -81,7 +81,7 @@ TEST(StableSpeed, WithoutRefinementItIsTheCoarseScansBest) {
 
 TEST(StableSpeed, AMaximumAtTheEndOfTheRangeIsFlagged) {
   // Over 0..10 deg the speed of the stable points rises as alpha falls: the best is alpha = 0.
-  SlipicModel model = backward_slipic();
+  HybridModel model = backward_slipic();
   const StableSpeed s = largest_stable_speed(model, spec_at(35, 0, 10 * deg, 11), ground);
   ASSERT_TRUE(s.found);
   EXPECT_TRUE(s.at_edge);
@@ -102,7 +102,7 @@ TEST(StableSpeed, AMaximumAtTheEndOfTheRangeIsFlagged) {
 }
 
 TEST(StableSpeed, SlipHasNoStablePointAt25J) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   const StableSpeed s = largest_stable_speed(slip, spec_at(25, 0, 35 * deg, 36), ground);
   EXPECT_FALSE(s.found);
   EXPECT_TRUE(std::isnan(s.alpha));
@@ -111,13 +111,13 @@ TEST(StableSpeed, SlipHasNoStablePointAt25J) {
 }
 
 TEST(StableSpeed, AnEnergyBelowTheScanHasNoStablePoint) {
-  SlipicModel model = backward_slipic();
+  HybridModel model = backward_slipic();
   const StableSpeed s = largest_stable_speed(model, spec_at(5, 0, 10 * deg, 3), ground);
   EXPECT_FALSE(s.found);  // 5 J lifts 5.4 kg to 0.094 m, below the scan's 0.2 m
 }
 
 std::string message_of(const StableSpeedSpec& spec) {
-  SlipicModel model = backward_slipic();
+  HybridModel model = backward_slipic();
   try {
     largest_stable_speed(model, spec, ground);
   } catch (const InputError& e) {

@@ -44,7 +44,7 @@ bool same(double a, double b) {
 }
 
 TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   SweepResult result = sweep(spec, ground);
   ASSERT_TRUE(result.complete);
@@ -54,7 +54,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
     SCOPED_TRACE("alpha " + std::to_string(spec.alpha[cell.alpha] / deg) + " k " +
                  std::to_string(spec.k[cell.k]) + " E " + std::to_string(spec.E[cell.E]));
     ASSERT_TRUE(cell.done);
-    SlipicModel fresh;
+    HybridModel fresh = slipic_model();
     StepCommand command;
     command.alpha = spec.alpha[cell.alpha];
     command.k = spec.k[cell.k];
@@ -84,7 +84,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
 }
 
 TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   SweepSpec spec;
   spec.variants = {{&slip, 0.0}};
   spec.alpha = {21 * deg};
@@ -122,7 +122,7 @@ TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
 TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
   SlipicParams backward;
   backward.leg.knee = Knee::backward;
-  SlipicModel forward_model, backward_model(backward);
+  HybridModel forward_model = slipic_model(), backward_model = slipic_model(backward);
   SweepSpec spec = small_spec(forward_model);
   spec.variants = {{&forward_model, 0.0}, {&backward_model, 1.0}};
   spec.variant_column = "knee";
@@ -143,7 +143,7 @@ TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
 }
 
 TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   spec.alpha.clear();
   for (int a = 0; a < 200; ++a) spec.alpha.push_back((5 + 0.05 * a) * deg);
@@ -172,7 +172,7 @@ TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
 // std::bad_alloc: the count is capped with a message naming it, and Ctrl-C is polled while the
 // list is built.
 TEST(Sweep, TooManyCellsIsAnInputErrorAndBuildingTheListPollsCtrlC) {
-  SlipModel model;
+  HybridModel model = slip_model();
   SweepSpec spec = small_spec(model);
   spec.alpha.assign(10000, 10 * deg);
   spec.k.assign(10000, 4000);
@@ -189,7 +189,7 @@ TEST(Sweep, TooManyCellsIsAnInputErrorAndBuildingTheListPollsCtrlC) {
 }
 
 TEST(Sweep, BadInputNamesTheParameter) {
-  SlipModel model;
+  HybridModel model = slip_model();
   SweepSpec spec = small_spec(model);
   SweepSpec bad = spec;
   bad.alpha.clear();

@@ -7,13 +7,14 @@ namespace {
 using LegBindingTest = LuaTest;
 
 TEST_F(LegBindingTest, ParametersRoundTrip) {
-  Results p = results("local p = hop.leg{body_mass = 4, thigh = {mass = 1}, knee = 'backward'}"
-                      ":params() return {body = p.body_mass, thigh = p.thigh.mass, knee = p.knee, "
-                      "shank = p.shank.length, total = p.total_mass}");
+  Results p = results(
+      "local p = hop.leg{body_mass = 4, thigh = {mass = 1}, knee = 'backward'}"
+      ":params() return {body = p.body_mass, thigh = p.thigh.mass, knee = p.knee, "
+      "shank = p.shank.length, total = p.total_mass}");
   EXPECT_EQ(p.num("body"), 4);
   EXPECT_EQ(p.num("thigh"), 1);
   EXPECT_EQ(p.str("knee"), "backward");
-  EXPECT_EQ(p.num("shank"), 0.2);        // the default segment kept
+  EXPECT_EQ(p.num("shank"), 0.2);          // the default segment kept
   EXPECT_EQ(p.num("total"), 4 + 1 + 0.6);  // with the default shank mass
 }
 

@@ -12,7 +12,7 @@ namespace hoplab::lua {
 struct RunContext {
   std::filesystem::path out_dir;  // empty: relative paths are relative to the working directory
   std::string command_line;
-  std::vector<std::string> written;  // every file a trace or plot wrote, in order
+  std::vector<std::string> written;                  // every file a trace or plot wrote, in order
   nlohmann::json params = nlohmann::json::object();  // batch mode's --set values, for sidecars
   // With out_dir: refuse absolute paths too, so nothing is written outside out_dir (the fuzzer).
   bool confined = false;

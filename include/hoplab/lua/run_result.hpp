@@ -31,6 +31,11 @@ void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_co
                      const std::function<void(std::size_t)>& push_hop, Trace trace,
                      std::shared_ptr<const Terrain> terrain);
 
+// After a run stopped by Ctrl-C (failure interrupted): keeps the run result on top of the stack
+// in hop.interrupted_run and throws Interrupted ("interrupted at hop k; ..."), which the binding
+// boundary raises as the interrupt error. Does nothing for any other outcome.
+void raise_if_interrupted(lua_State* L, const RunOutcome& outcome);
+
 // {ok=true, y=, vx=, x=, E=, stance_time=, ..., touchdown=, liftoff=} or
 // {ok=false, failure=, reason=}; E is the energy level of the apex reached (m g y + m vx^2/2).
 void push_step_result(lua_State* L, const StepResult& result, double mass, double gravity);

@@ -14,19 +14,10 @@
 #include "hoplab/model/step_model.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/sim/leg_world.hpp"
+#include "hoplab/sim/legsim_trace.hpp"
 #include "hoplab/sim/sim_params.hpp"
 
 namespace hoplab {
-
-// Columns of a run's trace: t, hop, phase (0 flight, 1 stance), x_body, y_body, phi_hip, phi_knee,
-// phi_hip_rate, phi_knee_rate, cog_x, cog_y, cog_vx, cog_vy, tau_hip, tau_knee, knee_deflection
-// (phi_knee minus its value at the last touchdown; in flight minus the commanded touchdown
-// posture), foot_x, foot_y, foot_fx, foot_fy (ground force on the foot over the step before the
-// row), slipping (1 when |F_t| > mu F_n), E_kin (all bodies), E_kin_cog (m |v_CoG|^2 / 2), E_pot (m
-// g y_CoG), E_spring (virtual spring), E_total = E_kin_cog + E_pot + E_spring (SLIPic's energy),
-// cog_ref_x, cog_ref_y (the SLIPic CoG of the same hop from its start apex).
-std::vector<std::string> legsim_trace_columns();
-std::vector<std::string> legsim_trace_units();  // SI unit of each column
 
 // One hop: apex -> touchdown -> stance -> lift-off -> next apex.
 struct HopRecord {
@@ -36,6 +27,14 @@ struct HopRecord {
   StepResult step;
   int slipping_steps = 0;         // stance steps with |F_t| > mu F_n (the impact step included)
   double max_friction_ratio = 0;  // largest |F_t| / F_n of the stance
+  // The foot touched down on a riser's face or within the foot radius of a step edge (where a
+  // real foot would slide off; the simulation's pinned foot holds).
+  bool edge_contact = false;
+  // The ground let go (normal force <= 0) with the leg still short of l0+ by more than 1 % of the
+  // stance's compression: the leg could not follow eq. 12 to the end (near its reach the
+  // controller demands torques that one ODE step cannot deliver) and the apex comes out low.
+  bool early_liftoff = false;
+  double peak_torque = 0;  // N m, largest |tau_hip|, |tau_knee| demand of the stance (eq. 12)
 };
 
 struct LegSimResult {
@@ -43,6 +42,7 @@ struct LegSimResult {
   Failure failure = Failure::none;
   std::string detail;
   std::vector<HopRecord> hops;  // completed hops, then the failed one when !ok
+  int hop = 0;                  // the hop that failed (from 1), 0 when ok
   Trace trace{legsim_trace_columns(), legsim_trace_units()};
   long ode_steps = 0;
 };
@@ -55,8 +55,11 @@ class LegSim {
   ~LegSim();
 
   // `command(hop, apex)` is asked at the start apex for hop 1 and at each lift-off for the next
-  // hop, with the apex predicted from the ballistic lift-off state. Throws InputError for
-  // steps < 1, non-finite start, vx < 0 or alpha outside (-pi/2, pi/2).
+  // hop, with the apex predicted from the ballistic lift-off state. A run never loses its hops:
+  // a command that fails (CommandFailure, InputError: an alpha out of range, a dE the stance
+  // cannot take) and Ctrl-C end it as a result like a fall, with every completed hop and row (a
+  // command for hop k+1 that fails at hop k's lift-off lets hop k reach its apex). Throws
+  // InputError for steps < 1, a bad start apex (check_apex) or a trace too large to record.
   LegSimResult run(const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain);
   LegSimResult run(const Apex& start, const AlphaLaw& alpha, int steps, const Terrain& terrain);
   LegSimResult run(const Apex& start, double alpha, int steps, const Terrain& terrain);
