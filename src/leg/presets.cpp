@@ -6,12 +6,14 @@ namespace hoplab {
 namespace {
 
 // The result of the full fit (scripts/fit_leg.lua --set fit=1; its table is in the README),
-// to 4 significant digits: 5.4 kg in all, a nearly massless shank, the backward knee.
+// to 4 significant digits: 5.4 kg in all, a nearly massless shank, the backward knee. The fit
+// ends on the bound of the Fig. 4 energy step (11.5 J), so the shank is 0.2 mm longer than the
+// fit's 0.2282 m (CoM fraction kept, inertia at its cap m c (L - c)): rounded, the step fits.
 LegParams paper_leg() {
   LegParams leg;
-  leg.body_mass = 4.295;
-  leg.thigh = {1.055, 0.1693, 0.05097, 0.003041};
-  leg.shank = {0.05, 0.2275, 0.1477, 0.0005893};
+  leg.body_mass = 4.246;
+  leg.thigh = {1.104, 0.1685, 0.04988, 0.003114};
+  leg.shank = {0.05, 0.2284, 0.2095, 0.0001979};
   leg.knee = Knee::backward;
   return leg;
 }
