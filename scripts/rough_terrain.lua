@@ -1,6 +1,8 @@
 -- Rough ground: does dead-beat planning on SLIPic carry over to the articulated leg on terrain it
--- has not seen (issue 10)? The 0.25 m-segment leg of Fig. 4 runs 8 hops at 2.0 m/s from a 0.5 m
--- apex over hop.terrain.random_steps (width 0.6 m), planned hop by hop with SLIPic:
+-- has not seen (issue 10)? The fig2 leg's masses on 0.25 m segments (the leg Fig. 4 used before
+-- the paper preset; on the paper leg one ODE step of a 2 m/s hop needs a friction coefficient of
+-- 1.18, so every run counts as slipping) runs 8 hops at 2.0 m/s from a 0.5 m apex over
+-- hop.terrain.random_steps (width 0.6 m), planned hop by hop with SLIPic:
 -- - plain: today's planner on SLIPic whose point foot stands on any foothold (edges allowed);
 -- - aware: footholds 3 cm from every step edge, trading up to 3 mm of apex height or 0.2 m/s of
 --   apex speed, looking two hops ahead.
@@ -122,6 +124,6 @@ hop.plot{out = "rough_terrain_curve.png", xlabel = "max_height (m)", ylabel = "s
 
 print(string.format("headline: | Rough ground | ODE leg over %d random step terrains, 8 hops " ..
                     "within 5 mm, no edge or slip: foothold-aware / plain planner | >= 99 of 100 " ..
-                    "(issue 10) | %d / %d of %d |", seeds, count.aware, count.plain, seeds))
+                    "(issue 10) | %d / %d of %d | - |", seeds, count.aware, count.plain, seeds))
 -- The issue's target, at any size: at least 99 % of the runs with the foothold-aware planner.
 assert(count.aware >= math.ceil(0.99 * seeds), "the foothold-aware planner failed too many runs")

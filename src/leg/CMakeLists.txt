@@ -1,4 +1,4 @@
 hoplab_layer(leg
   SOURCES params.cpp kinematics.cpp dynamics.cpp operational_space.cpp inverse_kinematics.cpp
-          impact.cpp
+          impact.cpp presets.cpp
   DEPS hoplab_core Eigen3::Eigen)
