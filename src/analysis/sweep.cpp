@@ -1,18 +1,12 @@
 #include "hoplab/analysis/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
-#include <exception>
-#include <functional>
-#include <mutex>
-#include <thread>
+#include <memory>
 
+#include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/interrupt.hpp"
 
 namespace hoplab {
 namespace {
@@ -43,7 +37,6 @@ void check_spec(const SweepSpec& spec) {
     throw InputError("y", "at least 2 heights", std::to_string(spec.n_heights));
   if (spec.max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
-  if (spec.threads < 0) throw InputError("threads", ">= 0", std::to_string(spec.threads));
   // In doubles: the product of four list lengths can overflow std::size_t.
   const double cells = double(spec.variants.size()) * double(spec.alpha.size()) *
                        double(spec.k.size()) * double(spec.E.size());
@@ -58,170 +51,139 @@ void check_spec(const SweepSpec& spec) {
   }
 }
 
-// Fixed points and basins of one cell; heights above the energy level are not scanned.
-void compute_cell(StepModel& model, const SweepSpec& spec, const Terrain& terrain,
-                  SweepCell& cell) {
-  StepCommand command;
-  command.alpha = spec.alpha[cell.alpha];
-  command.k = spec.k[cell.k];
-  const double E = spec.E[cell.E];
-  const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
-  const double y_top = E / (model.mass() * model.gravity());
-  int n = spec.n_heights;
-  double y_max = spec.y_max;
-  if (y_top < spec.y_max) {
-    n = static_cast<int>(std::floor((y_top - spec.y_min) / spacing)) + 1;
-    while (n >= 2 && spec.y_min + spacing * (n - 1) > y_top) --n;
-    y_max = spec.y_min + spacing * (n - 1);
-  }
-  if (n >= 2) {
-    cell.fixed_points = fixed_points(model, command, E, spec.y_min, y_max, n, terrain);
-    cell.basins = basin(model, command, E, cell.fixed_points, spec.y_min, y_max, n, terrain,
-                        spec.max_iterations);
-  }
-  cell.done = true;
+// A cell's indices into the spec's lists (variant-major, E fastest).
+struct CellIndex {
+  std::size_t variant, alpha, k, E;
+};
+
+CellIndex cell_index(const SweepSpec& spec, std::size_t cell) {
+  CellIndex c;
+  c.E = cell % spec.E.size();
+  cell /= spec.E.size();
+  c.k = cell % spec.k.size();
+  cell /= spec.k.size();
+  c.alpha = cell % spec.alpha.size();
+  c.variant = cell / spec.alpha.size();
+  return c;
 }
 
-// The cell list, variant-major; Ctrl-C is polled while it is built (millions of cells take
-// seconds).
-std::vector<SweepCell> cell_list(const SweepSpec& spec) {
-  std::vector<SweepCell> cells;
-  cells.reserve(spec.variants.size() * spec.alpha.size() * spec.k.size() * spec.E.size());
-  for (std::size_t v = 0; v < spec.variants.size(); ++v)
-    for (std::size_t a = 0; a < spec.alpha.size(); ++a)
-      for (std::size_t k = 0; k < spec.k.size(); ++k) {
-        poll_interrupt();
-        for (std::size_t e = 0; e < spec.E.size(); ++e) {
-          SweepCell cell;
-          cell.variant = v;
-          cell.alpha = a;
-          cell.k = k;
-          cell.E = e;
-          cells.push_back(cell);
-        }
-      }
-  return cells;
+// One row per fixed point: y, vx, slope, stable, [basin_lower, basin_upper, basin_measure,]
+// n_fixed; a cell without any: one row of NaN with n_fixed = 0.
+CellRows cell_rows(const SweepSpec& spec, const std::vector<FixedPoint>& points,
+                   const std::vector<BasinInterval>& basins) {
+  CellRows rows;
+  const double count = static_cast<double>(points.size());
+  if (points.empty()) {
+    rows.values.assign(spec.basins ? 7 : 4, NAN);
+    rows.values.push_back(0.0);
+  }
+  for (const FixedPoint& p : points) {
+    rows.values.insert(rows.values.end(), {p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0});
+    if (spec.basins) {
+      auto basin = std::find_if(basins.begin(), basins.end(),
+                                [&](const BasinInterval& b) { return b.fixed_point.y == p.y; });
+      const bool has = basin != basins.end();
+      rows.values.insert(rows.values.end(), {has ? basin->lower : NAN, has ? basin->upper : NAN,
+                                             has ? basin->measure : NAN});
+    }
+    rows.values.push_back(count);
+  }
+  return rows;
+}
+
+class SweepWorker final : public CellWorker {
+ public:
+  SweepWorker(std::shared_ptr<const SweepSpec> spec, const Terrain& terrain)
+      : spec_(std::move(spec)), terrain_(terrain), models_(spec_->variants.size()) {}
+
+  // Fixed points and basins of one cell; heights above the energy level are not scanned.
+  CellRows compute(std::size_t index) override {
+    const SweepSpec& spec = *spec_;
+    const CellIndex c = cell_index(spec, index);
+    std::unique_ptr<StepModel>& model = models_[c.variant];
+    if (!model) model = spec.variants[c.variant].model->clone();
+    StepCommand command;
+    command.alpha = spec.alpha[c.alpha];
+    command.k = spec.k[c.k];
+    const double E = spec.E[c.E];
+    const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
+    const double y_top = E / (model->mass() * model->gravity());
+    int n = spec.n_heights;
+    double y_max = spec.y_max;
+    if (y_top < spec.y_max) {
+      n = static_cast<int>(std::floor((y_top - spec.y_min) / spacing)) + 1;
+      while (n >= 2 && spec.y_min + spacing * (n - 1) > y_top) --n;
+      y_max = spec.y_min + spacing * (n - 1);
+    }
+    std::vector<FixedPoint> points;
+    std::vector<BasinInterval> basins;
+    if (n >= 2) {
+      points = fixed_points(*model, command, E, spec.y_min, y_max, n, terrain_);
+      if (spec.basins)
+        basins =
+            basin(*model, command, E, points, spec.y_min, y_max, n, terrain_, spec.max_iterations);
+    }
+    return cell_rows(spec, points, basins);
+  }
+
+ private:
+  std::shared_ptr<const SweepSpec> spec_;
+  const Terrain& terrain_;
+  std::vector<std::unique_ptr<StepModel>> models_;  // a copy of each variant, made when needed
+};
+
+nlohmann::json sweep_identity(const SweepSpec& spec, const Terrain& terrain) {
+  nlohmann::json variants = nlohmann::json::array();
+  for (const SweepVariant& v : spec.variants)
+    variants.push_back({{"label", v.label}, {"model", model_identity(*v.model)}});
+  return {{"study", spec.basins ? "sweep" : "stability map"},
+          {"variant_column", spec.variant_column},
+          {"variants", variants},
+          {"alpha", spec.alpha},
+          {"k", spec.k},
+          {"E", spec.E},
+          {"y", {spec.y_min, spec.y_max, spec.n_heights}},
+          {"max_iterations", spec.basins ? spec.max_iterations : 0},
+          {"terrain", terrain_identity(terrain)}};
 }
 
 }  // namespace
 
-SweepResult sweep(const SweepSpec& spec, const Terrain& terrain, const SweepProgress& progress) {
+Study sweep_study(const SweepSpec& spec, const Terrain& terrain) {
   check_spec(spec);
-  SweepResult result;
-  result.cells = cell_list(spec);
-  const std::size_t total = result.cells.size();
-
-  // Workers take cells in turn, each with its own copy of the cell's model, so no result depends
-  // on the thread count or the scheduling. The calling thread only reports progress.
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::atomic<bool> stop{false};
-  std::atomic<bool> interrupted{false};
-  std::exception_ptr error;
-  std::mutex mutex;
-  std::condition_variable finished;
-  std::size_t running = 0;
-  // `between_cells` runs after each cell on the working thread (the calling thread reports
-  // progress there when it does the work itself).
-  auto work = [&](const std::function<void()>& between_cells) {
-    try {
-      std::vector<std::unique_ptr<StepModel>> models(spec.variants.size());
-      for (std::size_t cell = next++; cell < total && !stop; cell = next++) {
-        if (interrupt_requested()) throw Interrupted();
-        SweepCell& c = result.cells[cell];
-        if (!models[c.variant]) models[c.variant] = spec.variants[c.variant].model->clone();
-        compute_cell(*models[c.variant], spec, terrain, c);
-        ++done;
-        if (between_cells) between_cells();
-      }
-    } catch (const Interrupted&) {
-      interrupted = true;
-      stop = true;
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    --running;
-    finished.notify_all();
+  auto shared = std::make_shared<const SweepSpec>(spec);
+  Study study;
+  study.cells = spec.variants.size() * spec.alpha.size() * spec.k.size() * spec.E.size();
+  if (!spec.variant_column.empty()) study.key_columns.push_back(spec.variant_column);
+  study.key_columns.insert(study.key_columns.end(), {"alpha", "k", "E"});
+  study.key_units.assign(study.key_columns.size() - 3, "");
+  study.key_units.insert(study.key_units.end(), {"rad", "N/m", "J"});
+  study.key = [shared](std::size_t cell) {
+    const CellIndex c = cell_index(*shared, cell);
+    std::vector<double> key;
+    if (!shared->variant_column.empty()) key.push_back(shared->variants[c.variant].label);
+    key.insert(key.end(), {shared->alpha[c.alpha], shared->k[c.k], shared->E[c.E]});
+    return key;
   };
-
-  unsigned threads = spec.threads > 0 ? static_cast<unsigned>(spec.threads)
-                                      : std::max(1u, std::thread::hardware_concurrency());
-  bool models_thread_safe = true;
-  for (const SweepVariant& variant : spec.variants)
-    models_thread_safe = models_thread_safe && variant.model->thread_safe();
-  if (!terrain.thread_safe() || !models_thread_safe) threads = 1;
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
-  std::vector<std::thread> pool;
-  if (threads <= 1) {
-    // One thread: the calling thread works, so a terrain or model that must stay on it (a Lua
-    // function) can, and reports progress between cells.
-    auto last = std::chrono::steady_clock::now();
-    running = 1;
-    work([&] {
-      const auto now = std::chrono::steady_clock::now();
-      if (progress && now - last > std::chrono::milliseconds(100)) {
-        progress(done, total);
-        last = now;
-      }
-    });
-  } else {
-    std::unique_lock<std::mutex> lock(mutex);
-    running = threads;
-    for (unsigned i = 0; i < threads; ++i) pool.emplace_back(work, std::function<void()>());
-    while (running > 0) {
-      finished.wait_for(lock, std::chrono::milliseconds(100), [&] { return running == 0; });
-      if (progress && running > 0) {
-        lock.unlock();
-        progress(done, total);
-        lock.lock();
-      }
-    }
+  study.value_columns = {"y", "vx", "slope", "stable"};
+  study.value_units = {"m", "m/s", "", ""};
+  if (spec.basins) {
+    study.value_columns.insert(study.value_columns.end(),
+                               {"basin_lower", "basin_upper", "basin_measure"});
+    study.value_units.insert(study.value_units.end(), {"m", "m", "m"});
   }
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  result.cells_done = done;
-  result.complete = !interrupted && done == total;
-  if (progress) progress(done, total);
-  return result;
+  study.value_columns.push_back("n_fixed");
+  study.value_units.push_back("");
+  study.make_worker = [shared, &terrain] { return std::make_unique<SweepWorker>(shared, terrain); };
+  study.thread_safe = terrain.thread_safe();
+  for (const SweepVariant& variant : spec.variants)
+    study.thread_safe = study.thread_safe && variant.model->thread_safe();
+  study.identity = sweep_identity(spec, terrain);
+  return study;
 }
 
-Trace sweep_trace(const SweepSpec& spec, const SweepResult& result) {
-  std::vector<std::string> names = {
-      "alpha",         "k",      "E", "y", "vx", "slope", "stable", "basin_lower", "basin_upper",
-      "basin_measure", "n_fixed"};
-  std::vector<std::string> units = {"rad", "N/m", "J", "m", "m/s", "", "", "m", "m", "m", ""};
-  const bool labelled = !spec.variant_column.empty();
-  if (labelled) {
-    names.insert(names.begin(), spec.variant_column);
-    units.insert(units.begin(), "");
-  }
-  Trace trace(names, units);
-  std::vector<double> row;
-  auto push = [&](const SweepCell& cell, std::initializer_list<double> values) {
-    row.clear();
-    if (labelled) row.push_back(spec.variants[cell.variant].label);
-    row.insert(row.end(), {spec.alpha[cell.alpha], spec.k[cell.k], spec.E[cell.E]});
-    row.insert(row.end(), values);
-    trace.push(row);
-  };
-  for (const SweepCell& cell : result.cells) {
-    if (!cell.done) continue;
-    const double count = static_cast<double>(cell.fixed_points.size());
-    if (cell.fixed_points.empty()) push(cell, {NAN, NAN, NAN, NAN, NAN, NAN, NAN, 0.0});
-    for (const FixedPoint& p : cell.fixed_points) {
-      auto basin = std::find_if(cell.basins.begin(), cell.basins.end(),
-                                [&](const BasinInterval& b) { return b.fixed_point.y == p.y; });
-      bool has_basin = basin != cell.basins.end();
-      push(cell, {p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0, has_basin ? basin->lower : NAN,
-                  has_basin ? basin->upper : NAN, has_basin ? basin->measure : NAN, count});
-    }
-  }
-  trace.metadata()["complete"] = result.complete;
-  trace.metadata()["cells_done"] = result.cells_done;
-  trace.metadata()["cells_total"] = result.cells.size();
+Trace sweep_trace(const SweepSpec& spec, const Study& study, const StudyResult& result) {
+  Trace trace = study_trace(study, result);
   nlohmann::json models = nlohmann::json::array();
   for (const SweepVariant& variant : spec.variants) models.push_back(variant.model->parameters());
   trace.metadata()["model"] = spec.variants.size() == 1 ? models.front() : models;

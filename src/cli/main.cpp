@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hoplab/cli/command_line.hpp"
+#include "hoplab/core/mpi.hpp"
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
@@ -96,14 +97,16 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
   if (error) return usage_error("run: --out " + out_dir + " cannot be written: " + error.message());
 
   hoplab::lua::Runtime runtime({fs::absolute(out_dir), command, {}});
+  runtime.context().writes_files = hoplab::mpi::rank() == 0;
   runtime.set_params(line.params);
   runtime.set_args(program, line.script, line.script_args);
   auto start = std::chrono::steady_clock::now();
   RunStatus status = runtime.run_file(line.script, line.script_args);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "hoplab run: %s %s in %.2f s, %s\n", line.script.c_str(),
-               status == RunStatus::ok ? "finished" : "FAILED", seconds,
-               written_summary(runtime.context(), out_dir).c_str());
+  if (hoplab::mpi::rank() == 0)  // one summary for the job; the other ranks wrote nothing
+    std::fprintf(stderr, "hoplab run: %s %s in %.2f s, %s\n", line.script.c_str(),
+                 status == RunStatus::ok ? "finished" : "FAILED", seconds,
+                 written_summary(runtime.context(), out_dir).c_str());
   return exit_code(status);
 }
 
@@ -111,6 +114,7 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
 int run_script(const std::string& program, const hoplab::cli::CommandLine& line,
                const std::string& command) {
   hoplab::lua::Runtime runtime({{}, command, {}});
+  runtime.context().writes_files = hoplab::mpi::rank() == 0;
   runtime.set_args(program, line.script, line.script_args);
   for (const auto& chunk : line.chunks) {
     RunStatus status = runtime.run_chunk(chunk, "=(command line)");
@@ -133,9 +137,7 @@ int run_script(const std::string& program, const hoplab::cli::CommandLine& line,
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const std::string program = argv[0];
   const std::string command = command_line(argc, argv);
   hoplab::cli::ParseResult parsed =
@@ -148,6 +150,22 @@ int main(int argc, char** argv) {
   try {
     if (parsed.command->batch) return run_batch(program, *parsed.command, command);
     return run_script(program, *parsed.command, command);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "hoplab: %s\n", error.what());
+    return kExitError;
+  }
+}
+
+}  // namespace
+
+// Under mpirun or srun every rank runs the same command (core/mpi.hpp); otherwise MPI is never
+// started.
+int main(int argc, char** argv) {
+  try {
+    hoplab::mpi::Session mpi(&argc, &argv);
+    const int status = run(argc, argv);
+    mpi.end(status);
+    return status;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "hoplab: %s\n", error.what());
     return kExitError;

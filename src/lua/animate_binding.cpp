@@ -177,8 +177,10 @@ int animate(lua_State* L) {
     throw InputError("run.trace", "a trace with at least one row", "0 rows");
   run.terrain = run_terrain(*terrain, *run.trace);
   const std::string path = output_path(L, out);
-  write_animation(run, animation, path);
-  run_context(L).written.push_back(path);
+  if (run_context(L).writes_files) {
+    write_animation(run, animation, path);
+    run_context(L).written.push_back(path);
+  }
   lua_pushstring(L, path.c_str());
   return 1;
 }
@@ -351,10 +353,12 @@ int view(lua_State* L) {
   check_map_extension(out);  // before any folder is made
   validate(map.run);
   const MapGrid grid = map_grid(*input.trace, input.x, input.y, input.color);
-  input.runs = compute_cell_runs(L, cells, *input.trace, grid, max_runs);
   const std::string path = output_path(L, out);
-  write_map_viewer(input, map, path);
-  run_context(L).written.push_back(path);
+  if (run_context(L).writes_files) {  // the cell runs are computed where the page is written
+    input.runs = compute_cell_runs(L, cells, *input.trace, grid, max_runs);
+    write_map_viewer(input, map, path);
+    run_context(L).written.push_back(path);
+  }
   lua_pushstring(L, path.c_str());
   return 1;
 }

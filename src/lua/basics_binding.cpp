@@ -23,8 +23,12 @@ const std::vector<std::pair<std::string, std::string>>& value_docs() {
   static const std::vector<std::pair<std::string, std::string>> docs = {
       {"version", "the hoplab version string"},
       {"terrain", "terrain profiles: flat, steps, from_csv, random_steps"},
-      {"interrupted_sweep", "the rows a sweep stopped by Ctrl-C had finished (a hop.Trace)"},
-      {"mpi", "rank and size of this process in an MPI run"},
+      {"interrupted_study",
+       "the finished cells of a study (hop.sweep, m:stability_map, hop.map) that Ctrl-C or a "
+       "failing cell stopped (a hop.Trace)"},
+      {"mpi",
+       "{rank =, size =, built =}: this process's MPI rank and the number of ranks (0 and 1 "
+       "unless started by mpirun or srun), and whether hoplab was built with MPI"},
   };
   return docs;
 }

@@ -10,7 +10,7 @@ namespace {
 constexpr const char* kContextKey = "hoplab.context";
 }
 
-std::string RunContext::output_path(const std::string& path) const {
+std::string RunContext::output_path(const std::string& path, bool make_folders) const {
   std::filesystem::path target(path);
   if (!out_dir.empty()) {
     if (target.is_absolute() && confined)
@@ -23,7 +23,7 @@ std::string RunContext::output_path(const std::string& path) const {
                          "\"" + path + "\"");
     }
   }
-  if (target.has_parent_path()) {
+  if (make_folders && writes_files && target.has_parent_path()) {
     std::error_code error;
     std::filesystem::create_directories(target.parent_path(), error);
     if (error) throw std::runtime_error("cannot write " + target.string() + ": " + error.message());

@@ -5,12 +5,14 @@
 #include <optional>
 
 #include "hoplab/analysis/return_map.hpp"
+#include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/run_commands.hpp"
 #include "hoplab/lua/run_result.hpp"
+#include "hoplab/lua/study_call.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/model/trajectory.hpp"
@@ -419,25 +421,32 @@ const std::vector<Field>& stability_map_columns() {
 }
 
 const FunctionSpec& stability_map_spec() {
+  static const std::vector<Param> params = [] {
+    std::vector<Param> p = {
+        number("alpha_min", "rad", Param::kRequired, "smallest alpha", kAlphaRule),
+        number("alpha_max", "rad", Param::kRequired, "largest alpha", kAlphaRule),
+        count_param("n_alpha", "20", "alphas (evenly spaced)"),
+        number("k_min", "N/m", Param::kRequired, "smallest k", Rule::positive()),
+        number("k_max", "N/m", Param::kRequired, "largest k", Rule::positive()),
+        count_param("n_k", "20", "stiffnesses (evenly spaced)"),
+        energy_param(),
+        number("y_min", "m", Param::kRequired, "lowest apex height scanned"),
+        number("y_max", "m", Param::kRequired, "highest apex height scanned"),
+        count_param("n", "200", "apex heights scanned per cell"),
+        terrain_option()};
+    for (Param& engine : study_params()) p.push_back(engine);
+    return p;
+  }();
   static const FunctionSpec spec{
       "m:stability_map",
-      "fixed points of every (alpha, k) cell, on every core; the result is the same for any "
-      "thread count",
-      {number("alpha_min", "rad", Param::kRequired, "smallest alpha", kAlphaRule),
-       number("alpha_max", "rad", Param::kRequired, "largest alpha", kAlphaRule),
-       count_param("n_alpha", "20", "alphas (evenly spaced)"),
-       number("k_min", "N/m", Param::kRequired, "smallest k", Rule::positive()),
-       number("k_max", "N/m", Param::kRequired, "largest k", Rule::positive()),
-       count_param("n_k", "20", "stiffnesses (evenly spaced)"), energy_param(),
-       number("y_min", "m", Param::kRequired, "lowest apex height scanned"),
-       number("y_max", "m", Param::kRequired, "highest apex height scanned"),
-       count_param("n", "200", "apex heights scanned per cell"),
-       integer("threads", "0", "worker threads (0: every core)", Rule::whole(0, 1024)),
-       terrain_option()},
+      "fixed points of every (alpha, k) cell: hop.sweep over an evenly spaced grid without "
+      "basins (every core, MPI ranks, checkpoints); the result is the same for any number of "
+      "workers or ranks",
+      params,
       CallShape::options,
       "a hop.Trace with one row per fixed point of each cell (a cell without any: one row of "
-      "NaN)",
-      nullptr,
+      "NaN), and the list of failed cells",
+      &study_failure_fields(),
       &stability_map_columns(),
       "tr = hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.5, k_min = 3000,\n"
       "  k_max = 6000, E = 35, y_min = 0.27, y_max = 0.6}"};
@@ -456,31 +465,21 @@ StabilityMapSpec read_stability_map(Options& options) {
   spec.y_min = options.number("y_min");
   spec.y_max = options.number("y_max");
   spec.n_heights = options.integer("n");
-  spec.threads = options.integer("threads");
   return spec;
 }
 
 int model_stability_map(lua_State* L) {
   StepModel& model = self(L);
   Options options(L, 2, stability_map_spec());
-  StabilityMapSpec spec = read_stability_map(options);
+  StabilityMapSpec map = read_stability_map(options);
+  StudyCall call = read_study_call(options);
   auto terrain = read_model_terrain(L, options);
   options.finish();
-  StabilityMap map = stability_map(model, spec, *terrain);
-  Trace trace({"alpha", "k", "E", "y", "vx", "slope", "stable", "n_fixed"});
-  for (std::size_t i = 0; i < map.alpha.size(); ++i)
-    for (std::size_t j = 0; j < map.k.size(); ++j) {
-      const auto& points = map.at(static_cast<int>(i), static_cast<int>(j));
-      double count = static_cast<double>(points.size());
-      if (points.empty()) trace.push({map.alpha[i], map.k[j], spec.E, NAN, NAN, NAN, NAN, 0.0});
-      for (const auto& p : points)
-        trace.push(
-            {map.alpha[i], map.k[j], spec.E, p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0, count});
-    }
-  trace.metadata()["model"] = model.parameters();
-  trace.metadata()["call"] = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
-  push_trace(L, std::move(trace));
-  return 1;
+  const SweepSpec spec = stability_map_sweep(model, map);
+  const Study study = sweep_study(spec, *terrain);
+  return run_study_call(L, options, study, std::move(call), [&](const StudyResult& result) {
+    return sweep_trace(spec, study, result);
+  });
 }
 
 const FunctionSpec& params_spec() {

@@ -278,8 +278,10 @@ int plot(lua_State* L) {
 
   RunContext& context = run_context(L);
   std::string path = context.output_path(*out);
-  render_plot(spec, path);
-  context.written.push_back(path);
+  if (context.writes_files) {
+    render_plot(spec, path);
+    context.written.push_back(path);
+  }
   lua_pushstring(L, path.c_str());
   return 1;
 }

@@ -1,4 +1,5 @@
-// hop.sweep: fixed points and basins over lists of alpha, k and E (plan/sweep.hpp) as a Trace.
+// hop.sweep: fixed points and basins over lists of alpha, k and E (analysis/sweep.hpp) as a
+// study of the cell engine.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,36 +12,40 @@
 #include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/context.hpp"
 #include "hoplab/lua/model_binding.hpp"
+#include "hoplab/lua/study_call.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
-#include "hoplab/view/progress_bar.hpp"
 
 namespace hoplab::lua {
 namespace {
 
 const FunctionSpec& sweep_spec() {
+  static const std::vector<Param> params = [] {
+    std::vector<Param> p = {
+        value("model", "hopping model", Param::kRequired, "the model swept"),
+        value("alpha", "number | list (rad)", Param::kRequired, "angles of attack"),
+        value("k", "number | list (N/m)", "the model's", "leg stiffnesses"),
+        value("E", "number | list (J)", Param::kRequired, "energy levels"),
+        numbers("y", "m", "hop.range(l0 cos(alpha), E / (m g), 200)",
+                "apex heights scanned, evenly spaced (hop.range)"),
+        value("knee", "\"forward\" | \"backward\" | list", "the model's",
+              "knee directions (SLIPic models only); adds a knee column"),
+        integer("max_iterations", "1000", "basin: iterations for an apex to return",
+                Rule::whole(1, 1e6)),
+        terrain_param("the model's (flat at 0)", "the ground")};
+    for (Param& engine : study_params()) p.push_back(engine);
+    return p;
+  }();
   static const FunctionSpec spec{
       "hop.sweep",
-      "fixed points and basins of every (knee, alpha, k, E) cell (paper Fig. 3), on every core; "
-      "the result is the same for any thread count, and Ctrl-C keeps the cells done",
-      {value("model", "hopping model", Param::kRequired, "the model swept"),
-       value("alpha", "number | list (rad)", Param::kRequired, "angles of attack"),
-       value("k", "number | list (N/m)", "the model's", "leg stiffnesses"),
-       value("E", "number | list (J)", Param::kRequired, "energy levels"),
-       numbers("y", "m", "hop.range(l0 cos(alpha), E / (m g), 200)",
-               "apex heights scanned, evenly spaced (hop.range)"),
-       value("knee", "\"forward\" | \"backward\" | list", "the model's",
-             "knee directions (SLIPic models only); adds a knee column"),
-       integer("threads", "0", "worker threads (0: every core)", Rule::whole(0, 1024)),
-       value("progress", "boolean", "on a terminal, after 1 s",
-             "draw a progress bar on stderr (batch mode: only when true)"),
-       integer("max_iterations", "1000", "basin: iterations for an apex to return",
-               Rule::whole(1, 1e6)),
-       terrain_param("the model's (flat at 0)", "the ground")},
+      "fixed points and basins of every (knee, alpha, k, E) cell (paper Fig. 3), through the "
+      "cell engine: every core, MPI ranks under mpirun, checkpoints; the result is the same for "
+      "any number of workers or ranks, and Ctrl-C keeps the cells done",
+      params,
       CallShape::options,
       "a hop.Trace with one row per cell and fixed point (sidecar: complete, cells_done, "
-      "cells_total)",
-      nullptr,
+      "cells_total, cells_failed), and the list of failed cells",
+      &study_failure_fields(),
       &sweep_trace_columns(),
       "tr = hop.sweep{model = hop.slipic{}, alpha = hop.range(hop.deg(9), hop.deg(15), 7),\n"
       "               E = 35, knee = {\"forward\", \"backward\"}}\ntr:csv(\"sweep.csv\")"};
@@ -125,21 +130,6 @@ std::vector<std::unique_ptr<StepModel>> read_knees(Options& options, const StepM
   return models;
 }
 
-ProgressBar::Mode read_progress(Options& options) {
-  lua_State* L = options.state();
-  const int type = options.push("progress");
-  ProgressBar::Mode mode = ProgressBar::Mode::automatic;
-  if (type == LUA_TBOOLEAN)
-    mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
-  else if (type != LUA_TNIL)
-    throw InputError("progress", "true or false", describe_value(L, -1));
-  lua_pop(L, 1);
-  // Batch mode (hoplab run, which sets an output folder) draws no bar unless asked.
-  if (mode == ProgressBar::Mode::automatic && !run_context(L).out_dir.empty())
-    mode = ProgressBar::Mode::never;
-  return mode;
-}
-
 // Every height from the lowest touchdown to the highest apex the largest energy allows.
 void default_heights(SweepSpec& spec, const StepModel& model) {
   double widest = 0;
@@ -172,33 +162,15 @@ int sweep(lua_State* L) {
       spec.variants.push_back({knee_model.get(), params.leg.knee == Knee::forward ? 0.0 : 1.0});
     }
   }
-  spec.threads = options.integer("threads");
   spec.max_iterations = options.integer("max_iterations");
-  ProgressBar::Mode progress = read_progress(options);
+  StudyCall call = read_study_call(options);
   push_model_terrain(L, model_index);
   auto terrain = read_terrain_option(options, lua_gettop(L));
   options.finish();
-
-  SweepResult result;
-  {
-    ProgressBar bar("hop.sweep", progress);
-    result = hoplab::sweep(
-        spec, *terrain, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
-  }
-  Trace trace = sweep_trace(spec, result);
-  trace.metadata()["call"] = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
-  if (!result.complete) {
-    // Ctrl-C: the cells done are kept where the user can get them, then the interrupt error.
-    push_hop_table(L);
-    push_trace(L, std::move(trace));
-    lua_setfield(L, -2, "interrupted_sweep");
-    lua_pop(L, 1);
-    throw Interrupted("interrupted after " + std::to_string(result.cells_done) + " of " +
-                      std::to_string(result.cells.size()) +
-                      " cells; their rows are in hop.interrupted_sweep");
-  }
-  push_trace(L, std::move(trace));
-  return 1;
+  const Study study = sweep_study(spec, *terrain);
+  return run_study_call(L, options, study, std::move(call), [&](const StudyResult& result) {
+    return sweep_trace(spec, study, result);
+  });
 }
 
 }  // namespace

@@ -66,8 +66,9 @@ int trace_new(lua_State* L) {
   nlohmann::json parameters;
   if (options.has("parameters")) parameters = options.inputs()["parameters"];
   options.finish();
-  Trace trace = has_data ? Trace::from_columns(std::move(names), std::move(columns), std::move(units))
-                         : Trace(std::move(names), std::move(units));
+  Trace trace = has_data
+                    ? Trace::from_columns(std::move(names), std::move(columns), std::move(units))
+                    : Trace(std::move(names), std::move(units));
   if (!parameters.is_null()) trace.metadata()["parameters"] = parameters;
   push_trace(L, std::move(trace));
   return 1;
@@ -232,8 +233,10 @@ int trace_csv(lua_State* L) {
   RunContext& context = run_context(L);
   if (!context.params.empty()) trace.metadata()["script_params"] = context.params;
   std::string path = context.output_path(given);
-  write_csv(trace, path, {context.command_line});
-  context.written.push_back(path);
+  if (context.writes_files) {
+    write_csv(trace, path, {context.command_line});
+    context.written.push_back(path);
+  }
   lua_pushstring(L, path.c_str());
   return 1;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/slip/slip_model.hpp"
@@ -176,45 +177,58 @@ TEST(Analysis, BasinOfAStableFixedPoint) {
   }
 }
 
-TEST(Analysis, StabilityMapIsIdenticalForAnyThreadCount) {
+TEST(Analysis, StabilityMapIsASweepWithoutBasinsAndTheSameForAnyWorkerCount) {
   SlipModel model;
-  StabilityMapSpec spec;
-  spec.alpha_min = 20 * deg;
-  spec.alpha_max = 28 * deg;
-  spec.n_alpha = 3;
-  spec.k_min = 3000;
-  spec.k_max = 8000;
-  spec.n_k = 3;
-  spec.E = 35;
-  spec.y_min = 0.26;
-  spec.y_max = 0.64;
-  spec.n_heights = 30;
-  spec.threads = 1;
-  StabilityMap one = stability_map(model, spec, ground);
-  spec.threads = 2;
-  StabilityMap two = stability_map(model, spec, ground);
+  StabilityMapSpec map;
+  map.alpha_min = 20 * deg;
+  map.alpha_max = 28 * deg;
+  map.n_alpha = 3;
+  map.k_min = 3000;
+  map.k_max = 8000;
+  map.n_k = 3;
+  map.E = 35;
+  map.y_min = 0.26;
+  map.y_max = 0.64;
+  map.n_heights = 30;
+  const SweepSpec spec = stability_map_sweep(model, map);
+  ASSERT_EQ(spec.alpha.size(), 3u);
+  EXPECT_EQ(spec.alpha[1], 24 * deg);
+  EXPECT_EQ(spec.k[2], 8000);
+  const Study study = sweep_study(spec, ground);
+  EXPECT_EQ(study.value_columns,
+            (std::vector<std::string>{"y", "vx", "slope", "stable", "n_fixed"}));
+  EngineOptions options;
+  options.workers = 1;
+  StudyResult one = run_study(study, options);
+  options.workers = 2;
+  StudyResult two = run_study(study, options);
   ASSERT_EQ(one.cells.size(), 9u);
-  int points = 0;
   for (std::size_t c = 0; c < one.cells.size(); ++c) {
-    ASSERT_EQ(one.cells[c].size(), two.cells[c].size());
-    for (std::size_t i = 0; i < one.cells[c].size(); ++i) {
-      EXPECT_EQ(one.cells[c][i].y, two.cells[c][i].y);
-      EXPECT_EQ(one.cells[c][i].slope, two.cells[c][i].slope);
-      ++points;
-    }
+    ASSERT_EQ(one.cells[c].rows.values.size(), two.cells[c].rows.values.size());
+    for (std::size_t i = 0; i < one.cells[c].rows.values.size(); ++i)
+      EXPECT_TRUE(
+          one.cells[c].rows.values[i] == two.cells[c].rows.values[i] ||
+          (std::isnan(one.cells[c].rows.values[i]) && std::isnan(two.cells[c].rows.values[i])));
   }
-  EXPECT_GT(points, 0);
-  StepCommand command = at(one.alpha[1]);
-  command.k = one.k[2];
-  auto direct = fixed_points(model, command, 35, 0.26, 0.64, 30, ground);
-  ASSERT_EQ(direct.size(), one.at(1, 2).size());
-  for (std::size_t i = 0; i < direct.size(); ++i) EXPECT_EQ(direct[i].y, one.at(1, 2)[i].y);
-
-  request_interrupt();
-  EXPECT_THROW(stability_map(model, spec, ground), Interrupted);
-  clear_interrupt();
-  spec.k_min = -1;
-  EXPECT_THROW(stability_map(model, spec, ground), InputError);
+  // Each cell (alpha-major) holds the fixed points found alone, or one NaN row.
+  std::size_t points = 0;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t k = 0; k < 3; ++k) {
+      StepCommand command = at(spec.alpha[a]);
+      command.k = spec.k[k];
+      auto direct = fixed_points(model, command, 35, 0.26, 0.64, 30, ground);
+      const CellRows& rows = one.cells[a * 3 + k].rows;
+      ASSERT_EQ(rows.row_count(5), std::max<std::size_t>(1, direct.size()));
+      EXPECT_EQ(rows.values[4], static_cast<double>(direct.size()));
+      for (std::size_t i = 0; i < direct.size(); ++i) {
+        EXPECT_EQ(rows.values[i * 5], direct[i].y);
+        EXPECT_EQ(rows.values[i * 5 + 2], direct[i].slope);
+      }
+      points += direct.size();
+    }
+  EXPECT_GT(points, 0u);
+  map.k_min = -1;
+  EXPECT_THROW(stability_map_sweep(model, map), InputError);
 }
 
 }  // namespace

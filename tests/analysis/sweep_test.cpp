@@ -1,10 +1,11 @@
-// Sweeps (plan/sweep.hpp) against independent per-cell analysis calls, thread-count
-// independence, interruption and bad input.
+// Sweeps (analysis/sweep.hpp) through the cell engine against independent per-cell analysis
+// calls, worker-count independence, interruption and bad input.
 #include "hoplab/analysis/sweep.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
@@ -29,14 +30,33 @@ SweepSpec small_spec(const StepModel& model) {
   return spec;
 }
 
+StudyResult run(const SweepSpec& spec, int workers = 0,
+                const std::function<void(std::size_t, std::size_t)>& progress = {}) {
+  EngineOptions options;
+  options.workers = workers;
+  options.progress = progress;
+  return run_study(sweep_study(spec, ground), options);
+}
+
+Trace trace_of(const SweepSpec& spec, int workers = 0) {
+  const Study study = sweep_study(spec, ground);
+  EngineOptions options;
+  options.workers = workers;
+  return sweep_trace(spec, study, run_study(study, options));
+}
+
 std::string message_of(const SweepSpec& spec) {
   try {
-    sweep(spec, ground);
+    sweep_study(spec, ground);
   } catch (const InputError& e) {
     return e.what();
   }
   return "no InputError";
 }
+
+// The value columns of a sweep cell's rows: y, vx, slope, stable, basin_lower, basin_upper,
+// basin_measure, n_fixed.
+constexpr std::size_t kWidth = 8;
 
 // Equal as numbers, or both NaN.
 bool same(double a, double b) {
@@ -46,40 +66,47 @@ bool same(double a, double b) {
 TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
   SlipicModel model;
   SweepSpec spec = small_spec(model);
-  SweepResult result = sweep(spec, ground);
-  ASSERT_TRUE(result.complete);
+  StudyResult result = run(spec);
+  ASSERT_EQ(result.end, StudyEnd::complete);
   ASSERT_EQ(result.cells.size(), 8u);
   int stable_cells = 0;
-  for (const SweepCell& cell : result.cells) {
-    SCOPED_TRACE("alpha " + std::to_string(spec.alpha[cell.alpha] / deg) + " k " +
-                 std::to_string(spec.k[cell.k]) + " E " + std::to_string(spec.E[cell.E]));
-    ASSERT_TRUE(cell.done);
-    SlipicModel fresh;
-    StepCommand command;
-    command.alpha = spec.alpha[cell.alpha];
-    command.k = spec.k[cell.k];
-    const double E = spec.E[cell.E];
-    // The scan as documented: the grid's heights up to E / (m g).
-    const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
-    int n = spec.n_heights;
-    while (spec.y_min + spacing * (n - 1) > E / (fresh.mass() * fresh.gravity())) --n;
-    const double y_max = n == spec.n_heights ? spec.y_max : spec.y_min + spacing * (n - 1);
-    auto points = fixed_points(fresh, command, E, spec.y_min, y_max, n, ground);
-    auto basins = basin(fresh, command, E, spec.y_min, y_max, n, ground);
-    ASSERT_EQ(cell.fixed_points.size(), points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      EXPECT_EQ(cell.fixed_points[i].y, points[i].y);
-      EXPECT_EQ(cell.fixed_points[i].slope, points[i].slope);
-      EXPECT_EQ(cell.fixed_points[i].stable, points[i].stable);
-    }
-    ASSERT_EQ(cell.basins.size(), basins.size());
-    for (std::size_t i = 0; i < basins.size(); ++i) {
-      EXPECT_EQ(cell.basins[i].lower, basins[i].lower);
-      EXPECT_EQ(cell.basins[i].upper, basins[i].upper);
-      EXPECT_EQ(cell.basins[i].measure, basins[i].measure);
-    }
-    stable_cells += !basins.empty();
-  }
+  std::size_t cell = 0;
+  for (double alpha : spec.alpha)
+    for (double k : spec.k)
+      for (double E : spec.E) {
+        SCOPED_TRACE("alpha " + std::to_string(alpha / deg) + " k " + std::to_string(k) + " E " +
+                     std::to_string(E));
+        const CellResult& c = result.cells[cell++];
+        ASSERT_EQ(c.status, CellStatus::done);
+        SlipicModel fresh;
+        StepCommand command;
+        command.alpha = alpha;
+        command.k = k;
+        // The scan as documented: the grid's heights up to E / (m g).
+        const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
+        int n = spec.n_heights;
+        while (spec.y_min + spacing * (n - 1) > E / (fresh.mass() * fresh.gravity())) --n;
+        const double y_max = n == spec.n_heights ? spec.y_max : spec.y_min + spacing * (n - 1);
+        auto points = fixed_points(fresh, command, E, spec.y_min, y_max, n, ground);
+        auto basins = basin(fresh, command, E, spec.y_min, y_max, n, ground);
+        const std::vector<double>& v = c.rows.values;
+        ASSERT_EQ(c.rows.row_count(kWidth), std::max<std::size_t>(1, points.size()));
+        std::size_t b = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          EXPECT_EQ(v[i * kWidth + 0], points[i].y);
+          EXPECT_EQ(v[i * kWidth + 2], points[i].slope);
+          EXPECT_EQ(v[i * kWidth + 3], points[i].stable ? 1.0 : 0.0);
+          EXPECT_EQ(v[i * kWidth + 7], static_cast<double>(points.size()));
+          if (!points[i].stable) continue;
+          ASSERT_LT(b, basins.size());
+          EXPECT_EQ(v[i * kWidth + 4], basins[b].lower);
+          EXPECT_EQ(v[i * kWidth + 5], basins[b].upper);
+          EXPECT_EQ(v[i * kWidth + 6], basins[b].measure);
+          ++b;
+        }
+        EXPECT_EQ(b, basins.size());
+        stable_cells += !basins.empty();
+      }
   EXPECT_GT(stable_cells, 0);  // the comparison covered basins
 }
 
@@ -93,22 +120,24 @@ TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
   spec.y_min = 0.25;
   spec.y_max = 0.6;
   spec.n_heights = 71;
-  SweepResult result = sweep(spec, ground);
-  Trace trace = sweep_trace(spec, result);
+  const Study study = sweep_study(spec, ground);
+  StudyResult result = run_study(study, {});
+  Trace trace = sweep_trace(spec, study, result);
   EXPECT_EQ(trace.names(),
             (std::vector<std::string>{"alpha", "k", "E", "y", "vx", "slope", "stable",
                                       "basin_lower", "basin_upper", "basin_measure", "n_fixed"}));
   EXPECT_EQ(trace.units()[*trace.find("basin_lower")], "m");
   EXPECT_EQ(trace.units()[*trace.find("vx")], "m/s");
   std::size_t expected_rows = 0;
-  for (const SweepCell& cell : result.cells)
-    expected_rows += std::max<std::size_t>(1, cell.fixed_points.size());
+  for (const CellResult& cell : result.cells) expected_rows += cell.rows.row_count(kWidth);
   ASSERT_EQ(trace.row_count(), expected_rows);
   const auto& k = trace.column("k");
   const auto& y = trace.column("y");
   const auto& stable = trace.column("stable");
   const auto& lower = trace.column("basin_lower");
-  ASSERT_TRUE(result.cells[1].fixed_points.empty());
+  // No fixed point at 8000 N/m: its one row is NaN with n_fixed = 0.
+  ASSERT_EQ(result.cells[1].rows.row_count(kWidth), 1u);
+  ASSERT_TRUE(std::isnan(result.cells[1].rows.values[0]));
   EXPECT_EQ(k.back(), 8000);
   EXPECT_TRUE(std::isnan(y.back()));
   EXPECT_EQ(trace.column("n_fixed").back(), 0);
@@ -119,7 +148,7 @@ TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
   EXPECT_EQ(trace.metadata()["complete"], true);
 }
 
-TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
+TEST(Sweep, ResultsAreIdenticalForAnyWorkerCount) {
   SlipicParams backward;
   backward.leg.knee = Knee::backward;
   SlipicModel forward_model, backward_model(backward);
@@ -128,17 +157,14 @@ TEST(Sweep, ResultsAreIdenticalForAnyThreadCount) {
   spec.variant_column = "knee";
   spec.alpha = {5 * deg, 11 * deg, 13 * deg};
   std::vector<Trace> traces;
-  for (int threads : {1, 2, 3}) {
-    spec.threads = threads;
-    traces.push_back(sweep_trace(spec, sweep(spec, ground)));
-  }
+  for (int workers : {1, 2, 3}) traces.push_back(trace_of(spec, workers));
   ASSERT_EQ(traces[0].names().front(), "knee");
   for (std::size_t t = 1; t < traces.size(); ++t) {
     ASSERT_EQ(traces[t].row_count(), traces[0].row_count());
     for (std::size_t c = 0; c < traces[0].column_count(); ++c)
       for (std::size_t r = 0; r < traces[0].row_count(); ++r)
         ASSERT_TRUE(same(traces[t].column(c)[r], traces[0].column(c)[r]))
-            << traces[0].names()[c] << " row " << r << " threads " << t + 1;
+            << traces[0].names()[c] << " row " << r << " workers " << t + 1;
   }
 }
 
@@ -147,31 +173,34 @@ TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
   SweepSpec spec = small_spec(model);
   spec.alpha.clear();
   for (int a = 0; a < 200; ++a) spec.alpha.push_back((5 + 0.05 * a) * deg);
-  spec.threads = 2;
   clear_interrupt();
   // At the first progress report (after 0.1 s), as the SIGINT handler would.
-  SweepResult result = sweep(spec, ground, [](std::size_t, std::size_t) { request_interrupt(); });
+  const Study study = sweep_study(spec, ground);
+  EngineOptions options;
+  options.workers = 2;
+  options.progress = [](std::size_t, std::size_t) { request_interrupt(); };
+  StudyResult result = run_study(study, options);
   clear_interrupt();
-  EXPECT_FALSE(result.complete);
+  EXPECT_EQ(result.end, StudyEnd::interrupted);
   EXPECT_GT(result.cells_done, 0u);
   EXPECT_LT(result.cells_done, result.cells.size());
   std::size_t done = 0;
-  for (const SweepCell& cell : result.cells) done += cell.done;
+  for (const CellResult& cell : result.cells) done += cell.status == CellStatus::done;
   EXPECT_EQ(done, result.cells_done);
-  Trace trace = sweep_trace(spec, result);
+  Trace trace = sweep_trace(spec, study, result);
   EXPECT_EQ(trace.metadata()["complete"], false);
   EXPECT_EQ(trace.metadata()["cells_done"], result.cells_done);
 
-  // Pending before the start: it stops while building the cell list, before any cell runs.
+  // Pending before the start: no cell runs.
   request_interrupt();
-  EXPECT_THROW(sweep(spec, ground), Interrupted);
+  StudyResult none = run_study(study, {});
   clear_interrupt();
+  EXPECT_EQ(none.end, StudyEnd::interrupted);
+  EXPECT_EQ(none.cells_done, 0u);
 }
 
-// 2000 x 2000 cells took 18 s to list before Ctrl-C was seen, and 10000 x 10000 ended in
-// std::bad_alloc: the count is capped with a message naming it, and Ctrl-C is polled while the
-// list is built.
-TEST(Sweep, TooManyCellsIsAnInputErrorAndBuildingTheListPollsCtrlC) {
+// 10000 x 10000 cells ended in std::bad_alloc: the count is capped with a message naming it.
+TEST(Sweep, TooManyCellsIsAnInputError) {
   SlipModel model;
   SweepSpec spec = small_spec(model);
   spec.alpha.assign(10000, 10 * deg);
@@ -179,13 +208,6 @@ TEST(Sweep, TooManyCellsIsAnInputErrorAndBuildingTheListPollsCtrlC) {
   EXPECT_EQ(message_of(spec),
             "alpha x k x E must be at most 1000000 cells, got 200000000 (1 models x 10000 x 10000 "
             "x 2)");
-  spec.alpha.assign(1000, 10 * deg);
-  spec.k.assign(1000, 4000);
-  spec.E = {30};  // 1e6 cells: allowed
-  clear_interrupt();
-  request_interrupt();
-  EXPECT_THROW(sweep(spec, ground), Interrupted);
-  clear_interrupt();
 }
 
 TEST(Sweep, BadInputNamesTheParameter) {
@@ -206,9 +228,14 @@ TEST(Sweep, BadInputNamesTheParameter) {
   bad = spec;
   bad.y_max = bad.y_min;
   EXPECT_NE(message_of(bad).find("y must be an ascending range"), std::string::npos);
-  bad = spec;
-  bad.threads = -1;
-  EXPECT_EQ(message_of(bad), "threads must be >= 0, got -1");
+  EngineOptions options;
+  options.workers = -1;
+  try {
+    run_study(sweep_study(spec, ground), options);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "workers must be >= 1 (0: every core), got -1");
+  }
 }
 
 }  // namespace

@@ -72,11 +72,11 @@ TEST_F(InterruptTest, AToStringThatLoopsStopsAndTheSessionGoesOn) {
 
 TEST_F(InterruptTest, ASweepOverALuaTerrainKeepsTheCellsItFinished) {
   auto script = write("sweep.lua",
-                      "local ok, e = pcall(hop.sweep, {model = hop.slip{}, threads = 1,\n"
+                      "local ok, e = pcall(hop.sweep, {model = hop.slip{}, workers = 1,\n"
                       "  alpha = hop.range(0.3, 0.5, 400), E = 35, y = hop.range(0.28, 0.6, 40),\n"
                       "  terrain = function(x) return 0 end})\n"
                       "print(tostring(e))\n"
-                      "print('kept', #hop.interrupted_sweep)\n");
+                      "print('kept', #hop.interrupted_study)\n");
   auto result = interrupted({script}, "", 0.5);
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(Contains(result.out, "hop.sweep: interrupted after "));

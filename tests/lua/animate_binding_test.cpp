@@ -112,7 +112,7 @@ TEST_F(AnimateBindingTest, TheMapRunsOneFixedPointPerCell) {
   EXPECT_EQ(eval(R"(
     local m = hop.slipic{}
     sweep = hop.sweep{model = m, alpha = {hop.deg(16), hop.deg(18), hop.deg(20)}, k = {3000, 4000},
-                      E = 35, y = hop.range(0.3, 0.6, 40), threads = 1}
+                      E = 35, y = hop.range(0.3, 0.6, 40), workers = 1}
     hop.view{trace = sweep, x = "alpha", y = "k", color = "slope", model = m, steps = 2,
              out = "map.html"}
     local calls = 0

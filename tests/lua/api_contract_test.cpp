@@ -43,6 +43,16 @@ const std::map<std::string, std::string>& result_calls() {
       {"legsim:run", "return hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32, steps = 1}"},
       {"hop.knee_torque",
        "return hop.knee_torque{trace = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.trace}"},
+      {"hop.sweep",
+       "return select(2, hop.sweep{model = hop.slip{}, alpha = 0.4, E = 35, y = hop.range(0.3, "
+       "0.6, 5), terrain = function() error('boom') end, on_error = 'record'})[1]"},
+      {"m:stability_map",
+       "return select(2, hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.4, n_alpha = 2, "
+       "k_min = 3000, k_max = 4000, n_k = 2, E = 35, y_min = 0.3, y_max = 0.6, n = 5, "
+       "terrain = function() error('boom') end, on_error = 'record'})[1]"},
+      {"hop.map",
+       "return select(2, hop.map{n = 2, fn = function(i) if i == 2 then error('boom') end "
+       "return {x = i} end, on_error = 'record'})[1]"},
       {"leg:params", "return hop.leg{}:params()"},
       {"leg:cog", "return hop.leg{}:cog{0, 0.3, 0.9, -1.1}"},
       {"leg:posture", "return hop.leg{}:posture{alpha = 0.3, l = 0.3}"},

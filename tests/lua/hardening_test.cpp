@@ -48,7 +48,7 @@ TEST_F(HardeningTest, ObjectsAnOptionsTableHoldsStayAliveForTheWholeCall) {
   // garbage in the middle of the call; the call finishes on objects it anchored.
   Results sweep = results(R"(
     local opts = {model = hop.slip{}, alpha = 0.45, E = 35, y = hop.range(0.28, 0.6, 8),
-                  threads = 1}
+                  workers = 1}
     opts.terrain = function(x) opts.model = nil collectgarbage() return 0 end
     local tr = hop.sweep(opts)
     return {rows = #tr})");

@@ -85,14 +85,14 @@ TEST_F(SlipBindingTest, FixedPointsReturnToThemselves) {
   EXPECT_GE(r.num("solutions"), 1);
 }
 
-TEST_F(SlipBindingTest, StabilityMapRowsAreFixedPointsAndThreadCountDoesNotMatter) {
+TEST_F(SlipBindingTest, StabilityMapRowsAreFixedPointsAndWorkerCountDoesNotMatter) {
   Results r = results(R"(
     local s = hop.slip{}
     local spec = {alpha_min = hop.deg(22), alpha_max = hop.deg(28), n_alpha = 3, k_min = 3000,
                   k_max = 5000, n_k = 3, E = 35, y_min = 0.26, y_max = 0.64, n = 60}
-    spec.threads = 1
+    spec.workers = 1
     local one = s:stability_map(spec)
-    spec.threads = 2
+    spec.workers = 2
     local two = s:stability_map(spec)
     local differ = 0
     for _, name in ipairs(one:columns()) do
@@ -119,8 +119,8 @@ TEST_F(SlipBindingTest, StabilityMapRowsAreFixedPointsAndThreadCountDoesNotMatte
   EXPECT_LT(r.num("worst"), 1e-8);
   EXPECT_EQ(r.str("n_fixed").find('.'), std::string::npos);  // a count prints as an integer
   EXPECT_EQ(error_of("hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.4, k_min = 1, "
-                     "k_max = 2, E = 35, y_min = 0.3, y_max = 0.5, threads = -1}"),
-            "test:1: slip:stability_map: threads must be a whole number in [0, 1024], got -1");
+                     "k_max = 2, E = 35, y_min = 0.3, y_max = 0.5, workers = 0}"),
+            "test:1: slip:stability_map: workers must be a whole number in [1, 1024], got 0");
 }
 
 TEST_F(SlipBindingTest, PhysicalFailuresAreResults) {

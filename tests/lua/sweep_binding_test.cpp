@@ -35,7 +35,7 @@ TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
     local m = hop.slipic{}
     local y = hop.range(0.25, 0.6, 71)
     local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
-                         k = {4000, 6000}, E = 35, y = y, threads = 2}
+                         k = {4000, 6000}, E = 35, y = y, workers = 2}
     local knee, k, stable, lower = tr:column("knee"), tr:column("k"), tr:column("stable"),
                                    tr:column("basin_lower")
     local checked = 0
@@ -80,8 +80,8 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
             "y_max, n)), got {0.3, ..., 0.5} (3 values)");
   EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
             "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
-  EXPECT_EQ(error_of(base + ", threads = -1}"),
-            "test:1: hop.sweep: threads must be a whole number in [0, 1024], got -1");
+  EXPECT_EQ(error_of(base + ", workers = 0}"),
+            "test:1: hop.sweep: workers must be a whole number in [1, 1024], got 0");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
             "test:1: hop.sweep: model must be a hopping model, got nil");
 }
@@ -110,16 +110,16 @@ TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
   auto start = std::chrono::steady_clock::now();
   std::string error = error_of(
       "hop.sweep{model = hop.slipic{}, alpha = hop.range(0.05, 0.3, 400), "
-      "k = hop.range(2000, 8000, 10), E = 35, threads = 2}");
+      "k = hop.range(2000, 8000, 10), E = 35, workers = 2}");
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sender.join();
   EXPECT_NE(error.find("hop.sweep: interrupted after "), std::string::npos) << error;
-  EXPECT_NE(error.find(" of 4000 cells; their rows are in hop.interrupted_sweep"),
+  EXPECT_NE(error.find(" of 4000 cells; their rows are in hop.interrupted_study"),
             std::string::npos)
       << error;
   EXPECT_LT(seconds, 3.0);
   clear_interrupt();
-  Results kept = results("return {rows = #hop.interrupted_sweep}");
+  Results kept = results("return {rows = #hop.interrupted_study}");
   EXPECT_GT(kept.num("rows"), 0);
   EXPECT_LT(kept.num("rows"), 4000);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hoplab/analysis/return_map.hpp"
+#include "hoplab/analysis/sweep.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {
@@ -75,9 +76,14 @@ TEST(LegSimStepModel, SweepsRunItOnOneThread) {
   spec.y_min = 0.45;
   spec.y_max = 0.6;
   spec.n_heights = 4;
-  spec.threads = 2;
-  StabilityMap map = stability_map(leg, spec, FlatTerrain(0));
-  EXPECT_EQ(map.cells.size(), 4u);
+  const FlatTerrain ground(0);
+  const Study study = sweep_study(stability_map_sweep(leg, spec), ground);
+  EXPECT_FALSE(study.thread_safe);
+  EngineOptions options;
+  options.workers = 2;
+  StudyResult result = run_study(study, options);
+  EXPECT_EQ(result.end, StudyEnd::complete);
+  EXPECT_EQ(result.cells_done, 4u);
 }
 
 }  // namespace

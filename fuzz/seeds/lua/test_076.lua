@@ -1,9 +1,9 @@
 local s = hop.slip{}
     local spec = {alpha_min = hop.deg(22), alpha_max = hop.deg(28), n_alpha = 3, k_min = 3000,
                   k_max = 5000, n_k = 3, E = 35, y_min = 0.26, y_max = 0.64, n = 60}
-    spec.threads = 1
+    spec.workers = 1
     local one = s:stability_map(spec)
-    spec.threads = 2
+    spec.workers = 2
     local two = s:stability_map(spec)
     local same = #one == #two and #one >= 9
     for _, name in ipairs(one:columns()) do

@@ -1,7 +1,7 @@
 local m = hop.slipic{}
     local y = hop.range(0.25, 0.6, 71)
     local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
-                         k = {4000, 6000}, E = 35, y = y, threads = 2}
+                         k = {4000, 6000}, E = 35, y = y, workers = 2}
     local knee, k, stable, lower = tr:column("knee"), tr:column("k"), tr:column("stable"),
                                    tr:column("basin_lower")
     local checked = 0

@@ -1,1 +1,1 @@
-local t = hop.interrupted_sweep return #t > 0 and #t < 4000
+local t = hop.interrupted_study return #t > 0 and #t < 4000

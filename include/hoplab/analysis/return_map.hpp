@@ -1,7 +1,8 @@
 #pragma once
 // Step-to-step analysis of any StepModel (paper sec. II.B): the apex return map y_{i+1} = P(y_i)
 // at a fixed energy level, its fixed points and their stability (slope dy_{i+1}/dy_i), the
-// alpha or k that makes an apex periodic, basins of attraction, and (alpha, k) stability maps.
+// alpha or k that makes an apex periodic, and basins of attraction. Grids of them (sweeps,
+// stability maps) are studies of the cell engine (analysis/sweep.hpp).
 // Energy level E = m g y + m vx^2 / 2 at apex (absolute y). Bad input throws InputError naming
 // "<model>:<function>"; failed steps are results.
 #include <string>
@@ -77,29 +78,5 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
                                  const std::vector<FixedPoint>& all_fixed_points, double y_min,
                                  double y_max, int n, const Terrain& terrain,
                                  int max_iterations = 1000);
-
-struct StabilityMapSpec {
-  double alpha_min = 0.0, alpha_max = 0.0;
-  int n_alpha = 0;
-  double k_min = 0.0, k_max = 0.0;
-  int n_k = 0;
-  double E = 0.0;
-  double y_min = 0.0, y_max = 0.0;
-  int n_heights = 200;
-  int threads = 0;  // 0: every core; one thread when the terrain or model is not thread_safe()
-};
-
-struct StabilityMap {
-  std::vector<double> alpha, k;                // grid values (linear spacing)
-  std::vector<std::vector<FixedPoint>> cells;  // cell (i_alpha, i_k) at i_alpha * n_k + i_k
-  const std::vector<FixedPoint>& at(int i_alpha, int i_k) const {
-    return cells[static_cast<std::size_t>(i_alpha) * k.size() + i_k];
-  }
-};
-
-// Fixed points of every (alpha, k) cell; results are identical for any thread count. Polls
-// poll_interrupt() once per cell.
-StabilityMap stability_map(const StepModel& model, const StabilityMapSpec& spec,
-                           const Terrain& terrain);
 
 }  // namespace hoplab

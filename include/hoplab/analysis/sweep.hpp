@@ -1,15 +1,14 @@
 #pragma once
-// Parameter sweeps of the apex return map (paper Fig. 3): over lists of angles of attack alpha,
-// stiffnesses k and energy levels E, and over one or more models (e.g. the two knee directions of
-// a SLIPic leg), every cell's fixed points with slope and stability, and the basin of attraction
-// of each stable one. Cells run on every core; each is computed alone from its own model copy,
-// so the result is the same for any thread count. Ctrl-C (poll_interrupt) stops the sweep and
-// keeps the cells done.
+// Parameter sweeps of the apex return map (paper Fig. 3) as studies of the cell engine
+// (analysis/cell_engine.hpp): over lists of angles of attack alpha, stiffnesses k and energy
+// levels E, and over one or more models (e.g. the two knee directions of a SLIPic leg), every
+// cell's fixed points with slope and stability, and the basin of attraction of each stable
+// one. A stability map (alpha, k grid, fixed points only) is the same sweep without basins.
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
+#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
@@ -35,45 +34,41 @@ struct SweepSpec {
   double y_min = 0.0, y_max = 0.0;
   int n_heights = 200;
   int max_iterations = 1000;  // basin: iterations for an apex to return
-  int threads = 0;  // 0: every core; one thread when the terrain or a model is not thread_safe()
+  bool basins = true;         // false: fixed points only (a stability map)
 };
 
-// Most cells one sweep takes (models x alpha x k x E): about 90 MB of cell list, and days of
-// work at a few milliseconds a cell. More is an InputError naming the count.
+// Most cells one sweep takes (models x alpha x k x E): days of work at a few milliseconds a
+// cell. More is an InputError naming the count.
 inline constexpr std::size_t kMaxSweepCells = 1'000'000;
 
-// A cell: indices into the spec's lists.
-struct SweepCell {
-  std::size_t variant = 0, alpha = 0, k = 0, E = 0;
-  bool done = false;                     // false when the sweep stopped before this cell
-  std::vector<FixedPoint> fixed_points;  // ascending y
-  std::vector<BasinInterval> basins;     // one per stable fixed point, ascending y
-};
-
-struct SweepResult {
-  std::vector<SweepCell> cells;  // variant-major, then alpha, k, E (E fastest)
-  std::size_t cells_done = 0;
-  bool complete = false;  // false when Ctrl-C stopped the sweep
-};
-
-// Called from the calling thread only, about ten times a second and once at the end.
-using SweepProgress = std::function<void(std::size_t cells_done, std::size_t cells_total)>;
-
-// Runs the sweep. InputError(...) for an empty list, a value out of range, more than
-// kMaxSweepCells cells, a bad height scan or thread count. An interrupt (Ctrl-C) stops it with
-// complete = false; the cells being computed then are not done. An interrupt while the cell list
-// is being built, before any cell runs, throws Interrupted. Other errors in a cell are rethrown.
-SweepResult sweep(const SweepSpec& spec, const Terrain& terrain,
-                  const SweepProgress& progress = {});
-
-// One row per fixed point of each done cell, in cell order; a done cell without fixed points
-// gives one row with NaN in y .. basin_measure and n_fixed = 0. Columns (units):
-//   [variant_column] alpha (rad), k (N/m), E (J), y (m), vx (m/s), slope (1),
-//   stable (1 stable, 0 unstable), basin_lower (m), basin_upper (m), basin_measure (m),
+// The sweep as a study: one cell per (variant, alpha, k, E), variant-major, then alpha, k, E
+// (E fastest), each computed from the worker's own copy of its model. Keys:
+// [variant_column] alpha (rad), k (N/m), E (J); values (one row per fixed point, ascending y;
+// a cell without any gives one row of NaN with n_fixed = 0):
+//   y (m), vx (m/s), slope (1), stable (1 stable, 0 unstable),
+//   basin_lower (m), basin_upper (m), basin_measure (m)   (with basins; NaN when unstable)
 //   n_fixed (fixed points in the cell)
-// basin_* are NaN for unstable fixed points. basin_measure is the total length of scanned
-// heights that return (at least basin_upper - basin_lower). Metadata: complete, cells_done,
-// cells_total, and the model parameters of each variant.
-Trace sweep_trace(const SweepSpec& spec, const SweepResult& result);
+// basin_measure is the total length of scanned heights that return (at least basin_upper -
+// basin_lower). The study is thread-safe when the terrain and every model are. InputError for
+// an empty list, a value out of range, more than kMaxSweepCells cells or a bad height scan. The
+// models and the terrain must outlive the study.
+Study sweep_study(const SweepSpec& spec, const Terrain& terrain);
+
+// study_trace of the sweep, with the model parameters of each variant in the metadata.
+Trace sweep_trace(const SweepSpec& spec, const Study& study, const StudyResult& result);
+
+struct StabilityMapSpec {
+  double alpha_min = 0.0, alpha_max = 0.0;
+  int n_alpha = 0;
+  double k_min = 0.0, k_max = 0.0;
+  int n_k = 0;
+  double E = 0.0;
+  double y_min = 0.0, y_max = 0.0;
+  int n_heights = 200;
+};
+
+// The evenly spaced (alpha, k) grid of a stability map at one energy level, as a sweep of
+// `model` without basins. InputError for a bad range, alpha or k_min.
+SweepSpec stability_map_sweep(const StepModel& model, const StabilityMapSpec& spec);
 
 }  // namespace hoplab

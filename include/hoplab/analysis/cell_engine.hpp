@@ -1,0 +1,116 @@
+#pragma once
+// The one engine behind every study (hop.sweep, m:stability_map, hop.map, and any later grid
+// analysis): a study is N independent cells, each computed into rows by a worker that owns
+// its own copies of the models (StepModel::clone()). Results are ordered by cell and are the
+// same for any number of worker threads or MPI ranks, and progress, Ctrl-C, cell errors and
+// checkpoints behave the same for every study.
+//
+// - Threads. A study runs on `workers` threads of this process. When a study is not
+//   thread_safe (a Lua terrain or callback, which must run on the thread that owns the Lua
+//   state) the calling thread computes every cell itself.
+// - MPI. Under mpirun (core/mpi.hpp) every rank runs the same study; rank 0 hands cells to the
+//   ranks as they ask for them (and computes too), gathers the results and gives them to every
+//   rank, so each rank's script sees the same result.
+// - Ctrl-C (core/interrupt.hpp) stops the study: the finished cells are kept
+//   (end = interrupted); a cell being computed then is not finished.
+// - A cell that throws is, as OnError says, either the end of the study (end = failed, with the
+//   cell's message) or recorded as failed and the study goes on.
+// - Checkpoints (analysis/checkpoint.hpp): each finished cell is appended to a journal; a rerun
+//   with the same journal computes only the cells not in it, and ends with exactly the result
+//   of an uninterrupted run. A journal of another study is refused.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "hoplab/core/trace.hpp"
+
+namespace hoplab {
+
+// The rows one cell produced: `values` holds rows x columns numbers, row after row.
+struct CellRows {
+  // Names of the values; empty: the study's value_columns (a study with fixed columns).
+  std::vector<std::string> columns;
+  std::vector<double> values;
+  std::size_t row_count(std::size_t study_columns) const;
+};
+
+enum class CellStatus : std::uint8_t { pending = 0, done = 1, failed = 2 };
+
+struct CellResult {
+  CellStatus status = CellStatus::pending;
+  CellRows rows;        // done
+  std::string message;  // failed: what the cell threw
+};
+
+// Computes cells on one worker thread (made once per worker: its own model copies).
+class CellWorker {
+ public:
+  virtual ~CellWorker() = default;
+  // The rows of cell `index` (0-based). An exception fails the cell; hoplab::Interrupted stops
+  // the study.
+  virtual CellRows compute(std::size_t index) = 0;
+};
+
+struct Study {
+  std::size_t cells = 0;
+  // The columns that name a cell (alpha, k, E; a job number), and each cell's values of them.
+  std::vector<std::string> key_columns, key_units;
+  std::function<std::vector<double>(std::size_t)> key;
+  // The columns a cell computes; empty when each cell names its own (CellRows::columns).
+  std::vector<std::string> value_columns, value_units;
+  // Makes a worker; called on the thread that will use it.
+  std::function<std::unique_ptr<CellWorker>()> make_worker;
+  bool thread_safe = true;  // false: the calling thread computes every cell
+  // What the results depend on (grid, model parameters, ...); a checkpoint records it, with the
+  // cell count, the columns and the hoplab version, and refuses to resume another.
+  nlohmann::json identity;
+};
+
+enum class OnError { stop, record };
+
+struct EngineOptions {
+  // Worker threads in this process; 0: the machine's cores shared among the MPI ranks on it.
+  int workers = 0;
+  OnError on_error = OnError::stop;
+  std::string checkpoint;  // the journal's path; empty: none
+  // Called on the calling thread, about ten times a second and once at the end (rank 0 only
+  // under MPI, counting every rank's cells).
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+enum class StudyEnd { complete, interrupted, failed };
+
+struct StudyResult {
+  std::vector<CellResult> cells;  // by cell; pending when the study ended before them
+  std::size_t cells_done = 0;     // finished cells (failed ones included)
+  std::size_t cells_failed = 0;
+  std::size_t cells_resumed = 0;  // of cells_done, those read from the checkpoint
+  StudyEnd end = StudyEnd::complete;
+  std::size_t failed_cell = 0;  // end == failed: the cell that stopped the study
+  std::string message;          // end == failed: its error (failed_cell = kNoCell: not a cell's)
+  // What opening the checkpoint found worth saying ("dropped a partial last record ..."); rank 0.
+  std::string checkpoint_note;
+  static constexpr std::size_t kNoCell = static_cast<std::size_t>(-1);
+};
+
+// Runs the study. InputError for workers < 0, a checkpoint that cannot be written or was
+// written for another study; the checkpoint is opened before any cell runs.
+StudyResult run_study(const Study& study, const EngineOptions& options);
+
+// Every finished cell's rows in cell order, each row its key then its values; a failed cell
+// gives one row of its key and NaN. With per-cell columns the value columns are their union in
+// order of first appearance (missing values NaN). Metadata: complete, cells_done, cells_total,
+// cells_failed, and failed_cells ([{cell (1-based), message}]) when some failed.
+Trace study_trace(const Study& study, const StudyResult& result);
+
+// "cell 7 (alpha = 0.2, k = 4000)": a cell (0-based `index`) as messages name it.
+std::string describe_cell(const Study& study, std::size_t index);
+
+// The workers a study gets from options.workers (>= 1).
+int worker_count(int workers);
+
+}  // namespace hoplab

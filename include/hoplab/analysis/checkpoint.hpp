@@ -1,0 +1,62 @@
+#pragma once
+// The checkpoint of a study: an append-only journal of its finished cells, so a study killed by
+// kill -9, a node failure or a time limit resumes where it stopped. The file:
+//
+//   header   "HOPLAB-CHECKPOINT\n", u32 format version (1), u32 identity length n,
+//            u32 CRC-32 of the identity, n bytes of identity (JSON text)
+//   records  u32 payload length m, u32 CRC-32 of the payload, m bytes of payload
+//            (u64 cell index, then the cell's result; src/analysis/cell_codec.hpp)
+//
+// integers little-endian. Each record is written with one write() as its cell finishes, and the
+// file is fsynced at most once a second and when the journal closes, so a killed process loses
+// nothing it finished and a machine that goes down loses at most the last second. A record that
+// runs past the end of the file (the write a crash cut short) or fails its checksum is dropped
+// with everything after it, and the file is cut back to the last good record before anything
+// is appended. The identity (what the results depend on) is compared whole when a journal is
+// reopened: a journal of another study is refused, naming the first difference.
+#include <chrono>
+#include <cstddef>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hoplab/analysis/cell_engine.hpp"
+
+namespace hoplab {
+
+class Checkpoint {
+ public:
+  // Opens `path` (made when missing) for the study `identity` of `cells` cells, and reads the
+  // records it holds. InputError (parameter "checkpoint") when its folder is missing or cannot
+  // be written, the path is a folder, another process has it open, the file is not a hoplab
+  // checkpoint, or it was written for another identity.
+  Checkpoint(const std::string& path, const nlohmann::json& identity, std::size_t cells);
+  ~Checkpoint();
+  Checkpoint(const Checkpoint&) = delete;
+  Checkpoint& operator=(const Checkpoint&) = delete;
+
+  // The cells read when the journal was opened, in file order (a cell's last record wins).
+  std::vector<std::pair<std::size_t, CellResult>> take_records() { return std::move(records_); }
+  // Bytes dropped from the end when it was opened (a partial or corrupt tail), 0 if none.
+  std::size_t dropped_bytes() const { return dropped_; }
+
+  // Appends the record of `cell` (one write); std::runtime_error when the write fails.
+  void append(std::size_t cell, const CellResult& result);
+  // fsync when a second has passed since the last one; sync() now.
+  void sync_if_due();
+  void sync();
+
+ private:
+  void read_existing(const std::string& text, const nlohmann::json& identity, std::size_t cells);
+  void write_all(const std::string& bytes);
+
+  std::string path_;
+  int fd_ = -1;
+  bool dirty_ = false;
+  std::chrono::steady_clock::time_point last_sync_;
+  std::vector<std::pair<std::size_t, CellResult>> records_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace hoplab

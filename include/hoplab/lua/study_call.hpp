@@ -1,0 +1,41 @@
+#pragma once
+// What every function driven by the cell engine (analysis/cell_engine.hpp) shares: its options
+// (workers, progress, checkpoint, on_error) and how its study runs and ends, the same for
+// hop.sweep, m:stability_map and hop.map:
+// - a progress bar labelled with the function's name (rank 0 only under MPI);
+// - a relative checkpoint path lands under --out in batch mode (its folder is not made);
+// - at Ctrl-C, or when a cell fails under on_error = "stop", the finished cells' trace goes to
+//   hop.interrupted_study and the call raises ("interrupted after N of M cells; ...", or the
+//   failing cell and its message);
+// - otherwise the call returns the trace and the list of failed cells
+//   ({cell =, <key columns> =, message =}, empty unless on_error = "record" met failures).
+#include <functional>
+#include <lua.hpp>
+#include <vector>
+
+#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/lua/args.hpp"
+#include "hoplab/lua/spec.hpp"
+#include "hoplab/view/progress_bar.hpp"
+
+namespace hoplab::lua {
+
+// The engine options as spec parameters; without `workers` for studies that run on the calling
+// thread (a Lua function computes each cell).
+std::vector<Param> study_params(bool with_workers = true);
+// The fields of the failures list a study call returns second.
+const std::vector<Field>& study_failure_fields();
+
+struct StudyCall {
+  EngineOptions engine;
+  ProgressBar::Mode progress = ProgressBar::Mode::automatic;
+};
+StudyCall read_study_call(Options& options, bool with_workers = true);
+
+// Runs `study`, then pushes its trace (made by `make_trace`, with the call's inputs in its
+// metadata, the engine options left out) and the failures list, and returns 2; or raises as
+// above. Call after options.finish().
+int run_study_call(lua_State* L, Options& options, const Study& study, StudyCall call,
+                   const std::function<Trace(const StudyResult&)>& make_trace);
+
+}  // namespace hoplab::lua

@@ -1,0 +1,29 @@
+#pragma once
+// A study across MPI ranks (private to src/analysis). Rank 0 holds the StudyState: its own
+// workers take cells from it, and a dispatcher thread answers the other ranks, which ask for
+// cells as their workers run short (a worker thread keeps one cell in hand and one queued, so a
+// cell that costs 100 times more than the others never holds up a rank's queue), send back
+// their results, and receive the whole result at the end. Every message carries the study's
+// sequence number in the script and a fingerprint of its identity, so ranks whose scripts went
+// different ways stop with an error instead of waiting for each other.
+#include <cstdint>
+#include <functional>
+
+#include "study_state.hpp"
+
+namespace hoplab::engine {
+
+struct StudyTicket {
+  std::uint64_t sequence = 0;     // the how-manieth distributed study of this process
+  std::uint64_t fingerprint = 0;  // of the study's identity
+};
+
+// Rank 0: runs the local workers on `state` and serves the other ranks until every cell is
+// done or the study stops, then sends each rank the result. `tick` as in compute_cells.
+StudyResult lead_study(const Study& study, StudyState& state, int workers,
+                       const StudyTicket& ticket, const std::function<void()>& tick);
+
+// Any other rank: computes the cells rank 0 sends and returns the result rank 0 gathered.
+StudyResult join_study(const Study& study, int workers, const StudyTicket& ticket);
+
+}  // namespace hoplab::engine

@@ -1,0 +1,153 @@
+#include "hoplab/core/mpi.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#if HOPLAB_WITH_MPI
+#include <mpi.h>
+
+#include <chrono>
+#include <thread>
+#endif
+
+namespace hoplab::mpi {
+
+bool started_by_launcher() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
+    if (std::getenv(name)) return true;
+  return false;
+}
+
+#if HOPLAB_WITH_MPI
+
+namespace {
+
+MPI_Comm world = MPI_COMM_NULL;  // hoplab's duplicate of MPI_COMM_WORLD
+int world_rank = 0, world_size = 1, machine_size = 1;
+
+void check(int code, const char* call) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + call + " failed");
+}
+
+// Waits for a goodbye from `source` (any rank when -1), dropping anything else still queued.
+void await_goodbye(int source) {
+  for (;;) {
+    std::optional<Message> message = receive();
+    if (message && message->tag == kGoodbyeTag && (source < 0 || message->source == source)) return;
+    if (!message) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+}  // namespace
+
+bool built_with_mpi() {
+  return true;
+}
+
+Session::Session(int* argc, char*** argv) {
+  if (!started_by_launcher()) return;
+  int provided = 0;
+  check(MPI_Init_thread(argc, argv, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
+  initialised_ = true;
+  if (provided < MPI_THREAD_SERIALIZED)
+    throw std::runtime_error("MPI: the library gives no MPI_THREAD_SERIALIZED support");
+  check(MPI_Comm_dup(MPI_COMM_WORLD, &world), "MPI_Comm_dup");
+  MPI_Comm_rank(world, &world_rank);
+  MPI_Comm_size(world, &world_size);
+  MPI_Comm machine;
+  check(MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &machine),
+        "MPI_Comm_split_type");
+  MPI_Comm_size(machine, &machine_size);
+  MPI_Comm_free(&machine);
+}
+
+Session::~Session() {
+  if (initialised_) end(0);
+}
+
+void Session::end(int status) {
+  if (!initialised_) return;
+  initialised_ = false;
+  if (status != 0 && world_size > 1) MPI_Abort(world, status);
+  if (world_size > 1) {
+    if (world_rank == 0) {
+      for (int r = 1; r < world_size; ++r) send(r, kGoodbyeTag, "");
+      for (int r = 1; r < world_size; ++r) await_goodbye(r);
+    } else {
+      send(0, kGoodbyeTag, "");
+      await_goodbye(0);
+    }
+  }
+  MPI_Comm_free(&world);
+  world = MPI_COMM_NULL;
+  MPI_Finalize();
+}
+
+bool active() {
+  return world != MPI_COMM_NULL;
+}
+int rank() {
+  return world_rank;
+}
+int size() {
+  return world_size;
+}
+int local_size() {
+  return machine_size;
+}
+
+void send(int destination, int tag, const std::string& bytes) {
+  if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
+    throw std::runtime_error("MPI: a message of " + std::to_string(bytes.size()) +
+                             " bytes is larger than MPI's int count");
+  check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag, world),
+        "MPI_Send");
+}
+
+std::optional<Message> receive() {
+  int arrived = 0;
+  MPI_Status status;
+  check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, world, &arrived, &status), "MPI_Iprobe");
+  if (!arrived) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_BYTE, &count);
+  Message message;
+  message.source = status.MPI_SOURCE;
+  message.tag = status.MPI_TAG;
+  message.bytes.resize(static_cast<std::size_t>(count));
+  check(MPI_Recv(message.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, world,
+                 MPI_STATUS_IGNORE),
+        "MPI_Recv");
+  return message;
+}
+
+#else  // built without MPI: one process, rank 0 of 1
+
+bool built_with_mpi() {
+  return false;
+}
+Session::Session(int*, char***) {}
+Session::~Session() = default;
+void Session::end(int) {}
+bool active() {
+  return false;
+}
+int rank() {
+  return 0;
+}
+int size() {
+  return 1;
+}
+int local_size() {
+  return 1;
+}
+void send(int, int, const std::string&) {
+  throw std::logic_error("hoplab: MPI send in a build without MPI");
+}
+std::optional<Message> receive() {
+  return std::nullopt;
+}
+
+#endif
+
+}  // namespace hoplab::mpi
