@@ -27,7 +27,8 @@ std::string quoted(const std::string& path) {
 }
 
 [[noreturn]] void refuse(const std::string& rule, const std::string& path, const std::string& why) {
-  throw InputError("checkpoint", rule, quoted(path) + " (" + why + ")");
+  // Free-form: the reason (which names the first difference) is never cut short.
+  throw InputError("checkpoint must be " + rule + ", got " + quoted(path) + " (" + why + ")");
 }
 
 std::string header_bytes(const std::string& identity) {

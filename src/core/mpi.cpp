@@ -6,8 +6,10 @@
 #if HOPLAB_WITH_MPI
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
+#include <vector>
 #endif
 
 namespace hoplab::mpi {
@@ -24,18 +26,22 @@ namespace {
 
 MPI_Comm world = MPI_COMM_NULL;  // hoplab's duplicate of MPI_COMM_WORLD
 int world_rank = 0, world_size = 1, machine_size = 1;
+// The ranks whose goodbye has arrived (wherever it was received: a study reads them too).
+std::vector<bool> said_goodbye;
 
 void check(int code, const char* call) {
   if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + call + " failed");
 }
 
-// Waits for a goodbye from `source` (any rank when -1), dropping anything else still queued.
-void await_goodbye(int source) {
-  for (;;) {
-    std::optional<Message> message = receive();
-    if (message && message->tag == kGoodbyeTag && (source < 0 || message->source == source)) return;
-    if (!message) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+// Waits for a goodbye from each of `ranks` (in any order), dropping anything else still queued.
+void await_goodbyes(const std::vector<bool>& ranks) {
+  auto waiting = [&] {
+    for (std::size_t r = 0; r < ranks.size(); ++r)
+      if (ranks[r] && !said_goodbye[r]) return true;
+    return false;
+  };
+  while (waiting())
+    if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
 }  // namespace
@@ -54,6 +60,7 @@ Session::Session(int* argc, char*** argv) {
   check(MPI_Comm_dup(MPI_COMM_WORLD, &world), "MPI_Comm_dup");
   MPI_Comm_rank(world, &world_rank);
   MPI_Comm_size(world, &world_size);
+  said_goodbye.assign(static_cast<std::size_t>(world_size), false);
   MPI_Comm machine;
   check(MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &machine),
         "MPI_Comm_split_type");
@@ -70,13 +77,15 @@ void Session::end(int status) {
   initialised_ = false;
   if (status != 0 && world_size > 1) MPI_Abort(world, status);
   if (world_size > 1) {
+    std::vector<bool> from(static_cast<std::size_t>(world_size), false);
     if (world_rank == 0) {
       for (int r = 1; r < world_size; ++r) send(r, kGoodbyeTag, "");
-      for (int r = 1; r < world_size; ++r) await_goodbye(r);
+      std::fill(from.begin() + 1, from.end(), true);
     } else {
       send(0, kGoodbyeTag, "");
-      await_goodbye(0);
+      from[0] = true;
     }
+    await_goodbyes(from);
   }
   MPI_Comm_free(&world);
   world = MPI_COMM_NULL;
@@ -118,6 +127,7 @@ std::optional<Message> receive() {
   check(MPI_Recv(message.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, world,
                  MPI_STATUS_IGNORE),
         "MPI_Recv");
+  if (message.tag == kGoodbyeTag) said_goodbye.at(static_cast<std::size_t>(message.source)) = true;
   return message;
 }
 

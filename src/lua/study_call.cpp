@@ -77,16 +77,19 @@ void push_failures(lua_State* L, const Study& study, const StudyResult& result) 
   push_trace(L, std::move(trace));
   lua_setfield(L, -2, "interrupted_study");
   lua_pop(L, 1);
-  const std::string kept =
-      std::to_string(result.cells_done) + " of " + std::to_string(result.cells.size()) + " cells";
+  const std::string total = std::to_string(result.cells.size());
   if (result.end == StudyEnd::interrupted)
-    throw Interrupted("interrupted after " + kept + "; their rows are in hop.interrupted_study");
+    throw Interrupted("interrupted after " + std::to_string(result.cells_done) + " of " + total +
+                      " cells; their rows are in hop.interrupted_study");
   std::string what = result.message;
   if (result.failed_cell != StudyResult::kNoCell)
     what = describe_cell(study, result.failed_cell) + " failed: " + what;
-  throw std::runtime_error(what + " (the rows of the " + kept +
-                           " finished are in hop.interrupted_study; on_error = \"record\" "
-                           "records a failed cell and goes on)");
+  const std::size_t finished = result.cells_done - result.cells_failed;
+  const std::string hint = result.failed_cell == StudyResult::kNoCell
+                               ? ""
+                               : "; on_error = \"record\" records a failed cell and goes on";
+  throw std::runtime_error(what + " (the rows of the " + std::to_string(finished) + " of " + total +
+                           " cells that finished are in hop.interrupted_study" + hint + ")");
 }
 
 void report_checkpoint(lua_State* L, const StudyCall& call, const StudyResult& result) {

@@ -1,3 +1,3 @@
 hoplab_gtest(analysis_test
-  SOURCES return_map_test.cpp sweep_test.cpp
+  SOURCES return_map_test.cpp sweep_test.cpp cell_engine_test.cpp checkpoint_test.cpp
   DEPS hoplab_analysis hoplab_slip hoplab_slipic)

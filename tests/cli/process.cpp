@@ -26,10 +26,11 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
     if (!options.working_directory.empty() && chdir(options.working_directory.c_str()) != 0)
       _exit(127);
     for (const auto& entry : options.env) putenv(const_cast<char*>(entry.c_str()));
-    std::vector<char*> argv{const_cast<char*>(HOPLAB_EXE)};
+    const char* program = options.program.empty() ? HOPLAB_EXE : options.program.c_str();
+    std::vector<char*> argv{const_cast<char*>(program)};
     for (const auto& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
-    execve(HOPLAB_EXE, argv.data(), environ);
+    execve(program, argv.data(), environ);
     _exit(127);
   }
   close(in[0]);

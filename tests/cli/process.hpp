@@ -21,8 +21,10 @@ struct ProcessOptions {
   std::vector<std::string> env;   // extra NAME=VALUE entries
   double hold_stdin = 0;          // seconds stdin stays open after `input` (a REPL waiting)
   std::string input_after_hold;   // written when the hold ends, then stdin is closed
+  std::string program;            // the executable; empty: the built hoplab (args follow it)
 };
 
+// Runs hoplab (or options.program, such as mpirun) with `args`.
 ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOptions& options = {});
 
 }  // namespace hoplab::test
