@@ -9,16 +9,19 @@ namespace hoplab {
 
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  double y_min, double y_max, int n, const Terrain& terrain,
-                                 int max_iterations) {
+                                 int max_iterations, double edge_tolerance) {
   return basin(model, command, E, fixed_points(model, command, E, y_min, y_max, n, terrain), y_min,
-               y_max, n, terrain, max_iterations);
+               y_max, n, terrain, max_iterations, edge_tolerance);
 }
 
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  const std::vector<FixedPoint>& all, double y_min, double y_max,
-                                 int n, const Terrain& terrain, int max_iterations) {
+                                 int n, const Terrain& terrain, int max_iterations,
+                                 double edge_tolerance) {
   if (max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(max_iterations));
+  if (!(edge_tolerance > 0) || !std::isfinite(edge_tolerance))
+    throw InputError("basin_tolerance", "> 0 and finite (m)", format_number(edge_tolerance));
   std::vector<FixedPoint> stable;
   std::copy_if(all.begin(), all.end(), std::back_inserter(stable),
                [](const FixedPoint& p) { return p.stable; });
@@ -57,7 +60,7 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
   }
   // Bisects between a height that returns to j and one that does not.
   auto edge = [&](double inside, double outside, int j) {
-    while (std::abs(outside - inside) > 1e-9) {
+    while (std::abs(outside - inside) > edge_tolerance) {
       poll_interrupt();
       double mid = 0.5 * (inside + outside);
       (destination(mid) == j ? inside : outside) = mid;

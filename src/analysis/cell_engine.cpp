@@ -1,5 +1,7 @@
 #include "hoplab/analysis/cell_engine.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,6 +51,14 @@ std::string checkpoint_note(const Checkpoint& journal, const std::string& path) 
          "again";
 }
 
+// The cores this process may run on: its CPU affinity, which taskset and a Slurm allocation
+// (--cpus-per-task) narrow, else every core of the machine.
+int available_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 }  // namespace
 
 std::size_t CellRows::row_count(std::size_t study_columns) const {
@@ -59,7 +69,7 @@ std::size_t CellRows::row_count(std::size_t study_columns) const {
 int worker_count(int workers) {
   if (workers < 0) throw InputError("workers", ">= 1 (0: every core)", std::to_string(workers));
   if (workers > 0) return workers;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = available_cores();
   return std::max(1, cores / std::max(1, mpi::local_size()));
 }
 

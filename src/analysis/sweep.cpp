@@ -37,6 +37,8 @@ void check_spec(const SweepSpec& spec) {
     throw InputError("y", "at least 2 heights", std::to_string(spec.n_heights));
   if (spec.max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
+  if (!(spec.basin_tolerance > 0) || !std::isfinite(spec.basin_tolerance))
+    throw InputError("basin_tolerance", "> 0 and finite (m)", format_number(spec.basin_tolerance));
   // In doubles: the product of four list lengths can overflow std::size_t.
   const double cells = double(spec.variants.size()) * double(spec.alpha.size()) *
                        double(spec.k.size()) * double(spec.E.size());
@@ -120,8 +122,8 @@ class SweepWorker final : public CellWorker {
     if (n >= 2) {
       points = fixed_points(*model, command, E, spec.y_min, y_max, n, terrain_);
       if (spec.basins)
-        basins =
-            basin(*model, command, E, points, spec.y_min, y_max, n, terrain_, spec.max_iterations);
+        basins = basin(*model, command, E, points, spec.y_min, y_max, n, terrain_,
+                       spec.max_iterations, spec.basin_tolerance);
     }
     return cell_rows(spec, points, basins);
   }
@@ -144,6 +146,7 @@ nlohmann::json sweep_identity(const SweepSpec& spec, const Terrain& terrain) {
           {"E", spec.E},
           {"y", {spec.y_min, spec.y_max, spec.n_heights}},
           {"max_iterations", spec.basins ? spec.max_iterations : 0},
+          {"basin_tolerance", spec.basins ? spec.basin_tolerance : 0.0},
           {"terrain", terrain_identity(terrain)}};
 }
 

@@ -48,7 +48,8 @@ const std::vector<Field>& sweep_trace_columns() {
       {"E", "J", "energy level of the cell"},
       {"y, vx", "m, m/s", "the fixed point (NaN in a cell without one)"},
       {"slope, stable", "", "its slope dy_{i+1}/dy_i and stability (1 or 0)"},
-      {"basin_lower, basin_upper", "m", "its basin interval (NaN for unstable points)"},
+      {"basin_lower, basin_upper", "m",
+       "its basin interval (NaN for unstable points; none with basins = false)"},
       {"basin_measure", "m", "total length of the heights that return"},
       {"n_fixed", "", "fixed points in the cell"},
   };

@@ -30,8 +30,11 @@ const FunctionSpec& sweep_spec() {
                 "apex heights scanned, evenly spaced (hop.range)"),
         value("knee", "\"forward\" | \"backward\" | list", "the model's",
               "knee directions (SLIPic models only); adds a knee column"),
+        boolean("basins", "true", "false: fixed points only (no basin columns; much faster)"),
         integer("max_iterations", "1000", "basin: iterations for an apex to return",
                 Rule::whole(1, 1e6)),
+        number("basin_tolerance", "m", "1e-9", "basin edges are bisected to this",
+               Rule::positive()),
         terrain_param("the model's (flat at 0)", "the ground")};
     for (Param& engine : study_params()) p.push_back(engine);
     return p;
@@ -162,7 +165,9 @@ int sweep(lua_State* L) {
       spec.variants.push_back({knee_model.get(), params.leg.knee == Knee::forward ? 0.0 : 1.0});
     }
   }
+  spec.basins = options.boolean("basins");
   spec.max_iterations = options.integer("max_iterations");
+  spec.basin_tolerance = options.number("basin_tolerance");
   StudyCall call = read_study_call(options);
   push_model_terrain(L, model_index);
   auto terrain = read_terrain_option(options, lua_gettop(L));

@@ -30,8 +30,10 @@ class SquareRoots final : public CellWorker {
     if (fail_every_ && i % fail_every_ == fail_every_ - 1)
       throw std::runtime_error("cell " + std::to_string(i) + " raised");
     CellRows rows;
-    for (std::size_t r = 0; r < i % 3; ++r)
-      rows.values.insert(rows.values.end(), {i + r / 10.0, std::sqrt(static_cast<double>(i))});
+    for (std::size_t r = 0; r < i % 3; ++r) {
+      rows.values.push_back(i + r / 10.0);
+      rows.values.push_back(std::sqrt(static_cast<double>(i)));
+    }
     return rows;
   }
 

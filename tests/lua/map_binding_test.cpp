@@ -122,7 +122,7 @@ TEST_F(MapBindingTest, ACheckpointResumesTheSameStudyAndRefusesAnother) {
 TEST_F(MapBindingTest, CtrlCKeepsTheFinishedCellsOfEveryStudy) {
   const std::vector<std::pair<std::string, std::string>> studies = {
       {"hop.map",
-       "hop.map{n = 100000, fn = function(i) local s = 0 for j = 1, 2e4 do s = s + j "
+       "hop.map{n = 5000, fn = function(i) local s = 0 for j = 1, 1e5 do s = s + j "
        "end return {s = s} end}"},
       {"slip:stability_map",
        "hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.5, n_alpha = 300, k_min = 3000, "
@@ -140,7 +140,7 @@ TEST_F(MapBindingTest, CtrlCKeepsTheFinishedCellsOfEveryStudy) {
     clear_interrupt();
     EXPECT_EQ(error.find("test:1: " + name + ": interrupted after "), 0u) << error;
     Results kept = results("return {rows = #hop.interrupted_study}");
-    EXPECT_GT(kept.num("rows"), 0);
+    EXPECT_GT(kept.num("rows"), 0) << error;
     results("hop.interrupted_study = nil return {}");
   }
 }

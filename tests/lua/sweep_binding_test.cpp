@@ -101,6 +101,38 @@ TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // not a terminal, not asked
 }
 
+// Without basins the rows are the same fixed points, without the basin columns; a coarser
+// basin_tolerance moves each basin edge by less than that tolerance.
+TEST_F(SweepBindingTest, FixedPointsOnlyAndACoarserBasinTolerance) {
+  Results r = results(R"(
+    local base = {model = hop.slipic{}, alpha = {hop.deg(13), hop.deg(15)}, k = {4000, 6000},
+                  E = 35, y = hop.range(0.27, 0.6, 40)}
+    local full = hop.sweep(base)
+    base.basins = false
+    local points = hop.sweep(base)
+    base.basins, base.basin_tolerance = true, 1e-4
+    local coarse = hop.sweep(base)
+    local same, worst, stable = #points == #full, 0, 0
+    for i = 1, math.min(#points, #full) do
+      local a, b = points:column("y")[i], full:column("y")[i]
+      same = same and (a == b or (a ~= a and b ~= b))
+      if full:column("stable")[i] == 1 then
+        stable = stable + 1
+        for _, edge in ipairs{"basin_lower", "basin_upper"} do
+          worst = math.max(worst, math.abs(coarse:column(edge)[i] - full:column(edge)[i]))
+        end
+      end
+    end
+    return {same = same, columns = table.concat(points:columns(), ","), worst = worst,
+            stable = stable})");
+  EXPECT_TRUE(r.flag("same"));
+  EXPECT_EQ(r.str("columns"), "alpha,k,E,y,vx,slope,stable,n_fixed");
+  EXPECT_GT(r.num("stable"), 0);
+  EXPECT_LT(r.num("worst"), 1e-4);
+  EXPECT_EQ(error_of("hop.sweep{model = hop.slip{}, alpha = 0.3, E = 35, basin_tolerance = 0}"),
+            "test:1: hop.sweep: basin_tolerance must be > 0, got 0");
+}
+
 TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
   clear_interrupt();
   std::thread sender([] {

@@ -73,7 +73,8 @@ struct Study {
 enum class OnError { stop, record };
 
 struct EngineOptions {
-  // Worker threads in this process; 0: the machine's cores shared among the MPI ranks on it.
+  // Worker threads in this process; 0: the cores this process may use (its CPU affinity, as
+  // taskset or Slurm's --cpus-per-task set it) shared among the MPI ranks on the machine.
   int workers = 0;
   OnError on_error = OnError::stop;
   std::string checkpoint;  // the journal's path; empty: none

@@ -67,16 +67,17 @@ struct BasinInterval {
 };
 
 // For each stable fixed point in [y_min, y_max], the apex heights whose iterates return to it
-// (n heights scanned, interval edges bisected to 1e-9 m). An iterate has returned when it stays
-// within capture radius of the fixed point; max_iterations bounds the iteration.
+// (n heights scanned, interval edges bisected to edge_tolerance, 1e-9 m by default). An iterate
+// has returned when it stays within capture radius of the fixed point; max_iterations bounds the
+// iteration.
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  double y_min, double y_max, int n, const Terrain& terrain,
-                                 int max_iterations = 1000);
+                                 int max_iterations = 1000, double edge_tolerance = 1e-9);
 // The same from the fixed points that fixed_points(model, command, E, y_min, y_max, n, terrain)
 // returned (so a caller that needs them all computes them once).
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  const std::vector<FixedPoint>& all_fixed_points, double y_min,
                                  double y_max, int n, const Terrain& terrain,
-                                 int max_iterations = 1000);
+                                 int max_iterations = 1000, double edge_tolerance = 1e-9);
 
 }  // namespace hoplab

@@ -33,8 +33,9 @@ struct SweepSpec {
   // [y_min, E / (m g)] at the same spacing; a cell that cannot reach y_min has no fixed point.
   double y_min = 0.0, y_max = 0.0;
   int n_heights = 200;
-  int max_iterations = 1000;  // basin: iterations for an apex to return
-  bool basins = true;         // false: fixed points only (a stability map)
+  int max_iterations = 1000;      // basin: iterations for an apex to return
+  bool basins = true;             // false: fixed points only (a stability map)
+  double basin_tolerance = 1e-9;  // m: basin edges are bisected to this
 };
 
 // Most cells one sweep takes (models x alpha x k x E): days of work at a few milliseconds a

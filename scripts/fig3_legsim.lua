@@ -1,0 +1,111 @@
+-- Fig. 3a on the real leg (issue 11): does the articulated leg in ODE have the basins of
+-- attraction that SLIPic predicts? The same cells for both models, forward knee, E = 35 J:
+-- alpha = 9, 11, 13, 15 deg and k = 1000 .. 8000 N/m in Fig. 3a, apex heights 0.25 .. 0.65 m.
+-- Each cell gives its fixed points with slope and stability, and the basin of each stable one
+-- (the interval of apex heights whose iterates return to it).
+--
+-- An ODE step costs about 20 ms against microseconds for SLIPic, and a basin takes hundreds of
+-- steps, so the grid is a parameter. The default is one cell (alpha 15 deg, k 4000 N/m, 8
+-- heights) for ctest; scripts/reproduce runs a reduced grid; Fig. 3a's own cells are
+--   mpirun -n N hoplab run scripts/fig3_legsim.lua --out out/fig3_legsim \
+--     --set alphas=9,11,13,15 --set n_k=71 --set n_y=40 --set checkpoint=fig3_legsim.ckpt
+-- (resumable: a rerun with the same checkpoint computes only the cells not yet in it).
+-- Parameters: alphas (deg, comma-separated), k (one stiffness, N/m) or n_k (k = 1000 .. 8000),
+-- n_y (heights), basin_tolerance (m, the precision of basin edges), max_iterations,
+-- checkpoint (a journal under --out for the ODE sweep).
+local function list(text)
+  local out = {}
+  for item in tostring(text):gmatch("[^,]+") do out[#out + 1] = hop.deg(tonumber(item)) end
+  return out
+end
+local alpha = list(params.alphas or "15")
+local k = params.n_k and hop.range(1000, 8000, params.n_k) or {params.k or 4000}
+local y = hop.range(0.25, 0.65, params.n_y or 8)
+local E = 35
+local options = {alpha = alpha, k = k, E = E, y = y,
+                 basin_tolerance = params.basin_tolerance or 1e-3,
+                 max_iterations = params.max_iterations or 60}
+local say = hop.mpi.rank == 0 and print or function() end  -- one report for the job
+
+local function sweep(model, checkpoint)
+  local o = {model = model, checkpoint = checkpoint}
+  for key, value in pairs(options) do o[key] = value end
+  return hop.sweep(o)
+end
+
+local start, wall = os.clock(), os.time()
+local slipic = sweep(hop.slipic{})  -- forward knee: the default leg
+local ode = sweep(hop.legsim{}:model(), params.checkpoint)
+slipic:csv("fig3_legsim_slipic.csv")
+ode:csv("fig3_legsim_ode.csv")
+
+local function key(a, kk) return string.format("%.17g:%.17g", a, kk) end
+
+-- The stable fixed point of each (alpha, k) cell, with its basin, per model.
+local function stable_cells(trace)
+  local cells, columns = {}, {}
+  for _, name in ipairs{"alpha", "k", "y", "stable", "basin_lower", "basin_upper"} do
+    columns[name] = trace:column(name)
+  end
+  for i = 1, #trace do
+    if columns.stable[i] == 1 then
+      cells[key(columns.alpha[i], columns.k[i])] =
+          {y = columns.y[i], lower = columns.basin_lower[i], upper = columns.basin_upper[i]}
+    end
+  end
+  return cells
+end
+local predicted, measured = stable_cells(slipic), stable_cells(ode)
+
+-- Cells where both models agree on stability; for those stable in both, how far the fixed
+-- points and basin edges lie apart.
+local cells, agree, both, worst_y, worst_edge = 0, 0, 0, 0, 0
+for _, a in ipairs(alpha) do
+  for _, kk in ipairs(k) do
+    cells = cells + 1
+    local p, m = predicted[key(a, kk)], measured[key(a, kk)]
+    if (p ~= nil) == (m ~= nil) then agree = agree + 1 end
+    if p and m then
+      both = both + 1
+      worst_y = math.max(worst_y, math.abs(p.y - m.y))
+      worst_edge = math.max(worst_edge, math.abs(p.lower - m.lower), math.abs(p.upper - m.upper))
+    end
+  end
+end
+
+local x = #k > 1 and "k" or "alpha"
+local group = #k > 1 and "alpha" or nil
+hop.plot{
+  series = {
+    {trace = slipic, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", where = "stable",
+     group = group, legend = false},
+    {trace = slipic, x = x, y = "y", kind = "linespoints", where = "stable", group = group,
+     label = "SLIPic"},
+    {trace = ode, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", where = "stable",
+     group = group, legend = false},
+    {trace = ode, x = x, y = "y", kind = "points", where = "stable", group = group,
+     label = "ODE leg"},
+  },
+  out = "fig3_legsim.png",
+  title = "Fig. 3a on the ODE leg: forward knee, E = 35 J\n" ..
+          "SLIPic prediction (lines) against the simulated leg (points); shaded: basins",
+  yrange = {0.25, 0.65}, ylabel = "apex height y (m)", key = "top left",
+}
+
+say(string.format("Fig. 3a on the ODE leg: %d alpha x %d k cells, %d apex heights, E = %d J",
+                  #alpha, #k, #y, E))
+say(string.format("  stable in both: %d; stability agrees in %d of %d cells", both, agree, cells))
+say(string.format("  stable fixed points %.4f m apart at most, basin edges %.4f m", worst_y,
+                  worst_edge))
+say(string.format("headline: | Fig. 3a, ODE leg | cells where SLIPic predicts the leg's " ..
+                  "stability | SLIPic predicts the leg | %d of %d |", agree, cells))
+say(string.format("headline: | Fig. 3a, ODE leg | stable fixed point, SLIPic - ODE leg (m) | " ..
+                  "close | %.4f at most |", worst_y))
+say(string.format("fig3_legsim: %.1f s CPU on rank 0, %d s wall", os.clock() - start,
+                  os.time() - wall))
+-- The claim: SLIPic predicts where the leg is stable (at least 3 cells in 4) and, where both
+-- are, its fixed point within 1 cm.
+if agree < 0.75 * cells or worst_y > 0.01 then
+  error(string.format("SLIPic does not predict the ODE leg: stability agrees in %d of %d " ..
+                      "cells, fixed points up to %.4f m apart", agree, cells, worst_y))
+end
