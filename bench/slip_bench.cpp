@@ -13,8 +13,8 @@ constexpr double deg = M_PI / 180;
 // Fig. 2 apex (0.5 m, 2.5 m/s) at its periodic alpha, so each step starts from a realistic apex.
 void apex_to_apex(benchmark::State& state, StanceIntegratorKind integrator) {
   SlipParams params;
-  params.integrator = integrator;
-  SlipModel model(params);
+  params.stance.integrator = integrator;
+  HybridModel model = slip_model(params);
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 24.3 * deg;

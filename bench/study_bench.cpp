@@ -45,7 +45,7 @@ void run(benchmark::State& state, const Study& study) {
 }
 
 void slip_stability_map_100x100(benchmark::State& state) {
-  SlipModel model;
+  HybridModel model = slip_model();
   StabilityMapSpec map;
   map.alpha_min = 15 * deg;
   map.alpha_max = 30 * deg;

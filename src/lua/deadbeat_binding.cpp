@@ -31,7 +31,22 @@ const FunctionSpec& deadbeat_spec() {
               kAlphaRule),
        integer("scan", "32", "values scanned before refinement", Rule::whole(4, 10000)),
        choice("on_infeasible", "error", {"error", "closest"},
-              "an unreachable target: an error, or the closest plan flagged feasible = false")},
+              "an unreachable target: an error, or the closest plan flagged feasible = false"),
+       number("foothold_margin", "m", "0",
+              "least distance of a foothold from every riser and step edge (0: any foothold)",
+              Rule::nonnegative()),
+       number("y_tolerance", "m", "0",
+              "apex height the planner may give up to find a foothold (flags the plan adjusted)",
+              Rule::nonnegative()),
+       number("vx_tolerance", "m/s", "0",
+              "apex speed it may give up, through the hop's dE (flags the plan adjusted)",
+              Rule::nonnegative()),
+       integer("lookahead", "0",
+               "hops ahead whose plans must exist too (a quarter of each tolerance held back)",
+               Rule::whole(0, 2)),
+       boolean("continuity", "true",
+               "in a run, of several plans the one nearest the previous hop's control; false: "
+               "the smallest")},
       CallShape::options,
       "a hop.Deadbeat planner (its model's terrain is its default terrain)",
       nullptr,
@@ -64,6 +79,11 @@ int deadbeat_new(lua_State* L) {
   }
   planner.scan = options.integer("scan");
   planner.closest_when_infeasible = options.choice("on_infeasible") == "closest";
+  planner.foothold_margin = options.number("foothold_margin");
+  planner.y_tolerance = options.number("y_tolerance");
+  planner.vx_tolerance = options.number("vx_tolerance");
+  planner.lookahead = options.integer("lookahead");
+  planner.continuity = options.boolean("continuity");
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);
   lua_pushvalue(L, terrain);
@@ -94,6 +114,9 @@ const std::vector<Field>& plan_fields() {
       {"predicted", "", "{x=, y=, vx=}: the model's next apex with that command"},
       {"feasible", "", "false when the target was out of reach (the closest plan)"},
       {"miss", "m", "predicted y minus the target y"},
+      {"adjusted", "", "true when apex height or speed was traded for a foothold"},
+      {"foothold_x", "m", "where the foot touches down"},
+      {"edge_distance", "m", "horizontal distance of the foothold from the nearest riser"},
   };
   return fields;
 }
@@ -104,7 +127,9 @@ const FunctionSpec& plan_spec() {
       "plan one hop: the command that brings the model from apex to target",
       {table("apex", &apex_fields(), Param::kRequired, "the start apex {x=0, y=, vx=}"),
        table("target", &target_fields(), Param::kRequired, "the next apex {y=, vx= | dE=}"),
-       terrain_param("the model's (flat at 0)", "the ground")},
+       terrain_param("the model's (flat at 0)", "the ground"),
+       number("near", "rad | N/m", "none",
+              "among several roots, take the one nearest this control (no hidden memory)")},
       CallShape::options,
       "a plan",
       &plan_fields(),
@@ -129,11 +154,12 @@ int deadbeat_plan(lua_State* L) {
   target_options.finish();
   lua_getiuservalue(L, 1, 1);
   auto terrain = read_terrain_option(options, lua_gettop(L));
+  const std::optional<double> near = options.optional_number("near");
   options.finish();
   const double m = planner.model().mass(), g = planner.model().gravity();
   CommandSequence single({entry});
   HopTarget target = single.target(1, m * g * apex.y + 0.5 * m * apex.vx * apex.vx, m, g);
-  push_plan(L, planner.plan(apex, target, *terrain), planner.model().stiffness());
+  push_plan(L, planner.plan(apex, target, *terrain, near), planner.model().stiffness());
   return 1;
 }
 
@@ -188,8 +214,11 @@ void push_plan(lua_State* L, const Plan& plan, double default_k) {
   push_record(L, {{"alpha", plan.command.alpha},
                   {"k", plan.command.k.value_or(default_k)},
                   {"dE", plan.command.dE},
-                  {"miss", plan.miss}});
+                  {"miss", plan.miss},
+                  {"foothold_x", plan.foothold_x},
+                  {"edge_distance", plan.edge_distance}});
   set_boolean(L, "feasible", plan.feasible);
+  set_boolean(L, "adjusted", plan.adjusted);
   push_record(L, {{"x", plan.predicted.x}, {"y", plan.predicted.y}, {"vx", plan.predicted.vx}});
   lua_setfield(L, -2, "predicted");
 }

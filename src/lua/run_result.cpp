@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hoplab/core/errors.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
@@ -164,6 +165,18 @@ const std::vector<Field>& run_result_fields() {
       {"terrain", "", "the ground it ran on (hop.Terrain)"},
   };
   return fields;
+}
+
+void raise_if_interrupted(lua_State* L, const RunOutcome& outcome) {
+  if (outcome.failure != Failure::interrupted) return;
+  lua_getglobal(L, "hop");
+  if (lua_istable(L, -1)) {
+    lua_pushvalue(L, -2);
+    lua_setfield(L, -2, "interrupted_run");
+  }
+  lua_pop(L, 1);
+  throw Interrupted("interrupted at hop " + std::to_string(outcome.failed_hop) +
+                    "; the hops done and the trace are in hop.interrupted_run");
 }
 
 }  // namespace hoplab::lua

@@ -95,9 +95,10 @@ const FunctionSpec& random_steps_spec() {
       "flat run-up; the same seed gives the same terrain",
       {number("seed", "", "1", "random seed (64-bit Mersenne Twister)",
               Rule::whole(0, 9007199254740992.0)),
-       number("length", "m", Param::kRequired, "length of the stepped part", Rule::positive()),
+       number("length", "m", Param::kRequired, "length of the stepped part",
+              Rule::open_closed(0, 1e6)),
        number("width", "m", Param::kRequired, "width of each step", Rule::positive()),
-       number("max_height", "m", Param::kRequired, "largest step height", Rule::closed(0, 1e3))},
+       number("max_height", "m", Param::kRequired, "largest step height", Rule::closed(0, 10))},
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -138,7 +139,7 @@ const FunctionSpec& profile_spec() {
   static const FunctionSpec spec{
       "terrain:profile",
       "the profile between x_min and x_max as rows x, h: the exact corners of a step or CSV "
-      "profile, samples every mm of a function",
+      "profile, samples every mm of a function (a run's Lua terrain)",
       {number("x_min", "m", "0", "start"), number("x_max", "m", "10", "end")},
       CallShape::options,
       "a hop.Trace with columns x, h (to plot)",
@@ -147,7 +148,7 @@ const FunctionSpec& profile_spec() {
   return spec;
 }
 
-// Vertices (x, h) between x_min and x_max: exact corners for polylines, samples otherwise.
+// Vertices (x, h) between x_min and x_max: the exact corners of a profile, samples otherwise.
 int terrain_profile(lua_State* L) {
   const Terrain& terrain = check_terrain(L, 1);
   Options options(L, 2, profile_spec(), true);
@@ -160,8 +161,8 @@ int terrain_profile(lua_State* L) {
     throw InputError("x_max", "within 10 km of x_min", format_number(x_max));
   Trace trace({"x", "h"});
   trace.push({x_min, terrain.height(x_min)});
-  if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain)) {
-    for (const TerrainVertex& v : polyline->vertices())
+  if (const std::vector<TerrainVertex>* profile = terrain.profile()) {
+    for (const TerrainVertex& v : *profile)
       if (v.x > x_min && v.x < x_max) trace.push({v.x, v.h});
   } else if (!terrain.flat(nullptr)) {
     const auto samples = static_cast<long>((x_max - x_min) / Terrain::sample_spacing);

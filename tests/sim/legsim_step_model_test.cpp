@@ -17,7 +17,7 @@ constexpr double deg = M_PI / 180;
 
 TEST(LegSimStepModel, ApexMapFollowsSlipic) {
   LegSimStepModel leg{LegSimParams{}};
-  SlipicModel slipic;
+  HybridModel slipic = slipic_model();
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 18.5 * deg;
@@ -34,7 +34,7 @@ TEST(LegSimStepModel, ApexMapFollowsSlipic) {
 
 TEST(LegSimStepModel, PeriodicAlphaIsSlipics) {
   LegSimStepModel leg{LegSimParams{}};
-  SlipicModel slipic;
+  HybridModel slipic = slipic_model();
   FlatTerrain ground(0);
   const Apex apex{0, 0.5, 2.5};
   auto on_leg = periodic_alpha(leg, apex, 16 * deg, 21 * deg, ground, 6);
@@ -60,11 +60,10 @@ TEST(LegSimStepModel, FailuresComeBackAsResultsAndTrajectoriesRecordRows) {
   EXPECT_EQ(trace.column("t").front(), 2.0);  // rows shifted by the recorder's offset
 }
 
-TEST(LegSimStepModel, SweepsRunItOnOneThread) {
-  // Debian's ODE has no thread support (two simulating threads abort the process): the model
-  // says so, and a stability map asked for two threads still completes.
+TEST(LegSimStepModel, SweepsRunItOnEveryWorkerWithTheSerialResult) {
+  // Each copy has its own ODE world: a stability map on two workers gives the bits of one.
   LegSimStepModel leg{LegSimParams{}};
-  EXPECT_FALSE(leg.thread_safe());
+  EXPECT_TRUE(leg.thread_safe());
   StabilityMapSpec spec;
   spec.alpha_min = 18 * deg;
   spec.alpha_max = 19 * deg;
@@ -78,12 +77,23 @@ TEST(LegSimStepModel, SweepsRunItOnOneThread) {
   spec.n_heights = 4;
   const FlatTerrain ground(0);
   const Study study = sweep_study(stability_map_sweep(leg, spec), ground);
-  EXPECT_FALSE(study.thread_safe);
+  EXPECT_TRUE(study.thread_safe);
   EngineOptions options;
+  options.workers = 1;
+  const StudyResult one = run_study(study, options);
   options.workers = 2;
-  StudyResult result = run_study(study, options);
-  EXPECT_EQ(result.end, StudyEnd::complete);
-  EXPECT_EQ(result.cells_done, 4u);
+  const StudyResult two = run_study(study, options);
+  ASSERT_EQ(two.end, StudyEnd::complete);
+  ASSERT_EQ(two.cells_done, 4u);
+  std::size_t values = 0;
+  for (std::size_t c = 0; c < 4; ++c) {
+    const std::vector<double>& a = one.cells[c].rows.values;
+    const std::vector<double>& b = two.cells[c].rows.values;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i, ++values)
+      EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << "cell " << c;
+  }
+  EXPECT_GE(values, 20u);
 }
 
 }  // namespace

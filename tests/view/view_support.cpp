@@ -34,7 +34,7 @@ const LegSimResult& leg_run() {
 
 const TrajectoryResult& slip_run() {
   static const TrajectoryResult run = [] {
-    SlipModel model;
+    HybridModel model = slip_model();
     return run_trajectory(
         model, Apex{0, 0.5, 2.5}, [](int, const Apex&) { return 24.3 * M_PI / 180; }, 2,
         step_down(), 1e-3);
@@ -44,7 +44,7 @@ const TrajectoryResult& slip_run() {
 
 const TrajectoryResult& failed_slip_run() {
   static const TrajectoryResult run = [] {
-    SlipModel model;
+    HybridModel model = slip_model();
     return run_trajectory(
         model, Apex{0, 0.4, 2.5}, [](int, const Apex&) { return 50 * M_PI / 180; }, 2,
         FlatTerrain(0.0), 1e-3);
