@@ -1,5 +1,5 @@
 hoplab_layer(analysis
   SOURCES apex_map.cpp fixed_points.cpp periodic.cpp basin.cpp cell_codec.cpp checkpoint.cpp
           study_state.cpp cell_pool.cpp distributed_study.cpp cell_engine.cpp study_identity.cpp
-          sweep.cpp stability_map.cpp
+          sweep.cpp stability_map.cpp periodic_scan.cpp
   DEPS hoplab_plan hoplab_model hoplab_core Boost::headers Threads::Threads)

@@ -455,4 +455,26 @@ std::vector<double> Arguments::numbers(int index) const {
   return check_number_list(L_, index, p.name, p.rule, p.count);
 }
 
+std::vector<double> number_or_list(Options& options, const char* key,
+                                   std::optional<double> fallback) {
+  lua_State* L = options.state();
+  const int type = options.push(key);
+  std::vector<double> values;
+  if (type == LUA_TNIL && fallback) {
+    values.push_back(*fallback);
+  } else if (type == LUA_TNIL) {
+    throw InputError(key, "given (a number or a list of numbers)", "nil");
+  } else if (type == LUA_TNUMBER) {
+    values.push_back(check_number(L, -1, key));
+  } else if (type == LUA_TTABLE) {
+    values = check_number_list(L, -1, key);
+    if (values.empty()) throw InputError(key, "a non-empty list", "an empty one");
+  } else {
+    throw InputError(key, "a number or a list of numbers (hop.range(a, b, n))",
+                     describe_value(L, -1));
+  }
+  lua_pop(L, 1);
+  return values;
+}
+
 }  // namespace hoplab::lua

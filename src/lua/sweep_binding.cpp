@@ -56,28 +56,6 @@ const FunctionSpec& sweep_spec() {
 }
 
 // A number or a list of numbers; `fallback` when nil and given.
-std::vector<double> read_axis(Options& options, const char* key,
-                              std::optional<double> fallback = std::nullopt) {
-  lua_State* L = options.state();
-  const int type = options.push(key);
-  std::vector<double> values;
-  if (type == LUA_TNIL && fallback) {
-    values.push_back(*fallback);
-  } else if (type == LUA_TNIL) {
-    throw InputError(key, "given (a number or a list of numbers)", "nil");
-  } else if (type == LUA_TNUMBER) {
-    values.push_back(check_number(L, -1, key));
-  } else if (type == LUA_TTABLE) {
-    values = check_number_list(L, -1, key);
-    if (values.empty()) throw InputError(key, "a non-empty list", "an empty one");
-  } else {
-    throw InputError(key, "a number or a list of numbers (hop.range(a, b, n))",
-                     describe_value(L, -1));
-  }
-  lua_pop(L, 1);
-  return values;
-}
-
 // y = hop.range(y_min, y_max, n): ascending, evenly spaced heights.
 void read_heights(Options& options, SweepSpec& spec) {
   std::vector<double> y = options.numbers("y");
@@ -148,9 +126,9 @@ int sweep(lua_State* L) {
   const int model_index = lua_gettop(L);
   const StepModel& model = check_model(L, model_index, "model");
   SweepSpec spec;
-  spec.alpha = read_axis(options, "alpha");
-  spec.k = read_axis(options, "k", model.stiffness());
-  spec.E = read_axis(options, "E");
+  spec.alpha = number_or_list(options, "alpha");
+  spec.k = number_or_list(options, "k", model.stiffness());
+  spec.E = number_or_list(options, "E");
   if (options.has("y"))
     read_heights(options, spec);
   else

@@ -50,6 +50,9 @@ const std::map<std::string, std::string>& result_calls() {
        "return select(2, hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.4, n_alpha = 2, "
        "k_min = 3000, k_max = 4000, n_k = 2, E = 35, y_min = 0.3, y_max = 0.6, n = 5, "
        "terrain = function() error('boom') end, on_error = 'record'})[1]"},
+      {"hop.periodic_scan",
+       "return select(2, hop.periodic_scan{model = hop.slip{}, y = {0.1, 0.5}, vx = 2, "
+       "on_error = 'record'})[1]"},
       {"hop.map",
        "return select(2, hop.map{n = 2, fn = function(i) if i == 2 then error('boom') end "
        "return {x = i} end, on_error = 'record'})[1]"},

@@ -145,6 +145,40 @@ TEST_F(MapBindingTest, CtrlCKeepsTheFinishedCellsOfEveryStudy) {
   }
 }
 
+// Each cell of a periodic scan holds what m:periodic_alpha or m:periodic_k finds alone.
+TEST_F(MapBindingTest, PeriodicScanCellsAreThePeriodicCallsOfEachApex) {
+  Results r = results(R"(
+    local m = hop.slip{}
+    local tr = hop.periodic_scan{model = m, y = {0.5, 0.55}, vx = hop.range(2, 3, 3), workers = 2}
+    local worst, rows, cells = 0, #tr, 0
+    for _, y in ipairs{0.5, 0.55} do
+      for _, vx in ipairs(hop.range(2, 3, 3)) do
+        local p = m:periodic_alpha{y = y, vx = vx}
+        for i = 1, #tr do
+          if tr:column("y")[i] == y and tr:column("vx")[i] == vx then
+            cells = cells + 1
+            worst = math.max(worst, math.abs(tr:column("alpha")[i] - p.alpha))
+          end
+        end
+      end
+    end
+    local tk = hop.periodic_scan{model = m, solve = "k", y = 0.5, vx = 2.5,
+                                 alpha = {hop.deg(22), hop.deg(24)}}
+    local k24 = m:periodic_k{y = 0.5, vx = 2.5, alpha = hop.deg(24)}.k
+    return {rows = rows, cells = cells, worst = worst, k_columns = table.concat(tk:columns(), ","),
+            k24 = tk:column("k")[2] - k24})");
+  EXPECT_EQ(r.num("rows"), 6);
+  EXPECT_EQ(r.num("cells"), 6);
+  EXPECT_EQ(r.num("worst"), 0);
+  EXPECT_EQ(r.str("k_columns"), "y,vx,alpha,k,slope,stable,n_solutions");
+  EXPECT_EQ(r.num("k24"), 0);
+  EXPECT_EQ(error_of("hop.periodic_scan{model = hop.slip{}, y = 0.5, vx = 2, k_min = 3}"),
+            "test:1: hop.periodic_scan: k_min must be left out with solve = \"alpha\", got given");
+  EXPECT_EQ(error_of("hop.periodic_scan{model = hop.slip{}, solve = 'k', y = 0.5, vx = 2}"),
+            "test:1: hop.periodic_scan: alpha must be given (a number or a list of numbers), "
+            "got nil");
+}
+
 TEST_F(MapBindingTest, BadInputNamesTheParameter) {
   EXPECT_EQ(error_of("hop.map{n = 2, jobs = {1}, fn = print}"),
             "test:1: hop.map: jobs must be given without n (jobs or n, not both), got both");

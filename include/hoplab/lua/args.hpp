@@ -109,5 +109,9 @@ double check_number(lua_State* L, int index, const std::string& parameter,
 // A list of numbers at `index`, each checked against `rule`; exactly `count` when count > 0.
 std::vector<double> check_number_list(lua_State* L, int index, const std::string& parameter,
                                       const Rule& rule = Rule::finite(), std::size_t count = 0);
+// Option `key` as a number or a non-empty list of numbers (the axes of a study); `fallback`
+// when absent, else an error naming the key.
+std::vector<double> number_or_list(Options& options, const char* key,
+                                   std::optional<double> fallback = std::nullopt);
 
 }  // namespace hoplab::lua
