@@ -233,8 +233,10 @@ int trace_csv(lua_State* L) {
   RunContext& context = run_context(L);
   if (!context.params.empty()) trace.metadata()["script_params"] = context.params;
   std::string path = context.output_path(given);
-  write_csv(trace, path, {context.command_line});
-  context.written.push_back(path);
+  if (context.writes_files) {
+    write_csv(trace, path, {context.command_line});
+    context.written.push_back(path);
+  }
   lua_pushstring(L, path.c_str());
   return 1;
 }

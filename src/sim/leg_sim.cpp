@@ -8,6 +8,7 @@
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/model/foothold.hpp"
 #include "hoplab/sim/flight_controller.hpp"
+#include "hoplab/sim/ode_init.hpp"
 #include "hoplab/sim/reference_track.hpp"
 #include "hoplab/sim/stance_controller.hpp"
 #include "hoplab/sim/terrain_contact.hpp"
@@ -487,6 +488,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
                          const Terrain& terrain) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
   check_apex(start);
+  ensure_ode_ready();  // this thread's ODE data, when another thread made the world
   const double row_dt = std::max(params_.trace_dt, params_.dt);
   const double hop = hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
                                            stiffness_at_rest(params_.spring, params_.l0));

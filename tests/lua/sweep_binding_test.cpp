@@ -35,7 +35,7 @@ TEST_F(SweepBindingTest, RowsMatchTheModelsBasinPerCellAndKneesAreLabelled) {
     local m = hop.slipic{}
     local y = hop.range(0.25, 0.6, 71)
     local tr = hop.sweep{model = m, knee = {"forward", "backward"}, alpha = hop.deg(11),
-                         k = {4000, 6000}, E = 35, y = y, threads = 2}
+                         k = {4000, 6000}, E = 35, y = y, workers = 2}
     local knee, k, stable, lower = tr:column("knee"), tr:column("k"), tr:column("stable"),
                                    tr:column("basin_lower")
     local checked = 0
@@ -80,8 +80,8 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
             "y_max, n)), got {0.3, ..., 0.5} (3 values)");
   EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
             "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
-  EXPECT_EQ(error_of(base + ", threads = -1}"),
-            "test:1: hop.sweep: threads must be a whole number in [0, 1024], got -1");
+  EXPECT_EQ(error_of(base + ", workers = 0}"),
+            "test:1: hop.sweep: workers must be a whole number in [1, 1024], got 0");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
             "test:1: hop.sweep: model must be a hopping model, got nil");
 }
@@ -101,6 +101,38 @@ TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // not a terminal, not asked
 }
 
+// Without basins the rows are the same fixed points, without the basin columns; a coarser
+// basin_tolerance moves each basin edge by less than that tolerance.
+TEST_F(SweepBindingTest, FixedPointsOnlyAndACoarserBasinTolerance) {
+  Results r = results(R"(
+    local base = {model = hop.slipic{}, alpha = {hop.deg(13), hop.deg(15)}, k = {4000, 6000},
+                  E = 35, y = hop.range(0.27, 0.6, 40)}
+    local full = hop.sweep(base)
+    base.basins = false
+    local points = hop.sweep(base)
+    base.basins, base.basin_tolerance = true, 1e-4
+    local coarse = hop.sweep(base)
+    local same, worst, stable = #points == #full, 0, 0
+    for i = 1, math.min(#points, #full) do
+      local a, b = points:column("y")[i], full:column("y")[i]
+      same = same and (a == b or (a ~= a and b ~= b))
+      if full:column("stable")[i] == 1 then
+        stable = stable + 1
+        for _, edge in ipairs{"basin_lower", "basin_upper"} do
+          worst = math.max(worst, math.abs(coarse:column(edge)[i] - full:column(edge)[i]))
+        end
+      end
+    end
+    return {same = same, columns = table.concat(points:columns(), ","), worst = worst,
+            stable = stable})");
+  EXPECT_TRUE(r.flag("same"));
+  EXPECT_EQ(r.str("columns"), "alpha,k,E,y,vx,slope,stable,n_fixed");
+  EXPECT_GT(r.num("stable"), 0);
+  EXPECT_LT(r.num("worst"), 1e-4);
+  EXPECT_EQ(error_of("hop.sweep{model = hop.slip{}, alpha = 0.3, E = 35, basin_tolerance = 0}"),
+            "test:1: hop.sweep: basin_tolerance must be > 0, got 0");
+}
+
 TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
   clear_interrupt();
   std::thread sender([] {
@@ -110,16 +142,16 @@ TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {
   auto start = std::chrono::steady_clock::now();
   std::string error = error_of(
       "hop.sweep{model = hop.slipic{}, alpha = hop.range(0.05, 0.3, 400), "
-      "k = hop.range(2000, 8000, 10), E = 35, threads = 2}");
+      "k = hop.range(2000, 8000, 10), E = 35, workers = 2}");
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sender.join();
   EXPECT_NE(error.find("hop.sweep: interrupted after "), std::string::npos) << error;
-  EXPECT_NE(error.find(" of 4000 cells; their rows are in hop.interrupted_sweep"),
+  EXPECT_NE(error.find(" of 4000 cells; their rows are in hop.interrupted_study"),
             std::string::npos)
       << error;
   EXPECT_LT(seconds, 3.0);
   clear_interrupt();
-  Results kept = results("return {rows = #hop.interrupted_sweep}");
+  Results kept = results("return {rows = #hop.interrupted_study}");
   EXPECT_GT(kept.num("rows"), 0);
   EXPECT_LT(kept.num("rows"), 4000);
 }

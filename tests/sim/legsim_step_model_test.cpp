@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hoplab/analysis/return_map.hpp"
+#include "hoplab/analysis/sweep.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {
@@ -59,11 +60,10 @@ TEST(LegSimStepModel, FailuresComeBackAsResultsAndTrajectoriesRecordRows) {
   EXPECT_EQ(trace.column("t").front(), 2.0);  // rows shifted by the recorder's offset
 }
 
-TEST(LegSimStepModel, SweepsRunItOnOneThread) {
-  // Debian's ODE has no thread support (two simulating threads abort the process): the model
-  // says so, and a stability map asked for two threads still completes.
+TEST(LegSimStepModel, SweepsRunItOnEveryWorkerWithTheSerialResult) {
+  // Each copy has its own ODE world: a stability map on two workers gives the bits of one.
   LegSimStepModel leg{LegSimParams{}};
-  EXPECT_FALSE(leg.thread_safe());
+  EXPECT_TRUE(leg.thread_safe());
   StabilityMapSpec spec;
   spec.alpha_min = 18 * deg;
   spec.alpha_max = 19 * deg;
@@ -75,9 +75,25 @@ TEST(LegSimStepModel, SweepsRunItOnOneThread) {
   spec.y_min = 0.45;
   spec.y_max = 0.6;
   spec.n_heights = 4;
-  spec.threads = 2;
-  StabilityMap map = stability_map(leg, spec, FlatTerrain(0));
-  EXPECT_EQ(map.cells.size(), 4u);
+  const FlatTerrain ground(0);
+  const Study study = sweep_study(stability_map_sweep(leg, spec), ground);
+  EXPECT_TRUE(study.thread_safe);
+  EngineOptions options;
+  options.workers = 1;
+  const StudyResult one = run_study(study, options);
+  options.workers = 2;
+  const StudyResult two = run_study(study, options);
+  ASSERT_EQ(two.end, StudyEnd::complete);
+  ASSERT_EQ(two.cells_done, 4u);
+  std::size_t values = 0;
+  for (std::size_t c = 0; c < 4; ++c) {
+    const std::vector<double>& a = one.cells[c].rows.values;
+    const std::vector<double>& b = two.cells[c].rows.values;
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i, ++values)
+      EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << "cell " << c;
+  }
+  EXPECT_GE(values, 20u);
 }
 
 }  // namespace

@@ -28,8 +28,10 @@ class LegSimStepModel final : public StepModel {
   std::string name() const override { return "legsim"; }
   std::vector<std::string> trajectory_columns() const override { return legsim_trace_columns(); }
   nlohmann::json parameters() const override { return to_json(sim_.params()); }
-  // Sweeps run it on one thread (each ODE world does step on its own thread, see leg_world.cpp).
-  bool thread_safe() const override { return false; }
+  // Copies of it step at once on several threads: each has its own ODE world with its own
+  // threading implementation (leg_world.cpp), and the foot contact is closed form, so no ODE
+  // state is shared. One copy is still used by one thread at a time.
+  bool thread_safe() const override { return true; }
 
  private:
   LegSim sim_;
