@@ -106,9 +106,13 @@ void report_checkpoint(lua_State* L, const StudyCall& call, const StudyResult& r
 
 std::vector<Param> study_params(bool with_workers) {
   std::vector<Param> params;
-  if (with_workers)
+  if (with_workers) {
     params.push_back(integer("workers", "the cores (shared among the MPI ranks of a machine)",
                              "worker threads in this process", Rule::whole(1, 1024)));
+    params.push_back(integer("threads", "= workers",
+                             "the same as workers, 0 for every core (the name of earlier versions)",
+                             Rule::whole(0, 1024)));
+  }
   params.push_back(value("progress", "boolean", "on a terminal, after 1 s",
                          "draw a progress bar on stderr (batch mode: only when true)"));
   params.push_back(
@@ -129,7 +133,14 @@ const std::vector<Field>& study_failure_fields() {
 
 StudyCall read_study_call(Options& options, bool with_workers) {
   StudyCall call;
-  if (with_workers) call.engine.workers = options.optional_integer("workers").value_or(0);
+  if (with_workers) {
+    const std::optional<int> workers = options.optional_integer("workers");
+    const std::optional<int> threads = options.optional_integer("threads");
+    if (workers && threads)
+      throw InputError("threads", "left out when workers is given (the same option)",
+                       std::to_string(*threads));
+    call.engine.workers = workers ? *workers : threads.value_or(0);
+  }
   call.progress = read_progress(options);
   call.engine.checkpoint = read_checkpoint(options);
   call.engine.on_error = options.choice("on_error") == "record" ? OnError::record : OnError::stop;

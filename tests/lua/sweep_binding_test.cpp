@@ -84,6 +84,32 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
             "test:1: hop.sweep: workers must be a whole number in [1, 1024], got 0");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),
             "test:1: hop.sweep: model must be a hopping model, got nil");
+  EXPECT_EQ(error_of(base + ", workers = 2, threads = 2}"),
+            "test:1: hop.sweep: threads must be left out when workers is given (the same option), "
+            "got 2");
+}
+
+TEST_F(SweepBindingTest, ThreadsIsTheEarlierNameOfWorkers) {
+  // Scripts written for threads= (0: every core) keep working, with the same rows.
+  Results r = results(R"(
+    local function rows(extra)
+      local o = {model = hop.slip{}, alpha = hop.range(0.35, 0.45, 3), E = 35,
+                 y = hop.range(0.3, 0.6, 20), basins = false}
+      for k, v in pairs(extra) do o[k] = v end
+      local tr = hop.sweep(o)
+      local ys = tr:column("y")
+      return #tr, ys[#ys]
+    end
+    local n1, y1 = rows{workers = 1}
+    local n0, y0 = rows{threads = 0}
+    local n2, y2 = rows{threads = 2}
+    return {n1 = n1, n0 = n0, n2 = n2, same0 = y0 == y1 or (y0 ~= y0 and y1 ~= y1),
+            same2 = y2 == y1 or (y2 ~= y2 and y1 ~= y1)})");
+  EXPECT_GT(r.num("n1"), 0);
+  EXPECT_EQ(r.num("n0"), r.num("n1"));
+  EXPECT_EQ(r.num("n2"), r.num("n1"));
+  EXPECT_TRUE(r.flag("same0"));
+  EXPECT_TRUE(r.flag("same2"));
 }
 
 TEST_F(SweepBindingTest, ProgressTrueDrawsOnAPipe) {
