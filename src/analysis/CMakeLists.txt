@@ -1,3 +1,6 @@
 hoplab_layer(analysis
   SOURCES apex_map.cpp fixed_points.cpp periodic.cpp basin.cpp stability_map.cpp sweep.cpp
+          viability_grid.cpp state_action_map.cpp grid_rule.cpp viability_kernel.cpp
+          viability_measure.cpp capture_sets.cpp terrain_robustness.cpp viability.cpp
+          viability_trace.cpp viability_study.cpp
   DEPS hoplab_model hoplab_core Boost::headers Threads::Threads)

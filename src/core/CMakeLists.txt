@@ -1,3 +1,3 @@
 hoplab_layer(core
-  SOURCES errors.cpp interrupt.cpp trace.cpp units.cpp atomic_file.cpp signal_cleanup.cpp csv.cpp csv_format.cpp terrain.cpp grid_roots.cpp
+  SOURCES errors.cpp interrupt.cpp trace.cpp units.cpp atomic_file.cpp signal_cleanup.cpp csv.cpp csv_format.cpp terrain.cpp raised_terrain.cpp grid_roots.cpp
   DEPS nlohmann_json::nlohmann_json Boost::headers)

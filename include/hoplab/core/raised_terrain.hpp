@@ -1,0 +1,29 @@
+#pragma once
+// A terrain raised by a constant offset (lowered when it is negative): the ground of a disturbed
+// stance in a viability study (analysis/terrain_robustness.hpp). raised_terrain() of a flat
+// ground is a flat ground again, so SLIP keeps its closed-form touchdown.
+#include <memory>
+
+#include "hoplab/core/terrain.hpp"
+
+namespace hoplab {
+
+class RaisedTerrain final : public Terrain {
+ public:
+  RaisedTerrain(std::shared_ptr<const Terrain> base, double offset);
+  double height(double x) const override { return base_->height(x) + offset_; }
+  // The base's first contact of the path lowered by the offset.
+  std::optional<double> first_contact(const BallisticPath& path, double t_begin,
+                                      double t_end) const override;
+  bool flat(double* height_out) const override;
+  bool thread_safe() const override { return base_->thread_safe(); }
+
+ private:
+  std::shared_ptr<const Terrain> base_;
+  double offset_;
+};
+
+// `base` raised by `offset` (m): base itself for 0, a FlatTerrain for a flat base.
+std::shared_ptr<const Terrain> raised_terrain(std::shared_ptr<const Terrain> base, double offset);
+
+}  // namespace hoplab

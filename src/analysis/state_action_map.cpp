@@ -1,0 +1,64 @@
+#include "hoplab/analysis/state_action_map.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "hoplab/analysis/grid_rule.hpp"
+#include "hoplab/core/errors.hpp"
+
+namespace hoplab {
+namespace {
+
+std::string gib(double bytes) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g GiB", bytes / (1024.0 * 1024 * 1024));
+  return text;
+}
+
+std::string count(double n) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.0f", n);
+  return text;
+}
+
+}  // namespace
+
+double viability_bytes(double states, double actions, double disturbances) {
+  // Per transition: itself, its landing, and up to four reverse edges of the kernel iteration.
+  const double per_transition = sizeof(Transition) + sizeof(Landing) + 4 * sizeof(std::uint32_t);
+  return states * actions * disturbances * per_transition;
+}
+
+StateActionMap::StateActionMap(StateGrid states, ActionGrid actions,
+                               std::vector<double> disturbances, double mass, double gravity)
+    : states_(std::move(states)),
+      actions_(std::move(actions)),
+      disturbances_(std::move(disturbances)),
+      n_states_(states_.size()),
+      n_actions_(actions_.size()),
+      mass_(mass),
+      gravity_(gravity) {
+  check_disturbances(disturbances_);
+  for (std::size_t i = 0; i < disturbances_.size(); ++i)
+    if (std::abs(disturbances_[i]) <= 1e-12) {
+      nominal_ = i;
+      disturbances_[i] = 0.0;
+    }
+  // In doubles: the product of the grid sizes can overflow std::size_t.
+  const double n_states =
+      states_.first.size() * double(states_.axes() == 2 ? states_.speed.size() : 1);
+  const double n_actions = actions_.alpha.size() *
+                           double(actions_.kind == ActionKind::alpha ? 1 : actions_.second.size());
+  const double n_d = double(disturbances_.size());
+  const double bytes = viability_bytes(n_states, n_actions, n_d);
+  if (bytes > kMaxViabilityBytes || n_states * n_actions >= 4e9)
+    throw InputError("states x actions x terrain_disturbance",
+                     "at most " + gib(kMaxViabilityBytes) + " of map",
+                     count(n_states) + " x " + count(n_actions) + " x " + count(n_d) + " = " +
+                         count(n_states * n_actions * n_d) + " transitions, " + gib(bytes));
+  Transition empty;
+  empty.next = {NAN, NAN, NAN};
+  transitions_.assign(n_states_ * n_actions_ * disturbances_.size(), empty);
+}
+
+}  // namespace hoplab
