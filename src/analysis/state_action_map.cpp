@@ -29,6 +29,16 @@ double viability_bytes(double states, double actions, double disturbances) {
   return states * actions * disturbances * per_transition;
 }
 
+void check_viability_size(double states, double actions, double disturbances) {
+  const double bytes = viability_bytes(states, actions, disturbances);
+  // Pair indices are 32-bit in the kernel iteration.
+  if (bytes > kMaxViabilityBytes || states * actions >= 4e9)
+    throw InputError("states x actions x terrain_disturbance",
+                     "at most " + gib(kMaxViabilityBytes) + " of map",
+                     count(states) + " x " + count(actions) + " x " + count(disturbances) + " = " +
+                         count(states * actions * disturbances) + " transitions, " + gib(bytes));
+}
+
 StateActionMap::StateActionMap(StateGrid states, ActionGrid actions,
                                std::vector<double> disturbances, double mass, double gravity)
     : states_(std::move(states)),
@@ -44,18 +54,7 @@ StateActionMap::StateActionMap(StateGrid states, ActionGrid actions,
       nominal_ = i;
       disturbances_[i] = 0.0;
     }
-  // In doubles: the product of the grid sizes can overflow std::size_t.
-  const double n_states =
-      states_.first.size() * double(states_.axes() == 2 ? states_.speed.size() : 1);
-  const double n_actions = actions_.alpha.size() *
-                           double(actions_.kind == ActionKind::alpha ? 1 : actions_.second.size());
-  const double n_d = double(disturbances_.size());
-  const double bytes = viability_bytes(n_states, n_actions, n_d);
-  if (bytes > kMaxViabilityBytes || n_states * n_actions >= 4e9)
-    throw InputError("states x actions x terrain_disturbance",
-                     "at most " + gib(kMaxViabilityBytes) + " of map",
-                     count(n_states) + " x " + count(n_actions) + " x " + count(n_d) + " = " +
-                         count(n_states * n_actions * n_d) + " transitions, " + gib(bytes));
+  check_viability_size(double(n_states_), double(n_actions_), double(disturbances_.size()));
   Transition empty;
   empty.next = {NAN, NAN, NAN};
   transitions_.assign(n_states_ * n_actions_ * disturbances_.size(), empty);

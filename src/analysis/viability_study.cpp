@@ -1,24 +1,28 @@
 #include "hoplab/analysis/viability_study.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <mutex>
-#include <thread>
+#include <cmath>
+#include <stdexcept>
 
+#include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/interrupt.hpp"
 #include "hoplab/core/raised_terrain.hpp"
 
 namespace hoplab {
 namespace {
 
-// The ground of each disturbance, in the map's order.
-std::vector<std::shared_ptr<const Terrain>> grounds(const ViabilityProblem& problem,
-                                                    const StateActionMap& map) {
-  std::vector<std::shared_ptr<const Terrain>> out;
-  for (double d : map.disturbances()) out.push_back(raised_terrain(problem.terrain, d));
-  return out;
+// What every worker of a study shares: the problem and the ground of each disturbance.
+struct Shared {
+  ViabilityProblem problem;
+  std::vector<std::shared_ptr<const Terrain>> grounds;
+};
+
+std::shared_ptr<const Shared> share(const ViabilityProblem& problem) {
+  auto shared = std::make_shared<Shared>();
+  shared->problem = problem;
+  for (double d : problem.disturbances)
+    shared->grounds.push_back(raised_terrain(problem.terrain, std::abs(d) <= 1e-12 ? 0.0 : d));
+  return shared;
 }
 
 // One step; a command the model refuses from this apex is `refused`.
@@ -36,54 +40,53 @@ Transition transition(StepModel& model, const Apex& start, const StepCommand& co
   return t;
 }
 
-// Every transition of one state (a cell of the study).
-void step_state(StepModel& model, const ViabilityProblem& problem,
-                const std::vector<std::shared_ptr<const Terrain>>& ground, std::size_t state,
-                StateActionMap& map) {
-  const Apex start = map.states().apex(state, problem.x, model.mass(), model.gravity());
-  for (std::size_t a = 0; a < map.action_count(); ++a) {
-    const StepCommand command = map.actions().command(a);
-    for (std::size_t d = 0; d < ground.size(); ++d)
-      map.at(state, a, d) = transition(model, start, command, *ground[d]);
-  }
+double outcome(const Transition& t) {
+  return t.refused ? kRefused : static_cast<double>(t.failure);
 }
 
-// The states on `threads` threads, each with its own model copy (simple loop; one state a cell).
-void step_states(const ViabilityProblem& problem, const MapOptions& options, StateActionMap& map) {
-  const auto ground = grounds(problem, map);
-  const std::size_t cells = map.state_count();
-  std::atomic<std::size_t> next{0}, done{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&](bool report) {
-    try {
-      std::unique_ptr<StepModel> own = problem.model->clone();
-      for (std::size_t cell = next++; cell < cells && !stop; cell = next++) {
-        poll_interrupt();
-        step_state(*own, problem, ground, cell, map);
-        ++done;
-        if (report && options.progress) options.progress(done, cells);
+// The values of a cell's rows, in the order of value_columns().
+constexpr std::size_t kRowValues = 6;  // alpha, k | dE, d, y_next, vx_next, outcome
+
+class ViabilityWorker final : public CellWorker {
+ public:
+  explicit ViabilityWorker(std::shared_ptr<const Shared> shared) : shared_(std::move(shared)) {}
+
+  // Every transition of one state.
+  CellRows compute(std::size_t state) override {
+    const ViabilityProblem& p = shared_->problem;
+    if (!model_) model_ = p.model->clone();
+    const Apex start = p.states.apex(state, p.x, model_->mass(), model_->gravity());
+    CellRows rows;
+    rows.values.reserve(p.actions.size() * p.disturbances.size() * kRowValues);
+    for (std::size_t a = 0; a < p.actions.size(); ++a) {
+      const StepCommand command = p.actions.command(a);
+      const double second = p.actions.kind == ActionKind::alpha_k ? *command.k : command.dE;
+      for (std::size_t d = 0; d < p.disturbances.size(); ++d) {
+        const Transition t = transition(*model_, start, command, *shared_->grounds[d]);
+        rows.values.insert(rows.values.end(), {command.alpha, second, p.disturbances[d], t.next.y,
+                                               t.next.vx, outcome(t)});
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
     }
-  };
-  unsigned threads = options.threads > 0 ? unsigned(options.threads)
-                                         : std::max(1u, std::thread::hardware_concurrency());
-  bool safe =
-      problem.model->thread_safe() &&
-      std::all_of(ground.begin(), ground.end(), [](const auto& g) { return g->thread_safe(); });
-  if (!safe) threads = 1;
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(cells, 1)));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work, false);
-  work(true);
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (options.progress) options.progress(done, cells);
+    return rows;
+  }
+
+ private:
+  std::shared_ptr<const Shared> shared_;
+  std::unique_ptr<StepModel> model_;
+};
+
+nlohmann::json grid_identity(const ViabilityProblem& p) {
+  return {{"states",
+           {{"kind", static_cast<int>(p.states.kind)},
+            {"first", p.states.first},
+            {"speed", p.states.speed},
+            {"E", p.states.E}}},
+          {"actions",
+           {{"kind", static_cast<int>(p.actions.kind)},
+            {"alpha", p.actions.alpha},
+            {"second", p.actions.second}}},
+          {"disturbances", p.disturbances},
+          {"x", p.x}};
 }
 
 // InputError unless the model takes an energy change (plain SLIP refuses any dE).
@@ -101,6 +104,14 @@ void check_takes_energy_change(const StepModel& model) {
   }
 }
 
+bool all_refused(const StateActionMap& map) {
+  for (std::size_t s = 0; s < map.state_count(); ++s)
+    for (std::size_t a = 0; a < map.action_count(); ++a)
+      for (std::size_t d = 0; d < map.disturbance_count(); ++d)
+        if (!map.at(s, a, d).refused) return false;
+  return map.state_count() * map.action_count() > 0;
+}
+
 }  // namespace
 
 void check_problem(const ViabilityProblem& problem) {
@@ -110,6 +121,8 @@ void check_problem(const ViabilityProblem& problem) {
   check_state_grid(problem.states, model.mass(), model.gravity());
   check_action_grid(problem.actions);
   check_disturbances(problem.disturbances);
+  check_viability_size(double(problem.states.size()), double(problem.actions.size()),
+                       double(problem.disturbances.size()));
   const auto& dE = problem.actions.second;
   if (problem.actions.kind != ActionKind::alpha_dE ||
       std::all_of(dE.begin(), dE.end(), [](double v) { return v == 0; }))
@@ -122,25 +135,83 @@ void check_problem(const ViabilityProblem& problem) {
   check_takes_energy_change(model);
 }
 
-StateActionMap compute_state_action_map(const ViabilityProblem& problem,
-                                        const MapOptions& options) {
+Study viability_study(const ViabilityProblem& problem) {
   check_problem(problem);
-  if (options.threads < 0) throw InputError("threads", ">= 0", std::to_string(options.threads));
+  auto shared = share(problem);
+  Study study;
+  study.cells = problem.states.size();
+  study.key_columns = {"state", problem.states.first_name()};
+  study.key_units = {"", problem.states.kind == StateKind::normalized_height ? "" : "m"};
+  if (problem.states.axes() == 2) {
+    study.key_columns.push_back("vx");
+    study.key_units.push_back("m/s");
+  }
+  study.key = [shared](std::size_t cell) {
+    const std::array<double, 2> c = shared->problem.states.coordinates(cell);
+    std::vector<double> key = {double(cell + 1), c[0]};
+    if (shared->problem.states.axes() == 2) key.push_back(c[1]);
+    return key;
+  };
+  const ActionGrid& actions = problem.actions;
+  study.value_columns = {"alpha",   actions.kind == ActionKind::alpha_k ? "k" : "dE",
+                         "d",       "y_next",
+                         "vx_next", "outcome"};
+  study.value_units = {"rad", actions.kind == ActionKind::alpha_k ? "N/m" : "J", "m", "m", "m/s",
+                       ""};
+  study.make_worker = [shared] { return std::make_unique<ViabilityWorker>(shared); };
+  study.thread_safe =
+      problem.model->thread_safe() && std::all_of(shared->grounds.begin(), shared->grounds.end(),
+                                                  [](const auto& g) { return g->thread_safe(); });
+  study.identity = {{"study", "viability"},
+                    {"model", model_identity(*problem.model)},
+                    {"terrain", terrain_identity(*raised_terrain(problem.terrain, 0.0))},
+                    {"grids", grid_identity(problem)}};
+  return study;
+}
+
+StateActionMap state_action_map(const ViabilityProblem& problem, const StudyResult& result) {
   StateActionMap map(problem.states, problem.actions, problem.disturbances, problem.model->mass(),
                      problem.model->gravity());
-  step_states(problem, options, map);
-  bool all_refused = map.state_count() * map.action_count() > 0;
-  for (std::size_t s = 0; s < map.state_count() && all_refused; ++s)
-    for (std::size_t a = 0; a < map.action_count() && all_refused; ++a)
-      for (std::size_t d = 0; d < map.disturbance_count() && all_refused; ++d)
-        all_refused = map.at(s, a, d).refused;
-  if (all_refused)
+  const std::size_t per_state = map.action_count() * map.disturbance_count();
+  for (std::size_t s = 0; s < map.state_count(); ++s) {
+    const CellResult& cell = result.cells.at(s);
+    const bool done =
+        cell.status == CellStatus::done && cell.rows.values.size() == per_state * kRowValues;
+    for (std::size_t i = 0; i < per_state; ++i) {
+      Transition& t = map.at(s, i / map.disturbance_count(), i % map.disturbance_count());
+      if (!done) {
+        t.cell_error = true;
+        continue;
+      }
+      const double* row = &cell.rows.values[i * kRowValues];
+      const int code = static_cast<int>(row[5]);
+      t.refused = code == kRefused;
+      t.failure = code > 0 ? static_cast<Failure>(code) : Failure::none;
+      if (t.ok()) t.next = {NAN, row[3], row[4]};
+    }
+  }
+  if (all_refused(map))
     throw InputError("the model refused every step: " + refusal_reason(problem, map));
   return map;
 }
 
+StateActionMap compute_state_action_map(const ViabilityProblem& problem,
+                                        const EngineOptions& options) {
+  const Study study = viability_study(problem);
+  const StudyResult result = run_study(study, options);
+  if (result.end == StudyEnd::interrupted)
+    throw Interrupted("interrupted after " + std::to_string(result.cells_done) + " of " +
+                      std::to_string(result.cells.size()) + " states");
+  if (result.end == StudyEnd::failed)
+    throw std::runtime_error((result.failed_cell == StudyResult::kNoCell
+                                  ? ""
+                                  : describe_cell(study, result.failed_cell) + " failed: ") +
+                             result.message);
+  return state_action_map(problem, result);
+}
+
 std::string refusal_reason(const ViabilityProblem& problem, const StateActionMap& map) {
-  const auto ground = grounds(problem, map);
+  const auto shared = share(problem);
   std::unique_ptr<StepModel> model = problem.model->clone();
   for (std::size_t s = 0; s < map.state_count(); ++s)
     for (std::size_t a = 0; a < map.action_count(); ++a)
@@ -148,7 +219,7 @@ std::string refusal_reason(const ViabilityProblem& problem, const StateActionMap
         if (!map.at(s, a, d).refused) continue;
         try {
           model->step(map.states().apex(s, problem.x, model->mass(), model->gravity()),
-                      map.actions().command(a), *ground[d]);
+                      map.actions().command(a), *shared->grounds[d]);
         } catch (const InputError& e) {
           return e.what();
         }

@@ -75,6 +75,7 @@ void add_metadata(Trace& trace, const StateActionMap& map, const ViabilityResult
 int outcome_code(const StateActionMap& map, const ViabilityResult& result, std::size_t state,
                  std::size_t action) {
   const Transition& t = map.at(state, action, map.nominal());
+  if (t.cell_error) return kCellError;
   if (t.refused) return kRefused;
   if (t.failure != Failure::none) return static_cast<int>(t.failure);
   return result.landings.at(state, action, map.nominal()).count ? 0 : kOffGrid;
@@ -85,7 +86,9 @@ std::map<int, std::string> outcome_names(const StateActionMap& map, const Viabil
   for (std::size_t s = 0; s < map.state_count(); ++s)
     for (std::size_t a = 0; a < map.action_count(); ++a) {
       const int code = outcome_code(map, result, s, a);
-      if (code == kRefused)
+      if (code == kCellError)
+        names[code] = "error";
+      else if (code == kRefused)
         names[code] = "refused";
       else if (code == kOffGrid)
         names[code] = "off_grid";

@@ -5,6 +5,9 @@
 #include "hoplab/analysis/viability_study.hpp"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
 
 #include "hoplab/analysis/viability.hpp"
 #include "hoplab/core/errors.hpp"
@@ -33,6 +36,31 @@ ViabilityProblem slip_problem(const StepModel& model, int n_y = 13, int n_alpha 
   p.actions.alpha = linspace(15 * deg, 35 * deg, n_alpha);
   return p;
 }
+
+// SLIP that raises (not an InputError: a defect) for a step from one apex height.
+class RaisingSlip final : public StepModel {
+ public:
+  explicit RaisingSlip(double bad_y) : bad_y_(bad_y) {}
+  StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
+                  StepRecorder* recorder) override {
+    if (start.y == bad_y_) throw std::runtime_error("boom");
+    return slip_.step(start, command, terrain, recorder);
+  }
+  std::unique_ptr<StepModel> clone() const override {
+    return std::make_unique<RaisingSlip>(bad_y_);
+  }
+  double mass() const override { return slip_.mass(); }
+  double gravity() const override { return slip_.gravity(); }
+  double stiffness() const override { return slip_.stiffness(); }
+  double touchdown_length() const override { return slip_.touchdown_length(); }
+  std::string name() const override { return "raising slip"; }
+  std::vector<std::string> trajectory_columns() const override { return {}; }
+  nlohmann::json parameters() const override { return slip_.parameters(); }
+
+ private:
+  double bad_y_;
+  SlipModel slip_;
+};
 
 std::string error_of(const ViabilityProblem& p) {
   try {
@@ -121,9 +149,9 @@ TEST(ViabilityStudy, SameMapForAnyThreadCount) {
   SlipicModel model;
   ViabilityProblem p = slip_problem(model, 9, 7);
   p.disturbances = {-0.02, 0.0, 0.02};
-  MapOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
+  EngineOptions one, two;
+  one.workers = 1;
+  two.workers = 2;
   const StateActionMap a = compute_state_action_map(p, one);
   const StateActionMap b = compute_state_action_map(p, two);
   for (std::size_t s = 0; s < a.state_count(); ++s)
@@ -134,6 +162,56 @@ TEST(ViabilityStudy, SameMapForAnyThreadCount) {
         EXPECT_TRUE(x.next.y == y.next.y || (std::isnan(x.next.y) && std::isnan(y.next.y)));
         EXPECT_TRUE(x.next.vx == y.next.vx || (std::isnan(x.next.vx) && std::isnan(y.next.vx)));
       }
+}
+
+TEST(ViabilityStudy, ARaisingStateStopsTheStudyNamingIt) {
+  const std::vector<double> ys = linspace(0.28, 0.64, 13);
+  RaisingSlip model(ys[4]);
+  try {
+    compute_state_action_map(slip_problem(model));
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cell 5 (state = 5, y = 0.4", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("boom"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ViabilityStudy, ARecordedFailedStateIsNotViable) {
+  const std::vector<double> ys = linspace(0.28, 0.64, 13);
+  RaisingSlip model(ys[4]);
+  EngineOptions record;
+  record.on_error = OnError::record;
+  const StateActionMap map = compute_state_action_map(slip_problem(model), record);
+  EXPECT_TRUE(map.at(4, 0, 0).cell_error);
+  EXPECT_FALSE(map.at(3, 0, 0).cell_error);
+  const ViabilityResult r = analyze_viability(map, {});
+  EXPECT_EQ(r.kernel.inside[4], 0);
+  EXPECT_EQ(r.measure.measure[4], 0.0);
+}
+
+TEST(ViabilityStudy, ACheckpointedRerunGivesTheSameMap) {
+  char pattern[] = "/tmp/hoplab-viability-XXXXXX";
+  const std::filesystem::path dir = mkdtemp(pattern);
+  SlipModel model;
+  const ViabilityProblem p = slip_problem(model, 7, 5);
+  EngineOptions options;
+  options.checkpoint = (dir / "map.ckpt").string();
+  const StateActionMap first = compute_state_action_map(p, options);
+  const Study study = viability_study(p);
+  const StudyResult again = run_study(study, options);
+  EXPECT_EQ(again.cells_resumed, 7u);
+  const StateActionMap second = state_action_map(p, again);
+  for (std::size_t s = 0; s < 7; ++s)
+    for (std::size_t a = 0; a < 5; ++a) {
+      EXPECT_EQ(first.at(s, a, 0).failure, second.at(s, a, 0).failure);
+      EXPECT_TRUE(first.at(s, a, 0).next.y == second.at(s, a, 0).next.y ||
+                  std::isnan(first.at(s, a, 0).next.y));
+    }
+  // Another grid is another study: its journal is refused.
+  ViabilityProblem other = p;
+  other.actions.alpha.back() += 0.01;
+  EXPECT_THROW(compute_state_action_map(other, options), InputError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ViabilityStudy, RaisedGroundIsTheStepFromALowerApex) {

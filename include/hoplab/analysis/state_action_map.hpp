@@ -16,13 +16,22 @@ struct Transition {
   Apex next;                        // the next apex (when ok())
   Failure failure = Failure::none;  // what the model reported
   bool refused = false;             // the model refused the command from this state (InputError)
-  bool ok() const { return failure == Failure::none && !refused; }
+  bool cell_error = false;          // the study's cell of this state raised (on_error = "record")
+  bool ok() const { return failure == Failure::none && !refused && !cell_error; }
 };
+
+// Outcome codes of a transition besides the model's failures (their Failure values, > 0) and an
+// apex on the grid (0): in traces, CSV files and the study's cells.
+inline constexpr int kOffGrid = -1;    // an apex that lands on no cell of the grid
+inline constexpr int kRefused = -2;    // a command the model refused from that apex
+inline constexpr int kCellError = -3;  // the state's cell raised
 
 // Bytes a study of this size needs (the map, the landing table and the kernel's reverse edges),
 // and the most hoplab allocates for one: a larger grid is refused before anything is allocated.
 double viability_bytes(double states, double actions, double disturbances);
 inline constexpr double kMaxViabilityBytes = 4.0 * 1024 * 1024 * 1024;
+// InputError naming the sizes when a map of this size exceeds kMaxViabilityBytes.
+void check_viability_size(double states, double actions, double disturbances);
 
 class StateActionMap {
  public:

@@ -10,8 +10,8 @@
 // weighted_measure; with disturbances robust_margin, robust_lower, robust_upper (m); with a
 // target, target (1 or 0) and capture_steps (NaN beyond the largest N).
 //
-// Outcome codes of the failure column: 0 an apex on the grid, > 0 the model's failure (its
-// Failure value), kOffGrid an apex that lands on no cell, kRefused a command the model refused.
+// The failure column holds the outcome codes of state_action_map.hpp: 0 an apex on the grid,
+// > 0 the model's failure (its Failure value), kOffGrid, kRefused, kCellError.
 #include <map>
 #include <string>
 
@@ -20,9 +20,6 @@
 #include "hoplab/core/trace.hpp"
 
 namespace hoplab {
-
-inline constexpr int kOffGrid = -1;
-inline constexpr int kRefused = -2;
 
 // The outcome code of pair `pair` on the nominal ground.
 int outcome_code(const StateActionMap& map, const ViabilityResult& result, std::size_t state,
