@@ -55,4 +55,29 @@ const std::vector<Field>& sweep_trace_columns() {
   return columns;
 }
 
+const std::vector<Field>& viability_trace_columns() {
+  static const std::vector<Field> columns = {
+      {"state", "", "1-based index of the state (both traces)"},
+      {"s", "", "with s states: the normalized height m g y / E"},
+      {"y, vx, E", "m, m/s, J", "the state's apex and its energy"},
+      {"alpha, k | dE", "rad, N/m | J", "pairs: the action"},
+      {"y_next, vx_next, s_next", "m, m/s, -", "pairs: the next apex on the nominal ground"},
+      {"failure", "",
+       "pairs: 0 an apex on the grid, > 0 the model's failure, -1 off the grid, -2 refused, "
+       "-3 the cell raised (names in the result's failures)"},
+      {"next_state", "", "pairs: the state of the nearest cell the next apex lands in"},
+      {"viable, next_measure", "", "pairs: lands in the kernel (1 or 0); the measure reached"},
+      {"robust_lower, robust_upper, robust_margin", "m",
+       "with terrain_disturbance: the disturbances tolerated at the next stance (pairs: the "
+       "widest interval and the largest symmetric range; states: their best action's)"},
+      {"in_kernel, viable_actions", "", "states: in the kernel (1 or 0); viable actions"},
+      {"measure, weighted_measure", "",
+       "states: fraction of viable actions; mean next_measure of the actions"},
+      {"target, capture_steps", "",
+       "states, with target: the target's cells (1 or 0); fewest steps to them (NaN: more than "
+       "capture_steps)"},
+  };
+  return columns;
+}
+
 }  // namespace hoplab::lua

@@ -18,12 +18,15 @@ std::vector<Param> series_params() {
       text("x", "t", "column on the x axis"),
       value("y", "column | list of columns", Param::kRequired,
             "column(s) on the y axis; a band takes {lower, upper}"),
-      choice("kind", "lines", {"lines", "points", "linespoints", "band"}, "how to draw"),
+      choice("kind", "lines", {"lines", "points", "linespoints", "band", "image"},
+             "how to draw; an image fills a cell of the (x, y) grid per row (color=, or group= "
+             "where color is NaN)"),
       value("label", "string | {[value] = name}", "the y column",
             "legend text; with group=, a table naming each group value ({[0] = \"forward\"})"),
       boolean("legend", "true", "show this series in the legend"),
       text("group", "none", "column: one curve per distinct value"),
       text("color", "none", "column: points colored by its value (a heat map of a sweep)"),
+      text("outline", "none", "column (image): outline the cells where it is nonzero"),
       value("where", "column | {column = value, ...} | list of those | function(row)", "every row",
             "rows to draw: where the column is nonzero; where every listed column has its value; "
             "where any table of a list matches; or where function(row) returns true"),
@@ -228,6 +231,7 @@ PlotSeries read_series(Options& options) {
   series.legend = options.boolean("legend");
   series.group = options.string("group").value_or("");
   series.color = options.string("color").value_or("");
+  series.outline = options.string("outline").value_or("");
   read_where(options, series);
   series.line_color = options.string("line_color").value_or("");
   if (options.has("dash")) series.dash = options.choice("dash");

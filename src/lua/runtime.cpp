@@ -59,6 +59,7 @@ void open_hop(lua_State* L) {
   open_range(L, hop);
   open_sweep(L, hop);
   open_map(L, hop);
+  open_viability(L, hop);
   open_plot(L, hop);
   open_terrain(L, hop);
   open_deadbeat(L, hop);

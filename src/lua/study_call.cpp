@@ -136,8 +136,13 @@ StudyCall read_study_call(Options& options, bool with_workers) {
   return call;
 }
 
-int run_study_call(lua_State* L, Options& options, const Study& study, StudyCall call,
-                   const std::function<Trace(const StudyResult&)>& make_trace) {
+nlohmann::json call_record(lua_State* L, const Options& options) {
+  return {{"function", current_function_name(L)}, {"inputs", result_inputs(options)}};
+}
+
+StudyResult run_complete_study(lua_State* L, const Options& options, const Study& study,
+                               StudyCall call,
+                               const std::function<Trace(const StudyResult&)>& make_trace) {
   StudyResult result;
   {
     ProgressBar bar(current_function_name(L), call.progress);
@@ -145,10 +150,23 @@ int run_study_call(lua_State* L, Options& options, const Study& study, StudyCall
     result = run_study(study, call.engine);
   }
   report_checkpoint(L, call, result);
+  if (result.end != StudyEnd::complete) {
+    Trace trace = make_trace(result);
+    trace.metadata()["call"] = call_record(L, options);
+    raise_unfinished(L, study, result, std::move(trace));
+  }
+  return result;
+}
+
+void push_study_failures(lua_State* L, const Study& study, const StudyResult& result) {
+  push_failures(L, study, result);
+}
+
+int run_study_call(lua_State* L, Options& options, const Study& study, StudyCall call,
+                   const std::function<Trace(const StudyResult&)>& make_trace) {
+  const StudyResult result = run_complete_study(L, options, study, std::move(call), make_trace);
   Trace trace = make_trace(result);
-  trace.metadata()["call"] = {{"function", current_function_name(L)},
-                              {"inputs", result_inputs(options)}};
-  if (result.end != StudyEnd::complete) raise_unfinished(L, study, result, std::move(trace));
+  trace.metadata()["call"] = call_record(L, options);
   push_trace(L, std::move(trace));
   push_failures(L, study, result);
   return 2;

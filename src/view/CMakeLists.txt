@@ -8,7 +8,7 @@ add_custom_command(
   COMMENT "Embedding the HTML viewer's script")
 
 hoplab_layer(view
-  SOURCES plot_style.cpp plot_script.cpp plot_render.cpp progress_bar.cpp
+  SOURCES plot_style.cpp image_cells.cpp plot_script.cpp plot_render.cpp progress_bar.cpp
           run_scene.cpp scene_ground.cpp scene_plots.cpp scene_layout.cpp terrain_profile.cpp
           svg_animation.cpp scene_json.cpp html_viewer.cpp gif_animation.cpp subprocess.cpp
           animation_file.cpp map_viewer.cpp ${viewer_assets}

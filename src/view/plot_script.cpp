@@ -9,6 +9,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/view/plot.hpp"
 #include "hoplab/view/plot_style.hpp"
+#include "image_cells.hpp"
 
 namespace hoplab {
 namespace {
@@ -126,6 +127,8 @@ class ScriptBuilder {
     if (spec_.xrange)
       s << "set xrange [" << number_text((*spec_.xrange)[0]) << ":"
         << number_text((*spec_.xrange)[1]) << "]\n";
+    else if (!image_x_.empty())  // an image fills the frame
+      s << "set xrange [" << number_text(image_x_.lo) << ":" << number_text(image_x_.hi) << "]\n";
     s << y_range();
     return s.str();
   }
@@ -137,6 +140,9 @@ class ScriptBuilder {
     if (spec_.yrange) {
       lo = (*spec_.yrange)[0];
       hi = (*spec_.yrange)[1];
+    } else if (!image_y_.empty()) {
+      lo = std::min(image_y_.lo, span_.lo);
+      hi = std::max(image_y_.hi, span_.hi);
     } else if (!span_.empty()) {
       const double margin = span_.hi > span_.lo ? 0.05 * (span_.hi - span_.lo)
                                                 : std::max(0.05 * std::abs(span_.hi), 1e-3);
@@ -157,6 +163,9 @@ class ScriptBuilder {
     if (series.y.empty()) throw InputError("y", "one or more column names", "none");
     if (series.kind == PlotKind::band && series.y.size() != 2)
       throw InputError("y", "two columns {lower, upper} for a band",
+                       std::to_string(series.y.size()) + " columns");
+    if (series.kind == PlotKind::image && series.y.size() != 1)
+      throw InputError("y", "one column for an image",
                        std::to_string(series.y.size()) + " columns");
     for (const auto& name : series.y) c.ys.push_back(find_column(trace, name, "y", degrees));
     for (const Column& y : c.ys)
@@ -191,6 +200,7 @@ class ScriptBuilder {
   }
 
   void add_series(const PlotSeries& series) {
+    if (series.kind == PlotKind::image) return add_image(series);
     const SeriesColumns c = columns_of(series);
     const bool band = series.kind == PlotKind::band;
     for (double g : groups_of(series, c))
@@ -201,6 +211,75 @@ class ScriptBuilder {
           curve.title = curve_title(series, c, y, group_text(series, c, g));
         curves_.push_back(std::move(curve));
       }
+  }
+
+  // An image: a rectangle per kept row on the grid of the distinct x and y values, filled by
+  // color= where it is finite, else by the category of group=, and the outline of the cells
+  // where outline= is nonzero.
+  void add_image(const PlotSeries& series) {
+    const SeriesColumns c = columns_of(series);
+    std::optional<Column> outline;
+    if (!series.outline.empty())
+      outline = find_column(*series.trace, series.outline, "outline", false);
+    const std::size_t n = series.trace->row_count();
+    std::vector<double> xs(n), ys(n);
+    std::vector<std::size_t> rows;
+    for (std::size_t row = 0; row < n; ++row) {
+      xs[row] = c.x.at(row);
+      ys[row] = c.ys[0].at(row);
+      if (kept(series, c, row) && std::isfinite(xs[row]) && std::isfinite(ys[row]))
+        rows.push_back(row);
+    }
+    const std::vector<view_detail::ImageCell> cells = view_detail::image_cells(xs, ys, rows);
+    Curve filled;
+    std::map<double, Curve> categories;
+    std::ostringstream data;
+    for (const view_detail::ImageCell& cell : cells) {
+      const std::string box = number_text(cell.x) + " " + number_text(cell.y) + " " +
+                              number_text(cell.x_lo) + " " + number_text(cell.x_hi) + " " +
+                              number_text(cell.y_lo) + " " + number_text(cell.y_hi);
+      image_x_.add(cell.x_lo);
+      image_x_.add(cell.x_hi);
+      image_y_.add(cell.y_lo);
+      image_y_.add(cell.y_hi);
+      if (c.color && std::isfinite(c.color->at(cell.row))) {
+        data << box << " " << number_text(c.color->at(cell.row)) << "\n";
+        filled.has_points = true;
+      } else if (!c.group || std::isfinite(c.group->at(cell.row))) {
+        Curve& category = categories[c.group ? c.group->at(cell.row) : NAN];
+        category.data += box + "\n";
+        category.has_points = true;
+      }
+    }
+    filled.data = data.str();
+    filled.style = "using 1:2:3:4:5:6:7 with boxxyerror fs solid 1.0 border lw 0.5 lc palette";
+    curves_.push_back(std::move(filled));
+    for (auto& [value, category] : categories) {
+      const std::string key = std::to_string(series_index(series)) + ":image=" + number_text(value);
+      category.style =
+          "using 1:2:3:4:5:6 with boxxyerror fs solid 1.0 border lw 0.5 " +
+          line_color_option(c.group ? "" : series.line_color, curve_index(key), "line_color");
+      if (series.legend)
+        category.title = c.group ? group_text(series, c, value)
+                                 : (series.label.empty() ? c.ys[0].name : series.label);
+      curves_.push_back(std::move(category));
+    }
+    if (outline) add_outline(series, cells, *outline);
+  }
+
+  void add_outline(const PlotSeries& series, const std::vector<view_detail::ImageCell>& cells,
+                   const Column& outline) {
+    std::vector<char> inside;
+    for (const view_detail::ImageCell& cell : cells)
+      inside.push_back(std::isfinite(outline.at(cell.row)) && outline.at(cell.row) != 0);
+    Curve curve;
+    for (const auto& s : view_detail::outline_segments(cells, inside))
+      curve.data += number_text(s[0]) + " " + number_text(s[1]) + "\n" + number_text(s[2]) + " " +
+                    number_text(s[3]) + "\n\n";
+    curve.has_points = !curve.data.empty();
+    curve.style = "using 1:2 with lines lw 2 " + line_color_option("black", 0, "line_color");
+    if (series.legend) curve.title = outline.name;
+    curves_.push_back(std::move(curve));
   }
 
   // The rows of group g (all without group=) for y column `y` (both for a band).
@@ -260,6 +339,8 @@ class ScriptBuilder {
         return using_ + " with linespoints lw 2 pt 7 ps 0.7 " + paint + " " + dash;
       case PlotKind::band:
         return "using 1:2:3 with filledcurves fs transparent solid 0.25 noborder " + paint;
+      case PlotKind::image:
+        break;  // add_image
     }
     return using_;
   }
@@ -329,7 +410,7 @@ class ScriptBuilder {
   std::map<std::string, std::size_t> curve_indices_;
   std::string x_label_, color_label_;
   std::vector<Column> y_columns_;
-  Span span_;
+  Span span_, image_x_, image_y_;
   bool colored_ = false;
 };
 
@@ -340,7 +421,8 @@ PlotKind plot_kind_from_name(const std::string& name) {
   if (name == "points") return PlotKind::points;
   if (name == "linespoints") return PlotKind::linespoints;
   if (name == "band") return PlotKind::band;
-  throw InputError("kind", "one of lines, points, linespoints, band", "\"" + name + "\"");
+  if (name == "image") return PlotKind::image;
+  throw InputError("kind", "one of lines, points, linespoints, band, image", "\"" + name + "\"");
 }
 
 std::string gnuplot_script(const PlotSpec& spec, const std::string& output) {

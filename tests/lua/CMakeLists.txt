@@ -3,5 +3,5 @@ hoplab_gtest(lua_test
           leg_binding_test.cpp slip_binding_test.cpp slipic_binding_test.cpp
           planner_binding_test.cpp legsim_binding_test.cpp
           sweep_binding_test.cpp hardening_test.cpp api_contract_test.cpp
-          animate_binding_test.cpp map_binding_test.cpp
+          animate_binding_test.cpp map_binding_test.cpp viability_binding_test.cpp
   DEPS hoplab_lua)

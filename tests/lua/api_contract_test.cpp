@@ -53,6 +53,10 @@ const std::map<std::string, std::string>& result_calls() {
       {"hop.map",
        "return select(2, hop.map{n = 2, fn = function(i) if i == 2 then error('boom') end "
        "return {x = i} end, on_error = 'record'})[1]"},
+      {"hop.viability",
+       "return hop.viability{model = hop.slip{}, state = {s = hop.range(0.6, 0.9, 4)}, E = 35, "
+       "action = {alpha = hop.range(0.3, 0.5, 3)}, target = {s = 0.8}, terrain_disturbance = "
+       "{-0.01, 0, 0.01}}"},
       {"leg:params", "return hop.leg{}:params()"},
       {"leg:cog", "return hop.leg{}:cog{0, 0.3, 0.9, -1.1}"},
       {"leg:posture", "return hop.leg{}:posture{alpha = 0.3, l = 0.3}"},

@@ -144,7 +144,7 @@ TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', kind = 'pie', "
                      "out = 'a.png'}"),
             "test:1: hop.plot: kind must be one of \"lines\", \"points\", \"linespoints\", "
-            "\"band\", got \"pie\"");
+            "\"band\", \"image\", got \"pie\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'vz', out = 'a.png'}"),
             "test:1: hop.plot: y must be a column of the trace (t, y), got \"vz\"");
   std::filesystem::remove_all(folder);

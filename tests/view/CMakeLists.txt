@@ -1,5 +1,5 @@
 hoplab_gtest(view_test
-  SOURCES plot_test.cpp plot_compare_test.cpp plot_safety_test.cpp animation_test.cpp scene_test.cpp
+  SOURCES plot_test.cpp plot_image_test.cpp plot_compare_test.cpp plot_safety_test.cpp animation_test.cpp scene_test.cpp
           gif_test.cpp map_viewer_test.cpp
           view_support.cpp
   DEPS hoplab_view hoplab_sim hoplab_slip)

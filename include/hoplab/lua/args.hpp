@@ -54,8 +54,9 @@ class Options {
   // units and data); absent: empty.
   std::map<std::string, std::string> strings_by_name(const char* key,
                                                      const std::vector<std::string>& names);
-  std::map<std::string, std::vector<double>> numbers_by_name(
-      const char* key, const std::vector<std::string>& names, const Rule& rule);
+  std::map<std::string, std::vector<double>> numbers_by_name(const char* key,
+                                                             const std::vector<std::string>& names,
+                                                             const Rule& rule);
   // Pushes the raw field (anchored) and returns its Lua type.
   int push(const char* key);
   // Throws on keys that were never read.

@@ -15,6 +15,7 @@ void open_slipic(lua_State* L, int hop);      // hop.slipic
 void open_range(lua_State* L, int hop);       // hop.range
 void open_sweep(lua_State* L, int hop);       // hop.sweep
 void open_map(lua_State* L, int hop);         // hop.map, hop.mpi
+void open_viability(lua_State* L, int hop);   // hop.viability
 void open_plot(lua_State* L, int hop);        // hop.plot
 void open_terrain(lua_State* L, int hop);     // hop.terrain.* and the Terrain class
 void open_deadbeat(lua_State* L, int hop);    // hop.deadbeat and the planner class

@@ -14,5 +14,7 @@ const std::vector<Field>& hybrid_trace_columns();
 const std::vector<Field>& legsim_trace_columns_doc();
 // hop.sweep: one row per cell and fixed point.
 const std::vector<Field>& sweep_trace_columns();
+// hop.viability: its pairs and states traces.
+const std::vector<Field>& viability_trace_columns();
 
 }  // namespace hoplab::lua

@@ -32,6 +32,17 @@ struct StudyCall {
 };
 StudyCall read_study_call(Options& options, bool with_workers = true);
 
+// Runs `study` with the call's progress bar and reports its checkpoint; when it did not complete,
+// raises as above (the trace `make_trace` makes of the finished cells in hop.interrupted_study).
+// For calls that return more than a trace (hop.viability).
+StudyResult run_complete_study(lua_State* L, const Options& options, const Study& study,
+                               StudyCall call,
+                               const std::function<Trace(const StudyResult&)>& make_trace);
+// Pushes the list of failed cells ({cell =, <key columns> =, message =}).
+void push_study_failures(lua_State* L, const Study& study, const StudyResult& result);
+// {function =, inputs =} of the running call for a trace's metadata, the engine options left out.
+nlohmann::json call_record(lua_State* L, const Options& options);
+
 // Runs `study`, then pushes its trace (made by `make_trace`, with the call's inputs in its
 // metadata, the engine options left out) and the failures list, and returns 2; or raises as
 // above. Call after options.finish().

@@ -13,8 +13,11 @@
 
 namespace hoplab {
 
-enum class PlotKind { lines, points, linespoints, band };
-// "lines", "points", "linespoints", "band"; InputError("kind", ...) otherwise.
+// An image draws each row as a rectangle on the grid of the distinct x and y values (a
+// state-action map, a sweep): filled by `color` where it is finite, else one colour per value
+// of `group` (named by group_names), with the cells where `outline` is nonzero outlined.
+enum class PlotKind { lines, points, linespoints, band, image };
+// "lines", "points", "linespoints", "band", "image"; InputError("kind", ...) otherwise.
 PlotKind plot_kind_from_name(const std::string& name);
 
 // One thing drawn from one trace. Rows where a value is NaN, where the `where` column is 0 or
@@ -30,6 +33,7 @@ struct PlotSeries {
   std::map<double, std::string> group_names;  // legend name of a group value ({0: "forward"})
   std::string color;       // column: points and lines colored by its value (palette and color bar)
   std::string where;       // column: keep rows where it is nonzero (e.g. "stable")
+  std::string outline;     // column (image): outline the cells where it is nonzero
   std::vector<char> keep;  // per row, nonzero to draw it (empty: every row)
   // The curves' colour ("#rrggbb" or a name of plot_color_names()) and dash ("solid",
   // "dashed", "dotted", "dashdot"); empty: the palette's next colour and solid lines.
