@@ -117,7 +117,7 @@ bool all_refused(const StateActionMap& map) {
 void check_problem(const ViabilityProblem& problem) {
   if (!problem.model) throw InputError("model", "a hopping model", "none");
   const StepModel& model = *problem.model;
-  require_finite("x", problem.x);
+  check_apex({problem.x, 1.0, 0.0});  // x finite and within the models' +-1e6 m
   check_state_grid(problem.states, model.mass(), model.gravity());
   check_action_grid(problem.actions);
   check_disturbances(problem.disturbances);

@@ -7,6 +7,10 @@ namespace hoplab {
 RaisedTerrain::RaisedTerrain(std::shared_ptr<const Terrain> base, double offset)
     : base_(std::move(base)), offset_(require_finite("offset", offset)) {
   if (!base_) throw InputError("terrain", "a terrain", "none");
+  if (const std::vector<TerrainVertex>* base_profile = base_->profile()) {
+    has_profile_ = true;
+    for (const TerrainVertex& v : *base_profile) profile_.push_back({v.x, v.h + offset_});
+  }
 }
 
 std::optional<double> RaisedTerrain::first_contact(const BallisticPath& path, double t_begin,

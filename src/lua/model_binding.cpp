@@ -101,12 +101,13 @@ int model_step(lua_State* L) {
 
 const FunctionSpec& trajectory_spec() {
   static const std::vector<Param> params = [] {
-    std::vector<Param> p = {number("x", "m", "0", "start apex position"),
-                            apex_y(),
-                            apex_vx(),
-                            integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
-                            number("dt", "s", "0.001", "time between trace rows", Rule::positive()),
-                            terrain_option()};
+    std::vector<Param> p = {
+        number("x", "m", "0", "start apex position"),
+        apex_y(),
+        apex_vx(),
+        integer("steps", "1", "number of hops", Rule::whole(1, 1e6)),
+        number("dt", "s", "0.001", "time between trace rows", Rule::closed(1e-6, 1)),
+        terrain_option()};
     for (Param& command : run_command_params()) p.push_back(command);
     return p;
   }();
@@ -130,7 +131,7 @@ int model_trajectory(lua_State* L) {
   const int steps = options.integer("steps");
   const double dt = options.number("dt");
   auto terrain = read_model_terrain(L, options);
-  RunCommands commands(options, start, *terrain);
+  RunCommands commands(options, start, *terrain, steps);
   options.finish();
   TrajectoryResult result = run_trajectory(model, start, commands.law(), steps, *terrain, dt);
   result.trace.metadata()["call"] = {{"function", current_function_name(L)},
@@ -144,6 +145,7 @@ int model_trajectory(lua_State* L) {
         commands.set_hop_fields(L, i);
       },
       std::move(result.trace), terrain);
+  raise_if_interrupted(L, outcome);
   return 1;
 }
 
@@ -220,8 +222,9 @@ HeightScan read_height_scan(lua_State* L, Options& options, const StepModel& mod
   const auto y_max = options.optional_number("y_max");
   // Without y_max, the scan's top is E / (m g): an E too low for the scan is the E's fault.
   if (!y_max && !(scan.E > weight * scan.y_min))
-    throw InputError("E", "> m g y_min = " + format_number(weight * scan.y_min) +
-                              " J (an apex above the lowest height scanned)",
+    throw InputError("E",
+                     "> m g y_min = " + format_number(weight * scan.y_min) +
+                         " J (an apex above the lowest height scanned)",
                      format_number(scan.E));
   scan.y_max = y_max.value_or(scan.E / weight);
   scan.n = options.integer("n");

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include "hoplab/sim/ode_init.hpp"
 
@@ -28,17 +30,30 @@ double planar_angle(dBodyID body) {
   return std::atan2(R[4], R[0]);
 }
 
+struct DestroyWorld {
+  void operator()(dWorldID world) const { dWorldDestroy(world); }  // with its bodies and joints
+};
+struct FreeThreading {
+  void operator()(dThreadingImplementationID threading) const {
+    dThreadingFreeImplementation(threading);
+  }
+};
+
 }  // namespace
 
 struct LegWorld::Impl {
   LegParams leg;
-  dWorldID world;
+  // Each world steps with its own (single-threaded) threading implementation: ODE's default one
+  // is global, and two worlds stepping at once on two threads through it abort the process.
+  // Freed after the world (members go in reverse order).
+  std::unique_ptr<dxThreadingImplementation, FreeThreading> threading;
+  std::unique_ptr<dxWorld, DestroyWorld> world_handle;
+  dWorldID world = nullptr;
   dBodyID body, thigh, shank;
   std::array<double, 3> mass, inertia_z;  // body, thigh, shank
   dJointID hip, knee, attitude;
   dJointID foot_pin = nullptr;
   dJointFeedback foot_feedback{};
-  dGeomID foot;
 
   dBodyID make_body(int index, double m, double inertia) {
     dBodyID b = dBodyCreate(world);
@@ -61,12 +76,17 @@ struct LegWorld::Impl {
   }
 };
 
-LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
-    : impl_(std::make_unique<Impl>()) {
+LegWorld::LegWorld(const LegParams& leg, double g) : impl_(std::make_unique<Impl>()) {
   ensure_ode_ready();
   Impl& w = *impl_;
   w.leg = leg;
-  w.world = dWorldCreate();
+  w.threading.reset(dThreadingAllocateSelfThreadedImplementation());
+  if (!w.threading)
+    throw std::runtime_error("ODE: dThreadingAllocateSelfThreadedImplementation failed");
+  w.world_handle.reset(dWorldCreate());
+  w.world = w.world_handle.get();
+  dWorldSetStepThreadingImplementation(
+      w.world, dThreadingImplementationGetFunctions(w.threading.get()), w.threading.get());
   dWorldSetGravity(w.world, 0, -g, 0);
   dWorldSetERP(w.world, 0.2);
   dWorldSetCFM(w.world, kConstraintForceMixing);
@@ -96,16 +116,9 @@ LegWorld::LegWorld(const LegParams& leg, double g, double foot_radius)
   dJointSetAMotorAxis(w.attitude, 2, 0, 0, 0, 1);
   for (int param : {dParamFMax, dParamFMax2, dParamFMax3})
     dJointSetAMotorParam(w.attitude, param, dInfinity);  // zero rate, unbounded torque
-
-  w.foot = dCreateSphere(nullptr, foot_radius);
-  dGeomSetBody(w.foot, w.shank);
-  dGeomSetOffsetPosition(w.foot, 0, -(leg.shank.length - leg.shank.com), 0);
 }
 
-LegWorld::~LegWorld() {
-  dGeomDestroy(impl_->foot);
-  dWorldDestroy(impl_->world);  // destroys bodies and joints
-}
+LegWorld::~LegWorld() = default;
 
 void LegWorld::set_state(const Vec4& q, const Vec4& qd) {
   release_foot();
@@ -218,10 +231,6 @@ void LegWorld::restore(const BodySnapshot& snap) {
   }
 }
 
-std::optional<FootContact> LegWorld::foot_contact(const TerrainGeoms& ground) const {
-  return ground.collide(impl_->foot);
-}
-
 void LegWorld::pin_foot() {
   Impl& w = *impl_;
   if (w.foot_pin) return;
@@ -239,10 +248,6 @@ void LegWorld::release_foot() {
   dJointDestroy(w.foot_pin);
   w.foot_pin = nullptr;
   w.foot_feedback = dJointFeedback{};
-}
-
-bool LegWorld::foot_pinned() const {
-  return impl_->foot_pin != nullptr;
 }
 
 Vec2 LegWorld::foot_force() const {

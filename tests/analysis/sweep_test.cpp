@@ -64,7 +64,7 @@ bool same(double a, double b) {
 }
 
 TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   StudyResult result = run(spec);
   ASSERT_EQ(result.end, StudyEnd::complete);
@@ -78,7 +78,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
                      std::to_string(E));
         const CellResult& c = result.cells[cell++];
         ASSERT_EQ(c.status, CellStatus::done);
-        SlipicModel fresh;
+        HybridModel fresh = slipic_model();
         StepCommand command;
         command.alpha = alpha;
         command.k = k;
@@ -111,7 +111,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
 }
 
 TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
-  SlipModel slip;
+  HybridModel slip = slip_model();
   SweepSpec spec;
   spec.variants = {{&slip, 0.0}};
   spec.alpha = {21 * deg};
@@ -151,7 +151,7 @@ TEST(Sweep, TraceHasARowPerFixedPointAndANanRowForEmptyCells) {
 TEST(Sweep, ResultsAreIdenticalForAnyWorkerCount) {
   SlipicParams backward;
   backward.leg.knee = Knee::backward;
-  SlipicModel forward_model, backward_model(backward);
+  HybridModel forward_model = slipic_model(), backward_model = slipic_model(backward);
   SweepSpec spec = small_spec(forward_model);
   spec.variants = {{&forward_model, 0.0}, {&backward_model, 1.0}};
   spec.variant_column = "knee";
@@ -169,7 +169,7 @@ TEST(Sweep, ResultsAreIdenticalForAnyWorkerCount) {
 }
 
 TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   SweepSpec spec = small_spec(model);
   spec.alpha.clear();
   for (int a = 0; a < 200; ++a) spec.alpha.push_back((5 + 0.05 * a) * deg);
@@ -201,7 +201,7 @@ TEST(Sweep, AnInterruptStopsItAndKeepsTheCellsDone) {
 
 // 10000 x 10000 cells ended in std::bad_alloc: the count is capped with a message naming it.
 TEST(Sweep, TooManyCellsIsAnInputError) {
-  SlipModel model;
+  HybridModel model = slip_model();
   SweepSpec spec = small_spec(model);
   spec.alpha.assign(10000, 10 * deg);
   spec.k.assign(10000, 4000);
@@ -211,7 +211,7 @@ TEST(Sweep, TooManyCellsIsAnInputError) {
 }
 
 TEST(Sweep, BadInputNamesTheParameter) {
-  SlipModel model;
+  HybridModel model = slip_model();
   SweepSpec spec = small_spec(model);
   SweepSpec bad = spec;
   bad.alpha.clear();

@@ -11,6 +11,7 @@
 
 #include "hoplab/analysis/viability.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 #include "support/reference_slip.hpp"
@@ -59,7 +60,7 @@ class RaisingSlip final : public StepModel {
 
  private:
   double bad_y_;
-  SlipModel slip_;
+  HybridModel slip_ = slip_model();
 };
 
 std::string error_of(const ViabilityProblem& p) {
@@ -72,7 +73,7 @@ std::string error_of(const ViabilityProblem& p) {
 }
 
 TEST(ViabilityStudy, SlipKernelEqualsAnIndependentComputation) {
-  SlipModel model;
+  HybridModel model = slip_model();
   const ViabilityProblem p = slip_problem(model);
   const StateActionMap map = compute_state_action_map(p);
   const ViabilityResult r = analyze_viability(map, {});
@@ -107,7 +108,7 @@ TEST(ViabilityStudy, SlipKernelEqualsAnIndependentComputation) {
 }
 
 TEST(ViabilityStudy, SlipNextApexesEqualTheReferenceIntegrator) {
-  SlipModel model;
+  HybridModel model = slip_model();
   const ViabilityProblem p = slip_problem(model, 5, 5);
   const StateActionMap map = compute_state_action_map(p);
   const auto leg = reference::linear_leg(5.4, 4000, 0.3);
@@ -126,7 +127,7 @@ TEST(ViabilityStudy, SlipNextApexesEqualTheReferenceIntegrator) {
 }
 
 TEST(ViabilityStudy, KernelStatesKeepAViableActionOnSlip) {
-  SlipModel model;
+  HybridModel model = slip_model();
   const ViabilityResult r = analyze_viability(compute_state_action_map(slip_problem(model)), {});
   for (std::size_t s = 0; s < r.kernel.inside.size(); ++s) {
     std::size_t viable = 0;
@@ -137,7 +138,7 @@ TEST(ViabilityStudy, KernelStatesKeepAViableActionOnSlip) {
 }
 
 TEST(ViabilityStudy, FewerActionsNeverGrowTheKernel) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model);
   const Kernel all = analyze_viability(compute_state_action_map(p), {}).kernel;
   p.actions.alpha = {p.actions.alpha[2], p.actions.alpha[5], p.actions.alpha[9]};
@@ -146,7 +147,7 @@ TEST(ViabilityStudy, FewerActionsNeverGrowTheKernel) {
 }
 
 TEST(ViabilityStudy, SameMapForAnyThreadCount) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   ViabilityProblem p = slip_problem(model, 9, 7);
   p.disturbances = {-0.02, 0.0, 0.02};
   EngineOptions one, two;
@@ -192,7 +193,7 @@ TEST(ViabilityStudy, ARecordedFailedStateIsNotViable) {
 TEST(ViabilityStudy, ACheckpointedRerunGivesTheSameMap) {
   char pattern[] = "/tmp/hoplab-viability-XXXXXX";
   const std::filesystem::path dir = mkdtemp(pattern);
-  SlipModel model;
+  HybridModel model = slip_model();
   const ViabilityProblem p = slip_problem(model, 7, 5);
   EngineOptions options;
   options.checkpoint = (dir / "map.ckpt").string();
@@ -216,7 +217,7 @@ TEST(ViabilityStudy, ACheckpointedRerunGivesTheSameMap) {
 
 TEST(ViabilityStudy, RaisedGroundIsTheStepFromALowerApex) {
   // On flat ground raised by d, a step from (y, vx) is the step from (y - d, vx) raised by d.
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 4, 3);
   p.disturbances = {-0.03, 0.0, 0.05};
   const StateActionMap map = compute_state_action_map(p);
@@ -240,8 +241,36 @@ TEST(ViabilityStudy, RaisedGroundIsTheStepFromALowerApex) {
   EXPECT_GT(compared, 10);
 }
 
+TEST(ViabilityStudy, DisturbedStepsAreTheStepsOnTheRaisedProfile) {
+  // A riser 0.03 m high at x = 0.45 under the stance, raised by d: against the same steps
+  // built with raised heights.
+  HybridModel model = slip_model();
+  ViabilityProblem p = slip_problem(model, 4, 4);
+  p.terrain =
+      std::make_shared<PolylineTerrain>(std::vector<TerrainVertex>{{0.45, 0.0}, {0.45, 0.03}});
+  p.disturbances = {-0.02, 0.0, 0.02};
+  const StateActionMap map = compute_state_action_map(p);
+  int compared = 0;
+  for (std::size_t d = 0; d < 3; ++d) {
+    const double h = p.disturbances[d];
+    const PolylineTerrain raised({{0.45, 0.0 + h}, {0.45, 0.03 + h}});
+    for (std::size_t s = 0; s < map.state_count(); ++s)
+      for (std::size_t a = 0; a < map.action_count(); ++a) {
+        StepCommand command;
+        command.alpha = p.actions.alpha[a];
+        const StepResult step = model.step(map.states().apex(s, 0.0, 5.4, 9.81), command, raised);
+        const Transition& t = map.at(s, a, d);
+        ASSERT_EQ(t.failure, step.ok ? Failure::none : step.failure) << s << " " << a << " " << d;
+        if (!step.ok) continue;
+        EXPECT_NEAR(t.next.y, step.apex.y, 1e-9);
+        ++compared;
+      }
+  }
+  EXPECT_GT(compared, 10);
+}
+
 TEST(ViabilityStudy, AnApexBelowTheTouchdownHeightIsAFailedCell) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 3, 2);
   p.states.first = {0.2, 0.5, 0.6};  // 0.2 m is below l0 cos(alpha) for every alpha
   const StateActionMap map = compute_state_action_map(p);
@@ -251,7 +280,7 @@ TEST(ViabilityStudy, AnApexBelowTheTouchdownHeightIsAFailedCell) {
 }
 
 TEST(ViabilityStudy, NormalizedHeightStatesStartAtTheirEnergy) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 3, 2);
   p.states.kind = StateKind::normalized_height;
   p.states.first = {0.6, 0.75, 0.9};
@@ -274,7 +303,7 @@ TEST(ViabilityStudy, NormalizedHeightStatesStartAtTheirEnergy) {
 TEST(ViabilityStudy, EnergyChangesBeyondTheLegAreRefusedCells) {
   // dE = -20 J is more than any impact loss here: SLIPic refuses it from every state, while
   // dE = 0 steps normally.
-  SlipicModel model;
+  HybridModel model = slipic_model();
   ViabilityProblem p;
   p.model = &model;
   p.states.kind = StateKind::height_speed;
@@ -290,7 +319,7 @@ TEST(ViabilityStudy, EnergyChangesBeyondTheLegAreRefusedCells) {
 }
 
 TEST(ViabilityStudy, EveryCommandRefusedIsAnError) {
-  SlipicModel model;
+  HybridModel model = slipic_model();
   ViabilityProblem p;
   p.model = &model;
   p.states.kind = StateKind::height_speed;
@@ -303,7 +332,7 @@ TEST(ViabilityStudy, EveryCommandRefusedIsAnError) {
 }
 
 TEST(ViabilityStudy, BadGridsAreErrors) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 3, 3);
   p.states.first = {0.5, 0.4, 0.6};
   EXPECT_EQ(error_of(p),
@@ -324,7 +353,7 @@ TEST(ViabilityStudy, BadGridsAreErrors) {
 }
 
 TEST(ViabilityStudy, StatesOutsideThePhysicalRangeAreErrors) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 3, 3);
   p.states.first = {0.3, 0.7};  // 35 J reach 0.6607 m
   EXPECT_EQ(error_of(p), "state.y[2] must be in (0, E / (m g)] = (0, " +
@@ -340,13 +369,13 @@ TEST(ViabilityStudy, StatesOutsideThePhysicalRangeAreErrors) {
 }
 
 TEST(ViabilityStudy, EnergyChangesNeedStatesWithSpeedAndAModelThatTakesThem) {
-  SlipicModel slipic;
+  HybridModel slipic = slipic_model();
   ViabilityProblem p = slip_problem(slipic, 3, 3);
   p.actions.kind = ActionKind::alpha_dE;
   p.actions.second = {0, 1};
   EXPECT_EQ(error_of(p).rfind("action.dE must be 0 unless the states are (y, vx)", 0), 0u)
       << error_of(p);
-  SlipModel slip;
+  HybridModel slip = slip_model();
   p.model = &slip;
   p.states.kind = StateKind::height_speed;
   p.states.first = {0.5};
@@ -359,7 +388,7 @@ TEST(ViabilityStudy, EnergyChangesNeedStatesWithSpeedAndAModelThatTakesThem) {
 }
 
 TEST(ViabilityStudy, GridsTooLargeForMemoryAreRefusedBeforeAllocating) {
-  SlipModel model;
+  HybridModel model = slip_model();
   ViabilityProblem p = slip_problem(model, 3, 3);
   p.states.first = linspace(0.3, 0.6, 100000);
   p.actions.alpha = linspace(0.1, 0.5, 10000);

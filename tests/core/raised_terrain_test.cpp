@@ -38,6 +38,26 @@ TEST(RaisedTerrain, FlatGroundStaysFlat) {
   EXPECT_FALSE(raised_terrain(std::make_shared<Slope>(), 0.02)->flat(nullptr));
 }
 
+// Two vertices at x = 1: a riser from 0 to 0.1 m.
+class Step : public Terrain {
+ public:
+  double height(double x) const override { return x < 1 ? 0.0 : 0.1; }
+  const std::vector<TerrainVertex>* profile() const override { return &vertices_; }
+
+ private:
+  std::vector<TerrainVertex> vertices_ = {{1.0, 0.0}, {1.0, 0.1}};
+};
+
+TEST(RaisedTerrain, ProfileIsTheBasesRaised) {
+  const RaisedTerrain raised(std::make_shared<Step>(), -0.02);
+  ASSERT_NE(raised.profile(), nullptr);
+  ASSERT_EQ(raised.profile()->size(), 2u);
+  EXPECT_DOUBLE_EQ((*raised.profile())[0].h, -0.02);
+  EXPECT_DOUBLE_EQ((*raised.profile())[1].h, 0.08);
+  EXPECT_EQ((*raised.profile())[1].x, 1.0);
+  EXPECT_EQ(RaisedTerrain(std::make_shared<Slope>(), 0.1).profile(), nullptr);
+}
+
 TEST(RaisedTerrain, NoOffsetIsTheBaseItself) {
   const auto base = std::make_shared<Slope>();
   EXPECT_EQ(raised_terrain(base, 0.0), base);

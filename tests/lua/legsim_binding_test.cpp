@@ -1,4 +1,5 @@
 // hop.legsim from Lua: a short run against its SLIPic reference, planned runs, bad input.
+#include "hoplab/core/interrupt.hpp"
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {
@@ -63,16 +64,103 @@ TEST_F(LegSimBindingTest, TheSimulationsTerrainIsItsModelsDefault) {
 }
 
 TEST_F(LegSimBindingTest, FailuresAreResultsAndBadInputIsAnError) {
-  EXPECT_EQ(eval("local r = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.3, terrain = -1000} "
-                 "return tostring(r.ok) .. ' ' .. r.failure"),
-            "false no_touchdown");
-  EXPECT_EQ(error_of("hop.legsim{dt = 0}"), "test:1: hop.legsim: dt must be in (0, 0.01], got 0");
+  Results fall = results(
+      "local r = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.3, terrain = -1000} "
+      "return {ok = r.ok, failure = r.failure}");
+  EXPECT_FALSE(fall.flag("ok"));
+  EXPECT_EQ(fall.str("failure"), "no_touchdown");
+  EXPECT_EQ(error_of("hop.legsim{dt = 0}"),
+            "test:1: hop.legsim: dt must be in [1e-6, 0.01], got 0");
+  EXPECT_EQ(error_of("hop.legsim{g = 1e300}"),
+            "test:1: hop.legsim: g must be in (0, 1000], got 1e300");
+  EXPECT_EQ(error_of("hop.legsim{leg = hop.leg{thigh = {inertia = 1e308}}}"),
+            "test:1: hop.legsim: thigh.inertia must be in [0, 1e4] kg m^2 (the ODE leg), got "
+            "1e308");
+  EXPECT_NE(error_of("hop.legsim{flight_bandwidth = 1e308}").find("flight_bandwidth must be in"),
+            std::string::npos);
   EXPECT_NE(error_of("hop.legsim{dt = 0.05}").find("hop.legsim: dt must be"), std::string::npos);
   EXPECT_NE(error_of("hop.legsim{l0 = 0.5}").find("hop.legsim: l0 must be"), std::string::npos);
   EXPECT_EQ(error_of("hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.3, steps = 0}"),
             "test:1: legsim:run: steps must be a whole number in [1, 1e6], got 0");
   EXPECT_EQ(error_of("hop.knee_torque{hop = 1}"),
             "test:1: hop.knee_torque: trace must be given (a sim:run trace), got nil");
+}
+
+TEST_F(LegSimBindingTest, HopsReportEdgesEarlyLiftOffAndTorque) {
+  Results h = results(R"(
+    local h = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.hops[1]
+    return {edge = h.edge_contact, early = h.early_liftoff, peak = h.peak_torque})");
+  EXPECT_FALSE(h.flag("edge"));
+  EXPECT_FALSE(h.flag("early"));
+  EXPECT_GT(h.num("peak"), 10);
+  EXPECT_LT(h.num("peak"), 100);
+  EXPECT_EQ(eval("local r = hop.legsim{max_torque = 20}:run{y = 0.5, vx = 2.5, alpha = 0.32} "
+                 "return r.failure"),
+            "torque_saturated");
+  EXPECT_EQ(error_of("hop.legsim{max_torque = -1}"),
+            "test:1: hop.legsim: max_torque must be > 0, got -1");
+}
+
+TEST_F(LegSimBindingTest, ARunStoppedByAnInfeasiblePlanKeepsItsHops) {
+  // Hop 3 asks for an apex above the energy level: the planner has no plan for it.
+  Results r = results(R"(
+    local model = hop.slipic{}
+    local r = hop.legsim{}:run{y = 0.5, vx = 2.5, steps = 5, planner = hop.deadbeat{model = model},
+                              commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 3, y = 0.9}}}
+    return {ok = r.ok, failure = r.failure, hop = r.hop, hops = #r.hops, ok1 = r.hops[1].ok,
+            ok2 = r.hops[2].ok, y2 = r.hops[2].y, ok3 = r.hops[3].ok, reason = r.reason,
+            rows = #r.trace})");
+  EXPECT_FALSE(r.flag("ok"));
+  EXPECT_EQ(r.str("failure"), "infeasible");
+  EXPECT_EQ(r.num("hop"), 3);
+  EXPECT_EQ(r.num("hops"), 3);
+  EXPECT_TRUE(r.flag("ok1"));
+  EXPECT_TRUE(r.flag("ok2"));
+  EXPECT_NEAR(r.num("y2"), 0.5, 5e-3);
+  EXPECT_FALSE(r.flag("ok3"));
+  EXPECT_EQ(r.str("reason").rfind("hop 3: planner: target.y must be <=", 0), 0u) << r.str("reason");
+  EXPECT_GT(r.num("rows"), 1000);
+}
+
+TEST_F(LegSimBindingTest, AnAlphaFunctionThatRaisesEndsTheRunAtItsHop) {
+  Results r = results(R"(
+    local a = hop.slipic{}:periodic_alpha{y = 0.5, vx = 2.5}.alpha
+    local r = hop.legsim{}:run{y = 0.5, vx = 2.5, steps = 3, alpha = function(hop)
+      if hop == 2 then error("no alpha for hop 2") end
+      return a
+    end}
+    return {failure = r.failure, hop = r.hop, ok1 = r.hops[1].ok, reason = r.reason})");
+  EXPECT_EQ(r.str("failure"), "command_error");
+  EXPECT_EQ(r.num("hop"), 2);
+  EXPECT_TRUE(r.flag("ok1"));
+  EXPECT_EQ(r.str("reason"), "hop 2: alpha function failed at hop 2: test:4: no alpha for hop 2");
+  EXPECT_EQ(eval("return hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = function() return 'x' end}"
+                 ".reason"),
+            "hop 1: alpha must be a function returning a number (rad), got \"x\" at hop 1");
+  // A fixed alpha out of range is bad input.
+  EXPECT_EQ(error_of("hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 2}"),
+            "test:1: legsim:run: alpha must be in (-pi/2, pi/2), got 2");
+}
+
+TEST_F(LegSimBindingTest, CtrlCKeepsTheHopsDoneInHopInterruptedRun) {
+  // A C function stands in for the SIGINT handler: it sets the interrupt flag at hop 2.
+  lua_register(L(), "press_ctrl_c", [](lua_State*) {
+    request_interrupt();
+    return 0;
+  });
+  const std::string message = error_of(R"(
+    local a = hop.slipic{}:periodic_alpha{y = 0.5, vx = 2.5}.alpha
+    hop.legsim{}:run{y = 0.5, vx = 2.5, steps = 4, alpha = function(hop)
+      if hop == 3 then press_ctrl_c() end
+      return a
+    end})");
+  clear_interrupt();
+  EXPECT_EQ(message,
+            "test:3: legsim:run: interrupted at hop 2; the hops done and the trace are in "
+            "hop.interrupted_run");
+  EXPECT_EQ(eval("local r = hop.interrupted_run return r.failure .. ' ' .. r.hop .. ' ' .. "
+                 "tostring(r.hops[1].ok) .. ' ' .. tostring(#r.trace > 500)"),
+            "interrupted 2 true true");
 }
 
 }  // namespace

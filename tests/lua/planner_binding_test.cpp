@@ -96,6 +96,70 @@ TEST_F(PlannerBindingTest, InfeasibleTargets) {
             std::string::npos);
 }
 
+TEST_F(PlannerBindingTest, ATrajectoryStoppedByAnInfeasiblePlanKeepsItsHopsAndRows) {
+  // Hop 3 asks for an apex above the energy level: the planner has no plan for it.
+  Results r = results(R"(
+    local model = hop.slipic{}
+    local two = model:trajectory{y = 0.5, vx = 2.5, steps = 2, terrain = fig4,
+                                 planner = hop.deadbeat{model = model}}
+    local r = model:trajectory{y = 0.5, vx = 2.5, steps = 5, terrain = fig4,
+                               planner = hop.deadbeat{model = model},
+                               commands = {{hop = 1, y = 0.5, vx = 2.5}, {hop = 3, y = 0.9}}}
+    return {ok = r.ok, failure = r.failure, hop = r.hop, hops = #r.hops,
+            y2 = r.hops[2].y, two_y2 = two.hops[2].y, rows = #r.trace, two_rows = #two.trace,
+            reason = r.reason})");
+  EXPECT_FALSE(r.flag("ok"));
+  EXPECT_EQ(r.str("failure"), "infeasible");
+  EXPECT_EQ(r.num("hop"), 3);
+  EXPECT_EQ(r.num("hops"), 3);
+  // Hops 1-2 and their rows are those of a run that stops after hop 2.
+  EXPECT_EQ(r.num("y2"), r.num("two_y2"));
+  EXPECT_EQ(r.num("rows"), r.num("two_rows"));
+  EXPECT_EQ(r.str("reason").rfind("hop 3: planner:", 0), 0u) << r.str("reason");
+}
+
+TEST_F(PlannerBindingTest, AnEnergyChangeSomeAlphasCannotTakeIsPlanned) {
+  // Issue 13: this failed with "dE must be <= 0 J" because one scanned alpha could not take it.
+  Results p = results(
+      "local p = hop.deadbeat{model = hop.slipic{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+      "target = {y = 0.5, dE = 0.1}} return {feasible = p.feasible, y = p.predicted.y, dE = p.dE}");
+  EXPECT_TRUE(p.flag("feasible"));
+  EXPECT_NEAR(p.num("y"), 0.5, 1e-9);
+  EXPECT_EQ(p.num("dE"), 0.1);
+}
+
+TEST_F(PlannerBindingTest, FootholdAwarePlansAndEdgeContacts) {
+  // The plain plan's foothold lies 1 cm before a riser: the aware planner trades speed for one
+  // at least the margin away, and the model's own step lands there.
+  Results r = results(R"(
+    local m = hop.slipic{}
+    local x = hop.deadbeat{model = m}:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}
+                .foothold_x
+    local t = hop.terrain.steps{{x = 0, h = 0}, {x = x + 0.01, h = -0.05}}
+    local p = hop.deadbeat{model = m, foothold_margin = 0.03, vx_tolerance = 0.3}:plan{
+      apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}, terrain = t}
+    local s = m:step{y = 0.5, vx = 2.5, alpha = p.alpha, dE = p.dE, terrain = t}
+    return {adjusted = p.adjusted, edge_distance = p.edge_distance, ok = s.ok,
+            foot_from_riser = math.abs(s.touchdown.foot_x - (x + 0.01)), y = s.y, vx = s.vx})");
+  EXPECT_TRUE(r.flag("adjusted"));
+  EXPECT_GE(r.num("edge_distance"), 0.03);
+  EXPECT_TRUE(r.flag("ok"));
+  EXPECT_GE(r.num("foot_from_riser"), 0.03 - 1e-9);
+  EXPECT_NEAR(r.num("y"), 0.5, 1e-6);
+  EXPECT_NEAR(r.num("vx"), 2.5, 0.3 + 1e-6);
+  // The same foothold 1 cm from the edge is an edge contact for a 2 cm foot, and fine when
+  // edges are allowed.
+  Results e = results(R"(
+    local x = hop.slipic{}:step{y = 0.5, vx = 2.5, alpha = 0.32}.touchdown.foot_x
+    local t = hop.terrain.steps{{x = 0, h = 0}, {x = x + 0.01, h = -0.05}}
+    local a = hop.slipic{foot_radius = 0.02}:step{y = 0.5, vx = 2.5, alpha = 0.32, terrain = t}
+    local b = hop.slipic{foot_radius = 0.02, edge_contact = "allow"}:step{y = 0.5, vx = 2.5,
+                                                                          alpha = 0.32, terrain = t}
+    return {failure = a.failure, allowed = b.ok})");
+  EXPECT_EQ(e.str("failure"), "edge_contact");
+  EXPECT_TRUE(e.flag("allowed"));
+}
+
 TEST_F(PlannerBindingTest, BadInput) {
   EXPECT_EQ(error_of("hop.deadbeat{}"),
             "test:1: hop.deadbeat: model must be a hopping model, got nil");
@@ -116,6 +180,27 @@ TEST_F(PlannerBindingTest, BadInput) {
                "max_height = 0.1}"),
       "test:1: hop.terrain.random_steps: seed must be a whole number in [0, 9007199254740992], "
       "got -1");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, foothold_margin = -0.01}"),
+            "test:1: hop.deadbeat: foothold_margin must be >= 0, got -0.01");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, vx_tolerance = 0/0}"),
+            "test:1: hop.deadbeat: vx_tolerance must be finite and >= 0, got nan");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, continuity = 1}"),
+            "test:1: hop.deadbeat: continuity must be true or false, got 1");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, lookahead = 3}"),
+            "test:1: hop.deadbeat: lookahead must be a whole number in [0, 2], got 3");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, y_tolerance = 0.7}:plan{apex = {y = 0.5, "
+                     "vx = 2.5}, target = {y = 0.5}}"),
+            "test:1: deadbeat:plan: y_tolerance must be < the target apex's height above the "
+            "ground, 0.5 m, got 0.7");
+  EXPECT_EQ(error_of("hop.slip{edge_contact = 'maybe'}"),
+            "test:1: hop.slip: edge_contact must be one of \"fail\", \"allow\", got \"maybe\"");
+  EXPECT_EQ(error_of("hop.slipic{foot_radius = 0}"),
+            "test:1: hop.slipic: foot_radius must be in (0, 0.05], got 0");
+  // Overlapping and unsorted steps.
+  EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1, h = 0.1}, {x = 1, h = 0.2}}"),
+            "test:1: hop.terrain.steps: steps[3].x must be > the previous x = 1, got 1");
+  EXPECT_EQ(error_of("hop.terrain.steps{{x = 0, h = 0}, {x = 1, h = 0.1}, {x = 0.5, h = 0.2}}"),
+            "test:1: hop.terrain.steps: steps[3].x must be > the previous x = 1, got 0.5");
   EXPECT_NE(error_of("hop.terrain.from_csv('/nonexistent.csv')")
                 .find("hop.terrain.from_csv: path must be a readable CSV file"),
             std::string::npos);

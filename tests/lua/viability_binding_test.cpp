@@ -194,21 +194,25 @@ TEST_F(ViabilityBindingTest, SlipicTakesEnergyChangesOnStatesWithSpeed) {
 TEST_F(ViabilityBindingTest, TheOdeLegRunsOnFlatGroundAndOnSteps) {
   Results r = results(R"(
     local sim = hop.legsim{}
-    local function run(terrain)
+    local function run(terrain, d)
       return hop.viability{model = sim:model(), state = {y = {0.48, 0.5}}, E = 43.4,
-                           action = {alpha = {hop.deg(17), hop.deg(19)}}, terrain = terrain}
+                           action = {alpha = {hop.deg(17), hop.deg(19)}}, terrain = terrain,
+                           terrain_disturbance = d}
     end
     local flat = run(0)
-    local steps = run(hop.terrain.steps{{x = 0, h = 0}, {x = 0.4, h = 0.03}})
-    local step = sim:model():step{y = 0.5, vx = flat.pairs:column("vx")[3], alpha = hop.deg(17)}
+    local steps = run(hop.terrain.steps{{x = 0, h = 0}, {x = 0.4, h = 0.03}}, {0, 0.01})
+    local vx = flat.pairs:column("vx")[3]
+    local step = sim:model():step{y = 0.5, vx = vx, alpha = hop.deg(17)}
     return {flat_rows = #flat.pairs, steps_rows = #steps.pairs,
             flat_y = flat.pairs:column("y_next")[3], step_y = step.y,
-            higher = steps.pairs:column("y_next")[3] - flat.pairs:column("y_next")[3]}
+            higher = steps.pairs:column("y_next")[3] - flat.pairs:column("y_next")[3],
+            robust_columns = #steps.pairs:columns() - #flat.pairs:columns()}
   )");
   EXPECT_EQ(r.num("flat_rows"), 4);
   EXPECT_EQ(r.num("steps_rows"), 4);
   EXPECT_EQ(r.num("flat_y"), r.num("step_y"));
-  EXPECT_NE(r.num("higher"), 0.0);  // the step under the stance changes the next apex
+  EXPECT_NE(r.num("higher"), 0.0);        // the step under the stance changes the next apex
+  EXPECT_EQ(r.num("robust_columns"), 3);  // robust_lower, robust_upper, robust_margin
 }
 
 TEST_F(ViabilityBindingTest, ACheckpointIsResumed) {

@@ -3,6 +3,7 @@
 // stance in a viability study (analysis/terrain_robustness.hpp). raised_terrain() of a flat
 // ground is a flat ground again, so SLIP keeps its closed-form touchdown.
 #include <memory>
+#include <vector>
 
 #include "hoplab/core/terrain.hpp"
 
@@ -17,10 +18,16 @@ class RaisedTerrain final : public Terrain {
                                       double t_end) const override;
   bool flat(double* height_out) const override;
   bool thread_safe() const override { return base_->thread_safe(); }
+  // The base's profile raised (nullptr when the base has none).
+  const std::vector<TerrainVertex>* profile() const override {
+    return has_profile_ ? &profile_ : nullptr;
+  }
 
  private:
   std::shared_ptr<const Terrain> base_;
   double offset_;
+  bool has_profile_ = false;
+  std::vector<TerrainVertex> profile_;
 };
 
 // `base` raised by `offset` (m): base itself for 0, a FlatTerrain for a flat base.

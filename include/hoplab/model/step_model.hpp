@@ -1,8 +1,8 @@
 #pragma once
 // The step interface: one apex-to-apex step of a hybrid hopping model (analytic flight ->
 // touchdown reset -> stance -> lift-off -> flight to the next apex). The analysis (apex map,
-// fixed points, stability, basins; analysis/return_map.hpp) and the dead-beat planner are written once
-// against it, and SLIP, SLIPic and the simulated leg implement it.
+// fixed points, stability, basins; analysis/return_map.hpp) and the dead-beat planner are written
+// once against it, and SLIP, SLIPic and the simulated leg implement it.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,6 +21,12 @@ struct Apex {
   double vx = 0.0;
 };
 
+// The largest |x| (m) of an apex: the models compute in absolute coordinates, and up to 1e6 m
+// the rounding of x (1.2e-10 m) stays far below every tolerance of their results.
+inline constexpr double kMaxPosition = 1e6;
+// x within +-kMaxPosition, y finite, vx >= 0 and finite; throws InputError("x" | "y" | "vx").
+void check_apex(const Apex& apex);
+
 // Physical outcomes of a step that did not reach the next apex. Never errors.
 enum class Failure {
   none,
@@ -31,8 +37,17 @@ enum class Failure {
   apex_below_touchdown,  // the apex is too low for the leg to be placed at alpha
   no_apex,               // lift-off with downward velocity: there is no next apex
   diverged,              // a simulation went numerically unstable
+  edge_contact,          // touchdown on a riser's face or within the foot radius of a step edge
+  beyond_reach,          // the stance rest length l0+ lies beyond the leg's reach (simulation)
+  no_rest_length,        // no stance rest length stores loss + dE (rectified spring, simulation)
+  torque_saturated,      // a joint torque demand beyond max_torque (simulation)
+  infeasible,            // the planner found no command for the hop (a run)
+  command_error,         // the hop's command law failed (a run)
+  interrupted,           // Ctrl-C stopped the run
 };
+// The name of a failure ("fall", the Lua `failure` field) and its standard reason text.
 const char* failure_name(Failure failure);
+const char* failure_text(Failure failure);
 
 // What the controller sets for one step.
 struct StepCommand {

@@ -12,7 +12,8 @@ namespace hoplab {
 
 class LegSimStepModel final : public StepModel {
  public:
-  explicit LegSimStepModel(const LegSimParams& params);  // validates; throws InputError
+  // Validates the parameters (InputError).
+  explicit LegSimStepModel(const LegSimParams& params);
 
   StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
                   StepRecorder* recorder = nullptr) override;
@@ -20,12 +21,14 @@ class LegSimStepModel final : public StepModel {
 
   double mass() const override { return sim_.params().leg.total_mass(); }
   double gravity() const override { return sim_.params().g; }
-  double stiffness() const override { return sim_.params().k; }
+  double stiffness() const override {
+    return stiffness_at_rest(sim_.params().spring, sim_.params().l0);
+  }
   double touchdown_length() const override { return sim_.params().l0; }
   std::string name() const override { return "legsim"; }
   std::vector<std::string> trajectory_columns() const override { return legsim_trace_columns(); }
   nlohmann::json parameters() const override { return to_json(sim_.params()); }
-  // Debian's ODE is built without thread support: one simulating thread at a time.
+  // Sweeps run it on one thread (each ODE world does step on its own thread, see leg_world.cpp).
   bool thread_safe() const override { return false; }
 
  private:

@@ -8,7 +8,7 @@
 
 int main() {
   hoplab::SlipParams params;
-  hoplab::SlipModel model(params);
+  hoplab::HybridModel model = hoplab::slip_model(params);
   const hoplab::Apex start{0.0, 0.5, 2.5};
   hoplab::StepCommand command;
   command.alpha = 24.3 * M_PI / 180;
