@@ -97,10 +97,10 @@ void check_takes_energy_change(const StepModel& model) {
   const double l0 = model.touchdown_length();
   try {
     probe->step({0.0, 1.5 * l0, 1.0}, command, FlatTerrain(0.0));
-  } catch (const InputError& e) {
+  } catch (const InputError&) {
     throw InputError("action.dE",
                      "used with a model that takes an energy change (SLIPic, the ODE leg)",
-                     "a " + model.name() + " model (" + e.what() + ")");
+                     "a " + model.name() + " model");
   }
 }
 

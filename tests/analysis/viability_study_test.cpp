@@ -380,11 +380,9 @@ TEST(ViabilityStudy, EnergyChangesNeedStatesWithSpeedAndAModelThatTakesThem) {
   p.states.kind = StateKind::height_speed;
   p.states.first = {0.5};
   p.states.speed = {2.5};
-  EXPECT_EQ(error_of(p).rfind("action.dE must be used with a model that takes an energy change "
-                              "(SLIPic, the ODE leg), got a slip model",
-                              0),
-            0u)
-      << error_of(p);
+  EXPECT_EQ(error_of(p),
+            "action.dE must be used with a model that takes an energy change (SLIPic, the ODE "
+            "leg), got a slip model");
 }
 
 TEST(ViabilityStudy, GridsTooLargeForMemoryAreRefusedBeforeAllocating) {

@@ -303,11 +303,9 @@ TEST_F(ViabilityBindingTest, EnergyChangesNeedStatesWithSpeedAndAModelThatTakesT
           .rfind("test:1: hop.viability: action.dE must be 0 unless the states are (y, vx)", 0),
       0u);
   EXPECT_EQ(error_of("hop.viability{model = hop.slip{}, state = {y = {0.5}}, vx = {2.5}, action "
-                     "= {alpha = {0.3}, dE = {1}}}")
-                .rfind("test:1: hop.viability: action.dE must be used with a model that takes an "
-                       "energy change (SLIPic, the ODE leg), got a slip model",
-                       0),
-            0u);
+                     "= {alpha = {0.3}, dE = {1}}}"),
+            "test:1: hop.viability: action.dE must be used with a model that takes an energy "
+            "change (SLIPic, the ODE leg), got a slip model");
 }
 
 }  // namespace
