@@ -7,6 +7,7 @@
 #include "hoplab/analysis/terrain_robustness.hpp"
 #include "hoplab/analysis/viability.hpp"
 #include "hoplab/analysis/viability_measure.hpp"
+#include "hoplab/analysis/viability_trace.hpp"
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
@@ -161,6 +162,50 @@ TEST(TerrainRobustness, NotViableOnTheNominalGroundIsNaN) {
   EXPECT_TRUE(std::isnan(r.robustness.states[0].lower));
   EXPECT_EQ(r.robustness.states[5].margin, 0.0);  // viable, but no disturbance on this grid
   EXPECT_TRUE(r.robustness.sets.empty());
+}
+
+TEST(ViabilityTrace, PairRowsCarryTheOutcomeOfEachStep) {
+  const StateActionMap map = trap_map();
+  const Trace pairs = viability_pair_trace(map, analyze_viability(map, {}));
+  const std::vector<std::string> names = {"state",      "y",      "vx",          "E",
+                                          "alpha",      "y_next", "vx_next",     "failure",
+                                          "next_state", "viable", "next_measure"};
+  EXPECT_EQ(pairs.names(), names);
+  EXPECT_EQ(pairs.units()[5], "m");
+  ASSERT_EQ(pairs.row_count(), 20u);
+  const auto& failure = pairs.column("failure");
+  EXPECT_EQ(failure[2 * 2 + 0], static_cast<double>(Failure::fall));  // state 3 climbs: falls
+  EXPECT_EQ(failure[9 * 2 + 0], kOffGrid);                            // 10 climbs off the grid
+  EXPECT_EQ(failure[7 * 2 + 1], 0.0);
+  EXPECT_EQ(pairs.column("next_state")[7 * 2 + 1], 4.0);  // 8 drops to 4
+  EXPECT_TRUE(std::isnan(pairs.column("next_state")[9 * 2 + 0]));
+  EXPECT_EQ(pairs.column("viable")[7 * 2 + 1], 1.0);
+}
+
+TEST(ViabilityTrace, StateRowsCountViableActions) {
+  const StateActionMap map = trap_map();
+  const Trace states = viability_state_trace(map, analyze_viability(map, {}));
+  EXPECT_EQ(states.column("in_kernel"), (std::vector<double>{0, 0, 0, 1, 1, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(states.column("viable_actions"), (std::vector<double>{0, 0, 0, 1, 1, 1, 1, 2, 2, 1}));
+  EXPECT_FALSE(states.find("robust_margin"));  // no disturbances besides 0
+}
+
+TEST(ViabilityTrace, DisturbancesAddTheRobustColumns) {
+  const StateActionMap map = disturbed_map();
+  const ViabilityResult r = analyze_viability(map, {});
+  const Trace pairs = viability_pair_trace(map, r);
+  const Trace states = viability_state_trace(map, r);
+  EXPECT_EQ(pairs.column("robust_upper")[1 * 2 + 0], 0.02);  // state 2, action 0
+  EXPECT_EQ(states.column("robust_margin")[2], 0.02);
+  EXPECT_EQ(states.units()[*states.find("robust_lower")], "m");
+}
+
+TEST(ViabilityTrace, OutcomeNamesCoverTheCodesThatOccur) {
+  const StateActionMap map = trap_map();
+  const auto names = outcome_names(map, analyze_viability(map, {}));
+  const std::map<int, std::string> expected = {
+      {kOffGrid, "off_grid"}, {0, "none"}, {static_cast<int>(Failure::fall), "fall"}};
+  EXPECT_EQ(names, expected);
 }
 
 }  // namespace
