@@ -1,7 +1,7 @@
 #pragma once
 // Inverse kinematics of the planar leg: the posture that puts the foot at a CoG-relative polar
 // position (alpha, l), foot - CoG = l (sin alpha, -cos alpha), alpha from the vertical positive
-// with the foot ahead (DESIGN.md). The knee direction is the leg's (params.knee).
+// with the foot ahead (docs/ARCHITECTURE.md). The knee direction is the leg's (params.knee).
 //
 // Closed form: foot - CoG = d1 e(a1) + d2 e(a2) with d1 = L1 - k1, d2 = L2 - k2 (kinematics.hpp),
 // a two-link chain of fixed lengths, so |foot - CoG|^2 = d1^2 + d2^2 + 2 d1 d2 cos(phi_knee).

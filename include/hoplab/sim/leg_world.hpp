@@ -1,5 +1,5 @@
 #pragma once
-// The ODE world of the articulated leg (DESIGN.md: leg in the world x-y plane, hinge axes along
+// The ODE world of the articulated leg (docs/ARCHITECTURE.md: leg in the world x-y plane, hinge axes along
 // z, gravity (0, -g, 0)): rigid bodies for the main body, thigh and shank with the masses, CoM
 // positions and inertias of LegParams; hip and knee hinges driven by dJointAddHingeTorque; the
 // main body's orientation held by a world-fixed angular motor (zero rate about x, y, z) and

@@ -1,7 +1,7 @@
 #pragma once
 // The simulated leg as a StepModel: one ODE run from an apex to the next, so the apex-map
 // analysis (fixed points, basins, stability maps) and the dead-beat planner work on it as on
-// SLIP and SLIPic (DESIGN.md). Each step starts at the apex with the leg in its touchdown
+// SLIP and SLIPic (docs/ARCHITECTURE.md). Each step starts at the apex with the leg in its touchdown
 // posture and zero joint velocity, as LegSim::run does. Trajectory rows are the simulation's
 // own (legsim_trace_columns), every trace_dt of the parameters.
 #include <memory>

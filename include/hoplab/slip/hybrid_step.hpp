@@ -1,5 +1,5 @@
 #pragma once
-// The hybrid step shared by SLIP and SLIPic (DESIGN.md): closed-form flight to touchdown ->
+// The hybrid step shared by SLIP and SLIPic (docs/ARCHITECTURE.md): closed-form flight to touchdown ->
 // touchdown reset -> stance (eq. 1) -> lift-off at the stance rest length -> closed-form flight
 // to the next apex, with trajectory rows. The models differ only in the reset they plug in:
 // the identity (SLIP), or the leg's impact map and pre-compression (SLIPic, eq. 15-17).
