@@ -71,13 +71,19 @@ TEST_F(InterruptTest, AToStringThatLoopsStopsAndTheSessionGoesOn) {
 }
 
 TEST_F(InterruptTest, ASweepOverALuaTerrainKeepsTheCellsItFinished) {
+  // The signal comes 0.5 s after the sweep starts (under ASan on a loaded machine the start
+  // alone took that long, and no cell was done).
   auto script = write("sweep.lua",
+                      "print('sweeping') io.stdout:flush()\n"
                       "local ok, e = pcall(hop.sweep, {model = hop.slip{}, workers = 1,\n"
-                      "  alpha = hop.range(0.3, 0.5, 400), E = 35, y = hop.range(0.28, 0.6, 40),\n"
+                      "  alpha = hop.range(0.3, 0.5, 4000), E = 35, y = hop.range(0.28, 0.6, 12),\n"
                       "  terrain = function(x) return 0 end})\n"
                       "print(tostring(e))\n"
                       "print('kept', #hop.interrupted_study)\n");
-  auto result = interrupted({script}, "", 0.5);
+  ProcessOptions options;
+  options.signal_on_output = "sweeping";
+  options.sigint_after = 0.5;
+  auto result = run_hoplab({script}, options);
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(Contains(result.out, "hop.sweep: interrupted after "));
   EXPECT_TRUE(Contains(result.out, "kept\t"));

@@ -51,6 +51,9 @@ TEST_F(StudyCliTest, ASweepKilledMidWayResumesFromItsCheckpointToTheUninterrupte
 ProcessResult mpirun(int ranks, const std::vector<std::string>& args) {
   ProcessOptions options;
   options.program = HOPLAB_MPIEXEC;
+  // Open MPI's own libraries leave allocations at exit that LeakSanitizer reports (none in
+  // hoplab's frames); the ranks keep every other ASan and UBSan check.
+  options.env = {"ASAN_OPTIONS=detect_leaks=0:halt_on_error=1"};
   std::vector<std::string> all = {"--oversubscribe", "--allow-run-as-root", "-n",
                                   std::to_string(ranks), HOPLAB_EXE};
   all.insert(all.end(), args.begin(), args.end());
