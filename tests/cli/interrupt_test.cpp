@@ -8,10 +8,13 @@ namespace {
 
 using InterruptTest = CliTest;
 
+// SIGINT `after` seconds after `marker` appears on stdout (from the start when it is empty), so
+// a slow start (the ASan build on a loaded machine) never gets the signal before the script runs.
 ProcessResult interrupted(const std::vector<std::string>& args, const std::string& input,
-                          double after) {
+                          double after, const std::string& marker = "") {
   ProcessOptions options;
   options.input = input;
+  options.signal_on_output = marker;
   options.sigint_after = after;
   return run_hoplab(args, options);
 }
@@ -20,7 +23,7 @@ TEST_F(InterruptTest, CtrlCStopsLuaCodeInsideACoroutine) {
   auto script = write("co.lua",
                       "print('started') io.stdout:flush()\n"
                       "coroutine.wrap(function() while true do end end)()\n");
-  auto result = interrupted({script}, "", 0.3);
+  auto result = interrupted({script}, "", 0.3, "started");
   EXPECT_EQ(result.exit_code, 130);
   EXPECT_TRUE(Contains(result.err, "interrupted"));
 }
@@ -31,7 +34,7 @@ TEST_F(InterruptTest, ARealErrorAfterACaughtCtrlCExitsOne) {
                       "local ok = pcall(function() while true do end end)\n"
                       "print('caught', ok) io.stdout:flush()\n"
                       "error('a real error')\n");
-  auto result = interrupted({script}, "", 0.3);
+  auto result = interrupted({script}, "", 0.3, "started");
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_TRUE(Contains(result.out, "caught\tfalse"));
   EXPECT_TRUE(Contains(result.err, "a real error"));
@@ -43,7 +46,7 @@ TEST_F(InterruptTest, AfterACaughtCtrlCTheScriptWritesItsFilesAndExitsZero) {
                       "pcall(function() while true do end end)\n"
                       "local tr = hop.trace{columns = {'t'}} tr:push{1}\n"
                       "tr:csv('kept.csv')\n");
-  auto result = interrupted({"run", script, "--out", (dir_ / "out").string()}, "", 0.3);
+  auto result = interrupted({"run", script, "--out", (dir_ / "out").string()}, "", 0.3, "started");
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "kept.csv"));
 }
@@ -52,8 +55,8 @@ TEST_F(InterruptTest, DashISurvivesCtrlCAtThePrompt) {
   // Nothing runs when the signal comes: the REPL waits at its prompt for the next line.
   ProcessOptions options;
   options.input = "";
-  options.sigint_after = 0.3;
-  options.hold_stdin = 0.8;
+  options.sigint_after = 1.0;
+  options.hold_stdin = 2.5;
   options.input_after_hold = "print('alive')\n";
   auto result = run_hoplab({"-i"}, options);
   EXPECT_EQ(result.exit_code, 0) << result.err;
@@ -64,7 +67,7 @@ TEST_F(InterruptTest, AToStringThatLoopsStopsAndTheSessionGoesOn) {
   auto result = interrupted(
       {"-i"},
       "x = setmetatable({}, {__tostring = function() while true do end end})\nx\nprint('next')\n",
-      0.5);
+      1.5);
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_TRUE(Contains(result.err, "interrupted"));
   EXPECT_TRUE(Contains(result.out, "next"));
