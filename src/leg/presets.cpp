@@ -28,7 +28,10 @@ const std::vector<std::string>& leg_preset_names() {
 LegParams leg_preset(const std::string& name) {
   if (name == "paper") return paper_leg();
   if (name == "fig2" || name == "default") return LegParams{};
-  throw InputError("preset", "one of \"paper\", \"fig2\", \"default\"", "\"" + name + "\"");
+  std::string names;
+  for (const std::string& known : leg_preset_names())
+    names += (names.empty() ? "\"" : ", \"") + known + "\"";
+  throw InputError("preset", "one of " + names, "\"" + name + "\"");
 }
 
 }  // namespace hoplab

@@ -53,7 +53,7 @@ const FunctionSpec& leg_spec() {
       "hop.leg",
       "the planar articulated leg: a main body with fixed pitch (hip at its CoM), a thigh, a "
       "shank and a point foot; q = {x_body, y_body, phi_hip, phi_knee}",
-      {choice("preset", "fig2", {"paper", "fig2", "default"},
+      {choice("preset", "fig2", leg_preset_names(),
               "the named leg the other options change: paper (fitted to all of the paper's "
               "read-outs, scripts/fit_leg.lua), fig2 or default (3.6/1.2/0.6 kg on 0.2 m "
               "segments, forward knee, fitted to Fig. 2 alone)"),
