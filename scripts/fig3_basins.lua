@@ -120,7 +120,7 @@ basin_plot(b_slip, "alpha", "fig3b_slip.png", "Fig. 3b: SLIP, k = 4000 N/m", {0,
 -- fit's read-out (33 alphas); the curve over E scans every degree, so that narrow stable windows
 -- (SLIP's) are not missed.
 local alpha_c = {deg(-30), deg(35)}
-local E_c = hop.range(20, 60, 17)
+local E_c = hop.range(20, 60, 9)
 local function largest(model, energies, n)
   return hop.largest_stable_speed{model = model, E = energies, alpha_min = alpha_c[1],
                                   alpha_max = alpha_c[2], n_alpha = n,

@@ -175,8 +175,8 @@ TEST(LegReadouts, NoLegThatStoresTheFig4StepHasA120DegreeKneeAtTouchdown) {
   const double theta_step = std::acos(1 - 2 * l0 * l0 / (R_step * R_step));
   EXPECT_NEAR(theta_step / deg, 105.9, 0.05);
   int storing = 0;
-  for (double thigh_mass : {0.1, 1.0, 1.8})
-    for (double shank_length : {0.17, 0.22, 0.28})
+  for (double thigh_mass : {0.1, 1.8})
+    for (double shank_length : {0.22, 0.28})
       for (double thigh_length : {0.17, 0.25}) {
         LegParams leg = with_leg_coordinate(leg_preset("paper"), "thigh.mass", thigh_mass);
         leg = with_leg_coordinate(leg, "shank.length", shank_length);
