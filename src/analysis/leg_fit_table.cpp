@@ -60,15 +60,6 @@ std::string leg_line(const LegParams& leg) {
   return text;
 }
 
-void write_number(std::FILE* out, double value) {
-  if (std::isnan(value))
-    std::fputs("nan", out);
-  else if (std::isinf(value))
-    std::fputs(value > 0 ? "inf" : "-inf", out);
-  else
-    std::fprintf(out, "%.17g", value);
-}
-
 void write_text(std::FILE* out, const std::string& text) {
   const std::string field = csv_field(text);
   std::fwrite(field.data(), 1, field.size(), out);
@@ -91,7 +82,7 @@ void write_rows(const LegFitResult& result, std::FILE* out) {
       write_text(out, s), std::fputc(',', out);
     write_text(out, target_sense_name(t.sense));
     for (double v : {t.paper, t.tolerance, row.start.value, row.fitted.value, row.residual})
-      std::fputc(',', out), write_number(out, v);
+      std::fputc(',', out), write_csv_number(out, v);
     std::fprintf(out, ",%d,", row.met ? 1 : 0);
     write_text(out, row.fitted.note);
     std::fputc('\n', out);

@@ -11,15 +11,6 @@
 namespace hoplab {
 namespace {
 
-void write_number(std::FILE* out, double value) {
-  if (std::isnan(value))
-    std::fputs("nan", out);
-  else if (std::isinf(value))
-    std::fputs(value > 0 ? "inf" : "-inf", out);
-  else
-    std::fprintf(out, "%.17g", value);
-}
-
 void write_table(const Trace& trace, std::FILE* out) {
   const auto& names = trace.names();
   for (std::size_t c = 0; c < names.size(); ++c) {
@@ -32,7 +23,7 @@ void write_table(const Trace& trace, std::FILE* out) {
     if (r % 4096 == 0) poll_interrupt();
     for (std::size_t c = 0; c < names.size(); ++c) {
       if (c) std::fputc(',', out);
-      write_number(out, trace.column(c)[r]);
+      write_csv_number(out, trace.column(c)[r]);
     }
     std::fputc('\n', out);
   }

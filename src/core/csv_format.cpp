@@ -1,8 +1,19 @@
 #include "hoplab/core/csv_format.hpp"
 
+#include <cmath>
+
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
+
+void write_csv_number(std::FILE* out, double value) {
+  if (std::isnan(value))
+    std::fputs("nan", out);
+  else if (std::isinf(value))
+    std::fputs(value > 0 ? "inf" : "-inf", out);
+  else
+    std::fprintf(out, "%.17g", value);
+}
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;

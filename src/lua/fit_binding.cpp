@@ -10,6 +10,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
+#include "hoplab/lua/study_call.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/view/progress_bar.hpp"
 
@@ -201,20 +202,6 @@ std::map<std::string, std::pair<double, double>> read_bounds(Options& options) {
     bounds[name] = {values[0], values[1]};
   }
   return bounds;
-}
-
-ProgressBar::Mode read_progress(Options& options) {
-  lua_State* L = options.state();
-  const int type = options.push("progress");
-  ProgressBar::Mode mode = ProgressBar::Mode::automatic;
-  if (type == LUA_TBOOLEAN)
-    mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
-  else if (type != LUA_TNIL)
-    throw InputError("progress", "true or false", describe_value(L, -1));
-  lua_pop(L, 1);
-  if (mode == ProgressBar::Mode::automatic && !run_context(L).out_dir.empty())
-    mode = ProgressBar::Mode::never;
-  return mode;
 }
 
 void push_fit_rows(lua_State* L, const LegFitResult& result) {

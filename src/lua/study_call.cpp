@@ -17,23 +17,6 @@ namespace {
 
 constexpr const char* kEngineOptions[] = {"workers", "progress", "checkpoint", "on_error"};
 
-ProgressBar::Mode read_progress(Options& options) {
-  lua_State* L = options.state();
-  const int type = options.push("progress");
-  ProgressBar::Mode mode = ProgressBar::Mode::automatic;
-  if (type == LUA_TBOOLEAN)
-    mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
-  else if (type != LUA_TNIL)
-    throw InputError("progress", "true or false", describe_value(L, -1));
-  lua_pop(L, 1);
-  // Batch mode (hoplab run, which sets an output folder) draws no bar unless asked; under MPI
-  // only rank 0 draws it.
-  if (mode == ProgressBar::Mode::automatic && !run_context(L).out_dir.empty())
-    mode = ProgressBar::Mode::never;
-  if (mpi::rank() != 0) mode = ProgressBar::Mode::never;
-  return mode;
-}
-
 std::string read_checkpoint(Options& options) {
   std::optional<std::string> given = options.string("checkpoint");
   if (!given) return "";
@@ -103,6 +86,23 @@ void report_checkpoint(lua_State* L, const StudyCall& call, const StudyResult& r
 }
 
 }  // namespace
+
+ProgressBar::Mode read_progress(Options& options) {
+  lua_State* L = options.state();
+  const int type = options.push("progress");
+  ProgressBar::Mode mode = ProgressBar::Mode::automatic;
+  if (type == LUA_TBOOLEAN)
+    mode = lua_toboolean(L, -1) ? ProgressBar::Mode::always : ProgressBar::Mode::never;
+  else if (type != LUA_TNIL)
+    throw InputError("progress", "true or false", describe_value(L, -1));
+  lua_pop(L, 1);
+  // Batch mode (hoplab run, which sets an output folder) draws no bar unless asked; under MPI
+  // only rank 0 draws it.
+  if (mode == ProgressBar::Mode::automatic && !run_context(L).out_dir.empty())
+    mode = ProgressBar::Mode::never;
+  if (mpi::rank() != 0) mode = ProgressBar::Mode::never;
+  return mode;
+}
 
 std::vector<Param> study_params(bool with_workers) {
   std::vector<Param> params;

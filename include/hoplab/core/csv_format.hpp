@@ -5,6 +5,7 @@
 // may span lines. Used by the Trace writer (core/csv.hpp) and the terrain reader
 // (hop.terrain.from_csv), so what one writes the other reads back.
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,8 @@ namespace hoplab {
 
 // The field as written in a CSV record (quoted when needed).
 std::string csv_field(const std::string& text);
+// Writes a number as a CSV field: %.17g (read back exactly), nan, inf or -inf.
+void write_csv_number(std::FILE* out, double value);
 
 // Reads records from CSV text. Records end at LF or CRLF. Unquoted fields are trimmed of
 // spaces and tabs; a quoted field keeps every byte between its quotes (leading and trailing

@@ -26,6 +26,10 @@ std::vector<Param> study_params(bool with_workers = true);
 // The fields of the failures list a study call returns second.
 const std::vector<Field>& study_failure_fields();
 
+// progress = true | false | nil: always, never, or on a terminal outside batch mode; never on
+// an MPI rank other than 0. InputError for anything else.
+ProgressBar::Mode read_progress(Options& options);
+
 struct StudyCall {
   EngineOptions engine;
   ProgressBar::Mode progress = ProgressBar::Mode::automatic;
