@@ -1,7 +1,6 @@
-#include <algorithm>
 #include <cmath>
 
-#include "analysis_detail.hpp"
+#include "basin_search.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 
@@ -22,70 +21,26 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
     throw InputError("max_iterations", ">= 1", std::to_string(max_iterations));
   if (!(edge_tolerance > 0) || !std::isfinite(edge_tolerance))
     throw InputError("basin_tolerance", "> 0 and finite (m)", format_number(edge_tolerance));
-  std::vector<FixedPoint> stable;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(stable),
-               [](const FixedPoint& p) { return p.stable; });
-  if (stable.empty()) return {};
-
-  // An iterate has returned to a stable fixed point once it is within its capture radius (well
-  // inside the gap to any other fixed point) and the next iterate is no farther away.
-  std::vector<double> capture(stable.size());
-  for (std::size_t j = 0; j < stable.size(); ++j) {
-    capture[j] = 1e-3 * model.touchdown_length();
-    for (const FixedPoint& other : all)
-      if (other.y != stable[j].y)
-        capture[j] = std::min(capture[j], 0.25 * std::abs(other.y - stable[j].y));
-  }
-  auto destination = [&](double y) {
-    for (int iteration = 0; iteration < max_iterations; ++iteration) {
-      ApexMapResult next = analysis_detail::try_apex_map(model, y, E, command, terrain);
-      if (!next.ok) return -1;
-      for (std::size_t j = 0; j < stable.size(); ++j) {
-        double d = std::abs(y - stable[j].y);
-        if (d < capture[j] && std::abs(next.y - stable[j].y) <= std::max(d, 1e-9))
-          return static_cast<int>(j);
-      }
-      y = next.y;
-    }
-    return -1;
-  };
-
-  double spacing = (y_max - y_min) / (n - 1);
-  std::vector<double> heights(n);
-  std::vector<int> label(n);
+  using namespace basin_search;
+  const Attractors a = attractors(all, model.touchdown_length());
+  if (a.stable.empty()) return {};
+  const HeightScan scan{y_min, y_max, n};
+  std::vector<int> labels(n);
   for (int i = 0; i < n; ++i) {
     poll_interrupt();
-    heights[i] = y_min + spacing * i;
-    label[i] = destination(heights[i]);
+    labels[i] = destination(model, command, E, terrain, a, scan.height(i), max_iterations);
   }
-  // Bisects between a height that returns to j and one that does not.
-  auto edge = [&](double inside, double outside, int j) {
-    while (std::abs(outside - inside) > edge_tolerance) {
-      poll_interrupt();
-      double mid = 0.5 * (inside + outside);
-      (destination(mid) == j ? inside : outside) = mid;
-    }
-    return inside;
-  };
-
   std::vector<BasinInterval> out;
-  for (std::size_t j = 0; j < stable.size(); ++j) {
-    const int jj = static_cast<int>(j);
-    BasinInterval b;
-    b.fixed_point = stable[j];
-    int below = static_cast<int>(std::floor((stable[j].y - y_min) / spacing));
-    below = std::clamp(below, 0, n - 2);
-    int lo = below, hi = below + 1;
-    while (lo >= 0 && label[lo] == jj) --lo;
-    while (hi < n && label[hi] == jj) ++hi;
-    double inner_lo = lo == below ? stable[j].y : heights[lo + 1];
-    double inner_hi = hi == below + 1 ? stable[j].y : heights[hi - 1];
-    b.lower = lo < 0 ? y_min : edge(inner_lo, heights[lo], jj);
-    b.upper = hi >= n ? y_max : edge(inner_hi, heights[hi], jj);
-    b.measure = b.upper - b.lower;
-    for (int i = 0; i < n; ++i)
-      if (label[i] == jj && (heights[i] < b.lower || heights[i] > b.upper)) b.measure += spacing;
-    out.push_back(b);
+  const std::vector<BasinBrackets> edges = brackets(a, scan, labels);
+  for (std::size_t j = 0; j < edges.size(); ++j) {
+    auto edge = [&](const std::optional<EdgeBracket>& bracket, double end_of_scan) {
+      return bracket ? bisect_edge(model, command, E, terrain, a, *bracket, max_iterations,
+                                   edge_tolerance)
+                     : end_of_scan;
+    };
+    const double lower = edge(edges[j].lower, y_min);
+    const double upper = edge(edges[j].upper, y_max);
+    out.push_back(interval(a, static_cast<int>(j), scan, labels, lower, upper));
   }
   return out;
 }

@@ -108,6 +108,26 @@ CellResult read_cell(ByteReader& in) {
   return cell;
 }
 
+void write_task(ByteWriter& out, const CellTask& task) {
+  out.u64(task.cell);
+  out.u32(task.stage);
+  out.u32(task.part);
+  out.u64(task.input.size());
+  for (double v : task.input) out.f64(v);
+}
+
+CellTask read_task(ByteReader& in) {
+  CellTask task;
+  task.cell = static_cast<std::size_t>(in.u64());
+  task.stage = in.u32();
+  task.part = in.u32();
+  const std::uint64_t values = in.u64();
+  if (values > in.remaining() / 8) throw CodecError(std::to_string(values) + " values");
+  task.input.resize(values);
+  for (double& v : task.input) v = in.f64();
+  return task;
+}
+
 void write_study(ByteWriter& out, const StudyResult& result) {
   out.u8(static_cast<std::uint8_t>(result.end));
   out.u64(result.failed_cell);

@@ -53,6 +53,11 @@ class ByteReader {
 void write_cell(ByteWriter& out, const CellResult& cell);
 CellResult read_cell(ByteReader& in);
 
+// A task of a staged study (cell, stage, part, input), as rank 0 hands it out; reports name
+// their task by the same bytes without the input.
+void write_task(ByteWriter& out, const CellTask& task);
+CellTask read_task(ByteReader& in);
+
 // A whole study result (every cell, the counts and how it ended), as MPI hands it to the ranks.
 void write_study(ByteWriter& out, const StudyResult& result);
 StudyResult read_study(ByteReader& in);

@@ -84,7 +84,9 @@ StudyResult run_study(const Study& study, const EngineOptions& options) {
   std::unique_ptr<Checkpoint> journal;
   if (!options.checkpoint.empty())
     journal = std::make_unique<Checkpoint>(options.checkpoint, identity, study.cells);
-  engine::StudyState state(study, options.on_error, journal.get());
+  // One worker thread in one process gains nothing from a cell's stages: it computes whole cells.
+  const bool staged = distributed || (workers > 1 && study.thread_safe);
+  engine::StudyState state(study, options.on_error, journal.get(), staged);
   const std::function<void()> tick = throttled_progress(options, state);
   StudyResult result;
   if (distributed) {

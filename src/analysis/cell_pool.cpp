@@ -1,5 +1,5 @@
 // The worker pool of one process: each worker makes its own CellWorker (its own model copies)
-// and computes cells from the source until it has none.
+// and computes tasks from the source until it has none.
 #include <chrono>
 #include <condition_variable>
 #include <system_error>
@@ -12,11 +12,12 @@
 namespace hoplab::engine {
 namespace {
 
-CellResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker, std::size_t cell) {
+CellResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker,
+                       const CellTask& task, bool staged) {
   CellResult result;
   try {
     if (!worker) worker = study.make_worker();
-    result.rows = worker->compute(cell);
+    result.rows = staged ? worker->compute_task(task) : worker->compute(task.cell);
     result.status = CellStatus::done;
   } catch (const Interrupted&) {
     throw;
@@ -32,16 +33,16 @@ CellResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker, 
 
 void run_worker(const Study& study, CellSource& source, const std::function<void()>& tick) {
   std::unique_ptr<CellWorker> worker;
-  while (std::optional<std::size_t> cell = source.next()) {
-    if (interrupt_requested()) return source.interrupted(*cell);
+  while (std::optional<CellTask> task = source.next()) {
+    if (interrupt_requested()) return source.interrupted();
     CellResult result;
     try {
-      result = compute_one(study, worker, *cell);
+      result = compute_one(study, worker, *task, source.staged());
     } catch (const Interrupted&) {
-      return source.interrupted(*cell);
+      return source.interrupted();
     }
     try {
-      source.finish(*cell, std::move(result));
+      source.finish(*task, std::move(result));
     } catch (const std::exception& error) {
       return source.fatal(error.what());
     }

@@ -18,9 +18,9 @@ using cell_codec::ByteWriter;
 // Message tags (mpi::kGoodbyeTag is 1).
 enum Tag : int {
   kHello = 2,   // rank -> 0: u64 sequence, u64 fingerprint
-  kReport = 3,  // rank -> 0: u32 cells wanted, u8 final, u8 interrupted, text fatal error,
-                //            u32 count, count x (u64 cell, cell result)
-  kWork = 4,    // 0 -> rank: u8 no more cells after these, u32 count, count x u64 cell
+  kReport = 3,  // rank -> 0: u32 tasks wanted, u8 final, u8 interrupted, text fatal error,
+                //            u32 count, count x (task without input, cell result)
+  kWork = 4,    // 0 -> rank: u8 no more tasks after these, u32 count, count x task
   kStop = 5,    // 0 -> rank: u8 abandon the cells being computed (Ctrl-C) or finish them
   kResult = 6,  // 0 -> rank: the study result
 };
@@ -42,9 +42,10 @@ StudyResult failed_study(const std::string& message) {
 // ---- rank 0 ----------------------------------------------------------------------------------
 
 struct RankStatus {
-  bool joined = false;     // said hello
-  bool stop_sent = false;  // was told to stop
-  bool final = false;      // sent its last report (or left)
+  bool joined = false;       // said hello
+  bool stop_sent = false;    // was told to stop
+  bool final = false;        // sent its last report (or left)
+  std::uint32_t wanted = 0;  // tasks asked for and not yet sent (none was ready)
 };
 
 class Leader {
@@ -58,6 +59,7 @@ class Leader {
     for (;;) {
       while (std::optional<mpi::Message> message = mpi::receive()) handle(*message);
       if (state_.stopping()) send_stops();
+      serve_wants();
       if (local_done && all_final()) break;
       std::this_thread::sleep_for(kPoll);
     }
@@ -115,26 +117,41 @@ class Leader {
     const std::string fatal = in.text();
     const std::uint32_t count = in.u32();
     for (std::uint32_t i = 0; i < count; ++i) {
-      const std::uint64_t cell = in.u64();
+      const CellTask task = cell_codec::read_task(in);
       try {
-        state_.finish(static_cast<std::size_t>(cell), cell_codec::read_cell(in));
+        state_.finish(task, cell_codec::read_cell(in));
       } catch (const std::exception& error) {
         state_.fatal(error.what());
       }
     }
     if (interrupted && !state_.stopping()) {
-      state_.stop_interrupted();
+      state_.interrupted();
       request_interrupt();  // rank 0's own workers stop too
       raised_interrupt_ = true;
     }
     if (!fatal.empty()) state_.fatal(rank_name(source) + ": " + fatal);
-    if (rank.final || wanted == 0 || state_.stopping()) return;
-    const std::vector<std::size_t> cells = state_.take(wanted);
-    ByteWriter out;
-    out.u8(state_.exhausted() ? 1 : 0);
-    out.u32(static_cast<std::uint32_t>(cells.size()));
-    for (std::size_t cell : cells) out.u64(cell);
-    mpi::send(source, kWork, out.bytes());
+    // A report that asks for nothing (results only) leaves an earlier request standing.
+    if (rank.final) rank.wanted = 0;
+    if (!rank.final && wanted > 0) rank.wanted = wanted;
+  }
+
+  // Sends the ranks that asked the tasks now ready; a rank whose tasks all wait for stages being
+  // computed elsewhere is served when they come (or told there are no more).
+  void serve_wants() {
+    if (state_.stopping()) return;
+    for (std::size_t r = 1; r < ranks_.size(); ++r) {
+      RankStatus& rank = ranks_[r];
+      if (rank.final || rank.wanted == 0) continue;
+      const std::vector<CellTask> tasks = state_.take(rank.wanted);
+      const bool exhausted = state_.exhausted();
+      if (tasks.empty() && !exhausted) continue;
+      ByteWriter out;
+      out.u8(exhausted ? 1 : 0);
+      out.u32(static_cast<std::uint32_t>(tasks.size()));
+      for (const CellTask& task : tasks) cell_codec::write_task(out, task);
+      mpi::send(static_cast<int>(r), kWork, out.bytes());
+      rank.wanted = 0;
+    }
   }
 
   StudyState& state_;
@@ -145,28 +162,30 @@ class Leader {
 
 // ---- the other ranks -------------------------------------------------------------------------
 
-// The cells rank 0 sent, for this rank's workers, and their results until they are reported.
+// The tasks rank 0 sent, for this rank's workers, and their results until they are reported.
 class RemoteQueue final : public CellSource {
  public:
+  explicit RemoteQueue(bool staged) : CellSource(staged) {}
+
   struct Outbox {
-    std::vector<std::pair<std::size_t, CellResult>> results;
+    std::vector<std::pair<CellTask, CellResult>> results;  // tasks without their input
     bool interrupted = false;
     std::string fatal;
   };
 
-  std::optional<std::size_t> next() override {
+  std::optional<CellTask> next() override {
     std::unique_lock<std::mutex> lock(mutex_);
-    arrived_.wait(lock, [&] { return !cells_.empty() || no_more_ || stopped_; });
-    if (stopped_ || cells_.empty()) return std::nullopt;
-    const std::size_t cell = cells_.front();
-    cells_.pop_front();
-    return cell;
+    arrived_.wait(lock, [&] { return !tasks_.empty() || no_more_ || stopped_; });
+    if (stopped_ || tasks_.empty()) return std::nullopt;
+    CellTask task = std::move(tasks_.front());
+    tasks_.pop_front();
+    return task;
   }
-  void finish(std::size_t cell, CellResult result) override {
+  void finish(const CellTask& task, CellResult result) override {
     std::lock_guard<std::mutex> lock(mutex_);
-    outbox_.results.emplace_back(cell, std::move(result));
+    outbox_.results.emplace_back(CellTask{task.cell, task.stage, task.part, {}}, std::move(result));
   }
-  void interrupted(std::size_t) override {
+  void interrupted() override {
     std::lock_guard<std::mutex> lock(mutex_);
     outbox_.interrupted = stopped_ = true;
     arrived_.notify_all();
@@ -178,9 +197,9 @@ class RemoteQueue final : public CellSource {
     arrived_.notify_all();
   }
 
-  void add(const std::vector<std::size_t>& cells, bool no_more) {
+  void add(std::vector<CellTask> tasks, bool no_more) {
     std::lock_guard<std::mutex> lock(mutex_);
-    cells_.insert(cells_.end(), cells.begin(), cells.end());
+    for (CellTask& task : tasks) tasks_.push_back(std::move(task));
     no_more_ = no_more_ || no_more;
     arrived_.notify_all();
   }
@@ -191,7 +210,7 @@ class RemoteQueue final : public CellSource {
   }
   std::size_t unstarted() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return cells_.size();
+    return tasks_.size();
   }
   bool closed() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -207,7 +226,7 @@ class RemoteQueue final : public CellSource {
  private:
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
-  std::deque<std::size_t> cells_;
+  std::deque<CellTask> tasks_;
   bool no_more_ = false, stopped_ = false;
   Outbox outbox_;
 };
@@ -243,9 +262,12 @@ class Follower {
     ByteReader in(message.bytes);
     if (message.tag == kWork) {
       const bool no_more = in.u8() != 0;
-      std::vector<std::size_t> cells(in.u32());
-      for (std::size_t& cell : cells) cell = static_cast<std::size_t>(in.u64());
-      queue_.add(cells, no_more);
+      const std::uint32_t count = in.u32();
+      if (count > in.remaining() / 24)  // a task takes at least 24 bytes
+        throw cell_codec::CodecError(std::to_string(count) + " tasks");
+      std::vector<CellTask> tasks(count);
+      for (CellTask& task : tasks) task = cell_codec::read_task(in);
+      queue_.add(std::move(tasks), no_more);
       asked_ = false;
     } else if (message.tag == kStop) {
       const bool abandon = in.u8() != 0;
@@ -269,8 +291,8 @@ class Follower {
     message.u8(out.interrupted ? 1 : 0);
     message.text(out.fatal);
     message.u32(static_cast<std::uint32_t>(out.results.size()));
-    for (const auto& [cell, result] : out.results) {
-      message.u64(cell);
+    for (const auto& [task, result] : out.results) {
+      cell_codec::write_task(message, task);
       cell_codec::write_cell(message, result);
     }
     mpi::send(0, kReport, message.bytes());
@@ -324,7 +346,7 @@ StudyResult lead_study(const Study& study, StudyState& state, int workers,
 }
 
 StudyResult join_study(const Study& study, int workers, const StudyTicket& ticket) {
-  RemoteQueue queue;
+  RemoteQueue queue(static_cast<bool>(study.advance));
   Follower follower(queue, workers, ticket);
   std::atomic<bool> pool_done{false};
   StudyResult result;

@@ -1,11 +1,13 @@
 #pragma once
 // A study across MPI ranks (private to src/analysis). Rank 0 holds the StudyState: its own
-// workers take cells from it, and a dispatcher thread answers the other ranks, which ask for
-// cells as their workers run short (a worker thread keeps one cell in hand and one queued, so a
-// cell that costs 100 times more than the others never holds up a rank's queue), send back
-// their results, and receive the whole result at the end. Every message carries the study's
-// sequence number in the script and a fingerprint of its identity, so ranks whose scripts went
-// different ways stop with an error instead of waiting for each other.
+// workers take tasks (whole cells, or a staged study's tasks) from it, and a dispatcher thread
+// answers the other ranks, which ask for tasks as their workers run short (a worker thread keeps
+// one task in hand and one queued, so a task that costs 100 times more than the others never
+// holds up a rank's queue), send back their results, and receive the whole result at the end.
+// A rank asking while every task left waits for a stage still being computed is answered when
+// that stage's tasks are ready. Every message carries the study's sequence number in the script
+// and a fingerprint of its identity, so ranks whose scripts went different ways stop with an
+// error instead of waiting for each other.
 #include <cstdint>
 #include <functional>
 

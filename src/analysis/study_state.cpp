@@ -1,9 +1,17 @@
 #include "study_state.hpp"
 
+#include <chrono>
+
+#include "hoplab/core/interrupt.hpp"
+
 namespace hoplab::engine {
 
-StudyState::StudyState(const Study& study, OnError on_error, Checkpoint* journal)
-    : on_error_(on_error), journal_(journal), total_(study.cells) {
+StudyState::StudyState(const Study& study, OnError on_error, Checkpoint* journal, bool staged)
+    : CellSource(staged && study.advance),
+      study_(study),
+      on_error_(on_error),
+      journal_(journal),
+      total_(study.cells) {
   result_.cells.resize(total_);
   if (journal_) {
     for (auto& [cell, record] : journal_->take_records()) {
@@ -23,23 +31,49 @@ StudyState::StudyState(const Study& study, OnError on_error, Checkpoint* journal
   }
 }
 
-std::optional<std::size_t> StudyState::next() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (stopping_ || cursor_ == todo_.size()) return std::nullopt;
-  return todo_[cursor_++];
+// A task of an open cell, else the first task of the next cell.
+std::optional<CellTask> StudyState::ready_task() {
+  if (stopping_) return std::nullopt;
+  if (!ready_.empty()) {
+    CellTask task = std::move(ready_.begin()->second);
+    ready_.erase(ready_.begin());
+    return task;
+  }
+  if (cursor_ == todo_.size()) return std::nullopt;
+  CellTask task;
+  task.cell = todo_[cursor_++];
+  if (staged()) open_[task.cell] = OpenCell{0, {std::vector<CellRows>(1)}, {false}, 1};
+  return task;
 }
 
-std::vector<std::size_t> StudyState::take(std::size_t count) {
+std::optional<CellTask> StudyState::next() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    if (std::optional<CellTask> task = ready_task()) return task;
+    if (stopping_ || open_.empty()) return std::nullopt;
+    if (interrupt_requested()) {
+      stop(StudyEnd::interrupted, StudyResult::kNoCell, "");
+      return std::nullopt;
+    }
+    // Every task left waits for a stage being computed (here or on another rank).
+    changed_.wait_for(lock, std::chrono::milliseconds(50));
+  }
+}
+
+std::vector<CellTask> StudyState::take(std::size_t count) {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<std::size_t> cells;
-  while (!stopping_ && cells.size() < count && cursor_ < todo_.size())
-    cells.push_back(todo_[cursor_++]);
-  return cells;
+  std::vector<CellTask> tasks;
+  while (tasks.size() < count) {
+    std::optional<CellTask> task = ready_task();
+    if (!task) break;
+    tasks.push_back(std::move(*task));
+  }
+  return tasks;
 }
 
 bool StudyState::exhausted() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return cursor_ == todo_.size();
+  return cursor_ == todo_.size() && ready_.empty() && open_.empty();
 }
 
 std::size_t StudyState::done() const {
@@ -52,10 +86,59 @@ StudyEnd StudyState::end() const {
   return result_.end;
 }
 
-void StudyState::finish(std::size_t cell, CellResult result) {
+void StudyState::finish(const CellTask& task, CellResult result) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!staged()) return finish_cell(task.cell, std::move(result));
+  auto open = open_.find(task.cell);
+  // A task of a cell that failed meanwhile, or a duplicate report: nothing to do.
+  if (open == open_.end() || open->second.stage != task.stage ||
+      task.part >= open->second.received.size() || open->second.received[task.part])
+    return;
+  if (result.status == CellStatus::failed) return finish_cell(task.cell, std::move(result));
+  OpenCell& cell = open->second;
+  cell.outputs.back()[task.part] = std::move(result.rows);
+  cell.received[task.part] = true;
+  if (--cell.missing == 0) advance(task.cell, cell);
+}
+
+// The stage of `cell` is complete: its next stage's tasks join the ready ones, or its rows
+// finish it.
+void StudyState::advance(std::size_t cell, OpenCell& open) {
+  CellPlan plan;
+  try {
+    plan = study_.advance(cell, open.outputs);
+  } catch (const std::exception& error) {
+    CellResult failed;
+    failed.status = CellStatus::failed;
+    failed.message = error.what();
+    return finish_cell(cell, std::move(failed));
+  }
+  if (plan.tasks.empty()) {
+    CellResult done;
+    done.status = CellStatus::done;
+    done.rows = std::move(plan.rows);
+    return finish_cell(cell, std::move(done));
+  }
+  ++open.stage;
+  open.outputs.emplace_back(plan.tasks.size());
+  open.received.assign(plan.tasks.size(), false);
+  open.missing = plan.tasks.size();
+  for (std::size_t part = 0; part < plan.tasks.size(); ++part) {
+    const auto index = static_cast<std::uint32_t>(part);
+    ready_.emplace(std::make_pair(cell, index),
+                   CellTask{cell, open.stage, index, std::move(plan.tasks[part])});
+  }
+  changed_.notify_all();
+}
+
+// Under the lock: the cell's result, journaled; a staged cell closes and its queued tasks go.
+void StudyState::finish_cell(std::size_t cell, CellResult result) {
   CellResult& slot = result_.cells.at(cell);
   if (slot.status != CellStatus::pending) return;  // a duplicate report
+  if (open_.erase(cell) > 0) {
+    ready_.erase(ready_.lower_bound({cell, 0}), ready_.lower_bound({cell + 1, 0}));
+    changed_.notify_all();
+  }
   const bool failed = result.status == CellStatus::failed;
   // Under on_error = stop a failed cell is not journaled, so a rerun computes it again.
   if (journal_ && (!failed || on_error_ == OnError::record)) journal_->append(cell, result);
@@ -66,13 +149,9 @@ void StudyState::finish(std::size_t cell, CellResult result) {
   if (on_error_ == OnError::stop) stop(StudyEnd::failed, cell, slot.message);
 }
 
-void StudyState::interrupted(std::size_t) {
+void StudyState::interrupted() {
   std::lock_guard<std::mutex> lock(mutex_);
   stop(StudyEnd::interrupted, StudyResult::kNoCell, "");
-}
-
-void StudyState::stop_interrupted() {
-  interrupted(0);
 }
 
 void StudyState::fatal(const std::string& message) {
@@ -92,6 +171,7 @@ void StudyState::stop(StudyEnd end, std::size_t cell, const std::string& message
     result_.message = message;
   }
   stopping_ = true;
+  changed_.notify_all();
 }
 
 StudyResult StudyState::take_result() {

@@ -1,13 +1,18 @@
 #pragma once
-// The working parts of the cell engine (private to src/analysis): where workers get cells and
-// leave their results (CellSource), the worker pool of one process (compute_cells), and the
-// results of a study on the process that owns them (StudyState: the only process, or rank 0).
+// The working parts of the cell engine (private to src/analysis): where workers get tasks (whole
+// cells, or the stages' tasks of a staged study) and leave their results (CellSource), the worker
+// pool of one process (compute_cells), and the results of a study on the process that owns them
+// (StudyState: the only process, or rank 0).
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hoplab/analysis/cell_engine.hpp"
@@ -17,52 +22,79 @@ namespace hoplab::engine {
 
 class CellSource {
  public:
+  explicit CellSource(bool staged) : staged_(staged) {}
   virtual ~CellSource() = default;
-  // The next cell for a worker of this process; nullopt when none is left for it or the study
-  // stops. May wait (an MPI rank waits for rank 0 to send cells).
-  virtual std::optional<std::size_t> next() = 0;
-  virtual void finish(std::size_t cell, CellResult result) = 0;
-  // A worker stopped at Ctrl-C; `cell` stays unfinished.
-  virtual void interrupted(std::size_t cell) = 0;
+  // The next task for a worker of this process (a whole cell unless staged); nullopt when none
+  // is left for it or the study stops. May wait (for rank 0 to send work, or for the other
+  // stages of open cells).
+  virtual std::optional<CellTask> next() = 0;
+  virtual void finish(const CellTask& task, CellResult result) = 0;
+  // A worker stopped at Ctrl-C; its task stays unfinished.
+  virtual void interrupted() = 0;
   // An error that is no cell's (a checkpoint that cannot be written): the study stops with it.
   virtual void fatal(const std::string& message) = 0;
+  // true: cells come in the tasks of their stages (Study::advance); false: whole cells.
+  bool staged() const { return staged_; }
+
+ private:
+  bool staged_;
 };
 
-// Computes cells from `source` until it has none: on `workers` threads, or on the calling
+// Computes tasks from `source` until it has none: on `workers` threads, or on the calling
 // thread when the study is not thread_safe or workers is 1. `tick` runs on the calling thread,
-// between cells when it computes, else about ten times a second.
+// between tasks when it computes, else about ten times a second.
 void compute_cells(const Study& study, CellSource& source, int workers,
                    const std::function<void()>& tick);
 
 class StudyState final : public CellSource {
  public:
   // Takes the journal's records as finished cells (a failed one only when on_error records
-  // failures; under stop it is computed again).
-  StudyState(const Study& study, OnError on_error, Checkpoint* journal);
+  // failures; under stop it is computed again). `staged`: hand out a staged study's cells as
+  // the tasks of their stages.
+  StudyState(const Study& study, OnError on_error, Checkpoint* journal, bool staged);
 
-  std::optional<std::size_t> next() override;
-  void finish(std::size_t cell, CellResult result) override;
-  void interrupted(std::size_t cell) override;
+  std::optional<CellTask> next() override;
+  void finish(const CellTask& task, CellResult result) override;
+  void interrupted() override;
   void fatal(const std::string& message) override;
 
-  std::vector<std::size_t> take(std::size_t count);  // cells for another rank, in order
-  void stop_interrupted();                           // Ctrl-C on another rank
+  // Up to `count` tasks for another rank, without waiting (none while every task left waits for
+  // a stage still being computed).
+  std::vector<CellTask> take(std::size_t count);
   bool stopping() const { return stopping_; }
-  bool exhausted() const;  // every cell handed out
+  bool exhausted() const;  // every task handed out, and no open cell can give more
   std::size_t done() const;
   std::size_t total() const { return total_; }
   StudyEnd end() const;
   StudyResult take_result();  // after the last worker is done
 
  private:
+  // A staged cell between its first task and its rows.
+  struct OpenCell {
+    std::uint32_t stage = 0;
+    std::vector<std::vector<CellRows>> outputs;  // by stage, then part
+    std::vector<bool> received;                  // of the current stage, by part
+    std::size_t missing = 0;
+  };
+
+  std::optional<CellTask> ready_task();  // under the lock
+  void advance(std::size_t cell, OpenCell& open);
+  void finish_cell(std::size_t cell, CellResult result);
   void stop(StudyEnd end, std::size_t cell, const std::string& message);
 
+  const Study& study_;
   mutable std::mutex mutex_;
+  std::condition_variable changed_;  // a task is ready, a cell closed, or the study stops
   OnError on_error_;
   Checkpoint* journal_;
   std::size_t total_;
   std::vector<std::size_t> todo_;
   std::size_t cursor_ = 0;
+  // Tasks of open cells by (cell, part): the earliest cell's first, so a cell's last stage
+  // (a long basin edge) starts as soon as it can instead of after later cells' tasks, and cells
+  // finish roughly in order.
+  std::map<std::pair<std::size_t, std::uint32_t>, CellTask> ready_;
+  std::map<std::size_t, OpenCell> open_;
   StudyResult result_;
   std::atomic<bool> stopping_{false};
 };

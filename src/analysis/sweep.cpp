@@ -7,9 +7,13 @@
 
 #include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
+#include "sweep_cell.hpp"
 
 namespace hoplab {
 namespace {
+
+using sweep_cell::cell_index;
+using sweep_cell::CellIndex;
 
 void check_list(const char* name, const std::vector<double>& values, double lower, bool open_lower,
                 double upper, const std::string& rule) {
@@ -52,87 +56,6 @@ void check_spec(const SweepSpec& spec) {
                          ")");
   }
 }
-
-// A cell's indices into the spec's lists (variant-major, E fastest).
-struct CellIndex {
-  std::size_t variant, alpha, k, E;
-};
-
-CellIndex cell_index(const SweepSpec& spec, std::size_t cell) {
-  CellIndex c;
-  c.E = cell % spec.E.size();
-  cell /= spec.E.size();
-  c.k = cell % spec.k.size();
-  cell /= spec.k.size();
-  c.alpha = cell % spec.alpha.size();
-  c.variant = cell / spec.alpha.size();
-  return c;
-}
-
-// One row per fixed point: y, vx, slope, stable, [basin_lower, basin_upper, basin_measure,]
-// n_fixed; a cell without any: one row of NaN with n_fixed = 0.
-CellRows cell_rows(const SweepSpec& spec, const std::vector<FixedPoint>& points,
-                   const std::vector<BasinInterval>& basins) {
-  CellRows rows;
-  const double count = static_cast<double>(points.size());
-  if (points.empty()) {
-    rows.values.assign(spec.basins ? 7 : 4, NAN);
-    rows.values.push_back(0.0);
-  }
-  for (const FixedPoint& p : points) {
-    rows.values.insert(rows.values.end(), {p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0});
-    if (spec.basins) {
-      auto basin = std::find_if(basins.begin(), basins.end(),
-                                [&](const BasinInterval& b) { return b.fixed_point.y == p.y; });
-      const bool has = basin != basins.end();
-      rows.values.insert(rows.values.end(), {has ? basin->lower : NAN, has ? basin->upper : NAN,
-                                             has ? basin->measure : NAN});
-    }
-    rows.values.push_back(count);
-  }
-  return rows;
-}
-
-class SweepWorker final : public CellWorker {
- public:
-  SweepWorker(std::shared_ptr<const SweepSpec> spec, const Terrain& terrain)
-      : spec_(std::move(spec)), terrain_(terrain), models_(spec_->variants.size()) {}
-
-  // Fixed points and basins of one cell; heights above the energy level are not scanned.
-  CellRows compute(std::size_t index) override {
-    const SweepSpec& spec = *spec_;
-    const CellIndex c = cell_index(spec, index);
-    std::unique_ptr<StepModel>& model = models_[c.variant];
-    if (!model) model = spec.variants[c.variant].model->clone();
-    StepCommand command;
-    command.alpha = spec.alpha[c.alpha];
-    command.k = spec.k[c.k];
-    const double E = spec.E[c.E];
-    const double spacing = (spec.y_max - spec.y_min) / (spec.n_heights - 1);
-    const double y_top = E / (model->mass() * model->gravity());
-    int n = spec.n_heights;
-    double y_max = spec.y_max;
-    if (y_top < spec.y_max) {
-      n = static_cast<int>(std::floor((y_top - spec.y_min) / spacing)) + 1;
-      while (n >= 2 && spec.y_min + spacing * (n - 1) > y_top) --n;
-      y_max = spec.y_min + spacing * (n - 1);
-    }
-    std::vector<FixedPoint> points;
-    std::vector<BasinInterval> basins;
-    if (n >= 2) {
-      points = fixed_points(*model, command, E, spec.y_min, y_max, n, terrain_);
-      if (spec.basins)
-        basins = basin(*model, command, E, points, spec.y_min, y_max, n, terrain_,
-                       spec.max_iterations, spec.basin_tolerance);
-    }
-    return cell_rows(spec, points, basins);
-  }
-
- private:
-  std::shared_ptr<const SweepSpec> spec_;
-  const Terrain& terrain_;
-  std::vector<std::unique_ptr<StepModel>> models_;  // a copy of each variant, made when needed
-};
 
 nlohmann::json sweep_identity(const SweepSpec& spec, const Terrain& terrain) {
   nlohmann::json variants = nlohmann::json::array();
@@ -177,7 +100,12 @@ Study sweep_study(const SweepSpec& spec, const Terrain& terrain) {
   }
   study.value_columns.push_back("n_fixed");
   study.value_units.push_back("");
-  study.make_worker = [shared, &terrain] { return std::make_unique<SweepWorker>(shared, terrain); };
+  study.make_worker = [shared, &terrain] {
+    return std::make_unique<sweep_cell::SweepWorker>(shared, terrain);
+  };
+  study.advance = [shared](std::size_t cell, const std::vector<std::vector<CellRows>>& outputs) {
+    return sweep_cell::advance_sweep_cell(*shared, cell, outputs);
+  };
   study.thread_safe = terrain.thread_safe();
   for (const SweepVariant& variant : spec.variants)
     study.thread_safe = study.thread_safe && variant.model->thread_safe();

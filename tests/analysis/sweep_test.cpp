@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -157,8 +158,13 @@ TEST(Sweep, ResultsAreIdenticalForAnyWorkerCount) {
   spec.variant_column = "knee";
   spec.alpha = {5 * deg, 11 * deg, 13 * deg};
   std::vector<Trace> traces;
+  // One worker computes whole cells; more share each cell's stages (fixed points, then each
+  // height's destination, then each basin edge).
   for (int workers : {1, 2, 3}) traces.push_back(trace_of(spec, workers));
   ASSERT_EQ(traces[0].names().front(), "knee");
+  const std::vector<double>& lower = traces[0].column("basin_lower");
+  EXPECT_GE(std::count_if(lower.begin(), lower.end(), [](double y) { return std::isfinite(y); }),
+            4);
   for (std::size_t t = 1; t < traces.size(); ++t) {
     ASSERT_EQ(traces[t].row_count(), traces[0].row_count());
     for (std::size_t c = 0; c < traces[0].column_count(); ++c)

@@ -46,13 +46,31 @@ struct CellResult {
   std::string message;  // failed: what the cell threw
 };
 
+// A piece of one cell of a staged study (Study::advance): part `part` of stage `stage`, with
+// the input the cell's previous stage gave it (stage 0 is one task without input).
+struct CellTask {
+  std::size_t cell = 0;
+  std::uint32_t stage = 0, part = 0;
+  std::vector<double> input;
+};
+
 // Computes cells on one worker thread (made once per worker: its own model copies).
 class CellWorker {
  public:
   virtual ~CellWorker() = default;
-  // The rows of cell `index` (0-based). An exception fails the cell; hoplab::Interrupted stops
-  // the study.
+  // The rows of cell `index` (0-based), the whole cell at once. An exception fails the cell;
+  // hoplab::Interrupted stops the study.
   virtual CellRows compute(std::size_t index) = 0;
+  // A staged study's task: its output, which Study::advance reads. The same exceptions as
+  // compute. A study without stages never calls it.
+  virtual CellRows compute_task(const CellTask& task) { return compute(task.cell); }
+};
+
+// What comes after a stage of a cell: the inputs of the next stage's tasks (one task each), or,
+// when there are none, the cell's rows.
+struct CellPlan {
+  std::vector<std::vector<double>> tasks;
+  CellRows rows;
 };
 
 struct Study {
@@ -65,6 +83,16 @@ struct Study {
   // Makes a worker; called on the thread that will use it.
   std::function<std::unique_ptr<CellWorker>()> make_worker;
   bool thread_safe = true;  // false: the calling thread computes every cell
+  // A staged study: cells whose work splits into stages of independent tasks (a sweep cell's
+  // basin search: its fixed points, then the fate of each scanned height, then each basin edge),
+  // which the workers and ranks share as they share cells, so one costly cell does not keep a
+  // study on one core. After each stage of a cell, advance(cell, outputs) says what comes next
+  // from the task outputs of every stage so far (outputs[stage][part]); it runs on the process
+  // that owns the results, under the engine's lock, and must depend on nothing but its
+  // arguments, so the rows are those compute(cell) gives. Empty: each cell is one task. A study
+  // on one worker thread in one process computes whole cells.
+  std::function<CellPlan(std::size_t cell, const std::vector<std::vector<CellRows>>& outputs)>
+      advance;
   // What the results depend on (grid, model parameters, ...); a checkpoint records it, with the
   // cell count, the columns and the hoplab version, and refuses to resume another.
   nlohmann::json identity;

@@ -1,0 +1,89 @@
+#include "basin_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis_detail.hpp"
+#include "hoplab/core/interrupt.hpp"
+
+namespace hoplab::basin_search {
+
+Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_length) {
+  Attractors a;
+  for (const FixedPoint& p : all) {
+    if (!p.stable) continue;
+    double capture = 1e-3 * touchdown_length;
+    for (const FixedPoint& other : all)
+      if (other.y != p.y) capture = std::min(capture, 0.25 * std::abs(other.y - p.y));
+    a.stable.push_back(p);
+    a.capture.push_back(capture);
+  }
+  return a;
+}
+
+int destination(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
+                const Attractors& a, double y, int max_iterations) {
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    ApexMapResult next = analysis_detail::try_apex_map(model, y, E, command, terrain);
+    if (!next.ok) return -1;
+    for (std::size_t j = 0; j < a.stable.size(); ++j) {
+      double d = std::abs(y - a.stable[j].y);
+      if (d < a.capture[j] && std::abs(next.y - a.stable[j].y) <= std::max(d, 1e-9))
+        return static_cast<int>(j);
+    }
+    y = next.y;
+  }
+  return -1;
+}
+
+std::vector<BasinBrackets> brackets(const Attractors& a, const HeightScan& scan,
+                                    const std::vector<int>& labels) {
+  const int n = scan.n;
+  std::vector<BasinBrackets> out;
+  for (std::size_t j = 0; j < a.stable.size(); ++j) {
+    const int jj = static_cast<int>(j);
+    const double y = a.stable[j].y;
+    // The scan interval [below, below + 1] holds the fixed point; the basin's run of heights
+    // labelled j extends from it to lo + 1 .. hi - 1.
+    int below = static_cast<int>(std::floor((y - scan.y_min) / scan.spacing()));
+    below = std::clamp(below, 0, n - 2);
+    int lo = below, hi = below + 1;
+    while (lo >= 0 && labels[lo] == jj) --lo;
+    while (hi < n && labels[hi] == jj) ++hi;
+    BasinBrackets b;
+    if (lo >= 0) b.lower = EdgeBracket{jj, lo == below ? y : scan.height(lo + 1), scan.height(lo)};
+    if (hi < n)
+      b.upper = EdgeBracket{jj, hi == below + 1 ? y : scan.height(hi - 1), scan.height(hi)};
+    out.push_back(b);
+  }
+  return out;
+}
+
+double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
+                   const Attractors& a, const EdgeBracket& bracket, int max_iterations,
+                   double tolerance) {
+  double inside = bracket.inside, outside = bracket.outside;
+  while (std::abs(outside - inside) > tolerance) {
+    poll_interrupt();
+    double mid = 0.5 * (inside + outside);
+    const int to = destination(model, command, E, terrain, a, mid, max_iterations);
+    (to == bracket.fixed_point ? inside : outside) = mid;
+  }
+  return inside;
+}
+
+BasinInterval interval(const Attractors& a, int j, const HeightScan& scan,
+                       const std::vector<int>& labels, double lower, double upper) {
+  BasinInterval b;
+  b.fixed_point = a.stable[static_cast<std::size_t>(j)];
+  b.lower = lower;
+  b.upper = upper;
+  b.measure = upper - lower;
+  for (int i = 0; i < scan.n; ++i) {
+    const double y = scan.height(i);
+    if (labels[i] == j && (y < lower || y > upper)) b.measure += scan.spacing();
+  }
+  return b;
+}
+
+}  // namespace hoplab::basin_search

@@ -1,0 +1,59 @@
+#pragma once
+// The basin search of basin() in its pieces (private to src/analysis), so that a sweep can
+// share one cell's search among workers (analysis/sweep.cpp): the attractors, the fate of each
+// scanned height, the edges left to bisect, and the intervals they give.
+#include <optional>
+#include <vector>
+
+#include "hoplab/analysis/return_map.hpp"
+
+namespace hoplab::basin_search {
+
+// The scanned apex heights: n >= 2 evenly spaced in [y_min, y_max].
+struct HeightScan {
+  double y_min = 0.0, y_max = 0.0;
+  int n = 2;
+  double spacing() const { return (y_max - y_min) / (n - 1); }
+  double height(int i) const { return y_min + spacing() * i; }
+};
+
+// The stable fixed points and the capture radius of each: an iterate has returned to one once
+// it is within its radius (well inside the gap to any other fixed point) and the next iterate
+// is no farther away.
+struct Attractors {
+  std::vector<FixedPoint> stable;
+  std::vector<double> capture;  // m
+};
+Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_length);
+
+// The stable fixed point (an index into a.stable) whose capture the iterates of an apex at
+// height y reach within max_iterations steps, or -1 (a failed step, or none reached).
+int destination(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
+                const Attractors& a, double y, int max_iterations);
+
+// A basin edge to bisect: between a height that returns to stable fixed point `fixed_point`
+// and one that does not.
+struct EdgeBracket {
+  int fixed_point = 0;
+  double inside = 0.0, outside = 0.0;
+};
+// Each stable fixed point's lower and upper brackets, from the destination of every scanned
+// height (labels[i] for scan.height(i)); none where the basin reaches the end of the scan.
+struct BasinBrackets {
+  std::optional<EdgeBracket> lower, upper;
+};
+std::vector<BasinBrackets> brackets(const Attractors& a, const HeightScan& scan,
+                                    const std::vector<int>& labels);
+
+// Bisects the bracket until it is at most `tolerance` wide; the last height found inside.
+double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
+                   const Attractors& a, const EdgeBracket& bracket, int max_iterations,
+                   double tolerance);
+
+// The basin of stable fixed point j, between the bisected edges `lower` and `upper` (the ends
+// of the scan where it has no bracket); its measure adds the scanned heights that return to it
+// from outside the interval.
+BasinInterval interval(const Attractors& a, int j, const HeightScan& scan,
+                       const std::vector<int>& labels, double lower, double upper);
+
+}  // namespace hoplab::basin_search
