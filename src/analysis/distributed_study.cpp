@@ -1,8 +1,11 @@
 #include "distributed_study.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <thread>
 
 #include "cell_codec.hpp"
@@ -179,11 +182,21 @@ class RemoteQueue final : public CellSource {
     if (stopped_ || tasks_.empty()) return std::nullopt;
     CellTask task = std::move(tasks_.front());
     tasks_.pop_front();
+    started_[std::this_thread::get_id()] = Clock::now();
     return task;
   }
   void finish(const CellTask& task, CellResult result) override {
     std::lock_guard<std::mutex> lock(mutex_);
     outbox_.results.emplace_back(CellTask{task.cell, task.stage, task.part, {}}, std::move(result));
+    const auto started = started_.find(std::this_thread::get_id());
+    if (started == started_.end()) return;
+    busy_ += std::chrono::duration<double>(Clock::now() - started->second).count();
+    ++finished_;
+  }
+  // The mean time a task of this study took here (s); 0 before the first one.
+  double mean_task_seconds() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return finished_ == 0 ? 0.0 : busy_ / static_cast<double>(finished_);
   }
   void interrupted() override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -227,9 +240,30 @@ class RemoteQueue final : public CellSource {
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<CellTask> tasks_;
+  using Clock = std::chrono::steady_clock;
+  std::map<std::thread::id, Clock::time_point> started_;  // each worker's current task
+  double busy_ = 0.0;                                     // s, in finished tasks
+  std::size_t finished_ = 0;
   bool no_more_ = false, stopped_ = false;
   Outbox outbox_;
 };
+
+// How many tasks a rank asks for, and when: enough for about 50 ms of work per worker, so that
+// short tasks (a SLIP cell takes a millisecond) do not wait for messages, asked for when the
+// queue would run dry within about 5 ms. Longer tasks are asked for one per worker when the
+// queue is empty, so that no long task waits behind another on this rank while another rank
+// has nothing to do. Before the first task has finished: one per worker.
+struct Demand {
+  std::size_t batch = 1;  // tasks per request
+  std::size_t low = 0;    // ask when no more than this many are waiting
+};
+
+Demand demand_for(double mean_task_seconds, std::size_t workers) {
+  if (mean_task_seconds <= 0) return {workers, 0};
+  const double per_worker = std::clamp(std::ceil(0.05 / mean_task_seconds), 1.0, 1000.0);
+  const double low = std::floor(0.005 / mean_task_seconds) * static_cast<double>(workers);
+  return {workers * static_cast<std::size_t>(per_worker), static_cast<std::size_t>(low)};
+}
 
 class Follower {
  public:
@@ -283,10 +317,11 @@ class Follower {
     const bool done = pool_done;  // read before the outbox, so a final report holds every cell
     RemoteQueue::Outbox out = queue_.take_outbox();
     const std::size_t unstarted = queue_.unstarted();
-    const bool want_more = !done && !asked_ && !queue_.closed() && unstarted < workers_;
+    const Demand demand = demand_for(queue_.mean_task_seconds(), workers_);
+    const bool want_more = !done && !asked_ && !queue_.closed() && unstarted <= demand.low;
     if (!done && !want_more && out.results.empty() && !out.interrupted && out.fatal.empty()) return;
     ByteWriter message;
-    message.u32(want_more ? static_cast<std::uint32_t>(2 * workers_ - unstarted) : 0);
+    message.u32(want_more ? static_cast<std::uint32_t>(demand.batch) : 0);
     message.u8(done ? 1 : 0);
     message.u8(out.interrupted ? 1 : 0);
     message.text(out.fatal);

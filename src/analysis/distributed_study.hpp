@@ -1,9 +1,11 @@
 #pragma once
 // A study across MPI ranks (private to src/analysis). Rank 0 holds the StudyState: its own
 // workers take tasks (whole cells, or a staged study's tasks) from it, and a dispatcher thread
-// answers the other ranks, which ask for tasks as their workers run short (a worker thread keeps
-// one task in hand and one queued, so a task that costs 100 times more than the others never
-// holds up a rank's queue), send back their results, and receive the whole result at the end.
+// answers the other ranks, which ask for tasks as their queues run short (as many as their
+// workers take in about 50 ms, judged by the tasks they finished: a batch of quick SLIP cells,
+// or one ODE-leg task per worker, so a task that costs 100 times more than the others never
+// waits in one rank's queue while another rank idles), send back their results, and receive
+// the whole result at the end.
 // A rank asking while every task left waits for a stage still being computed is answered when
 // that stage's tasks are ready. Every message carries the study's sequence number in the script
 // and a fingerprint of its identity, so ranks whose scripts went different ways stop with an

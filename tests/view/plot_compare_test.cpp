@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "hoplab/core/errors.hpp"
@@ -33,10 +32,14 @@ PlotSeries series_of(const Trace& trace, const std::string& x, const std::string
 // The `lc rgb '#......'` colours of the plot command, in order.
 std::vector<std::string> colours(const std::string& script) {
   std::vector<std::string> out;
-  const std::regex colour("lc rgb '(#[0-9a-f]{6})'");
-  for (auto it = std::sregex_iterator(script.begin(), script.end(), colour);
-       it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
+  const std::string mark = "lc rgb '#";
+  for (std::size_t at = script.find(mark); at != std::string::npos; at = script.find(mark, at)) {
+    at += mark.size() - 1;  // at the '#'
+    const std::string colour = script.substr(at, 7);
+    const bool hex = colour.size() == 7 && script.compare(at + 7, 1, "'") == 0 &&
+                     colour.find_first_not_of("0123456789abcdef", 1) == std::string::npos;
+    if (hex) out.push_back(colour);
+  }
   return out;
 }
 
@@ -108,10 +111,14 @@ TEST(PlotCompare, TheLegendSitsOutsideAndThePlotKeepsHeadroom) {
   const std::string script = script_of(series_of(trace, "t", "y"));
   EXPECT_TRUE(contains(script, "set key outside right top")) << script;
   // 5 % of the span above and below: [0.2375, 0.5125].
-  std::smatch range;
-  ASSERT_TRUE(std::regex_search(script, range, std::regex("set yrange \\[([^:]+):([^\\]]+)\\]")));
-  EXPECT_NEAR(std::stod(range[1]), 0.2375, 1e-12);
-  EXPECT_NEAR(std::stod(range[2]), 0.5125, 1e-12);
+  const std::string mark = "set yrange [";
+  const std::size_t from = script.find(mark);
+  ASSERT_NE(from, std::string::npos) << script;
+  const std::size_t colon = script.find(':', from), end = script.find(']', from);
+  ASSERT_TRUE(colon < end && end != std::string::npos) << script;
+  const std::size_t low = from + mark.size();
+  EXPECT_NEAR(std::stod(script.substr(low, colon - low)), 0.2375, 1e-12);
+  EXPECT_NEAR(std::stod(script.substr(colon + 1, end - colon - 1)), 0.5125, 1e-12);
 }
 
 TEST(PlotCompare, CombinedYLabelsKeepTheirUnits) {
