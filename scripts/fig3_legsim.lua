@@ -74,23 +74,52 @@ for _, a in ipairs(alpha) do
 end
 
 local x = #k > 1 and "k" or "alpha"
-local group = #k > 1 and "alpha" or nil
-hop.plot{
-  series = {
-    {trace = slipic, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", where = "stable",
-     group = group, legend = false},
-    {trace = slipic, x = x, y = "y", kind = "linespoints", where = "stable", group = group,
-     label = "SLIPic"},
-    {trace = ode, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", where = "stable",
-     group = group, legend = false},
-    {trace = ode, x = x, y = "y", kind = "points", where = "stable", group = group,
-     label = "ODE leg"},
-  },
-  out = "fig3_legsim.png",
-  title = "Fig. 3a on the ODE leg: forward knee, E = 35 J\n" ..
-          "SLIPic prediction (lines) against the simulated leg (points); shaded: basins",
-  yrange = {0.25, 0.65}, ylabel = "apex height y (m)", key = "top left",
-}
+
+-- Whether `cells` (stable_cells of a model) has a stable cell, at alpha `a` if given.
+local function has_stable(cells, a)
+  for _, kk in ipairs(k) do
+    for _, aa in ipairs(a and {a} or alpha) do
+      if cells[key(aa, kk)] then return true end
+    end
+  end
+  return false
+end
+
+-- The stable fixed points and basins against x of each model that has some (where `stable` is
+-- 1 and, for one panel of a k sweep, alpha is `a`), one curve per alpha otherwise. Nothing is
+-- drawn (and false returned) when neither model has a stable cell there.
+local function plot_models(out, a, title)
+  local where = a and {stable = 1, alpha = a} or "stable"
+  local group = (#k > 1 and not a) and "alpha" or nil
+  local series = {}
+  for _, model in ipairs{{slipic, predicted, "SLIPic", "linespoints"},
+                         {ode, measured, "ODE leg", "points"}} do
+    if has_stable(model[2], a) then
+      series[#series + 1] = {trace = model[1], x = x, y = {"basin_lower", "basin_upper"},
+                             kind = "band", where = where, group = group, legend = false}
+      series[#series + 1] = {trace = model[1], x = x, y = "y", kind = model[4], where = where,
+                             group = group, label = model[3]}
+    end
+  end
+  if #series == 0 then return false end
+  hop.plot{series = series, out = out, title = title,
+           yrange = {0.25, 0.65}, ylabel = "apex height y (m)", key = "top left"}
+  return true
+end
+
+local title = "Fig. 3a on the ODE leg: forward knee, E = 35 J"
+local legend = "SLIPic prediction (lines) against the simulated leg (points); shaded: basins"
+if not plot_models("fig3_legsim.png", nil, title .. "\n" .. legend) then
+  say("fig3_legsim.png not drawn: no cell has a stable fixed point in either model")
+end
+-- A k sweep over several alphas also gets one panel per alpha, where the bands do not overlap.
+if #k > 1 and #alpha > 1 then
+  for _, a in ipairs(alpha) do
+    local degrees = hop.todeg(a)
+    plot_models(string.format("fig3_legsim_alpha%g.png", degrees), a,
+                string.format("%s, alpha = %g deg\n%s", title, degrees, legend))
+  end
+end
 
 say(string.format("Fig. 3a on the ODE leg: %d alpha x %d k cells, %d apex heights, E = %d J",
                   #alpha, #k, #y, E))

@@ -21,3 +21,22 @@ foreach(script ${example_scripts})
            COMMAND hoplab run ${script} --out ${PROJECT_BINARY_DIR}/example-out/${name}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Fig. 3a on the ODE leg off its default cell: a k sweep over two alphas writes one panel per
+# alpha (coarse basins, so that it stays quick), and a grid without a stable cell runs through
+# and says why it draws no plot.
+add_test(NAME scripts.fig3_legsim_panels
+         COMMAND hoplab run scripts/fig3_legsim.lua --out ${PROJECT_BINARY_DIR}/example-out/fig3_legsim_panels
+                 --set alphas=13,15 --set n_k=3 --set n_y=8 --set max_iterations=15
+                 --set basin_tolerance=0.01
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.fig3_legsim_panels PROPERTIES
+                     PASS_REGULAR_EXPRESSION "fig3_legsim_alpha13.png, fig3_legsim_alpha15.png\\)"
+                     FAIL_REGULAR_EXPRESSION "FAILED")
+add_test(NAME scripts.fig3_legsim_no_stable_cell
+         COMMAND hoplab run scripts/fig3_legsim.lua --out ${PROJECT_BINARY_DIR}/example-out/fig3_legsim_unstable
+                 --set alphas=15 --set k=1000
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.fig3_legsim_no_stable_cell PROPERTIES
+                     PASS_REGULAR_EXPRESSION "fig3_legsim.png not drawn: no cell has a stable fixed point"
+                     FAIL_REGULAR_EXPRESSION "FAILED")
