@@ -11,6 +11,7 @@ namespace hoplab::basin_search {
 Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_length) {
   Attractors a;
   for (const FixedPoint& p : all) {
+    if (!p.stable) a.unstable.push_back(p.y);
     if (!p.stable) continue;
     double capture = 1e-3 * touchdown_length;
     for (const FixedPoint& other : all)
@@ -59,15 +60,43 @@ std::vector<BasinBrackets> brackets(const Attractors& a, const HeightScan& scan,
   return out;
 }
 
+namespace {
+
+// The one unstable fixed point strictly inside (lo, hi) by more than `margin`, if exactly one.
+std::optional<double> unstable_between(const Attractors& a, double lo, double hi, double margin) {
+  std::optional<double> found;
+  for (double u : a.unstable) {
+    if (u <= lo + margin || u >= hi - margin) continue;
+    if (found) return std::nullopt;
+    found = u;
+  }
+  return found;
+}
+
+}  // namespace
+
 double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
                    const Attractors& a, const EdgeBracket& bracket, int max_iterations,
                    double tolerance) {
   double inside = bracket.inside, outside = bracket.outside;
+  auto to = [&](double y) { return destination(model, command, E, terrain, a, y, max_iterations); };
+  // A basin edge on an unstable fixed point u (the usual upper edge): iterates near u leave it
+  // slowly, so each bisection step there costs many steps of the map, and to 1e-9 m there are
+  // about 30 of them. When u is the only unstable fixed point in the bracket and the heights
+  // tolerance / 2 either side of it go to the attractor and elsewhere, the edge is found there.
+  const double half = 0.5 * tolerance;
+  const std::optional<double> u =
+      unstable_between(a, std::min(inside, outside), std::max(inside, outside), half);
+  if (u) {
+    const double step = outside > inside ? half : -half;
+    poll_interrupt();
+    if (to(*u - step) == bracket.fixed_point && to(*u + step) != bracket.fixed_point)
+      return *u - step;
+  }
   while (std::abs(outside - inside) > tolerance) {
     poll_interrupt();
     double mid = 0.5 * (inside + outside);
-    const int to = destination(model, command, E, terrain, a, mid, max_iterations);
-    (to == bracket.fixed_point ? inside : outside) = mid;
+    (to(mid) == bracket.fixed_point ? inside : outside) = mid;
   }
   return inside;
 }

@@ -22,7 +22,8 @@ struct HeightScan {
 // is no farther away.
 struct Attractors {
   std::vector<FixedPoint> stable;
-  std::vector<double> capture;  // m
+  std::vector<double> capture;   // m
+  std::vector<double> unstable;  // m, the heights of the unstable fixed points
 };
 Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_length);
 
@@ -45,7 +46,10 @@ struct BasinBrackets {
 std::vector<BasinBrackets> brackets(const Attractors& a, const HeightScan& scan,
                                     const std::vector<int>& labels);
 
-// Bisects the bracket until it is at most `tolerance` wide; the last height found inside.
+// Bisects the bracket until it is at most `tolerance` wide; the last height found inside. When
+// the bracket holds exactly one unstable fixed point u and the heights tolerance / 2 inside and
+// outside u go to the attractor and elsewhere, u - tolerance / 2 (inside) is the edge, found
+// in two runs of the map.
 double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
                    const Attractors& a, const EdgeBracket& bracket, int max_iterations,
                    double tolerance);

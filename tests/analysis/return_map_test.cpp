@@ -177,6 +177,41 @@ TEST(Analysis, BasinOfAStableFixedPoint) {
   }
 }
 
+// Where a basin ends on an unstable fixed point, the edge is found on it (two runs of the map
+// instead of a bisection to 1e-9 m), and it is an edge: iterated here, the height just inside
+// returns to the stable fixed point and the height just outside does not.
+TEST(Analysis, ABasinEdgeOnAnUnstableFixedPointLiesOnIt) {
+  HybridModel model = slip_model();
+  StepCommand command = at(24 * deg);
+  const double tolerance = 1e-9;
+  int edges_checked = 0;
+  for (double k : {4000.0, 6000.0, 8000.0}) {
+    command.k = k;
+    const std::vector<FixedPoint> points = fixed_points(model, command, 35, 0.26, 0.66, 60, ground);
+    const std::vector<BasinInterval> basins =
+        basin(model, command, 35, points, 0.26, 0.66, 60, ground, 1000, tolerance);
+    for (const BasinInterval& b : basins) {
+      for (const FixedPoint& u : points) {
+        if (u.stable || u.y <= b.fixed_point.y || u.y - b.upper > 2 * tolerance) continue;
+        EXPECT_NEAR(b.upper, u.y, tolerance);
+        auto after = [&](double y) -> double {
+          for (int i = 0; i < 3000; ++i) {
+            ApexMapResult r = apex_map(model, y, 35, command, ground);
+            if (!r.ok) return NAN;
+            y = r.y;
+          }
+          return y;
+        };
+        EXPECT_NEAR(after(b.upper), b.fixed_point.y, 1e-6) << "k " << k;
+        const double outside = after(b.upper + tolerance);
+        EXPECT_FALSE(std::abs(outside - b.fixed_point.y) < 1e-6) << "k " << k;
+        ++edges_checked;
+      }
+    }
+  }
+  EXPECT_GE(edges_checked, 1);
+}
+
 TEST(Analysis, StabilityMapIsASweepWithoutBasinsAndTheSameForAnyWorkerCount) {
   HybridModel model = slip_model();
   StabilityMapSpec map;

@@ -9,13 +9,13 @@ namespace {
 
 using StudyCliTest = CliTest;
 
-// A SLIP sweep of 600 cells (about a second on two workers), a stability map and a batch of
+// A SLIP sweep of 2400 cells (about a second on two workers), a stability map and a batch of
 // steps through hop.map, each written as CSV.
 const char* kStudies =
     "print('rank ' .. hop.mpi.rank .. ' of ' .. hop.mpi.size) io.stdout:flush()\n"
     "local ckpt = params.ckpt\n"
     "local tr = hop.sweep{model = hop.slip{}, alpha = hop.range(0.3, 0.5, 60),\n"
-    "  k = hop.range(3000, 6000, 10), E = 35, y = hop.range(0.28, 0.6, 60), checkpoint = ckpt}\n"
+    "  k = hop.range(3000, 6000, 40), E = 35, y = hop.range(0.28, 0.6, 60), checkpoint = ckpt}\n"
     "tr:csv('sweep.csv')\n"
     "hop.slip{}:stability_map{alpha_min = 0.3, alpha_max = 0.5, n_alpha = 5, k_min = 3000,\n"
     "  k_max = 6000, n_k = 4, E = 35, y_min = 0.28, y_max = 0.6, n = 30}:csv('map.csv')\n"
@@ -42,8 +42,8 @@ TEST_F(StudyCliTest, ASweepKilledMidWayResumesFromItsCheckpointToTheUninterrupte
   const auto resumed = run_hoplab({"run", script, "--out", out, "--set", "ckpt=sweep.ckpt"});
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   // Some cells came from the journal, not all of them.
-  EXPECT_TRUE(Contains(resumed.err, " of 600 cells read from the checkpoint "));
-  EXPECT_FALSE(Contains(resumed.err, "600 of 600 cells read"));
+  EXPECT_TRUE(Contains(resumed.err, " of 2400 cells read from the checkpoint "));
+  EXPECT_FALSE(Contains(resumed.err, "2400 of 2400 cells read"));
   EXPECT_EQ(read(dir_ / "resumed" / "sweep.csv"), read(dir_ / "whole" / "sweep.csv"));
 }
 
