@@ -67,9 +67,10 @@ struct BasinInterval {
 };
 
 // For each stable fixed point in [y_min, y_max], the apex heights whose iterates return to it
-// (n heights scanned, interval edges bisected to edge_tolerance, 1e-9 m by default). An iterate
-// has returned when it stays within capture radius of the fixed point; max_iterations bounds the
-// iteration.
+// (n heights scanned, interval edges bisected to edge_tolerance, 1e-9 m by default; an edge
+// whose bracket holds exactly one unstable fixed point is taken there when the heights
+// edge_tolerance / 2 either side of it return and do not). An iterate has returned when it
+// stays within capture radius of the fixed point; max_iterations bounds the iteration.
 std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
                                  double y_min, double y_max, int n, const Terrain& terrain,
                                  int max_iterations = 1000, double edge_tolerance = 1e-9);
