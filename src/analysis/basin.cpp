@@ -30,19 +30,12 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
     poll_interrupt();
     labels[i] = destination(model, command, E, terrain, a, scan.height(i), max_iterations);
   }
-  std::vector<BasinInterval> out;
-  const std::vector<BasinBrackets> edges = brackets(a, scan, labels);
-  for (std::size_t j = 0; j < edges.size(); ++j) {
-    auto edge = [&](const std::optional<EdgeBracket>& bracket, double end_of_scan) {
-      return bracket ? bisect_edge(model, command, E, terrain, a, *bracket, max_iterations,
-                                   edge_tolerance)
-                     : end_of_scan;
-    };
-    const double lower = edge(edges[j].lower, y_min);
-    const double upper = edge(edges[j].upper, y_max);
-    out.push_back(interval(a, static_cast<int>(j), scan, labels, lower, upper));
-  }
-  return out;
+  const std::vector<BasinBrackets> bracketed = brackets(a, scan, labels);
+  std::vector<double> edges;
+  for (const EdgeBracket& bracket : edge_list(bracketed))
+    edges.push_back(
+        bisect_edge(model, command, E, terrain, a, bracket, max_iterations, edge_tolerance));
+  return intervals(a, scan, labels, bracketed, edges);
 }
 
 }  // namespace hoplab

@@ -11,8 +11,10 @@ namespace hoplab::basin_search {
 Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_length) {
   Attractors a;
   for (const FixedPoint& p : all) {
-    if (!p.stable) a.unstable.push_back(p.y);
-    if (!p.stable) continue;
+    if (!p.stable) {
+      a.unstable.push_back(p.y);
+      continue;
+    }
     double capture = 1e-3 * touchdown_length;
     for (const FixedPoint& other : all)
       if (other.y != p.y) capture = std::min(capture, 0.25 * std::abs(other.y - p.y));
@@ -101,18 +103,35 @@ double bisect_edge(StepModel& model, const StepCommand& command, double E, const
   return inside;
 }
 
-BasinInterval interval(const Attractors& a, int j, const HeightScan& scan,
-                       const std::vector<int>& labels, double lower, double upper) {
-  BasinInterval b;
-  b.fixed_point = a.stable[static_cast<std::size_t>(j)];
-  b.lower = lower;
-  b.upper = upper;
-  b.measure = upper - lower;
-  for (int i = 0; i < scan.n; ++i) {
-    const double y = scan.height(i);
-    if (labels[i] == j && (y < lower || y > upper)) b.measure += scan.spacing();
+std::vector<EdgeBracket> edge_list(const std::vector<BasinBrackets>& brackets) {
+  std::vector<EdgeBracket> edges;
+  for (const BasinBrackets& b : brackets) {
+    if (b.lower) edges.push_back(*b.lower);
+    if (b.upper) edges.push_back(*b.upper);
   }
-  return b;
+  return edges;
+}
+
+std::vector<BasinInterval> intervals(const Attractors& a, const HeightScan& scan,
+                                     const std::vector<int>& labels,
+                                     const std::vector<BasinBrackets>& brackets,
+                                     const std::vector<double>& edges) {
+  std::vector<BasinInterval> out;
+  std::size_t next = 0;
+  for (std::size_t j = 0; j < brackets.size(); ++j) {
+    BasinInterval b;
+    b.fixed_point = a.stable[j];
+    b.lower = brackets[j].lower ? edges.at(next++) : scan.y_min;
+    b.upper = brackets[j].upper ? edges.at(next++) : scan.y_max;
+    b.measure = b.upper - b.lower;
+    for (int i = 0; i < scan.n; ++i) {
+      const double y = scan.height(i);
+      if (labels[i] == static_cast<int>(j) && (y < b.lower || y > b.upper))
+        b.measure += scan.spacing();
+    }
+    out.push_back(b);
+  }
+  return out;
 }
 
 }  // namespace hoplab::basin_search

@@ -54,10 +54,15 @@ double bisect_edge(StepModel& model, const StepCommand& command, double E, const
                    const Attractors& a, const EdgeBracket& bracket, int max_iterations,
                    double tolerance);
 
-// The basin of stable fixed point j, between the bisected edges `lower` and `upper` (the ends
-// of the scan where it has no bracket); its measure adds the scanned heights that return to it
-// from outside the interval.
-BasinInterval interval(const Attractors& a, int j, const HeightScan& scan,
-                       const std::vector<int>& labels, double lower, double upper);
+// The brackets left to bisect, in order: each stable fixed point's lower, then upper one.
+std::vector<EdgeBracket> edge_list(const std::vector<BasinBrackets>& brackets);
+
+// The basin of each stable fixed point, between its bisected edges (`edges`, one per bracket of
+// edge_list, in its order; the ends of the scan where a basin has no bracket); each measure adds
+// the scanned heights that return to it from outside its interval.
+std::vector<BasinInterval> intervals(const Attractors& a, const HeightScan& scan,
+                                     const std::vector<int>& labels,
+                                     const std::vector<BasinBrackets>& brackets,
+                                     const std::vector<double>& edges);
 
 }  // namespace hoplab::basin_search

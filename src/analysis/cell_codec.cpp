@@ -128,6 +128,20 @@ CellTask read_task(ByteReader& in) {
   return task;
 }
 
+void write_tasks(ByteWriter& out, const std::vector<CellTask>& tasks) {
+  out.u32(static_cast<std::uint32_t>(tasks.size()));
+  for (const CellTask& task : tasks) write_task(out, task);
+}
+
+std::vector<CellTask> read_tasks(ByteReader& in) {
+  constexpr std::size_t kTaskHead = 8 + 4 + 4 + 8;  // cell, stage, part, input count
+  const std::uint32_t count = in.u32();
+  if (count > in.remaining() / kTaskHead) throw CodecError(std::to_string(count) + " tasks");
+  std::vector<CellTask> tasks(count);
+  for (CellTask& task : tasks) task = read_task(in);
+  return tasks;
+}
+
 void write_study(ByteWriter& out, const StudyResult& result) {
   out.u8(static_cast<std::uint8_t>(result.end));
   out.u64(result.failed_cell);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hoplab/analysis/cell_engine.hpp"
 
@@ -57,6 +58,10 @@ CellResult read_cell(ByteReader& in);
 // their task by the same bytes without the input.
 void write_task(ByteWriter& out, const CellTask& task);
 CellTask read_task(ByteReader& in);
+// A list of tasks: u32 count, then each task. The reader refuses a count the bytes cannot hold
+// before it allocates.
+void write_tasks(ByteWriter& out, const std::vector<CellTask>& tasks);
+std::vector<CellTask> read_tasks(ByteReader& in);
 
 // A whole study result (every cell, the counts and how it ended), as MPI hands it to the ranks.
 void write_study(ByteWriter& out, const StudyResult& result);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <thread>
 
 #include "cell_codec.hpp"
@@ -64,6 +65,11 @@ int available_cores() {
 std::size_t CellRows::row_count(std::size_t study_columns) const {
   const std::size_t width = columns.empty() ? study_columns : columns.size();
   return width == 0 ? 0 : values.size() / width;
+}
+
+CellRows CellWorker::compute_task(const CellTask& task) {
+  throw std::logic_error("cell " + std::to_string(task.cell + 1) +
+                         ": a staged study's worker does not compute its tasks");
 }
 
 int worker_count(int workers) {

@@ -134,8 +134,10 @@ class Leader {
     }
     if (!fatal.empty()) state_.fatal(rank_name(source) + ": " + fatal);
     // A report that asks for nothing (results only) leaves an earlier request standing.
-    if (rank.final) rank.wanted = 0;
-    if (!rank.final && wanted > 0) rank.wanted = wanted;
+    if (rank.final)
+      rank.wanted = 0;
+    else if (wanted > 0)
+      rank.wanted = wanted;
   }
 
   // Sends the ranks that asked the tasks now ready; a rank whose tasks all wait for stages being
@@ -150,8 +152,7 @@ class Leader {
       if (tasks.empty() && !exhausted) continue;
       ByteWriter out;
       out.u8(exhausted ? 1 : 0);
-      out.u32(static_cast<std::uint32_t>(tasks.size()));
-      for (const CellTask& task : tasks) cell_codec::write_task(out, task);
+      cell_codec::write_tasks(out, tasks);
       mpi::send(static_cast<int>(r), kWork, out.bytes());
       rank.wanted = 0;
     }
@@ -296,12 +297,7 @@ class Follower {
     ByteReader in(message.bytes);
     if (message.tag == kWork) {
       const bool no_more = in.u8() != 0;
-      const std::uint32_t count = in.u32();
-      if (count > in.remaining() / 24)  // a task takes at least 24 bytes
-        throw cell_codec::CodecError(std::to_string(count) + " tasks");
-      std::vector<CellTask> tasks(count);
-      for (CellTask& task : tasks) task = cell_codec::read_task(in);
-      queue_.add(std::move(tasks), no_more);
+      queue_.add(cell_codec::read_tasks(in), no_more);
       asked_ = false;
     } else if (message.tag == kStop) {
       const bool abandon = in.u8() != 0;

@@ -28,6 +28,13 @@ HeightScan cell_scan(const SweepSpec& spec, const StepModel& model, double E) {
   return scan;
 }
 
+// The cell's fixed points over its scan (none when the scan has fewer than 2 heights).
+std::vector<FixedPoint> cell_fixed_points(StepModel& model, const StepCommand& command, double E,
+                                          const HeightScan& scan, const Terrain& terrain) {
+  if (scan.n < 2) return {};
+  return fixed_points(model, command, E, scan.y_min, scan.y_max, scan.n, terrain);
+}
+
 StepCommand cell_command(const SweepSpec& spec, const CellIndex& c) {
   StepCommand command;
   command.alpha = spec.alpha[c.alpha];
@@ -91,30 +98,6 @@ CellScan decode(const std::vector<double>& values) {
   return out;
 }
 
-// The edges stage 2 bisects, in order: each stable fixed point's lower, then upper one.
-std::vector<EdgeBracket> edge_list(const std::vector<BasinBrackets>& brackets) {
-  std::vector<EdgeBracket> edges;
-  for (const BasinBrackets& b : brackets) {
-    if (b.lower) edges.push_back(*b.lower);
-    if (b.upper) edges.push_back(*b.upper);
-  }
-  return edges;
-}
-
-std::vector<BasinInterval> intervals(const Attractors& a, const HeightScan& scan,
-                                     const std::vector<int>& labels,
-                                     const std::vector<BasinBrackets>& brackets,
-                                     const std::vector<double>& edges) {
-  std::vector<BasinInterval> out;
-  std::size_t next = 0;
-  for (std::size_t j = 0; j < brackets.size(); ++j) {
-    const double lower = brackets[j].lower ? edges[next++] : scan.y_min;
-    const double upper = brackets[j].upper ? edges[next++] : scan.y_max;
-    out.push_back(basin_search::interval(a, static_cast<int>(j), scan, labels, lower, upper));
-  }
-  return out;
-}
-
 }  // namespace
 
 CellIndex cell_index(const SweepSpec& spec, std::size_t cell) {
@@ -141,11 +124,9 @@ CellRows SweepWorker::compute(std::size_t index) {
   const StepCommand command = cell_command(spec, c);
   const double E = spec.E[c.E];
   const HeightScan scan = cell_scan(spec, m, E);
-  if (scan.n < 2) return cell_rows(spec, {}, {});
-  const std::vector<FixedPoint> points =
-      fixed_points(m, command, E, scan.y_min, scan.y_max, scan.n, terrain_);
+  const std::vector<FixedPoint> points = cell_fixed_points(m, command, E, scan, terrain_);
   std::vector<BasinInterval> basins;
-  if (spec.basins)
+  if (spec.basins && !points.empty())
     basins = basin(m, command, E, points, scan.y_min, scan.y_max, scan.n, terrain_,
                    spec.max_iterations, spec.basin_tolerance);
   return cell_rows(spec, points, basins);
@@ -160,9 +141,7 @@ CellRows SweepWorker::compute_task(const CellTask& task) {
   CellRows out;
   if (task.stage == 0) {
     const HeightScan scan = cell_scan(spec, m, E);
-    std::vector<FixedPoint> points;
-    if (scan.n >= 2) points = fixed_points(m, command, E, scan.y_min, scan.y_max, scan.n, terrain_);
-    out.values = encode(scan, points);
+    out.values = encode(scan, cell_fixed_points(m, command, E, scan, terrain_));
     return out;
   }
   // Stages 1 and 2: the input is stage 0's output and then a height's index (1) or an edge (2).
@@ -201,7 +180,7 @@ CellPlan advance_sweep_cell(const SweepSpec& spec, std::size_t cell,
   std::vector<int> labels;
   for (const CellRows& label : outputs[1]) labels.push_back(static_cast<int>(label.values.at(0)));
   const std::vector<BasinBrackets> brackets = basin_search::brackets(a, scanned.scan, labels);
-  const std::vector<EdgeBracket> edges = edge_list(brackets);
+  const std::vector<EdgeBracket> edges = basin_search::edge_list(brackets);
   if (outputs.size() == 2 && !edges.empty()) {  // stage 2: every edge
     for (const EdgeBracket& edge : edges) {
       plan.tasks.push_back(stage0);
@@ -213,8 +192,8 @@ CellPlan advance_sweep_cell(const SweepSpec& spec, std::size_t cell,
   std::vector<double> bisected;
   if (outputs.size() == 3)
     for (const CellRows& edge : outputs[2]) bisected.push_back(edge.values.at(0));
-  plan.rows =
-      cell_rows(spec, scanned.points, intervals(a, scanned.scan, labels, brackets, bisected));
+  plan.rows = cell_rows(spec, scanned.points,
+                        basin_search::intervals(a, scanned.scan, labels, brackets, bisected));
   return plan;
 }
 

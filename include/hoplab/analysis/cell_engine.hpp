@@ -62,8 +62,8 @@ class CellWorker {
   // hoplab::Interrupted stops the study.
   virtual CellRows compute(std::size_t index) = 0;
   // A staged study's task: its output, which Study::advance reads. The same exceptions as
-  // compute. A study without stages never calls it.
-  virtual CellRows compute_task(const CellTask& task) { return compute(task.cell); }
+  // compute. Only a study with stages calls it, and its worker must override it.
+  virtual CellRows compute_task(const CellTask& task);
 };
 
 // What comes after a stage of a cell: the inputs of the next stage's tasks (one task each), or,
