@@ -33,9 +33,25 @@ end
 
 print(string.format("Fig. 2: SLIPic alpha %.2f deg (paper 17.8), SLIP alpha %.2f deg (paper 24.3)",
                     hop.todeg(alpha), hop.todeg(alpha_slip)))
+-- The touchdown's sticking impulse (eq. 5), measured with ample friction: where its ratio
+-- |P_t| / P_n exceeds the ground's mu the real foot slides, which SLIPic does not model.
+local mu = params.mu or 1
+local sticking = hop.legsim{leg = leg, mu = 100}:run{y = y0, vx = vx0, alpha = alpha, steps = 1}
+local ratio = sticking.hops[1].impact_friction_ratio
+local stick_mu = math.max(mu, 1.2 * ratio)
+local at_mu = hop.legsim{leg = leg, mu = mu}:run{y = y0, vx = vx0, alpha = alpha, steps = hops}
+assert(at_mu.ok, at_mu.reason)
+local deviation_at_mu = compare(at_mu.trace)
+print(string.format("  the touchdown impulse's |P_t|/P_n is %.3f: at mu = %g the foot %s (%d of %d " ..
+                    "touchdowns slide), CoG within %.3f mm of SLIPic; the equivalence below at mu = %.2f",
+                    ratio, mu, ratio > mu and "slides" or "sticks",
+                    (function() local n = 0 for _, h in ipairs(at_mu.hops) do
+                       if h.sliding_impact then n = n + 1 end end return n end)(), hops,
+                    1e3 * deviation_at_mu, stick_mu))
 local deviations, legsim = {}, nil
 for _, dt in ipairs{2e-4, 1e-4, 5e-5} do
-  local run = hop.legsim{leg = leg, dt = dt}:run{y = y0, vx = vx0, alpha = alpha, steps = hops}
+  local run = hop.legsim{leg = leg, dt = dt, mu = stick_mu}:run{y = y0, vx = vx0, alpha = alpha,
+                                                               steps = hops}
   assert(run.ok, run.reason)
   local deviation, band = compare(run.trace)
   deviations[#deviations + 1] = deviation
@@ -109,8 +125,10 @@ headline("impact loss at the Fig. 2 touchdown (% of the CoG's kinetic energy)", 
          string.format("%.1f", 100 * td_loss.fraction), residual("touchdown_loss", td_loss.fraction))
 headline("inner knee angle at the Fig. 2 touchdown (deg)", "about 120",
          string.format("%.1f", hop.todeg(inner)), residual("touchdown_inner_knee", inner))
-headline("leg CoG from SLIPic, each hop from its apex, dt 1e-4 (mm)", "same path (< 2 mm)",
-         string.format("%.2f", 1e3 * deviations[2]))
+headline(string.format("leg CoG from SLIPic, each hop from its apex, dt 1e-4, mu %.2f (mm)", stick_mu),
+         "same path (< 2 mm)", string.format("%.2f", 1e3 * deviations[2]))
+headline(string.format("touchdown impulse |P_t|/P_n; CoG from SLIPic at mu = %g (mm)", mu), "-",
+         string.format("%.3f; %.2f", ratio, 1e3 * deviation_at_mu))
 legsim.trace:csv("fig2_legsim.csv")
 slipic_trace:csv("fig2_slipic.csv")
 slip_trace:csv("fig2_slip.csv")

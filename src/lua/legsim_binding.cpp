@@ -40,8 +40,8 @@ const FunctionSpec& legsim_spec() {
          number("g", "m/s^2", "9.81", "gravity", Rule::open_closed(0, 1000)),
          number("dt", "s", "0.0001", "ODE time step", Rule::closed(1e-6, 0.01)),
          number("mu", "", "1",
-                "friction coefficient: stance steps with |F_t| > mu F_n are "
-                "reported as slipping",
+                "Coulomb friction coefficient of the foot on the ground (the foot sticks "
+                "while |F_t| < mu F_n and slides beyond)",
                 Rule::nonnegative()),
          number("foot_radius", "m", "0.001", "radius of the foot sphere",
                 Rule::open_closed(0, 0.05)),
@@ -52,10 +52,25 @@ const FunctionSpec& legsim_spec() {
                 Rule::closed(0, 1)),
          number("flight_horizon", "s", "10", "longest flight before failure no_touchdown",
                 Rule::open_closed(0, 1000)),
-         number("max_torque", "N m", "none",
-                "largest joint torque the stance may demand; beyond it the hop fails with "
-                "torque_saturated (none: flagged in peak_torque only)",
-                Rule::positive())},
+         number("clearance", "m", "0.02",
+                "the swing foot retracts to pass this far above the highest ground before the "
+                "next touchdown",
+                Rule::closed(0, 1)),
+         number("reach_margin", "m", "0.005",
+                "the stance rest length l0+ stays this far below the stretched leg's reach "
+                "(beyond: failure beyond_reach)",
+                Rule::nonnegative()),
+         number("hip_torque_limit", "N m", "150",
+                "hip motor's stall torque (hoplab's assumption: about twice Fig. 5's 72 N m)",
+                Rule::limit()),
+         number("knee_torque_limit", "N m", "150", "knee motor's stall torque", Rule::limit()),
+         number("hip_speed_limit", "rad/s", "60",
+                "hip motor's no-load speed (driving torque falls linearly to 0 at it)",
+                Rule::limit()),
+         number("knee_speed_limit", "rad/s", "60", "knee motor's no-load speed", Rule::limit()),
+         choice("on_saturation", "flag", {"flag", "fail"},
+                "a demand beyond its motor: clipped and counted (flag) or failure "
+                "torque_saturated (fail)")},
         CallShape::options,
         "a hop.LegSim simulation (help(hop.legsim{}) lists its methods)",
         nullptr,
@@ -83,7 +98,12 @@ int legsim_new(lua_State* L) {
   params.flight_bandwidth = options.number("flight_bandwidth");
   params.trace_dt = options.number("trace_dt");
   params.flight_horizon = options.number("flight_horizon");
-  params.max_torque = options.optional_number("max_torque");
+  params.clearance = options.number("clearance");
+  params.reach_margin = options.number("reach_margin");
+  params.actuators.hip = {options.number("hip_torque_limit"), options.number("hip_speed_limit")};
+  params.actuators.knee = {options.number("knee_torque_limit"), options.number("knee_speed_limit")};
+  params.actuators.on_saturation =
+      options.choice("on_saturation") == "fail" ? OnSaturation::fail : OnSaturation::flag;
   options.push("terrain");
   read_terrain(L, -1);  // checked now, kept as the default terrain
   options.finish();
@@ -98,12 +118,25 @@ const std::vector<Field>& legsim_hop_fields() {
     std::vector<Field> f = run_result_fields();
     f.push_back({"ode_steps", "", "ODE steps taken"});
     f.push_back({"hops[i]", "", "the step result fields, alpha, dE, k, plan, and:"});
-    f.push_back({"hops[i].slipping_steps", "",
-                 "stance steps with |F_t| > mu F_n (judged while F_n >= 5 % of its peak)"});
-    f.push_back({"hops[i].max_friction_ratio", "", "largest |F_t| / F_n of the stance"});
+    f.push_back({"hops[i].slipping_steps", "", "stance steps in which the foot slid"});
+    f.push_back({"hops[i].max_friction_ratio", "",
+                 "largest |F_t| / F_n of the stance (judged while F_n >= 5 % of its peak)"});
+    f.push_back({"hops[i].impact_friction_ratio", "", "|P_t| / P_n of the touchdown impulse"});
+    f.push_back({"hops[i].sliding_impact", "", "the touchdown impulse slid (it left the cone)"});
     f.push_back({"hops[i].edge_contact", "", "the foot touched a step edge or a riser's face"});
     f.push_back({"hops[i].early_liftoff", "", "the ground let go with the leg short of l0+"});
     f.push_back({"hops[i].peak_torque", "N m", "largest joint torque the stance demanded"});
+    f.push_back({"hops[i].peak_demand", "N m", "largest joint torque demand of the hop"});
+    f.push_back({"hops[i].saturated_steps", "", "steps with a demand beyond its motor"});
+    f.push_back({"hops[i].scuffs", "", "times the rising swing foot met the ground"});
+    f.push_back({"hops[i].touchdown_alpha", "rad", "the leg's angle at touchdown (actual)"});
+    f.push_back({"hops[i].touchdown_length", "m", "the leg's length at touchdown (actual)"});
+    f.push_back({"hops[i].alpha_error", "rad", "touchdown_alpha - the commanded alpha"});
+    f.push_back({"hops[i].length_error", "m", "touchdown_length - l0"});
+    f.push_back({"hops[i].actuator_work", "J", "work of the joint torques over the hop"});
+    f.push_back({"hops[i].contact_work", "J", "work of the ground on the foot (impact, sliding)"});
+    f.push_back({"hops[i].energy_residual", "J",
+                 "change of mechanical energy less both works: the integration error"});
     return f;
   }();
   return fields;
@@ -129,6 +162,24 @@ const FunctionSpec& run_spec() {
     return s;
   }();
   return spec;
+}
+
+// The fields of a physical hop: friction, actuators, swing and energy.
+void set_hardware_fields(lua_State* L, const HopRecord& hop, double l0) {
+  set_number(L, "impact_friction_ratio", hop.impact_friction_ratio);
+  set_boolean(L, "sliding_impact", hop.sliding_impact);
+  set_number(L, "peak_demand", hop.peak_demand);
+  set_integer(L, "saturated_steps", hop.saturated_steps);
+  set_integer(L, "scuffs", hop.scuffs);
+  if (hop.touchdown_length > 0) {  // the hop touched down
+    set_number(L, "touchdown_alpha", hop.touchdown_alpha);
+    set_number(L, "touchdown_length", hop.touchdown_length);
+    set_number(L, "alpha_error", hop.touchdown_alpha - hop.command.alpha);
+    set_number(L, "length_error", hop.touchdown_length - l0);
+  }
+  set_number(L, "actuator_work", hop.actuator_work);
+  set_number(L, "contact_work", hop.contact_work);
+  set_number(L, "energy_residual", hop.energy_residual);
 }
 
 int legsim_run(lua_State* L) {
@@ -157,6 +208,7 @@ int legsim_run(lua_State* L) {
         set_boolean(L, "edge_contact", hop.edge_contact);
         set_boolean(L, "early_liftoff", hop.early_liftoff);
         set_number(L, "peak_torque", hop.peak_torque);
+        set_hardware_fields(L, hop, sim.params().l0);
       },
       std::move(result.trace), terrain);
   set_integer(L, "ode_steps", result.ode_steps);
@@ -170,16 +222,25 @@ const FunctionSpec& model_spec() {
       "the simulated leg as a hopping model (its steps run in ODE), with the "
       "simulation's terrain as its default: apex maps, fixed points, basins and planners on the "
       "real leg",
-      {},
-      CallShape::positional,
+      {choice("map", "continuous", {"continuous", "reset"},
+              "continuous: a step starts from the leg's state at the previous apex (a lead-in "
+              "hop from the apex when there is none); reset: from the touchdown posture at "
+              "rest, the paper's idealisation")},
+      CallShape::options,
       "a hop.LegSimModel"};
   return spec;
 }
 
 int legsim_model(lua_State* L) {
   const LegSimParams& params = check_sim(L, 1).params();
+  LegReturnMap map = LegReturnMap::continuous;
+  if (!lua_isnoneornil(L, 2)) {
+    Options options(L, 2, model_spec());
+    map = options.choice("map") == "reset" ? LegReturnMap::reset : LegReturnMap::continuous;
+    options.finish();
+  }
   lua_getiuservalue(L, 1, 1);
-  push_model(L, std::make_unique<LegSimStepModel>(params), kLegSimModelClass, -1);
+  push_model(L, std::make_unique<LegSimStepModel>(params, map), kLegSimModelClass, -1);
   return 1;
 }
 

@@ -22,7 +22,10 @@ const FunctionSpec& slipic_spec() {
          number("k", "N/m", "4000", "leg stiffness (the stiffness at rest when rectified)",
                 Rule::positive()),
          number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
-         number("g", "m/s^2", "9.81", "gravity", Rule::positive())},
+         number("g", "m/s^2", "9.81", "gravity", Rule::positive()),
+         number("reach_margin", "m", "0.005",
+                "a dE > 0 is refused when l0+ comes closer than this to the stretched leg",
+                Rule::nonnegative())},
         CallShape::options,
         "a hop.Slipic model (help(hop.slipic{}) lists its methods); steps report dl, loss and "
         "l0_stance = l0+",
@@ -42,6 +45,7 @@ int slipic_new(lua_State* L) {
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
   read_hybrid_model_options(options, params);
+  params.reach_margin = options.number("reach_margin");
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slipic_model(params)), kSlipicClass, -1);
   return 1;

@@ -64,6 +64,12 @@ Rule Rule::whole(double lo, double hi) {
   return rule;
 }
 
+Rule Rule::limit() {
+  Rule rule = positive();
+  rule.unlimited_ = true;
+  return rule;
+}
+
 std::string Rule::text() const {
   const std::string lo = lo_text_.empty() ? format_number(lo_) : lo_text_;
   const std::string hi = hi_text_.empty() ? format_number(hi_) : hi_text_;
@@ -76,11 +82,13 @@ std::string Rule::text() const {
     range = (hi_open_ ? "< " : "<= ") + hi;
   else
     range = std::string("in ") + (lo_open_ ? "(" : "[") + lo + ", " + hi + (hi_open_ ? ")" : "]");
+  if (unlimited_) return range + " (math.huge: no limit)";
   if (!whole_) return range;
   return "a whole number" + (range == "finite" ? std::string() : " " + range);
 }
 
 void Rule::check(const std::string& parameter, double value) const {
+  if (unlimited_ && value == std::numeric_limits<double>::infinity()) return;
   if (std::isnan(value) || std::isinf(value)) {
     if (nonfinite_) return;
     const std::string rule = text();

@@ -1,12 +1,14 @@
 #include "hoplab/sim/leg_sim.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/model/foothold.hpp"
+#include "hoplab/sim/actuators.hpp"
 #include "hoplab/sim/flight_controller.hpp"
 #include "hoplab/sim/ode_init.hpp"
 #include "hoplab/sim/reference_track.hpp"
@@ -28,7 +30,15 @@ constexpr double kEarlyLiftoffShortfall = 0.01;
 // A foot sphere touches a riser's face with its centre one radius from it: an edge contact is a
 // touchdown within this many radii of a riser.
 constexpr double kEdgeReach = 1 + 1e-6;
-
+// m: the ground acts on a flight foot this close to it (the touchdown lands the foot on it).
+constexpr double kContactMargin = 1e-7;
+// m: and on a stance foot this close. ODE's contact holds the foot at velocity level; its
+// position update turns the shank about its CoM, which lifts the foot point by dt^2 w^2 d / 2 a
+// step (w the shank's rate, d the foot's distance to the shank's CoM), a few 1e-8 m, never
+// pulled back (the contact cannot pull). Over a stance that is tens of micrometres.
+constexpr double kStanceContactLayer = 1e-3;
+// The swing stays this part of the leg's range of lengths short of the straight knee.
+constexpr double kSwingReachMargin = 0.05;
 enum class Phase { rising, descending, stance };
 
 StepCommand checked_command(const StepCommand& c) {
@@ -73,6 +83,18 @@ struct StanceForces {
 // Ends a run: thrown by Run::fail once the failure is in the result.
 struct RunEnded {};
 
+// The work of one ODE step (J), from the mean of the rates before and after it: with ODE's
+// constant body masses the step's change of kinetic energy is exactly dt F . v_mean per body.
+struct StepWork {
+  double actuator = 0, contact = 0;
+};
+
+// The leg's angle from the vertical (foot ahead > 0) and length, CoG to foot.
+std::pair<double, double> leg_polar(const Vec2& cog, const Vec2& foot) {
+  const Vec2 d = foot - cog;
+  return {std::atan2(d.x(), -d.y()), d.norm()};
+}
+
 }  // namespace
 
 // One run from the start apex: each ODE step observes the leg, handles the apex, the stance
@@ -80,11 +102,14 @@ struct RunEnded {};
 // world and detects the touchdown.
 struct LegSim::Run {
   Run(LegSim& sim, const CommandLaw& command, int steps, const Terrain& terrain);
-  LegSimResult execute(const Apex& start);
+  LegSimResult execute(const Apex& start, const LegRunState* from);
 
  private:
-  void simulate(const Apex& start);
-  void start_first_hop(const Apex& start);
+  void simulate(const Apex& start, const LegRunState* from);
+  void start_first_hop(const Apex& start, const LegRunState* from);
+  // The flight's swing from the leg's state now to the touchdown posture of `next`.
+  void plan_swing(const StepCommand& next, const Observation& o);
+  double mechanical_energy() const;
   Observation observe() const;
   // Divergence (diverged) and a main body or CoG inside the terrain (fall).
   void check_state(const Observation& o);
@@ -95,6 +120,13 @@ struct LegSim::Run {
   Vec2 torque(const Observation& o);
   void record(const Observation& o, const Vec2& tau, const StanceForces& forces);
   void advance(const Vec2& tau);
+  // One ODE step of h (s) with the ground's contact where the foot touches it.
+  StepWork step_world(const Vec2& tau, double h);
+  void book(const StepWork& work);
+  // The descending foot met the ground in the step just taken (its work `work`): the touchdown,
+  // the step repeated up to the moment of contact when the foot went inside.
+  void meet_ground(const Vec2& tau, const BodySnapshot& before, const Vec2& foot_before,
+                   StepWork work);
   void touch_down(const FootContact& contact);
   // Ends the run with a failure in the current hop (fail: and stops it, throwing RunEnded).
   void end(Failure failure, const std::string& detail);
@@ -118,10 +150,12 @@ struct LegSim::Run {
   int hop_number_ = 1;
   HopRecord hop_;
   StepCommand next_command_;
+  double hop_energy_ = 0;  // J, mechanical energy at the hop's start
   Phase phase_ = Phase::descending;
   double t_ = 0, hop_start_ = 0, phase_start_ = 0;  // s
   double knee_reference_ = 0;
   bool foot_clear_ = true, row_due_ = true;
+  bool sliding_ = false;  // the foot slid along the ground in the last step
   int stance_steps_ = 0;
   double peak_normal_force_ = 0;    // N, of this stance so far (after the impact step)
   double shortest_leg_ = INFINITY;  // m, of this stance so far
@@ -152,16 +186,64 @@ LegSim::Run::Run(LegSim& sim, const CommandLaw& command, int steps, const Terrai
   out_.trace.metadata()["model"] = to_json(p_);
 }
 
-void LegSim::Run::start_first_hop(const Apex& start) {
+void LegSim::Run::start_first_hop(const Apex& start, const LegRunState* from) {
   hop_.command = checked_command(command_(1, start));
   next_command_ = hop_.command;
   const Posture posture = posture_at_cog(leg_, hop_.command.alpha, p_.l0, Vec2(start.x, start.y));
-  Vec4 qd0;
-  qd0 << start.vx, 0, 0, 0;
-  world_.set_state(posture.q, qd0);
-  flight_.set_target(posture.q.tail<2>());
   knee_reference_ = posture.q[3];
+  if (!from) {
+    Vec4 qd0;
+    qd0 << start.vx, 0, 0, 0;
+    world_.set_state(posture.q, qd0);
+    flight_.set_swing(SwingTrajectory::hold(hop_.command.alpha, p_.l0));
+  } else {
+    const Vec2 shift(start.x - from->apex.x, start.y - from->apex.y);
+    world_.set_state(posture.q, Vec4::Zero());  // clears any contact
+    world_.restore(LegWorld::moved(from->bodies, shift, start.vx - from->apex.vx));
+    foot_clear_ = from->foot_clear;
+    // The swing goes on where it was aimed at this command's alpha, or turns to it.
+    if (from->swing_alpha == hop_.command.alpha)
+      flight_.set_swing(from->swing.shifted(-from->t));
+    else
+      plan_swing(hop_.command, observe());
+  }
+  hop_energy_ = mechanical_energy();
   reference_.start(reference_model_, start, hop_.command, terrain_, 0.0, reference_dt_);
+}
+
+void LegSim::Run::plan_swing(const StepCommand& next, const Observation& o) {
+  SwingSpec spec;
+  spec.t0 = t_;
+  spec.cog = o.cog;
+  spec.cog_velocity = o.v;
+  spec.g = g_;
+  const Vec2 d = world_.foot_position() - o.cog, d_rate = world_.foot_velocity() - o.v;
+  spec.phi = std::atan2(d.x(), -d.y());
+  spec.phi_rate = (d.x() * d_rate.y() - d.y() * d_rate.x()) / d.squaredNorm();
+  spec.l = d.norm();
+  spec.l_rate = d.dot(d_rate) / spec.l;
+  spec.alpha = next.alpha;
+  spec.l_touchdown = p_.l0;
+  // Where the foot will land: the ballistic CoG's touchdown over the terrain found there.
+  const double foot_x = o.cog.x() + d.x();
+  double landing_x = foot_x;
+  for (int i = 0; i < 3; ++i) {
+    spec.touchdown_height = terrain_.height(landing_x);
+    const double t = time_to_touchdown(spec);
+    if (!std::isfinite(t)) break;
+    landing_x = o.cog.x() + o.v.x() * t + p_.l0 * std::sin(next.alpha);
+  }
+  spec.ground = ground_.highest(std::min(foot_x, o.cog.x()), std::max(landing_x, o.cog.x()));
+  spec.clearance = p_.clearance;
+  const LegLengthRange range = leg_length_range(leg_);
+  spec.l_shortest = range.l_min + 0.1 * (range.l_max - range.l_min);
+  spec.l_longest = range.l_max - kSwingReachMargin * (range.l_max - range.l_min);
+  flight_.set_swing(SwingTrajectory::plan(spec));
+  knee_reference_ = posture_at_cog(leg_, next.alpha, p_.l0, Vec2::Zero()).q[3];
+}
+
+double LegSim::Run::mechanical_energy() const {
+  return world_.kinetic_energy() + m_ * g_ * world_.cog_position().y();
 }
 
 void LegSim::Run::end(Failure failure, const std::string& detail) {
@@ -180,9 +262,9 @@ void LegSim::Run::fail(Failure failure, const std::string& detail) {
   throw RunEnded{};
 }
 
-LegSimResult LegSim::Run::execute(const Apex& start) {
+LegSimResult LegSim::Run::execute(const Apex& start, const LegRunState* from) {
   try {
-    simulate(start);
+    simulate(start, from);
   } catch (const RunEnded&) {
   } catch (...) {
     // A command that could not be given, a dE the stance cannot take, Ctrl-C.
@@ -193,8 +275,8 @@ LegSimResult LegSim::Run::execute(const Apex& start) {
   return out_;
 }
 
-void LegSim::Run::simulate(const Apex& start) {
-  start_first_hop(start);
+void LegSim::Run::simulate(const Apex& start, const LegRunState* from) {
+  start_first_hop(start, from);
   const Vec2 foot0 = world_.foot_position();
   if (!(foot0.y() > terrain_.height(foot0.x())))
     fail(Failure::apex_below_touchdown, failure_text(Failure::apex_below_touchdown));
@@ -246,8 +328,14 @@ bool LegSim::Run::reach_apex(const Observation& o) {
   hop_.step.ok = true;
   hop_.step.apex = ballistic_apex(o.cog, o.v, g_);
   hop_.step.flight_time = t_apex - hop_start_ - hop_.step.stance_time;
+  const double energy = mechanical_energy();
+  hop_.energy_residual = energy - hop_energy_ - hop_.actuator_work - hop_.contact_work;
+  hop_energy_ = energy;
   out_.hops.push_back(hop_);
   if (hop_number_ == steps_ || next_failure_) {
+    if (!next_failure_)
+      out_.end = LegRunState{hop_.step.apex,  world_.snapshot(),  foot_clear_, t_,
+                             flight_.swing(), next_command_.alpha};
     row_due_ = true;  // the apex row, then the run ends
     return true;
   }
@@ -264,21 +352,26 @@ bool LegSim::Run::reach_apex(const Observation& o) {
 
 StanceForces LegSim::Run::stance_step(const Observation& o) {
   StanceForces forces;
+  foot_ = world_.foot_position();  // a sliding foot moves
+  stance_.set_foot(foot_);
   const Vec2 r = o.cog - foot_;
   const double l = r.norm(), l_rate = r.dot(o.v) / l;
   forces.spring_energy = stance_.spring().energy(l);
   forces.ground = world_.foot_force();
   const double F_n = forces.ground.dot(normal_);
   const double F_t = (forces.ground - F_n * normal_).norm();
+  if (stance_steps_ == 1 && F_n > 0) {  // the touchdown impulse, P = F dt
+    hop_.impact_friction_ratio = F_t / F_n;
+    hop_.sliding_impact = sliding_;
+  }
   // The impact step's force is the impulse of eq. 5; the stance's own peak comes after it.
   if (stance_steps_ > 1) peak_normal_force_ = std::max(peak_normal_force_, F_n);
   shortest_leg_ = std::min(shortest_leg_, l);
   // Friction is judged while the normal force is a meaningful part of its peak: as it fades to
-  // zero at lift-off, any tangential force would read as slipping.
+  // zero at lift-off, any tangential force reads as sliding.
   if (stance_steps_ > 0 && F_n > 0 && F_n >= kJudgedNormalFraction * peak_normal_force_) {
-    const double ratio = F_t / F_n;
-    hop_.max_friction_ratio = std::max(hop_.max_friction_ratio, ratio);
-    forces.slipping = ratio > p_.mu;
+    hop_.max_friction_ratio = std::max(hop_.max_friction_ratio, F_t / F_n);
+    forces.slipping = sliding_;
     hop_.slipping_steps += forces.slipping;
   }
   if (!(o.cog.y() > foot_.y())) fail(Failure::fall, failure_text(Failure::fall));
@@ -298,7 +391,6 @@ StanceForces LegSim::Run::stance_step(const Observation& o) {
 }
 
 void LegSim::Run::lift_off(const Observation& o) {
-  world_.release_foot();
   hop_.step.liftoff = event_state(t_, o.cog, o.v, foot_);
   hop_.step.stance_time = t_ - hop_.step.touchdown.t;
   if (!(o.v.y() > 0)) fail(Failure::no_apex, failure_text(Failure::no_apex));
@@ -312,38 +404,42 @@ void LegSim::Run::lift_off(const Observation& o) {
     } catch (const Interrupted&) {
       throw;
     } catch (...) {
-      // The hop goes on to its apex with the posture it has; the next one cannot start.
+      // The hop goes on to its apex, its swing aimed as for a repeat of itself; the next one
+      // cannot start.
       std::string reason;
       const Failure failure = failure_of_current_exception(reason);
       next_failure_.emplace(failure, reason);
-      return;
     }
   }
-  const Posture target = posture_at_cog(leg_, next_command_.alpha, p_.l0, Vec2::Zero());
-  flight_.set_target(target.q.tail<2>());
-  knee_reference_ = target.q[3];
+  plan_swing(next_command_, o);
 }
 
 Vec2 LegSim::Run::torque(const Observation& o) {
-  Vec2 tau;
+  Vec2 demand;
   try {
-    tau = phase_ == Phase::stance ? stance_.torque(o.s) : flight_.torque(o.s);
+    demand = phase_ == Phase::stance ? stance_.torque(o.s) : flight_.torque(o.s, t_);
   } catch (const InputError& e) {
     fail(Failure::diverged, std::string("diverged: singular posture (") + e.what() + ")");
   }
-  const double demand = tau.cwiseAbs().maxCoeff();
+  const double largest = demand.cwiseAbs().maxCoeff();
   // Never hand ODE a torque it cannot integrate (a NaN body aborts the process inside ODE).
-  if (!(demand <= kMaxTorque))
-    fail(Failure::diverged, "diverged: a joint torque demand of " + format_number(demand) + " N m");
-  if (phase_ == Phase::stance) {
-    hop_.peak_torque = std::max(hop_.peak_torque, demand);
-    if (p_.max_torque && demand > *p_.max_torque)
-      fail(Failure::torque_saturated,
-           std::string(tau.cwiseAbs()[0] >= tau.cwiseAbs()[1] ? "hip" : "knee") +
-               " torque demand of " + format_number(demand) + " N m exceeds max_torque = " +
-               format_number(*p_.max_torque) + " N m at t = " + format_number(t_) + " s");
+  if (!(largest <= kMaxTorque))
+    fail(Failure::diverged,
+         "diverged: a joint torque demand of " + format_number(largest) + " N m");
+  if (phase_ == Phase::stance) hop_.peak_torque = std::max(hop_.peak_torque, largest);
+  hop_.peak_demand = std::max(hop_.peak_demand, largest);
+  const ActuatedTorque tau = actuate(p_.actuators, demand, o.s.qd.tail<2>());
+  if (!tau.saturated) return tau.applied;
+  ++hop_.saturated_steps;
+  if (p_.actuators.on_saturation == OnSaturation::fail) {
+    const int j =
+        std::abs(demand[0] - tau.applied[0]) >= std::abs(demand[1] - tau.applied[1]) ? 0 : 1;
+    fail(Failure::torque_saturated,
+         std::string(j == 0 ? "hip" : "knee") + " torque demand of " + format_number(demand[j]) +
+             " N m exceeds the " + format_number(tau.applied[j]) + " N m its actuator gives at " +
+             format_number(o.s.qd[2 + j]) + " rad/s (t = " + format_number(t_) + " s)");
   }
-  return tau;
+  return tau.applied;
 }
 
 void LegSim::Run::record(const Observation& o, const Vec2& tau, const StanceForces& forces) {
@@ -389,45 +485,78 @@ void LegSim::Run::record(const Observation& o, const Vec2& tau, const StanceForc
   if (p_.trace_dt > 0) next_row_ = static_cast<long>(std::floor(t_ / p_.trace_dt + 1e-6)) + 1;
 }
 
+StepWork LegSim::Run::step_world(const Vec2& tau, double h) {
+  const Vec2 rates0 = world_.state().qd.tail<2>(), foot_v0 = world_.foot_velocity();
+  const bool pressed = phase_ == Phase::stance || !foot_clear_;
+  const double margin = pressed ? kStanceContactLayer : kContactMargin;
+  std::vector<GroundContact> ground;
+  for (const FootContact& c : ground_.contacts(world_.foot_position(), margin))
+    ground.push_back({c.normal, -c.clearance, p_.mu});
+  if (!ground.empty()) normal_ = ground.front().normal;  // the deepest
+  world_.step(h, tau, ground);
+  sliding_ = world_.foot_sliding();
+  const Vec2 rates1 = world_.state().qd.tail<2>(), foot_v1 = world_.foot_velocity();
+  return {h * tau.dot(0.5 * (rates0 + rates1)),
+          h * world_.foot_force().dot(0.5 * (foot_v0 + foot_v1))};
+}
+
+void LegSim::Run::book(const StepWork& work) {
+  hop_.actuator_work += work.actuator;
+  hop_.contact_work += work.contact;
+}
+
 void LegSim::Run::advance(const Vec2& tau) {
   const BodySnapshot before = world_.snapshot();
   const Vec2 foot_before = world_.foot_position();
-  world_.apply_torques(tau);
-  world_.step(dt_);
+  const StepWork work = step_world(tau, dt_);
   t_ += dt_;
   if (phase_ == Phase::stance) {
+    book(work);
     ++stance_steps_;
     return;
   }
-  const Vec2 foot_after = world_.foot_position();
-  std::optional<FootContact> contact = ground_.contact(foot_after);
+  const std::optional<FootContact> contact =
+      ground_.contact(world_.foot_position(), kContactMargin);
   if (!contact) {
-    foot_clear_ = true;
+    book(work);
+    // The foot has left the ground once it is clear of the stance's contact layer.
+    if (!ground_.contact(world_.foot_position(), kStanceContactLayer)) foot_clear_ = true;
     return;
   }
-  const bool approaching = world_.foot_velocity().dot(contact->normal) < 0;
-  if (phase_ == Phase::rising || !foot_clear_ || !approaching) return;
+  if (phase_ == Phase::rising) {  // the swing foot meets the ground on its way: a scuff
+    book(work);
+    if (foot_clear_) ++hop_.scuffs;
+    foot_clear_ = false;
+    return;
+  }
+  meet_ground(tau, before, foot_before, work);
+}
+
+void LegSim::Run::meet_ground(const Vec2& tau, const BodySnapshot& before, const Vec2& foot_before,
+                              StepWork work) {
   // Touchdown inside the step: repeat it up to the moment the foot meets the terrain (linear in
-  // the clearance), so the foot is pinned on the surface, not inside it.
+  // the clearance), so the stance starts on the surface, not inside it.
+  const Vec2 foot_after = world_.foot_position();
   const double reach = p_.foot_radius + (foot_after - foot_before).norm() + 1e-12;
   const double clearance_before = ground_.nearest(foot_before, reach).clearance;
-  if (clearance_before > 0 && contact->clearance < 0) {
-    const double fraction = clearance_before / (clearance_before - contact->clearance);
+  FootContact contact = ground_.nearest(foot_after, reach);
+  if (clearance_before > 0 && contact.clearance < 0) {
+    const double fraction = clearance_before / (clearance_before - contact.clearance);
     world_.restore(before);
-    world_.apply_torques(tau);
-    world_.step(fraction * dt_);
+    work = step_world(tau, fraction * dt_);
     t_ += (fraction - 1) * dt_;
     contact = ground_.nearest(world_.foot_position(), reach);
   }
-  touch_down(*contact);
+  book(work);
+  touch_down(contact);
 }
 
 void LegSim::Run::touch_down(const FootContact& contact) {
   const LegState pre = world_.state();
-  world_.pin_foot();
   foot_ = world_.foot_position();
-  hop_.step.touchdown =
-      event_state(t_, cog_position(leg_, pre.q), cog_jacobian(leg_, pre.q) * pre.qd, foot_);
+  const Vec2 cog = cog_position(leg_, pre.q);
+  hop_.step.touchdown = event_state(t_, cog, cog_jacobian(leg_, pre.q) * pre.qd, foot_);
+  std::tie(hop_.touchdown_alpha, hop_.touchdown_length) = leg_polar(cog, foot_);
   const StanceImpact pc =
       stance_.touchdown(pre, foot_, hop_.command.k.value_or(k_model_), hop_.command.dE);
   hop_.step.dl = pc.dl;
@@ -441,9 +570,10 @@ void LegSim::Run::touch_down(const FootContact& contact) {
                                       format_number(pc.loss) +
                                       " J and dE = " + format_number(hop_.command.dE) +
                                       " J: the rectified knee's rest flexion would pass stretched");
-  if (!(pc.rest < l_max_))
+  if (!(pc.rest < l_max_ - p_.reach_margin))
     fail(Failure::beyond_reach, "the stance rest length l0+ = " + format_number(pc.rest) +
                                     " m lies beyond the leg's reach " + format_number(l_max_) +
+                                    " m less reach_margin = " + format_number(p_.reach_margin) +
                                     " m");
   phase_ = Phase::stance;
   phase_start_ = t_;
@@ -485,7 +615,7 @@ LegSimResult LegSim::run(const Apex& start, const AlphaLaw& alpha, int steps,
 }
 
 LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps,
-                         const Terrain& terrain) {
+                         const Terrain& terrain, const LegRunState* from) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
   check_apex(start);
   ensure_ode_ready();  // this thread's ODE data, when another thread made the world
@@ -494,7 +624,7 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
                                            stiffness_at_rest(params_.spring, params_.l0));
   check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
                    kLegSimColumns);
-  return Run(*this, command, steps, terrain).execute(start);
+  return Run(*this, command, steps, terrain).execute(start, from);
 }
 
 }  // namespace hoplab

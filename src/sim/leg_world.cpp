@@ -17,6 +17,9 @@ namespace {
 // point mass, allowed by LegParams) gets this instead (kg m^2).
 constexpr double kSmallestInertia = 1e-9;
 constexpr double kConstraintForceMixing = 1e-10;  // ODE's double-precision default
+// The friction bound's fixed point: its relative tolerance, and the most passes of a step.
+constexpr double kFrictionTolerance = 1e-8;
+constexpr int kFrictionPasses = 40;
 
 Vec2 direction(double a) {
   return {std::sin(a), -std::cos(a)};  // e(a), down the segment
@@ -52,8 +55,16 @@ struct LegWorld::Impl {
   dBodyID body, thigh, shank;
   std::array<double, 3> mass, inertia_z;  // body, thigh, shank
   dJointID hip, knee, attitude;
-  dJointID foot_pin = nullptr;
-  dJointFeedback foot_feedback{};
+  dJointGroupID contacts = nullptr;  // the step's foot contact, emptied after each step
+  bool sliding = false;
+  // N, the last contact step's largest normal force: the next one's first friction bounds.
+  double normal_force = 0;
+  std::vector<dJointFeedback> feedback;  // one per contact of the step
+  std::vector<Vec2> forces;              // the last step's contact forces
+  Vec2 total_force = Vec2::Zero();
+
+  void touch(const GroundContact& ground, double friction_bound, dJointFeedback& feedback);
+  void world_step(double dt, const Vec2& tau);
 
   dBodyID make_body(int index, double m, double inertia) {
     dBodyID b = dBodyCreate(world);
@@ -107,6 +118,7 @@ LegWorld::LegWorld(const LegParams& leg, double g) : impl_(std::make_unique<Impl
   dJointAttach(w.knee, w.shank, w.thigh);
   dJointSetHingeAnchor(w.knee, 0, -leg.thigh.length, 0);
   dJointSetHingeAxis(w.knee, 0, 0, 1);
+  w.contacts = dJointGroupCreate(0);
   w.attitude = dJointCreateAMotor(w.world, nullptr);
   dJointAttach(w.attitude, w.body, nullptr);
   dJointSetAMotorMode(w.attitude, dAMotorUser);
@@ -118,11 +130,17 @@ LegWorld::LegWorld(const LegParams& leg, double g) : impl_(std::make_unique<Impl
     dJointSetAMotorParam(w.attitude, param, dInfinity);  // zero rate, unbounded torque
 }
 
-LegWorld::~LegWorld() = default;
+LegWorld::~LegWorld() {
+  dJointGroupDestroy(impl_->contacts);
+}
 
 void LegWorld::set_state(const Vec4& q, const Vec4& qd) {
-  release_foot();
   Impl& w = *impl_;
+  dJointGroupEmpty(w.contacts);
+  w.sliding = false;
+  w.normal_force = 0;
+  w.forces.clear();
+  w.total_force.setZero();
   const double a1 = q[2], a2 = q[2] + q[3], w1 = qd[2], w2 = qd[2] + qd[3];
   const Vec2 hip = q.head<2>(), hip_v = qd.head<2>();
   const Vec2 knee = hip + w.leg.thigh.length * direction(a1);
@@ -193,18 +211,85 @@ double LegWorld::kinetic_energy() const {
   return T;
 }
 
-void LegWorld::apply_torques(const Vec2& tau) {
-  dJointAddHingeTorque(impl_->hip, tau[0]);
-  dJointAddHingeTorque(impl_->knee, tau[1]);
-}
-
-void LegWorld::step(double dt) {
-  Impl& w = *impl_;
-  dWorldStep(w.world, dt);
+void LegWorld::Impl::world_step(double dt, const Vec2& tau) {
+  dJointAddHingeTorque(hip, tau[0]);
+  dJointAddHingeTorque(knee, tau[1]);
+  dWorldStep(world, dt);
+  dJointGroupEmpty(contacts);
+  forces.clear();
+  total_force.setZero();
+  for (const dJointFeedback& f : feedback) {
+    forces.emplace_back(f.f1[0], f.f1[1]);
+    total_force += forces.back();
+  }
   // Pitch correction: the angular motor keeps the body's rate at zero; rounding is removed here.
   const dQuaternion identity = {1, 0, 0, 0};
-  dBodySetQuaternion(w.body, identity);
-  dBodySetAngularVel(w.body, 0, 0, 0);
+  dBodySetQuaternion(body, identity);
+  dBodySetAngularVel(body, 0, 0, 0);
+}
+
+namespace {
+
+// The friction bound b of one contact: the step with bound b must have its friction force
+// strictly inside b and within mu F_n (sticking), or on b with b = mu F_n (sliding). Where it
+// slides, g(b) = mu F_n(b) - b >= 0 at b = 0; the root is bracketed and then found by regula
+// falsi with bisection as a safeguard.
+struct FrictionBound {
+  double b = 0, lo = 0, g_lo = INFINITY, hi = INFINITY, g_hi = 0;
+
+  // The step's forces at bound b: true when consistent; else b becomes the next try.
+  bool update(double F_n, double F_t, double mu) {
+    const double coulomb = mu * F_n, slack = kFrictionTolerance * (coulomb + 1e-9);
+    const bool at_bound = F_t >= b - slack;
+    if (at_bound ? std::abs(coulomb - b) <= slack : F_t <= coulomb + slack) return true;
+    const double g = coulomb - b;  // sticking beyond the cone: b is above the root too
+    if (at_bound && g > 0) {
+      lo = b;
+      g_lo = g;
+    } else {
+      hi = b;
+      g_hi = at_bound ? g : std::min(g, -slack);
+    }
+    if (std::isinf(hi)) {
+      b = 1.25 * std::max(coulomb, b) + 1e-9;  // overshoot, to bracket the root
+    } else {
+      const double secant = lo - g_lo * (hi - lo) / (g_hi - g_lo);
+      b = secant > lo && secant < hi ? secant : 0.5 * (lo + hi);
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+void LegWorld::step(double dt, const Vec2& tau, const std::vector<GroundContact>& ground) {
+  Impl& w = *impl_;
+  w.sliding = false;
+  w.feedback.assign(ground.size(), dJointFeedback{});
+  if (ground.empty()) {
+    w.world_step(dt, tau);
+    return;
+  }
+  const BodySnapshot before = snapshot();
+  std::vector<FrictionBound> bounds(ground.size());
+  for (FrictionBound& f : bounds) f.b = ground[0].mu * w.normal_force;  // last step's
+  for (int pass = 1;; ++pass) {
+    for (std::size_t i = 0; i < ground.size(); ++i) w.touch(ground[i], bounds[i].b, w.feedback[i]);
+    w.world_step(dt, tau);
+    bool consistent = true;
+    w.sliding = false;
+    w.normal_force = 0;
+    for (std::size_t i = 0; i < ground.size(); ++i) {
+      const Vec2& F = w.forces[i];
+      const Vec2& n = ground[i].normal;
+      const double F_n = std::max(F.dot(n), 0.0), F_t = (F - F.dot(n) * n).norm();
+      w.sliding = w.sliding || (F_n > 0 && F_t >= bounds[i].b * (1 - kFrictionTolerance));
+      w.normal_force = std::max(w.normal_force, F_n);
+      consistent = bounds[i].update(F_n, F_t, ground[i].mu) && consistent;
+    }
+    if (consistent || pass == kFrictionPasses) return;
+    restore(before);
+  }
 }
 
 BodySnapshot LegWorld::snapshot() const {
@@ -231,27 +316,48 @@ void LegWorld::restore(const BodySnapshot& snap) {
   }
 }
 
-void LegWorld::pin_foot() {
-  Impl& w = *impl_;
-  if (w.foot_pin) return;
-  const Vec2 foot = foot_position();
-  w.foot_pin = dJointCreateBall(w.world, nullptr);
-  dJointAttach(w.foot_pin, w.shank, nullptr);  // body 1 = shank: f1 is the ground's force on it
-  dJointSetBallAnchor(w.foot_pin, foot.x(), foot.y(), 0);
-  w.foot_feedback = dJointFeedback{};
-  dJointSetFeedback(w.foot_pin, &w.foot_feedback);
+BodySnapshot LegWorld::moved(const BodySnapshot& snapshot, const Vec2& shift, double dvx) {
+  BodySnapshot out = snapshot;
+  for (double* body : out.values) {
+    body[0] += shift.x();
+    body[1] += shift.y();
+    body[7] += dvx;
+  }
+  return out;
 }
 
-void LegWorld::release_foot() {
-  Impl& w = *impl_;
-  if (!w.foot_pin) return;
-  dJointDestroy(w.foot_pin);
-  w.foot_pin = nullptr;
-  w.foot_feedback = dJointFeedback{};
+void LegWorld::Impl::touch(const GroundContact& ground, double friction_bound,
+                           dJointFeedback& joint_feedback) {
+  const Vec2& normal = ground.normal;
+  dContact contact{};
+  contact.surface.mode = dContactFDir1;  // dContactApprox0: mu is the friction force's bound
+  contact.surface.mu = friction_bound;
+  contact.surface.bounce = 0;
+  dVector3 foot;
+  dBodyGetRelPointPos(shank, 0, -(leg.shank.length - leg.shank.com), 0, foot);
+  contact.geom.pos[0] = foot[0];
+  contact.geom.pos[1] = foot[1];
+  contact.geom.normal[0] = normal.x();  // out of the ground, towards the shank (body 1)
+  contact.geom.normal[1] = normal.y();
+  contact.geom.depth = std::max(ground.depth, 0.0);
+  contact.fdir1[0] = -normal.y();  // along the surface, in the plane
+  contact.fdir1[1] = normal.x();
+  dJointID joint = dJointCreateContact(world, contacts, &contact);
+  dJointAttach(joint, shank, nullptr);
+  joint_feedback = dJointFeedback{};
+  dJointSetFeedback(joint, &joint_feedback);
+}
+
+bool LegWorld::foot_sliding() const {
+  return impl_->sliding;
 }
 
 Vec2 LegWorld::foot_force() const {
-  return {impl_->foot_feedback.f1[0], impl_->foot_feedback.f1[1]};
+  return impl_->total_force;
+}
+
+const std::vector<Vec2>& LegWorld::contact_forces() const {
+  return impl_->forces;
 }
 
 }  // namespace hoplab

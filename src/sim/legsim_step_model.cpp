@@ -3,26 +3,14 @@
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
+namespace {
 
-LegSimStepModel::LegSimStepModel(const LegSimParams& params) : sim_(params) {}
-
-std::unique_ptr<StepModel> LegSimStepModel::clone() const {
-  return std::make_unique<LegSimStepModel>(sim_.params());
+bool same_apex(const Apex& a, const Apex& b) {
+  return a.x == b.x && a.y == b.y && a.vx == b.vx;
 }
 
-StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
-                                 const Terrain& terrain, StepRecorder* recorder) {
-  LegSimResult run = sim_.run(
-      start, [&command](int, const Apex&) { return command; }, 1, terrain);
-  if (recorder && recorder->trace) {
-    const Trace& rows = run.trace;
-    std::vector<double> row(rows.column_count());
-    for (std::size_t r = recorder->include_start ? 0 : 1; r < rows.row_count(); ++r) {
-      for (std::size_t c = 0; c < row.size(); ++c) row[c] = rows.column(c)[r];
-      row[0] += recorder->t_offset;  // column t
-      recorder->trace->push(row);
-    }
-  }
+// The run's hop as a step result (its failure when the run failed).
+StepResult step_of(const LegSimResult& run) {
   // Ctrl-C stops whatever analysis steps the model, not just this step.
   if (run.failure == Failure::interrupted) throw Interrupted();
   StepResult result = run.hops.empty() ? StepResult{} : run.hops.back().step;
@@ -32,6 +20,67 @@ StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
     result.detail = run.detail;
   }
   return result;
+}
+
+void record_rows(const Trace& rows, StepRecorder* recorder) {
+  if (!recorder || !recorder->trace) return;
+  std::vector<double> row(rows.column_count());
+  for (std::size_t r = recorder->include_start ? 0 : 1; r < rows.row_count(); ++r) {
+    for (std::size_t c = 0; c < row.size(); ++c) row[c] = rows.column(c)[r];
+    row[0] += recorder->t_offset;  // column t
+    recorder->trace->push(row);
+  }
+}
+
+}  // namespace
+
+const char* return_map_name(LegReturnMap map) {
+  return map == LegReturnMap::continuous ? "continuous" : "reset";
+}
+
+LegSimStepModel::LegSimStepModel(const LegSimParams& params, LegReturnMap map)
+    : sim_(params), map_(map) {}
+
+std::unique_ptr<StepModel> LegSimStepModel::clone() const {
+  return std::make_unique<LegSimStepModel>(sim_.params(), map_);
+}
+
+nlohmann::json LegSimStepModel::parameters() const {
+  nlohmann::json j = to_json(sim_.params());
+  j["return_map"] = return_map_name(map_);
+  return j;
+}
+
+const LegRunState* LegSimStepModel::running_state(const Apex& start, const StepCommand& command,
+                                                  const Terrain& terrain, StepResult& failure) {
+  if (last_ && same_apex(last_->apex, start)) return &*last_;
+  last_.reset();
+  LegSimResult lead_in = sim_.run(
+      start, [&command](int, const Apex&) { return command; }, 1, terrain);
+  if (!lead_in.ok || !lead_in.end) {
+    failure = step_of(lead_in);
+    failure.detail = "the lead-in hop from this apex: " + failure.detail;
+    return nullptr;
+  }
+  last_ = lead_in.end;
+  return &*last_;
+}
+
+StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
+                                 const Terrain& terrain, StepRecorder* recorder) {
+  const LegRunState* from = nullptr;
+  if (map_ == LegReturnMap::continuous) {
+    StepResult failure;
+    from = running_state(start, command, terrain, failure);
+    if (!from) return failure;
+  }
+  const LegRunState carried = from ? *from : LegRunState{};
+  LegSimResult run = sim_.run(
+      start, [&command](int, const Apex&) { return command; }, 1, terrain,
+      from ? &carried : nullptr);
+  record_rows(run.trace, recorder);
+  last_ = run.ok ? run.end : std::nullopt;
+  return step_of(run);
 }
 
 }  // namespace hoplab

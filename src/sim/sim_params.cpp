@@ -4,6 +4,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
+#include "hoplab/leg/operational_space.hpp"
 
 namespace hoplab {
 namespace {
@@ -23,6 +24,34 @@ void require_simulable(const char* name, const Segment& s) {
   require_in((at + ".length").c_str(), s.length, 0, 10, "in (0, 10] m (the ODE leg)");
 }
 
+// A limit no leg can run with: a joint that cannot hold the robot's weight standing on its foot
+// at the touchdown length l0 (the stance torque of eq. 12 at rest, F = m g up).
+void require_standing_torque(const LegSimParams& p) {
+  const Posture stand = posture_at_cog(p.leg, 0, p.l0, Vec2::Zero());
+  const Vec2 weight(0, p.leg.total_mass() * p.g);
+  const Vec2 tau = slip_control_torque(p.leg, stand.q, Vec4::Zero(), weight, p.g).cwiseAbs();
+  const JointActuator* joints[2] = {&p.actuators.hip, &p.actuators.knee};
+  const char* names[2] = {"hip_torque_limit", "knee_torque_limit"};
+  for (int j = 0; j < 2; ++j)
+    if (!(joints[j]->torque >= tau[j]))
+      throw InputError(names[j],
+                       ">= " + format_number(tau[j]) +
+                           " N m (the torque that holds the robot's weight standing at l0)",
+                       format_number(joints[j]->torque));
+}
+
+void require_limit(const char* name, double value) {
+  if (!(value > 0)) throw InputError(name, "> 0 (math.huge: no limit)", format_number(value));
+}
+
+void require_actuators(const LegSimParams& p) {
+  require_limit("hip_torque_limit", p.actuators.hip.torque);
+  require_limit("knee_torque_limit", p.actuators.knee.torque);
+  require_limit("hip_speed_limit", p.actuators.hip.speed);
+  require_limit("knee_speed_limit", p.actuators.knee.speed);
+  require_standing_torque(p);
+}
+
 }  // namespace
 
 void validate(const LegSimParams& p) {
@@ -34,19 +63,32 @@ void validate(const LegSimParams& p) {
   require_in("g", p.g, 0, 1000, "in (0, 1000] m/s^2 (the ODE leg)");
   require_in("dt", p.dt, 1e-6, 1e-2, "in [1e-6, 0.01] s");
   require_nonnegative("mu", p.mu);
+  require_in("clearance", p.clearance, 0, 1, "in [0, 1] m");
+  const double reach = leg_length_range(p.leg).l_max;
+  require_nonnegative("reach_margin", p.reach_margin);
+  if (!(p.reach_margin < reach - p.l0))
+    throw InputError("reach_margin",
+                     "< " + format_number(reach - p.l0) + " m (the leg's reach " +
+                         format_number(reach) + " m less l0)",
+                     format_number(p.reach_margin));
   require_positive("foot_radius", p.foot_radius);
   if (!(p.foot_radius <= 0.05))
     throw InputError("foot_radius", "<= 0.05", format_number(p.foot_radius));
   require_positive("flight_bandwidth", p.flight_bandwidth);
   require_in("flight_bandwidth", p.flight_bandwidth, 0, 1e5, "in (0, 1e5] rad/s");
   require_in("trace_dt", p.trace_dt, 0, 1, "in [0, 1] s (0: a row every step)");
+  if (p.trace_dt > 0 && p.trace_dt < p.dt)
+    throw InputError("trace_dt", "0 (a row every step) or >= dt = " + format_number(p.dt) + " s",
+                     format_number(p.trace_dt));
   require_positive("flight_horizon", p.flight_horizon);
   require_in("flight_horizon", p.flight_horizon, 0, 1000, "in (0, 1000] s");
-  if (p.max_torque) require_positive("max_torque", *p.max_torque);
+  require_actuators(p);
 }
 
 SlipicParams equivalent_slipic(const LegSimParams& p) {
-  return {p.leg, p.l0, p.g, p.spring, {}, {p.foot_radius, false}};
+  SlipicParams slipic{p.leg, p.l0, p.g, p.spring, {}, {p.foot_radius, false}};
+  slipic.reach_margin = p.reach_margin;
+  return slipic;
 }
 
 nlohmann::json to_json(const LegSimParams& p) {
@@ -58,11 +100,19 @@ nlohmann::json to_json(const LegSimParams& p) {
                       {"mu", p.mu},
                       {"foot_radius", p.foot_radius},
                       {"flight_bandwidth", p.flight_bandwidth},
+                      {"clearance", p.clearance},
+                      {"reach_margin", p.reach_margin},
                       {"trace_dt", p.trace_dt},
                       {"flight_horizon", p.flight_horizon},
                       {"integrator", "ODE dWorldStep"}};
   add_to_json(p.spring, p.l0, j);
-  if (p.max_torque) j["max_torque"] = *p.max_torque;
+  // JSON has no infinity: an unlimited actuator is null.
+  auto limit = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  j["actuators"] = {
+      {"hip", {{"torque", limit(p.actuators.hip.torque)}, {"speed", limit(p.actuators.hip.speed)}}},
+      {"knee",
+       {{"torque", limit(p.actuators.knee.torque)}, {"speed", limit(p.actuators.knee.speed)}}},
+      {"on_saturation", p.actuators.on_saturation == OnSaturation::fail ? "fail" : "flag"}};
   return j;
 }
 

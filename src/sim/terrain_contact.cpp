@@ -77,10 +77,45 @@ FootContact TerrainContact::nearest(const Vec2& p, double reach) const {
   return c;
 }
 
-std::optional<FootContact> TerrainContact::contact(const Vec2& foot) const {
-  FootContact c = nearest(foot, 1.000001 * radius_);
-  if (!(c.clearance <= 0)) return std::nullopt;
+std::optional<FootContact> TerrainContact::contact(const Vec2& foot, double margin) const {
+  FootContact c = nearest(foot, 1.000001 * radius_ + margin);
+  if (!(c.clearance <= margin)) return std::nullopt;
   return c;
+}
+
+std::vector<FootContact> TerrainContact::contacts(const Vec2& p, double margin) const {
+  std::vector<FootContact> out;
+  const std::optional<FootContact> nearest_contact = contact(p, margin);
+  if (!nearest_contact) return out;
+  out.push_back(*nearest_contact);
+  // The other segments within the margin (contact() left their vertices in scratch_).
+  const std::vector<TerrainVertex> v = scratch_;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+    const Vec2 a(v[i].x, v[i].h), b(v[i + 1].x, v[i + 1].h), d = b - a;
+    const double w = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const Vec2 q = a + w * d;
+    const double distance = (p - q).norm();
+    if (!(distance > 0)) continue;
+    // Along a segment the side of its line tells inside from outside; at a vertex (a convex
+    // corner, rounded) the foot is outside.
+    const bool along = w > 0 && w < 1;
+    const Vec2 normal = along ? segment_normal(v[i], v[i + 1]) : (p - q) / distance;
+    const double clearance = (along ? (p - q).dot(normal) : distance) - radius_;
+    if (!(clearance <= margin)) continue;
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const FootContact& c) {
+      return c.normal.dot(normal) > 1 - 1e-9;
+    });
+    if (!seen) out.push_back({q, normal, clearance});
+  }
+  return out;
+}
+
+double TerrainContact::highest(double x_min, double x_max) const {
+  double h = std::max(terrain_.height(x_min), terrain_.height(x_max));
+  vertices_near(x_min, x_max, scratch_);
+  for (const TerrainVertex& v : scratch_)
+    if (v.x >= x_min && v.x <= x_max) h = std::max(h, v.h + radius_);
+  return h;
 }
 
 }  // namespace hoplab

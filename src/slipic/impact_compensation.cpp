@@ -14,7 +14,7 @@ Precompression precompress(const SpringLaw& law, double l0, double k, double los
   out.stored = loss + dE;
   if (!(out.stored >= 0))
     throw InputError("dE",
-                     ">= -loss (-" + format_number(loss) +
+                     ">= -loss (" + format_number(-loss) +
                          " J: the impact loss that the pre-compression returns)",
                      format_number(dE));
   const LegSpring at_touchdown = stance_spring(law, l0, k);
@@ -35,14 +35,16 @@ ImpactCompensation impact_compensation(const SlipicParams& params, double alpha,
   const ImpactLoss impact = impact_loss(params.leg, alpha, params.l0, v_minus.x(), v_minus.y());
   // Eq. 16-17: the spring stores loss + dE at the touchdown length l0-.
   const Precompression pc = precompress(params.spring, params.l0, k, impact.dE, dE);
-  // A commanded energy the leg cannot store: the rest length would lie beyond the stretched leg.
-  const double reach = leg_length_range(params.leg).l_max;
+  // A commanded energy the leg cannot store: the rest length would come closer to the stretched
+  // leg than the reach margin (the singular straight knee).
+  const double reach = leg_length_range(params.leg).l_max - params.reach_margin;
   if (dE > 0 && !(pc.l0_plus <= reach)) {
     const LegSpring at_reach = stance_spring(params.spring, params.l0, k).with_rest_length(reach);
     const double most = at_reach.energy(params.l0) - impact.dE;
     throw InputError("dE",
                      "<= " + format_number(std::max(most, 0.0)) +
-                         " J (l0+ = l0 + dl within the leg's reach " + format_number(reach) + " m)",
+                         " J (l0+ = l0 + dl within the leg's reach less reach_margin, " +
+                         format_number(reach) + " m)",
                      format_number(dE) + " (l0+ = " + format_number(pc.l0_plus) + " m)");
   }
   if (params.spring.kind == SpringKind::rectified && !(pc.l0_plus < 2 * params.spring.s_seg))

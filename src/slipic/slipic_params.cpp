@@ -14,6 +14,12 @@ void validate(const SlipicParams& p) {
                      "within (" + format_number(reach.l_min) + ", " + format_number(reach.l_max) +
                          ") (the leg's CoG-to-foot reach, knee bent)",
                      format_number(p.l0));
+  require_nonnegative("reach_margin", p.reach_margin);
+  if (!(p.reach_margin < reach.l_max - p.l0))
+    throw InputError("reach_margin",
+                     "< " + format_number(reach.l_max - p.l0) + " m (the leg's reach " +
+                         format_number(reach.l_max) + " m less l0)",
+                     format_number(p.reach_margin));
 }
 
 SlipParams equivalent_slip(const SlipicParams& p) {
@@ -24,6 +30,7 @@ nlohmann::json to_json(const SlipicParams& p) {
   nlohmann::json j = to_json(equivalent_slip(p));
   j["model"] = "slipic";
   j["leg"] = to_json(p.leg);
+  j["reach_margin"] = p.reach_margin;
   return j;
 }
 

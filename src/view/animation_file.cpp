@@ -111,9 +111,13 @@ void validate(const AnimationOptions& o) {
     throw InputError("height", "a whole number of pixels in [100, 4000]", std::to_string(o.height));
 }
 
+// The scene's rows: for a GIF or MP4 at least half an output frame apart, so that every output
+// frame finds a row of its own (rows a whole frame apart, anchored at touchdowns and lift-offs,
+// can leave an output frame between two rows, which then repeats the previous image, and the
+// encoders drop the repeat).
 double frame_interval(AnimationFormat format, const AnimationOptions& options) {
   if (format == AnimationFormat::html) return std::min(options.speed, 1.0) / 240;
-  return options.speed / options.fps;
+  return 0.5 * options.speed / options.fps;
 }
 
 void check_output_path(const std::string& path) {

@@ -147,14 +147,16 @@ std::vector<SceneHop> scene_hops(const std::vector<SceneFrame>& points,
 }
 
 // Frames: rows at least `interval` apart, with the first, the last and both sides of every
-// phase change; of rows at one instant (SLIPic's pre- and post-impact rows) the later one.
+// phase change and the first row of every hop (where the viewer's hop buttons go); of rows at
+// one instant (SLIPic's pre- and post-impact rows) the later one.
 std::vector<SceneFrame> select_frames(const std::vector<SceneFrame>& points, double interval) {
   std::vector<SceneFrame> frames;
   double last = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const bool event = i == 0 || i + 1 == points.size() ||
                        points[i].stance != points[i - 1].stance ||
-                       points[i].stance != points[i + 1].stance;
+                       points[i].stance != points[i + 1].stance ||
+                       points[i].hop != points[i - 1].hop;  // a hop's first row: its start
     if (!event && points[i].t - last < interval * (1 - 1e-9)) continue;
     if (!frames.empty() && points[i].t - frames.back().t < 1e-9)
       frames.back() = points[i];

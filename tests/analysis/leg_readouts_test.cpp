@@ -15,6 +15,7 @@
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/model/trajectory.hpp"
+#include "hoplab/slipic/slipic_params.hpp"
 #include "hoplab/plan/deadbeat.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
@@ -160,9 +161,10 @@ TEST(LegReadouts, TheFig4EnergyStepIsTheLargestTheFourthStanceStores) {
   double l0_plus = 0;
   EXPECT_TRUE(four_hops(leg, step - 0.05, &l0_plus));
   EXPECT_FALSE(four_hops(leg, step + 0.05, &l0_plus));
-  // The limit is the leg's reach: l0+ = l0- + dl meets the stretched leg.
+  // The limit is the leg's reach less SLIPic's reach margin: l0+ = l0- + dl comes that close to
+  // the stretched leg.
   EXPECT_TRUE(four_hops(leg, step, &l0_plus));
-  EXPECT_NEAR(l0_plus, leg_length_range(leg).l_max, 2e-3);
+  EXPECT_NEAR(l0_plus, leg_length_range(leg).l_max - SlipicParams{}.reach_margin, 2e-3);
 }
 
 TEST(LegReadouts, NoLegThatStoresTheFig4StepHasA120DegreeKneeAtTouchdown) {

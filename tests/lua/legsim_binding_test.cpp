@@ -94,11 +94,64 @@ TEST_F(LegSimBindingTest, HopsReportEdgesEarlyLiftOffAndTorque) {
   EXPECT_FALSE(h.flag("early"));
   EXPECT_GT(h.num("peak"), 10);
   EXPECT_LT(h.num("peak"), 100);
-  EXPECT_EQ(eval("local r = hop.legsim{max_torque = 20}:run{y = 0.5, vx = 2.5, alpha = 0.32} "
-                 "return r.failure"),
+  EXPECT_EQ(eval("local r = hop.legsim{hip_torque_limit = 20, knee_torque_limit = 20, "
+                 "on_saturation = 'fail'}:run{y = 0.5, vx = 2.5, alpha = 0.32} return r.failure"),
             "torque_saturated");
-  EXPECT_EQ(error_of("hop.legsim{max_torque = -1}"),
-            "test:1: hop.legsim: max_torque must be > 0, got -1");
+  // Flagged (the default): the hop goes on with the torque the motors give, and counts.
+  Results flagged = results(R"(
+    local h = hop.legsim{knee_torque_limit = 20}:run{y = 0.5, vx = 2.5, alpha = 0.32}.hops[1]
+    return {saturated = h.saturated_steps, demand = h.peak_demand})");
+  EXPECT_GT(flagged.num("saturated"), 0);
+  EXPECT_GT(flagged.num("demand"), 20);
+}
+
+TEST_F(LegSimBindingTest, PhysicalLimitsAreCheckedNamingTheRule) {
+  EXPECT_EQ(error_of("hop.legsim{mu = -1}"), "test:1: hop.legsim: mu must be >= 0, got -1");
+  EXPECT_EQ(error_of("hop.legsim{clearance = 0 / 0}"),
+            "test:1: hop.legsim: clearance must be finite and in [0, 1], got nan");
+  EXPECT_EQ(error_of("hop.legsim{knee_torque_limit = 0}"),
+            "test:1: hop.legsim: knee_torque_limit must be > 0 (math.huge: no limit), got 0");
+  EXPECT_EQ(error_of("hop.legsim{hip_speed_limit = -math.huge}"),
+            "test:1: hop.legsim: hip_speed_limit must be finite and > 0 (math.huge: no limit), "
+            "got -inf");
+  EXPECT_EQ(error_of("hop.legsim{reach_margin = 0.2}"),
+            "test:1: hop.legsim: reach_margin must be < 0.05555555555555558 m (the leg's reach "
+            "0.35555555555555557 m less l0), got 0.2");
+  // A knee that cannot hold the robot's weight standing at l0.
+  EXPECT_NE(error_of("hop.legsim{knee_torque_limit = 0.5}").find("knee_torque_limit must be >= "),
+            std::string::npos);
+  EXPECT_NE(error_of("hop.legsim{on_saturation = 'clip'}").find("on_saturation must be one of"),
+            std::string::npos);
+  EXPECT_NE(error_of("hop.legsim{}:model{map = 'periodic'}").find("map must be one of"),
+            std::string::npos);
+  // A row more often than a step (the issue's trace_dt = 1e-9 ran for minutes, 170 MB/s).
+  EXPECT_EQ(error_of("hop.legsim{trace_dt = 1e-9}"),
+            "test:1: hop.legsim: trace_dt must be 0 (a row every step) or >= dt = 0.0001 s, got "
+            "1e-09");
+  // Unlimited motors when asked.
+  EXPECT_EQ(eval("return hop.legsim{hip_torque_limit = math.huge}:params().actuators.hip.torque"),
+            "nil");
+}
+
+TEST_F(LegSimBindingTest, TheModelSaysWhichReturnMapItIsAndHopsReportTheirPhysics) {
+  Results r = results(R"(
+    local sim = hop.legsim{}
+    local running, reset = sim:model(), sim:model{map = "reset"}
+    local a = running:step{y = 0.5, vx = 2.5, alpha = 0.32}
+    local b = reset:step{y = 0.5, vx = 2.5, alpha = 0.32}
+    local h = sim:run{y = 0.5, vx = 2.5, alpha = 0.32}.hops[1]
+    return {a = a.y, b = b.y, map = running:params().return_map,
+            reset_map = reset:params().return_map, alpha_error = h.alpha_error,
+            residual = h.energy_residual, work = h.actuator_work, ground = h.contact_work,
+            ratio = h.impact_friction_ratio, scuffs = h.scuffs})");
+  EXPECT_EQ(r.str("map"), "continuous");
+  EXPECT_EQ(r.str("reset_map"), "reset");
+  EXPECT_NEAR(r.num("a"), r.num("b"), 2e-3);  // the long flight's swing arrives in time
+  EXPECT_LT(std::abs(r.num("alpha_error")), 1e-3);
+  EXPECT_LT(std::abs(r.num("residual")), 0.02 * std::abs(r.num("work")) + 0.02);
+  EXPECT_LT(r.num("ground"), 0);  // the touchdown takes energy
+  EXPECT_GT(r.num("ratio"), 0);
+  EXPECT_EQ(r.num("scuffs"), 0);
 }
 
 TEST_F(LegSimBindingTest, ARunStoppedByAnInfeasiblePlanKeepsItsHops) {

@@ -205,10 +205,11 @@ TEST(LegSim, TwoSimulationsOnTwoThreadsAtOnceGiveTheSerialResult) {
   EXPECT_EQ(b, serial);
 }
 
-TEST(LegSim, AFootOnARisersFaceIsAnEdgeContactThatSlips) {
+TEST(LegSim, AFootOnARisersFaceSlidesDownIt) {
   // SLIPic (edges allowed) puts the foot on the face of a 5 cm riser 1 cm before its level-ground
-  // foothold; the ODE leg's foot sphere meets the same face one radius earlier, and holds on it
-  // only through the pinned joint: far more tangential than normal force.
+  // foothold; the ODE leg's foot sphere meets the same face one radius earlier. The face's
+  // normal is horizontal: the leg pushes into it, friction holds at most mu times that push, and
+  // the foot slides down the face, never into it.
   const double alpha = periodic_alpha_fig2();
   SlipicParams slipic_params = equivalent_slipic(LegSimParams{});
   slipic_params.edge.allow_edge_contact = true;
@@ -220,7 +221,9 @@ TEST(LegSim, AFootOnARisersFaceIsAnEdgeContactThatSlips) {
   const StepResult planned = slipic.step(kFig2Apex, command, step_up);
   ASSERT_TRUE(planned.ok) << planned.detail;
   ASSERT_NEAR(planned.touchdown.foot_x, riser, 1e-12);
-  LegSim sim(LegSimParams{});
+  LegSimParams params;
+  params.trace_dt = 0;
+  LegSim sim(params);
   const LegSimResult r = sim.run(kFig2Apex, alpha, 1, step_up);
   ASSERT_FALSE(r.hops.empty());
   const HopRecord& hop = r.hops[0];
@@ -228,8 +231,17 @@ TEST(LegSim, AFootOnARisersFaceIsAnEdgeContactThatSlips) {
   EXPECT_NEAR(hop.step.touchdown.foot_x, riser - 1e-3, 1e-6);
   EXPECT_NEAR(hop.step.touchdown.foot_y, planned.touchdown.foot_y, 2e-3);
   EXPECT_GT(hop.slipping_steps, 10);
-  EXPECT_GT(hop.max_friction_ratio, 10);
-  // On level ground the same hop is no edge contact and does not slip.
+  EXPECT_LE(hop.max_friction_ratio, params.mu * (1 + 1e-6));
+  const auto &phase = r.trace.column("phase"), &fx = r.trace.column("foot_x"),
+             &fy = r.trace.column("foot_y");
+  double lowest = hop.step.touchdown.foot_y;
+  for (std::size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] != 1 || fy[i] > 0.05) continue;
+    EXPECT_LE(fx[i], riser - params.foot_radius + 1e-6) << "inside the riser at row " << i;
+    lowest = std::min(lowest, fy[i]);
+  }
+  EXPECT_LT(lowest, hop.step.touchdown.foot_y - 1e-3);  // slid down the face
+  // On level ground the same hop is no edge contact and does not slide.
   const LegSimResult level = sim.run(kFig2Apex, alpha, 1, FlatTerrain(0));
   EXPECT_FALSE(level.hops[0].edge_contact);
   EXPECT_EQ(level.hops[0].slipping_steps, 0);
@@ -310,7 +322,7 @@ TEST(LegSim, CtrlCEndsTheRunAsAResultWithTheHopsDone) {
 }
 
 // The backward knee at 35 J from a 0.5 m apex (the case): l0+ = 0.354 m, close to the
-// leg's 0.356 m reach.
+// leg's 0.356 m reach (closer than the default reach margin allows: here it is 0).
 Apex backward_apex(double E) {
   const double m = 5.4, g = 9.81;
   return {0, 0.5, std::sqrt(2 * (E - m * g * 0.5) / m)};
@@ -318,16 +330,25 @@ Apex backward_apex(double E) {
 LegSimParams backward_knee() {
   LegSimParams params;
   params.leg.knee = Knee::backward;
+  params.reach_margin = 0;
   return params;
 }
 
-TEST(LegSim, ALiftOffBeforeTheSpringIsBackAtRestIsFlagged) {
-  // Near its reach the eq. 12 demand grows past 150 N m in the last milliseconds; the steps
-  // cannot follow, the ground lets go early and the apex comes out low against SLIPic.
+// What a motor of stall torque T and no-load speed W gives at joint rate w driving (tau w > 0):
+// T (1 - |w| / W), none past W; braking: T.
+double motor_available(double T, double W, double tau, double w) {
+  return tau * w > 0 ? T * std::max(0.0, 1 - std::abs(w) / W) : T;
+}
+
+TEST(LegSim, NearTheStraightKneeTheMotorsSaturateAndTheLiftOffComesEarly) {
+  // Near its reach the eq. 12 demand grows without bound in the last milliseconds, with the
+  // knee extending fast; the motors (150 N m, 60 rad/s) give what they can, the ground lets go
+  // early and the apex comes out low against SLIPic.
   const double alpha = 8 * M_PI / 180;
   const Apex start = backward_apex(35);
-  LegSim sim(backward_knee());
-  const LegSimResult r = sim.run(start, alpha, 1, FlatTerrain(0));
+  LegSimParams every_step = backward_knee();
+  every_step.trace_dt = 0;
+  const LegSimResult r = LegSim(every_step).run(start, alpha, 1, FlatTerrain(0));
   ASSERT_TRUE(r.ok) << r.detail;
   const HopRecord& hop = r.hops[0];
   StepCommand command;
@@ -335,30 +356,45 @@ TEST(LegSim, ALiftOffBeforeTheSpringIsBackAtRestIsFlagged) {
   const StepResult slipic =
       slipic_model(equivalent_slipic(backward_knee())).step(start, command, FlatTerrain(0));
   EXPECT_TRUE(hop.early_liftoff);
-  EXPECT_GT(hop.peak_torque, 150);
+  EXPECT_GT(hop.saturated_steps, 0);
   EXPECT_GT(slipic.apex.y - hop.step.apex.y, 1e-3);
-  // The same leg at 30 J lifts off at l0+ and lands within half a millimetre of SLIPic.
-  const LegSimResult calm = sim.run(backward_apex(30), alpha, 1, FlatTerrain(0));
+  // The trace's torques are what the motors gave: never beyond their torque-speed line, and on
+  // it while saturated.
+  const auto &hip = r.trace.column("tau_hip"), &knee = r.trace.column("tau_knee");
+  const auto &hip_rate = r.trace.column("phi_hip_rate"),
+             &knee_rate = r.trace.column("phi_knee_rate");
+  double closest = INFINITY;
+  for (std::size_t i = 0; i < hip.size(); ++i) {
+    const double hip_room = motor_available(150, 60, hip[i], hip_rate[i]) - std::abs(hip[i]);
+    const double knee_room = motor_available(150, 60, knee[i], knee_rate[i]) - std::abs(knee[i]);
+    EXPECT_GE(hip_room, -1e-9) << i;
+    EXPECT_GE(knee_room, -1e-9) << i;
+    closest = std::min({closest, hip_room, knee_room});
+  }
+  EXPECT_LT(closest, 1e-9);
+  // With unlimited motors the demand runs far past 150 N m.
+  LegSimParams unlimited = backward_knee();
+  unlimited.actuators.hip = unlimited.actuators.knee = {INFINITY, INFINITY};
+  const LegSimResult free = LegSim(unlimited).run(start, alpha, 1, FlatTerrain(0));
+  EXPECT_GT(free.hops[0].peak_torque, 150);
+  EXPECT_EQ(free.hops[0].saturated_steps, 0);
+  // The same leg at 30 J lifts off at l0+ and its motors never saturate.
+  const LegSimResult calm =
+      LegSim(backward_knee()).run(backward_apex(30), alpha, 1, FlatTerrain(0));
   ASSERT_TRUE(calm.ok) << calm.detail;
   EXPECT_FALSE(calm.hops[0].early_liftoff);
-  EXPECT_LT(calm.hops[0].peak_torque, 100);
-  // peak_torque is the largest stance torque of the trace (trace_dt = 0: every step).
-  LegSimParams every_step = backward_knee();
-  every_step.trace_dt = 0;
-  const LegSimResult rows = LegSim(every_step).run(start, alpha, 1, FlatTerrain(0));
-  const auto &phase = rows.trace.column("phase"), &hip = rows.trace.column("tau_hip"),
-             &knee = rows.trace.column("tau_knee");
-  double largest = 0;
-  for (std::size_t i = 0; i < phase.size(); ++i)
-    if (phase[i] == 1) largest = std::max({largest, std::abs(hip[i]), std::abs(knee[i])});
-  EXPECT_NEAR(largest, rows.hops[0].peak_torque, 1e-9 * largest);
-  // With max_torque the demand beyond it is a failure.
+  EXPECT_EQ(calm.hops[0].saturated_steps, 0);
+  // With on_saturation = fail the demand beyond the motors is a failure.
   LegSimParams limited = backward_knee();
-  limited.max_torque = 100;
+  limited.actuators.on_saturation = OnSaturation::fail;
   const LegSimResult saturated = LegSim(limited).run(start, alpha, 1, FlatTerrain(0));
   EXPECT_EQ(saturated.failure, Failure::torque_saturated) << saturated.detail;
   EXPECT_STREQ(failure_name(saturated.failure), "torque_saturated");
   EXPECT_TRUE(LegSim(limited).run(backward_apex(30), alpha, 1, FlatTerrain(0)).ok);
+  // With the default reach margin the rest length that close to the reach is refused.
+  LegSimParams kept_off = backward_knee();
+  kept_off.reach_margin = LegSimParams{}.reach_margin;
+  EXPECT_EQ(LegSim(kept_off).run(start, alpha, 1, FlatTerrain(0)).failure, Failure::beyond_reach);
 }
 
 TEST(LegSim, FrictionIsNotJudgedAsTheNormalForceFadesAtLiftOff) {
@@ -427,14 +463,22 @@ TEST(LegSim, TerrainNeverMetAndLowApexAreFailures) {
 }
 
 TEST(LegSim, AnUnstableSimulationStopsAsDivergedAndKeepsItsTrace) {
-  // Flight tracking far beyond what the step resolves (bandwidth 1e4 rad/s at dt = 10 ms): the
-  // round-off in the joint error grows a hundredfold a step.
+  // Flight tracking far beyond what the step resolves (bandwidth 1e5 rad/s at dt = 10 ms): the
+  // joint error of a swing grows a thousandfold a step. The swing starts from a running leg's
+  // apex with a new alpha to turn to.
+  const LegSimResult lead_in = LegSim(LegSimParams{}).run(kFig2Apex, 0.32, 1, FlatTerrain(0));
+  ASSERT_TRUE(lead_in.end.has_value());
   LegSimParams params;
   params.dt = 1e-2;
-  params.flight_bandwidth = 1e4;
+  params.flight_bandwidth = 1e5;
   params.trace_dt = 0;
   LegSim sim(params);
-  const LegSimResult r = sim.run(kFig2Apex, 0.3, 3, FlatTerrain(0));
+  const CommandLaw turn = [](int, const Apex&) {
+    StepCommand c;
+    c.alpha = 0.2;
+    return c;
+  };
+  const LegSimResult r = sim.run(lead_in.end->apex, turn, 3, FlatTerrain(0), &*lead_in.end);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.failure, Failure::diverged) << r.detail;
   EXPECT_GT(r.trace.row_count(), 0u);

@@ -27,7 +27,7 @@ double free_flight_error(double dt) {
   LegIntegrator reference(leg, kG);
   reference.reset(LegPhase::flight, 0.0, q0, qd0);
   const int steps = static_cast<int>(std::lround(0.3 / dt));
-  for (int i = 0; i < steps; ++i) world.step(dt);
+  for (int i = 0; i < steps; ++i) world.step(dt, Vec2::Zero());
   reference.advance_to(steps * dt);
   const LegState s = world.state();
   return (s.q - reference.q()).cwiseAbs().maxCoeff();
@@ -56,11 +56,59 @@ TEST(LegWorld, ReadsBackTheStateItWasGiven) {
   EXPECT_NEAR(world.kinetic_energy(), kinetic_energy(leg, q, qd), 1e-12);
 }
 
+// The stance of StanceOsc..., with the ground's contact each step (level ground at the foot).
+struct StanceRun {
+  Vec2 acceleration, force, foot_shift, foot_velocity;
+};
+
+StanceRun run_stance(const Vec2& F, double mu) {
+  const LegParams leg;
+  const Posture posture = posture_at_cog(leg, 0.2, 0.27, Vec2(0, 0.27 * std::cos(0.2)));
+  const Vec4 qd = support_terms(leg, posture.q).N_s * Vec4(2.2, -0.8, 0, 0);
+  const double dt = 1e-5;
+  LegWorld world(leg, kG);
+  world.set_state(posture.q, qd);
+  const Vec2 anchor = world.foot_position();
+  Vec2 v_before = Vec2::Zero();
+  for (int i = 0; i < 20; ++i) {
+    const LegState s = world.state();
+    v_before = world.cog_velocity();
+    const GroundContact ground{Vec2(0, 1), anchor.y() - world.foot_position().y(), mu};
+    world.step(dt, slip_control_torque(leg, s.q, s.qd, F, kG), {ground});
+  }
+  return {(world.cog_velocity() - v_before) / dt, world.foot_force(),
+          world.foot_position() - anchor, world.foot_velocity()};
+}
+
+TEST(LegWorld, AFootInsideTheFrictionConeSticksAndSlidesOnItsEdge) {
+  // F_t / F_n = 120 / 150 = 0.8: with mu = 1 the foot sticks; with mu = 0.5 the ground's force
+  // lies on the cone's edge (|F_t| = mu F_n), the foot slides the way the leg pushes it
+  // (backwards: the ground's force on the foot points forward) and ODE's CoG no longer follows.
+  const Vec2 F(120, 150);
+  const StanceRun stick = run_stance(F, 1.0);
+  EXPECT_LT((stick.force - F).norm(), 2e-3 * F.norm());
+  EXPECT_LT(stick.foot_shift.norm(), 1e-7);  // ODE's velocity-level contact, see below
+  const StanceRun slide = run_stance(F, 0.5);
+  EXPECT_NEAR(std::abs(slide.force.x()), 0.5 * slide.force.y(), 1e-6 * slide.force.y());
+  EXPECT_LT(slide.foot_velocity.x(), -1e-3);
+  EXPECT_LT(std::abs(slide.foot_velocity.y()), 0.05 * std::abs(slide.foot_velocity.x()));
+}
+
+TEST(LegWorld, TheGroundNeverPulls) {
+  // A leg force that pulls the CoG down towards the foot (F_y < 0) would need the ground to pull
+  // the foot up: the contact gives no force and the foot leaves the ground.
+  const StanceRun pull = run_stance(Vec2(0, -150), 1.0);
+  EXPECT_EQ(pull.force.norm(), 0.0);
+  EXPECT_GT(pull.foot_velocity.y(), 1e-3);
+}
+
 TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
-  // Pinned foot, foot at rest; the eq. 12 torque for a leg force F, recomputed from ODE's state
+  // Foot on the ground at rest; the eq. 12 torque for a leg force F, recomputed from ODE's state
   // each step, should make ODE's CoG accelerate at (F + m g) / m and the ground push with F
-  // (joint feedback). ODE holds the foot at velocity level, which sees the centripetal term of
-  // eq. 3 through the previous step, so the check is on the last of 20 steps.
+  // (contact feedback). ODE holds the foot at velocity level, which sees the centripetal term of
+  // eq. 3 through the previous step, so the check is on the last of 20 steps; its position
+  // update turns the shank about its CoM, which moves the held foot point by dt^2 w^2 d / 2 a
+  // step (about 1e-9 m here).
   const LegParams leg;
   const double m = leg.total_mass();
   const Posture posture = posture_at_cog(leg, 0.2, 0.27, Vec2(0, 0.27 * std::cos(0.2)));
@@ -69,20 +117,19 @@ TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
   const double dt = 1e-5;
   LegWorld world(leg, kG);
   world.set_state(posture.q, qd);
-  world.pin_foot();
   const Vec2 anchor = world.foot_position();
   Vec2 v_before = Vec2::Zero();
   for (int i = 0; i < 20; ++i) {
     const LegState s = world.state();
     v_before = world.cog_velocity();
-    world.apply_torques(slip_control_torque(leg, s.q, s.qd, F, kG));
-    world.step(dt);
+    const GroundContact ground{Vec2(0, 1), anchor.y() - world.foot_position().y(), 1.0};
+    world.step(dt, slip_control_torque(leg, s.q, s.qd, F, kG), {ground});
   }
   const Vec2 acceleration = (world.cog_velocity() - v_before) / dt;
   const Vec2 commanded = (F + m * Vec2(0, -kG)) / m;
   EXPECT_LT((acceleration - commanded).norm(), 2e-3 * commanded.norm());
   EXPECT_LT((world.foot_force() - F).norm(), 2e-3 * F.norm());
-  EXPECT_LT((world.foot_position() - anchor).norm(), 1e-8);
+  EXPECT_LT((world.foot_position() - anchor).norm(), 1e-7);
 }
 
 }  // namespace

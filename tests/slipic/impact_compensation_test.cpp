@@ -125,9 +125,10 @@ TEST(ImpactCompensation, BadInput) {
   EXPECT_NE(
       input_error_message([&] { impact_compensation(p, 0.3, p.spring.k, v, NAN); }).find("dE"),
       std::string::npos);
-  // A commanded energy whose rest length lies beyond the stretched leg: the largest one that
-  // fits puts l0+ exactly at the reach, k (reach - l0)^2 / 2 = loss + dE_max (eq. 16).
-  const double reach = leg_length_range(p.leg).l_max;
+  // A commanded energy whose rest length comes too close to the stretched leg: the largest one that
+  // fits puts l0+ exactly at the reach less the reach margin, k (reach - l0)^2 / 2 = loss +
+  // dE_max (eq. 16).
+  const double reach = leg_length_range(p.leg).l_max - p.reach_margin;
   const double dE_max = 0.5 * p.spring.k * (reach - p.l0) * (reach - p.l0) - loss;
   EXPECT_NEAR(impact_compensation(p, 0.3, p.spring.k, v, 0.999 * dE_max).l0_stance, reach, 1e-4);
   EXPECT_NE(input_error_message([&] {

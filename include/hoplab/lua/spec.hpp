@@ -24,6 +24,7 @@ class Rule {
   static Rule closed(double lo, double hi);       // [lo, hi]
   static Rule open_closed(double lo, double hi);  // (lo, hi]
   static Rule whole(double lo, double hi);        // a whole number in [lo, hi]
+  static Rule limit();                            // > 0, or +infinity (math.huge) for no limit
 
   // "> 0", "in (-pi/2, pi/2)", "a whole number in [1, 1000000]"
   std::string text() const;
@@ -35,7 +36,7 @@ class Rule {
  private:
   double lo_ = -std::numeric_limits<double>::infinity();
   double hi_ = std::numeric_limits<double>::infinity();
-  bool lo_open_ = true, hi_open_ = true, whole_ = false, nonfinite_ = false;
+  bool lo_open_ = true, hi_open_ = true, whole_ = false, nonfinite_ = false, unlimited_ = false;
   std::string lo_text_, hi_text_;  // "-pi/2" instead of -1.5707963267948966
 };
 

@@ -28,6 +28,8 @@ class StanceController {
   // Throws InputError naming "dE" when extra_energy < -loss.
   StanceImpact touchdown(const LegState& pre_impact, const Vec2& foot, double k,
                          double extra_energy);
+  // The foot point the spring acts from (a sliding foot moves).
+  void set_foot(const Vec2& foot) { foot_ = foot; }
   // Eq. 12 with F_leg = F(l) (CoG - foot) / l.
   Vec2 torque(const LegState& s) const;
 

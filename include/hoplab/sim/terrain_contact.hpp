@@ -25,8 +25,15 @@ class TerrainContact {
  public:
   TerrainContact(const Terrain& terrain, double foot_radius);
 
-  // The contact of a foot at `foot`, or nullopt when the sphere does not touch the ground.
-  std::optional<FootContact> contact(const Vec2& foot) const;
+  // The contact of a foot at `foot`, or nullopt when the sphere is more than `margin` (m) off
+  // the ground.
+  std::optional<FootContact> contact(const Vec2& foot, double margin = 0) const;
+  // Every contact of a foot at `foot` within `margin` (m) of the ground, one per profile segment
+  // the sphere touches (a foot in the corner at a riser's foot touches both the tread and the
+  // face), those with the same normal merged; the deepest first. Empty when none.
+  std::vector<FootContact> contacts(const Vec2& foot, double margin) const;
+  // The highest ground for x in [x_min, x_max] (m).
+  double highest(double x_min, double x_max) const;
   // The nearest point of the ground to a foot at `foot`, with its signed clearance (on level
   // ground: foot y - h): exact where the foot's distance to the lowered profile is below
   // `reach` (m); elsewhere the clearance is at least reach - r.

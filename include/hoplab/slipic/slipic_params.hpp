@@ -19,9 +19,13 @@ struct SlipicParams {
   SpringLaw spring;
   StanceSettings stance;
   EdgeContactRule edge;
+  // m: a commanded energy (dE > 0) is refused when its rest length l0+ would come closer than
+  // this to the stretched leg's reach, where eq. 12's torques grow without bound.
+  double reach_margin = 0.005;
 };
 
-// The leg (hop.leg errors), the SLIP part, and l0 strictly inside the leg's reach.
+// The leg (hop.leg errors), the SLIP part, l0 strictly inside the leg's reach, and a reach
+// margin in [0, reach - l0).
 void validate(const SlipicParams& params);
 // The SLIP of the same mass, spring and touchdown length: SLIPic's stance before the
 // pre-compression, and the model that SLIPic equals when the segments are massless.

@@ -99,7 +99,8 @@ struct RunScene {
 
 struct SceneOptions {
   // Frames are trace rows at least this far apart in run time (s); the first and last rows and
-  // every phase change (touchdown, lift-off) are always frames. 0 keeps every row.
+  // every phase change (touchdown, lift-off) and each hop's first row are always frames. 0 keeps
+  // every row.
   double frame_interval = 1.0 / 240;
   std::size_t max_plot_points = 2000;  // plot rows, taken at an even stride (events kept)
 };
