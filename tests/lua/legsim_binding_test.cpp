@@ -125,9 +125,9 @@ TEST_F(LegSimBindingTest, PhysicalLimitsAreCheckedNamingTheRule) {
   EXPECT_NE(error_of("hop.legsim{}:model{map = 'periodic'}").find("map must be one of"),
             std::string::npos);
   // A row more often than a step (the trace_dt = 1e-9 ran for minutes, 170 MB/s).
-  EXPECT_EQ(error_of("hop.legsim{trace_dt = 1e-9}"),
-            "test:1: hop.legsim: trace_dt must be 0 (a row every step) or >= dt = 0.0001 s, got "
-            "1e-09");
+  EXPECT_EQ(
+      error_of("hop.legsim{trace_dt = 1e-9}"),
+      "test:1: hop.legsim: trace_dt must be 0 (a row every step) or >= dt = 1e-4 s, got 1e-9");
   // Unlimited motors when asked.
   EXPECT_EQ(eval("return hop.legsim{hip_torque_limit = math.huge}:params().actuators.hip.torque"),
             "nil");
