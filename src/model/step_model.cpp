@@ -32,7 +32,7 @@ constexpr FailureEntry kFailures[] = {
      "the stance rest length l0+ lies beyond the leg's reach"},
     {Failure::no_rest_length, "no_rest_length",
      "no stance rest length stores the impact loss and dE (the knee would pass stretched)"},
-    {Failure::torque_saturated, "torque_saturated", "a joint torque demand exceeded max_torque"},
+    {Failure::torque_saturated, "torque_saturated", "a joint torque demand exceeded its motor"},
     {Failure::infeasible, "infeasible", "the planner found no command for the hop"},
     {Failure::command_error, "command_error", "the hop's command could not be computed"},
     {Failure::interrupted, "interrupted", "interrupted (Ctrl-C)"},

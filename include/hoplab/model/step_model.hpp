@@ -40,7 +40,7 @@ enum class Failure {
   edge_contact,          // touchdown on a riser's face or within the foot radius of a step edge
   beyond_reach,          // the stance rest length l0+ lies beyond the leg's reach (simulation)
   no_rest_length,        // no stance rest length stores loss + dE (rectified spring, simulation)
-  torque_saturated,      // a joint torque demand beyond max_torque (simulation)
+  torque_saturated,      // a joint torque demand beyond its motor (simulation, on_saturation fail)
   infeasible,            // the planner found no command for the hop (a run)
   command_error,         // the hop's command law failed (a run)
   interrupted,           // Ctrl-C stopped the run
