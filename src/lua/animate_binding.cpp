@@ -13,6 +13,7 @@
 #include "hoplab/lua/context.hpp"
 #include "hoplab/lua/model_binding.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
+#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/view/animation.hpp"
 #include "hoplab/view/map_viewer.hpp"
@@ -21,16 +22,21 @@
 namespace hoplab::lua {
 namespace {
 
+// Run tables are read raw, as option tables are: none of their metamethods runs while C++ holds
+// the run's trace.
+int raw_field(lua_State* L, int table, const char* key) {
+  lua_pushstring(L, key);
+  return lua_rawget(L, table);
+}
+
 double field_number(lua_State* L, int table, const char* key) {
-  lua_getfield(L, table, key);
-  double value = lua_type(L, -1) == LUA_TNUMBER ? lua_tonumber(L, -1) : NAN;
+  double value = raw_field(L, table, key) == LUA_TNUMBER ? lua_tonumber(L, -1) : NAN;
   lua_pop(L, 1);
   return value;
 }
 
 std::string field_string(lua_State* L, int table, const char* key) {
-  lua_getfield(L, table, key);
-  std::string value = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+  std::string value = raw_field(L, table, key) == LUA_TSTRING ? lua_tostring(L, -1) : "";
   lua_pop(L, 1);
   return value;
 }
@@ -39,15 +45,15 @@ std::string field_string(lua_State* L, int table, const char* key) {
 void read_result(lua_State* L, int index, RunInput& run) {
   index = lua_absindex(L, index);
   if (!lua_istable(L, index)) return;
-  lua_getfield(L, index, "ok");
+  raw_field(L, index, "ok");
   run.ok = lua_isnil(L, -1) || lua_toboolean(L, -1);
   lua_pop(L, 1);
   run.failure = field_string(L, index, "failure");
   run.reason = field_string(L, index, "reason");
-  if (lua_getfield(L, index, "hops") == LUA_TTABLE) {
-    const lua_Integer count = luaL_len(L, -1);
+  if (raw_field(L, index, "hops") == LUA_TTABLE) {
+    const auto count = static_cast<lua_Integer>(lua_rawlen(L, -1));
     for (lua_Integer i = 1; i <= count; ++i) {
-      lua_geti(L, -1, i);
+      lua_rawgeti(L, -1, i);
       const int hop = lua_gettop(L);
       HopSummary s;
       if (lua_istable(L, hop)) {
@@ -56,7 +62,7 @@ void read_result(lua_State* L, int index, RunInput& run) {
         s.apex_x = field_number(L, hop, "x");
         s.apex_y = field_number(L, hop, "y");
         s.apex_vx = field_number(L, hop, "vx");
-        lua_getfield(L, hop, "ok");
+        raw_field(L, hop, "ok");
         s.ok = lua_isnil(L, -1) || lua_toboolean(L, -1);
         lua_pop(L, 1);
         s.failure = field_string(L, hop, "failure");
@@ -69,24 +75,25 @@ void read_result(lua_State* L, int index, RunInput& run) {
 }
 
 // A run: a run result (a table with .trace, .hops, .ok, .terrain: m:trajectory, sim:run) or a
-// trace with its result table (`result`, 0: none). The trace stays referenced by the caller.
+// trace with its result table (`result`, 0: none). Pushes the trace, so that it stays
+// referenced while the caller keeps it there, whatever a callback does to the run table.
 RunInput read_run(lua_State* L, int value, int result, const std::string& parameter) {
   value = lua_absindex(L, value);
   RunInput run;
   if (Trace* trace = test_object<Trace>(L, value)) {
     run.trace = trace;
     if (result) read_result(L, result, run);
+    lua_pushvalue(L, value);
     return run;
   }
   if (lua_istable(L, value)) {
-    lua_getfield(L, value, "trace");
-    Trace* trace = test_object<Trace>(L, -1);
-    lua_pop(L, 1);
-    if (trace) {
+    raw_field(L, value, "trace");
+    if (Trace* trace = test_object<Trace>(L, -1)) {
       run.trace = trace;
       read_result(L, value, run);
       return run;
     }
+    lua_pop(L, 1);
   }
   throw InputError(parameter, "a run (m:trajectory{...} or sim:run{...}), or a trace with result=",
                    describe_value(L, value));
@@ -96,7 +103,7 @@ RunInput read_run(lua_State* L, int value, int result, const std::string& parame
 std::shared_ptr<const Terrain> run_ground(Options& options, int run_value) {
   lua_State* L = options.state();
   if (lua_istable(L, run_value)) {
-    lua_getfield(L, run_value, "terrain");
+    raw_field(L, run_value, "terrain");
     auto terrain = read_terrain_option(options, lua_gettop(L));
     lua_pop(L, 1);
     return terrain;
@@ -162,7 +169,8 @@ int animate(lua_State* L) {
   if (lua_isnil(L, -1)) throw InputError("run", "a run (m:trajectory{...}, sim:run{...})", "nil");
   const int run_value = lua_gettop(L);
   const int result = options.push("result") == LUA_TNIL ? 0 : lua_gettop(L);
-  RunInput run = read_run(L, run_value, result, "run");
+  RunInput run = read_run(L, run_value, result, "run");  // its trace stays on the stack
+  const TraceLock lock(L, *run.trace);  // the terrain function runs while it is read
   if (options.push("leg") != LUA_TNIL) run.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
   auto terrain = run_ground(options, run_value);
@@ -201,7 +209,8 @@ struct CellRuns {
   int steps = 3;
   double dt = 1e-3;
   std::shared_ptr<const Terrain> terrain;
-  int anchor = 0;                        // a Lua table keeping the returned runs alive
+  int anchor = 0;                        // a Lua table keeping the returned runs' traces alive
+  std::vector<TraceLock> locks;          // and locking them
   std::deque<TrajectoryResult> results;  // model runs (stable addresses)
 };
 
@@ -216,10 +225,8 @@ std::optional<RunInput> function_run(lua_State* L, CellRuns& cells, const Trace&
     return std::nullopt;
   }
   RunInput run = read_run(L, top + 1, lua_istable(L, top + 2) ? top + 2 : 0, "run(row)");
-  for (int i = top + 1; i <= top + 2; ++i) {  // keep both values referenced
-    lua_pushvalue(L, i);
-    lua_rawseti(L, cells.anchor, static_cast<lua_Integer>(luaL_len(L, cells.anchor)) + 1);
-  }
+  lua_rawseti(L, cells.anchor, static_cast<lua_Integer>(lua_rawlen(L, cells.anchor)) + 1);
+  cells.locks.emplace_back(L, *run.trace);  // the later cells' run= runs while it is held
   lua_settop(L, top);
   return run;
 }
@@ -333,6 +340,7 @@ int view(lua_State* L) {
   if (lua_isnil(L, -1)) throw InputError("trace", "a trace (hop.sweep, ...)", "nil");
   MapInput input;
   input.trace = &check_trace(L, -1, "trace");
+  const TraceLock lock(L, *input.trace);  // run= and the runs' terrain functions run meanwhile
   const std::string out = options.string("out").value_or("");
   if (out.empty()) throw InputError("out", "a file name (.html)", "nil");
   for (auto [key, target] :

@@ -132,6 +132,17 @@ CellRows read_rows(lua_State* L, int index, const MapColumns& columns) {
   return out;
 }
 
+// Pushes a copy of the first `count` entries of the list at `index`: fn gets the jobs as given
+// even when it changes the list.
+int copy_jobs(lua_State* L, int index, std::size_t count) {
+  lua_createtable(L, static_cast<int>(count), 0);
+  for (std::size_t i = 1; i <= count; ++i) {
+    lua_rawgeti(L, index, static_cast<lua_Integer>(i));
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i));
+  }
+  return lua_gettop(L);
+}
+
 class MapWorker final : public CellWorker {
  public:
   // `fn` and `jobs` (0: jobs are 1..n) are stack indices of the hop.map call, which runs the
@@ -176,15 +187,16 @@ class MapWorker final : public CellWorker {
 
 int map(lua_State* L) {
   Options options(L, 1, map_spec());
-  const int jobs = options.push("jobs") == LUA_TNIL ? 0 : lua_gettop(L);
+  const int given = options.push("jobs") == LUA_TNIL ? 0 : lua_gettop(L);
   const std::optional<int> n = options.optional_integer("n");
-  if (jobs && !lua_istable(L, jobs)) throw InputError("jobs", "a list", describe_value(L, jobs));
-  if (jobs && n) throw InputError("jobs", "given without n (jobs or n, not both)", "both");
-  if (!jobs && !n) throw InputError("jobs or n", "given", "neither");
-  const std::size_t count = jobs ? lua_rawlen(L, jobs) : static_cast<std::size_t>(*n);
+  if (given && !lua_istable(L, given)) throw InputError("jobs", "a list", describe_value(L, given));
+  if (given && n) throw InputError("jobs", "given without n (jobs or n, not both)", "both");
+  if (!given && !n) throw InputError("jobs or n", "given", "neither");
+  const std::size_t count = given ? lua_rawlen(L, given) : static_cast<std::size_t>(*n);
   if (count == 0) throw InputError("jobs", "a non-empty list", "an empty one");
   if (static_cast<double>(count) > kMaxJobs)
     throw InputError("jobs", "at most " + format_number(kMaxJobs) + " jobs", std::to_string(count));
+  const int jobs = given ? copy_jobs(L, given, count) : 0;
   if (options.push("fn") != LUA_TFUNCTION)
     throw InputError("fn", "a function(job, i)", describe_value(L, -1));
   const int fn = lua_gettop(L);

@@ -6,6 +6,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
+#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/view/plot.hpp"
 
 namespace hoplab::lua {
@@ -215,14 +216,16 @@ void read_where(Options& options, PlotSeries& series) {
 }
 
 // The series keys of an options table (the top level, or an entry of series=). The trace stays
-// anchored by `options` for the whole call.
-PlotSeries read_series(Options& options) {
+// anchored by `options` for the whole call, and locked by `locks` from here on: where= runs Lua
+// while its rows are counted, and the later series' where= while they are drawn.
+PlotSeries read_series(Options& options, std::vector<TraceLock>& locks) {
   lua_State* L = options.state();
   PlotSeries series;
   options.push("trace");
   if (lua_isnil(L, -1)) throw InputError(options.prefix() + "trace", "a trace", "nil");
   series.trace = &check_trace(L, -1, (options.prefix() + "trace").c_str());
   lua_pop(L, 1);
+  locks.emplace_back(L, *series.trace);
   series.x = options.string("x").value_or("t");
   if (!options.has("y")) throw InputError(options.prefix() + "y", "a column name", "nil");
   series.y = read_names(options, "y");
@@ -239,7 +242,8 @@ PlotSeries read_series(Options& options) {
 }
 
 // series = {{trace=, ...}, ...}: their Options stay alive (anchoring their traces) in `kept`.
-void read_series_list(Options& options, PlotSpec& spec, std::vector<Options>& kept) {
+void read_series_list(Options& options, PlotSpec& spec, std::vector<Options>& kept,
+                      std::vector<TraceLock>& locks) {
   lua_State* L = options.state();
   if (options.push("series") == LUA_TNIL) {
     lua_pop(L, 1);
@@ -253,7 +257,7 @@ void read_series_list(Options& options, PlotSpec& spec, std::vector<Options>& ke
     lua_rawgeti(L, -1, i);
     kept.emplace_back(L, -1, series_entry_params(), "series[" + std::to_string(i) + "].");
     lua_pop(L, 1);
-    spec.series.push_back(read_series(kept.back()));
+    spec.series.push_back(read_series(kept.back(), locks));
     kept.back().finish();
   }
   lua_pop(L, 1);
@@ -262,9 +266,10 @@ void read_series_list(Options& options, PlotSpec& spec, std::vector<Options>& ke
 int plot(lua_State* L) {
   Options options(L, 1, plot_spec());
   PlotSpec spec;
-  if (options.has("trace")) spec.series.push_back(read_series(options));
+  std::vector<TraceLock> locks;
+  if (options.has("trace")) spec.series.push_back(read_series(options, locks));
   std::vector<Options> entries;
-  read_series_list(options, spec, entries);
+  read_series_list(options, spec, entries, locks);
   if (spec.series.empty())
     throw InputError("trace", "a trace (or series = {{trace=, ...}, ...})", "nil");
   std::optional<std::string> out = options.string("out");

@@ -9,6 +9,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
+#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
@@ -78,7 +79,8 @@ const FunctionSpec& push_spec() {
   static const FunctionSpec spec{
       "trace:push",
       "append one row: {name = value, ...} with every column, or a list of values in column "
-      "order (not both); NaN and infinities are allowed",
+      "order (not both); NaN and infinities are allowed; refused while a call that reads the "
+      "trace calls back into Lua (hop.plot's where=, hop.view's run=, a terrain function)",
       {value("row", "table", Param::kRequired, "the row")},
       CallShape::positional,
       "the trace"};
@@ -87,6 +89,7 @@ const FunctionSpec& push_spec() {
 
 int trace_push(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
+  check_unlocked(trace);
   Arguments(L, push_spec(), 2);
   if (!lua_istable(L, 2))
     throw InputError("row", "a table {name = value, ...} or a list", describe_value(L, 2));
@@ -225,6 +228,7 @@ const FunctionSpec& csv_spec() {
 
 int trace_csv(lua_State* L) {
   Trace& trace = check_trace(L, 1, "self");
+  check_unlocked(trace);  // it sets the sidecar's metadata
   const std::string given = Arguments(L, csv_spec(), 2).string(2);
   if (given.empty()) throw InputError("path", "a file name", "\"\"");
   Options options(L, 3, csv_options(), "", true);
