@@ -82,6 +82,25 @@ TEST_F(CallbackMutationTest, APlotOptionTableRunsNoMetamethod) {
   EXPECT_EQ(eval("return calls .. ' ' .. #tr"), "0 4");
 }
 
+TEST_F(CallbackMutationTest, ACallbackOfACallbackCannotPushEither) {
+  // A run inside where= whose alpha law pushes to the plotted trace: the law's error ends that
+  // run (a command_error naming hop.plot), and the trace is unchanged.
+  Results r = results(R"(
+    local run
+    hop.plot{trace = tr, y = 'y', out = 'g.svg', where = function(row)
+      run = run or hop.slip{}:trajectory{y = 0.5, vx = 2.5, steps = 1,
+                                          alpha = function() tr:push{1, 1, 1} return 0.42 end}
+      return true
+    end}
+    return {ok = run.ok, failure = run.failure, reason = run.reason, rows = #tr})");
+  EXPECT_EQ(r.str("ok"), "false");
+  EXPECT_EQ(r.str("failure"), "command_error");
+  EXPECT_NE(r.str("reason").find("is being read by hop.plot"), std::string::npos)
+      << r.str("reason");
+  EXPECT_EQ(r.num("rows"), 4);
+  EXPECT_TRUE(fs::exists(out_ / "g.svg"));
+}
+
 TEST_F(CallbackMutationTest, AViewRunCannotPushToTheGridItMaps) {
   EXPECT_EQ(caught("local sw = hop.trace{columns = {'alpha', 'k', 'y'}, data = {alpha = {0.3, "
                    "0.3, 0.4, 0.4}, k = {1, 2, 1, 2}, y = {1, 1, 1, 1}}} "
