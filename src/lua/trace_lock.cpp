@@ -1,8 +1,8 @@
 #include "hoplab/lua/trace_lock.hpp"
 
+#include <iterator>
 #include <map>
 #include <string>
-#include <vector>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/binding.hpp"
@@ -10,9 +10,10 @@
 namespace hoplab::lua {
 namespace {
 
-// The functions reading each locked trace, innermost last. Lua runs on one thread per state,
-// and a locked trace stays referenced, so its address names it while it is locked.
-thread_local std::map<const Trace*, std::vector<std::string>> readers;
+// The functions reading each locked trace, in the order they locked it (a multimap keeps equal
+// keys in insertion order). Lua runs on one thread per state, and a locked trace stays
+// referenced, so its address names it while it is locked.
+thread_local std::multimap<const Trace*, std::string> readers;
 
 std::string describe_columns(const Trace& trace) {
   std::string text;
@@ -24,14 +25,11 @@ std::string describe_columns(const Trace& trace) {
 }  // namespace
 
 TraceLock::TraceLock(lua_State* L, const Trace& trace) : trace_(&trace) {
-  readers[trace_].push_back(current_function_name(L));
+  readers.emplace(trace_, current_function_name(L));
 }
 
 TraceLock::~TraceLock() {
-  if (!trace_) return;
-  auto it = readers.find(trace_);
-  it->second.pop_back();
-  if (it->second.empty()) readers.erase(it);
+  if (trace_) readers.erase(std::prev(readers.upper_bound(trace_)));
 }
 
 TraceLock::TraceLock(TraceLock&& other) noexcept : trace_(other.trace_) {
@@ -39,9 +37,9 @@ TraceLock::TraceLock(TraceLock&& other) noexcept : trace_(other.trace_) {
 }
 
 void check_unlocked(const Trace& trace) {
-  auto it = readers.find(&trace);
-  if (it == readers.end()) return;
-  const std::string& reader = it->second.back();
+  auto [first, last] = readers.equal_range(&trace);
+  if (first == last) return;
+  const std::string& reader = std::prev(last)->second;  // the innermost call
   throw InputError("the trace (" + describe_columns(trace) + ") is being read by " + reader +
                    ", which called back into Lua: a trace cannot change while a call reads it "
                    "(change it after " +
