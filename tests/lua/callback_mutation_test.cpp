@@ -1,8 +1,9 @@
 // Lua code that a call runs while C++ reads a trace or an options table (a where= predicate, a
 // view's run=, a run's terrain function, an option table's metamethods) cannot change what C++
 // holds: a push into a trace being read is an error naming the call that reads it, and option
-// tables are read raw, so their metamethods never run. Each test was a crash (heap corruption,
-// an invalid free) or a misread before.
+// tables are read raw, so their metamethods never run. The lock tests were crashes (a write past
+// the end of where='s row flags, a freed trace drawn), a hang or a misread before the lock; the
+// raw-read tests (option tables, rows, data, sidecar parameters) guard what already held.
 #include <unistd.h>
 
 #include <filesystem>
