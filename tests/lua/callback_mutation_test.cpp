@@ -102,6 +102,30 @@ TEST_F(CallbackMutationTest, ACallbackOfACallbackCannotPushEither) {
   EXPECT_TRUE(fs::exists(out_ / "g.svg"));
 }
 
+TEST_F(CallbackMutationTest, TheTerrainOfAViewModelRunOrAPlannedRunCannotPushEither) {
+  const std::string view = caught(R"(
+    local grid = hop.trace{columns = {'alpha', 'E', 'y', 'vx'},
+                           data = {alpha = {0.42, 0.44}, E = {35, 35}, y = {0.5, 0.5},
+                                   vx = {2.5, 2.5}}}
+    hop.view{trace = grid, x = 'alpha', y = 'E', color = 'y', out = 'v.html',
+             model = hop.slip{}, steps = 1,
+             terrain = function(x) grid:push(grid:row(1)) return 0 end})");
+  EXPECT_NE(view.find("hop.view: terrain function failed at x = "), std::string::npos) << view;
+  EXPECT_NE(view.find("trace:push: the trace (alpha, E, y, vx) is being read by hop.view"),
+            std::string::npos)
+      << view;
+  const std::string planned = caught(R"(
+    local planner = hop.deadbeat{model = hop.slipic{}}
+    hop.plot{trace = tr, y = 'y', out = 'p.svg', where = function(row)
+      return hop.slipic{}:trajectory{y = 0.5, vx = 2.5, steps = 1, planner = planner,
+                                     terrain = function(x) tr:push{1, 1, 1} return 0 end}.ok
+    end})");
+  EXPECT_NE(planned.find("slipic:trajectory: terrain function failed at x = "), std::string::npos)
+      << planned;
+  EXPECT_NE(planned.find(kPushRefused), std::string::npos) << planned;
+  EXPECT_EQ(eval("return #tr"), "4");
+}
+
 TEST_F(CallbackMutationTest, AViewRunCannotPushToTheGridItMaps) {
   EXPECT_EQ(caught("local sw = hop.trace{columns = {'alpha', 'k', 'y'}, data = {alpha = {0.3, "
                    "0.3, 0.4, 0.4}, k = {1, 2, 1, 2}, y = {1, 1, 1, 1}}} "
