@@ -12,7 +12,8 @@
 -- (resumable: a rerun with the same checkpoint computes only the cells not yet in it).
 -- Parameters: alphas (deg, comma-separated), k (one stiffness, N/m) or n_k (k = 1000 .. 8000),
 -- n_y (heights), basin_tolerance (m, the precision of basin edges), max_iterations,
--- checkpoint (a journal under --out for the ODE sweep).
+-- checkpoint (a journal under --out for the ODE sweep), map ("continuous", the leg that runs,
+-- the default; "reset", the paper's idealisation: every hop from the touchdown posture at rest).
 local function list(text)
   local out = {}
   for item in tostring(text):gmatch("[^,]+") do out[#out + 1] = hop.deg(tonumber(item)) end
@@ -35,7 +36,8 @@ end
 
 local start, wall = os.clock(), os.time()
 local slipic = sweep(hop.slipic{})  -- forward knee: the default leg
-local ode = sweep(hop.legsim{}:model(), params.checkpoint)
+local map = params.map or "continuous"
+local ode = sweep(hop.legsim{}:model{map = map}, params.checkpoint)
 slipic:csv("fig3_legsim_slipic.csv")
 ode:csv("fig3_legsim_ode.csv")
 
@@ -69,6 +71,29 @@ for _, a in ipairs(alpha) do
       both = both + 1
       worst_y = math.max(worst_y, math.abs(p.y - m.y))
       worst_edge = math.max(worst_edge, math.abs(p.lower - m.lower), math.abs(p.upper - m.upper))
+    end
+  end
+end
+
+-- Where the models disagree, what each found: the fixed points with their slopes.
+local function fixed_points(trace, a, kk)
+  local text, columns = {}, {}
+  for _, name in ipairs{"alpha", "k", "y", "slope", "stable"} do columns[name] = trace:column(name) end
+  for i = 1, #trace do
+    if columns.alpha[i] == a and columns.k[i] == kk and columns.y[i] == columns.y[i] then
+      text[#text + 1] = string.format("%.4f m (slope %+.2f%s)", columns.y[i], columns.slope[i],
+                                      columns.stable[i] == 1 and ", stable" or "")
+    end
+  end
+  return #text > 0 and table.concat(text, ", ") or "none"
+end
+local disagreements = {}
+for _, a in ipairs(alpha) do
+  for _, kk in ipairs(k) do
+    if (predicted[key(a, kk)] ~= nil) ~= (measured[key(a, kk)] ~= nil) then
+      disagreements[#disagreements + 1] = string.format(
+          "  alpha %g deg, k %g N/m: SLIPic %s; ODE leg %s", hop.todeg(a), kk,
+          fixed_points(slipic, a, kk), fixed_points(ode, a, kk))
     end
   end
 end
@@ -121,15 +146,17 @@ if #k > 1 and #alpha > 1 then
   end
 end
 
-say(string.format("Fig. 3a on the ODE leg: %d alpha x %d k cells, %d apex heights, E = %d J",
-                  #alpha, #k, #y, E))
+say(string.format("Fig. 3a on the ODE leg (%s return map): %d alpha x %d k cells, %d apex " ..
+                  "heights, E = %d J", map, #alpha, #k, #y, E))
 say(string.format("  stable in both: %d; stability agrees in %d of %d cells", both, agree, cells))
 say(string.format("  stable fixed points %.4f m apart at most, basin edges %.4f m", worst_y,
                   worst_edge))
-say(string.format("headline: | Fig. 3a, ODE leg | cells where SLIPic predicts the leg's " ..
-                  "stability | SLIPic predicts the leg | %d of %d |", agree, cells))
-say(string.format("headline: | Fig. 3a, ODE leg | stable fixed point, SLIPic - ODE leg (m) | " ..
-                  "close | %.4f at most |", worst_y))
+if #disagreements > 0 then say("  where they disagree (fixed points found):") end
+for _, line in ipairs(disagreements) do say(line) end
+say(string.format("headline: | Fig. 3a, ODE leg (%s map) | cells where SLIPic predicts the " ..
+                  "leg's stability | SLIPic predicts the leg | %d of %d |", map, agree, cells))
+say(string.format("headline: | Fig. 3a, ODE leg (%s map) | stable fixed point, SLIPic - ODE " ..
+                  "leg (m) | close | %.4f at most |", map, worst_y))
 say(string.format("fig3_legsim: %.1f s CPU on rank 0, %d s wall", os.clock() - start,
                   os.time() - wall))
 -- The claim: SLIPic predicts where the leg is stable (at least 3 cells in 4) and, where both

@@ -7,19 +7,21 @@
 -- - aware: footholds 3 cm from every step edge, trading up to 3 mm of apex height or 0.2 m/s of
 --   apex speed, looking two hops ahead.
 -- A run succeeds when the ODE leg completes every hop with every apex within 5 mm of 0.5 m, and
--- no hop touches down at a step edge or slips (a real foot would slide off there; the
--- simulation's pinned foot holds, so a looser count, without that condition, is printed too).
+-- no hop touches down at a step edge or slides (the simulated foot slides as friction allows; a
+-- looser count, without that condition, is printed too).
 -- Then the difficulty curve: the success rate against max_height, for SLIPic alone (its own
 -- plans, edges allowed) and for the ODE leg with either planner.
 -- The default is small, for ctest; the study of the issue is
 --   hoplab run scripts/rough_terrain.lua --out out/rough_terrain --set seeds=100 \
 --     --set curve_seeds=20 --set curve_step=0.02
--- (scripts/reproduce runs that). Other seeds: --set first_seed=1001.
+-- (scripts/reproduce runs that, with mu = 1 and mu = 0.6). Other seeds: --set first_seed=1001;
+-- the ground's friction coefficient: --set mu=0.6 (default 1).
 local seeds = params.seeds or 4
 local first_seed = params.first_seed or 1
 local curve_seeds = params.curve_seeds or 2
 local curve_step = params.curve_step or 0.08 -- max_height from 0.02 to 0.10 in these steps
 local y0, vx0, hops, tolerance = 0.5, 2.0, 8, 5e-3
+local mu = params.mu or 1
 
 local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
 local aware_options = {foothold_margin = 0.03, y_tolerance = 0.003, vx_tolerance = 0.2,
@@ -49,7 +51,7 @@ local function judge(ok, result_hops)
 end
 
 local function run_leg(seed, max_height, aware)
-  local sim = hop.legsim{leg = leg, terrain = terrain(seed, max_height)}
+  local sim = hop.legsim{leg = leg, terrain = terrain(seed, max_height), mu = mu}
   local run = sim:run{y = y0, vx = vx0, steps = hops, planner = planner(aware)}
   local verdict = judge(run.ok, run.hops)
   verdict.reason = run.reason
@@ -83,9 +85,9 @@ for seed = first_seed, first_seed + seeds - 1 do
   end
 end
 runs:csv("rough_terrain_runs.csv")
-print(string.format("Rough ground (max_height 0.05 m, seeds %d..%d): the ODE leg completes %d " ..
-                    "hops with every apex within 5 mm and no edge contact or slip", first_seed,
-                    first_seed + seeds - 1, hops))
+print(string.format("Rough ground (max_height 0.05 m, seeds %d..%d, mu %g): the ODE leg completes " ..
+                    "%d hops with every apex within 5 mm and no edge contact or slide", first_seed,
+                    first_seed + seeds - 1, mu, hops))
 print(string.format("  foothold-aware planner: %d of %d (%d of its %d hops adjusted)", count.aware,
                     seeds, count.adjusted, seeds * hops))
 print(string.format("  plain planner:          %d of %d", count.plain, seeds))
@@ -122,8 +124,9 @@ hop.plot{out = "rough_terrain_curve.png", xlabel = "max_height (m)", ylabel = "s
             label = "ODE leg, foothold-aware planner"},
          }}
 
-print(string.format("headline: | Rough ground | ODE leg over %d random step terrains, 8 hops " ..
-                    "within 5 mm, no edge or slip: foothold-aware / plain planner | >= 99 of 100 " ..
-                    "(issue 10) | %d / %d of %d | - |", seeds, count.aware, count.plain, seeds))
+print(string.format("headline: | Rough ground | ODE leg over %d random step terrains, mu %g, 8 " ..
+                    "hops within 5 mm, no edge or slide: foothold-aware / plain planner | >= 99 " ..
+                    "of 100 (issue 10) | %d / %d of %d | - |", seeds, mu, count.aware, count.plain,
+                    seeds))
 -- The issue's target, at any size: at least 99 % of the runs with the foothold-aware planner.
 assert(count.aware >= math.ceil(0.99 * seeds), "the foothold-aware planner failed too many runs")
