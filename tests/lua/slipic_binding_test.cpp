@@ -50,6 +50,17 @@ TEST_F(SlipicBindingTest, BadInput) {
                 .find("slipic:step: dE must be >= -loss"),
             std::string::npos);
   EXPECT_NE(error_of("hop.slipic{l0 = 0.5}").find("hop.slipic: l0 must be"), std::string::npos);
+  EXPECT_EQ(error_of("hop.slipic{reach_margin = -0.001}"),
+            "test:1: hop.slipic: reach_margin must be >= 0, got -0.001");
+  EXPECT_EQ(error_of("hop.slipic{reach_margin = 0.1}"),
+            "test:1: hop.slipic: reach_margin must be < 0.05555555555555558 m (the leg's reach "
+            "0.35555555555555557 m less l0), got 0.1");
+  // A commanded energy whose l0+ comes within the margin of the stretched leg is refused, and
+  // a smaller margin lets it through.
+  const char* step = ":step{y = 0.5, vx = 2.5, alpha = 0.32, dE = 3}";
+  EXPECT_NE(error_of(std::string("hop.slipic{}") + step).find("within the leg's reach less"),
+            std::string::npos);
+  EXPECT_EQ(eval(std::string("return hop.slipic{reach_margin = 0}") + step + ".ok"), "true");
 }
 
 }  // namespace
