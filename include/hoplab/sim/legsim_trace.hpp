@@ -2,13 +2,13 @@
 // The columns of a simulated leg's trace (README "CSV columns"), as one {column, name, unit}
 // table, and a row filled column by column:
 //   t, hop, phase (0 flight, 1 stance); x_body, y_body, phi_hip, phi_knee, phi_hip_rate,
-//   phi_knee_rate (q and its rates); cog_x, cog_y, cog_vx, cog_vy; tau_hip, tau_knee;
-//   knee_deflection (phi_knee minus its value at the last touchdown; in flight minus the
-//   commanded touchdown posture); foot_x, foot_y; foot_fx, foot_fy (the ground's force on the
-//   foot over the step before the row); slipping (1 when |F_t| > mu F_n); E_kin (all bodies),
-//   E_kin_cog (m |v_CoG|^2 / 2), E_pot (m g y_CoG), E_spring (the virtual spring), E_total =
-//   E_kin_cog + E_pot + E_spring (SLIPic's energy); cog_ref_x, cog_ref_y (the SLIPic CoG of the
-//   same hop from its start apex).
+//   phi_knee_rate (q and its rates); cog_x, cog_y, cog_vx, cog_vy; tau_hip, tau_knee (as the motors
+//   gave them); knee_deflection (phi_knee minus its value at the last touchdown; in flight minus
+//   the commanded touchdown posture); foot_x, foot_y; foot_fx, foot_fy (the ground's force on the
+//   foot over the step before the row); slipping (1 when the foot slides, |F_t| = mu F_n); E_kin
+//   (all bodies), E_kin_cog (m |v_CoG|^2 / 2), E_pot (m g y_CoG), E_spring (the virtual spring),
+//   E_total = E_kin_cog + E_pot + E_spring (SLIPic's energy); cog_ref_x, cog_ref_y (the SLIPic CoG
+//   of the same hop from its start apex).
 #include <array>
 #include <cstddef>
 #include <string>
