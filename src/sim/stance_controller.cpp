@@ -1,5 +1,6 @@
 #include "hoplab/sim/stance_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
@@ -21,7 +22,11 @@ StanceImpact StanceController::touchdown(const LegState& s, const Vec2& foot, do
   pc.v_plus = J * (support_terms(leg, s.q).N_s * s.qd);  // eq. 5 and 15
   const double m = leg.total_mass();
   pc.loss = 0.5 * m * (pc.v_minus.squaredNorm() - pc.v_plus.squaredNorm());  // eq. 17
-  const Precompression spring = precompress(params_.spring, params_.l0, k, pc.loss, extra_energy);
+  // A leg that lands still swinging can leave its CoG faster than before (a negative loss);
+  // the pre-compression can only add energy, so it returns none then.
+  const double compensated = std::max(pc.loss, 0.0);
+  const Precompression spring =
+      precompress(params_.spring, params_.l0, k, compensated, extra_energy);
   pc.rest = spring.l0_plus;
   pc.dl = spring.dl;
   spring_ = spring.spring;

@@ -133,6 +133,27 @@ TEST_F(LegSimBindingTest, PhysicalLimitsAreCheckedNamingTheRule) {
             "nil");
 }
 
+TEST_F(LegSimBindingTest, ALegThatLandsMidSwingIsAHopNotACommandError) {
+  // Seed 92 of the rough-ground study: hop 5's foot meets a step up while the leg still swings
+  // (0.9 rad short of its alpha); the impact leaves the CoG faster than before (a negative
+  // eq. 17 loss), which the pre-compression refused as a bad dE, ending the run.
+  Results r = results(R"(
+    local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+    local sim = hop.legsim{leg = leg, terrain = hop.terrain.random_steps{seed = 92, length = 10,
+                                                                          width = 0.6,
+                                                                          max_height = 0.05}}
+    local planner = hop.deadbeat{model = hop.slipic{leg = leg}, foothold_margin = 0.03,
+                                 y_tolerance = 0.003, vx_tolerance = 0.2, lookahead = 2}
+    local run = sim:run{y = 0.5, vx = 2.0, steps = 8, planner = planner}
+    local h = run.hops[5]
+    return {failure = run.failure or "none", hops = #run.hops, loss = h.loss, dl = h.dl,
+            alpha_error = h.alpha_error})");
+  EXPECT_NE(r.str("failure"), "command_error");
+  EXPECT_LT(r.num("loss"), 0);
+  EXPECT_EQ(r.num("dl"), 0);
+  EXPECT_LT(r.num("alpha_error"), -0.5);
+}
+
 TEST_F(LegSimBindingTest, TheModelSaysWhichReturnMapItIsAndHopsReportTheirPhysics) {
   Results r = results(R"(
     local sim = hop.legsim{}

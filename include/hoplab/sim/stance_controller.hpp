@@ -12,7 +12,9 @@
 namespace hoplab {
 
 struct StanceImpact {
-  double loss = 0.0;  // eq. 17: 0.5 m (|J_CoG qd-|^2 - |J_CoG N_s qd-|^2) (J)
+  // eq. 17: 0.5 m (|J_CoG qd-|^2 - |J_CoG N_s qd-|^2) (J); negative for a leg that lands still
+  // swinging fast enough to speed its CoG up (then nothing is pre-compressed for it)
+  double loss = 0.0;
   double dl = 0.0;    // rest length change (m)
   double rest = 0.0;  // l0+ (m)
   Vec2 v_minus = Vec2::Zero(), v_plus = Vec2::Zero();  // CoG velocity across the impact, eq. 15
