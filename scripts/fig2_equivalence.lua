@@ -127,7 +127,7 @@ headline("inner knee angle at the Fig. 2 touchdown (deg)", "about 120",
          string.format("%.1f", hop.todeg(inner)), residual("touchdown_inner_knee", inner))
 headline(string.format("leg CoG from SLIPic, each hop from its apex, dt 1e-4, mu %.2f (mm)", stick_mu),
          "same path (< 2 mm)", string.format("%.2f", 1e3 * deviations[2]))
-headline(string.format("touchdown impulse |P_t|/P_n; CoG from SLIPic at mu = %g (mm)", mu), "-",
+headline(string.format("touchdown impulse abs(P_t)/P_n; CoG from SLIPic at mu = %g (mm)", mu), "-",
          string.format("%.3f; %.2f", ratio, 1e3 * deviation_at_mu))
 legsim.trace:csv("fig2_legsim.csv")
 slipic_trace:csv("fig2_slipic.csv")

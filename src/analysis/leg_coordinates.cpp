@@ -40,15 +40,19 @@ Named find(LegParams& leg, const std::string& name) {
 
 const std::vector<LegCoordinate>& leg_coordinates() {
   static const std::vector<LegCoordinate> coordinates = {
-      {"thigh.mass", "kg", 0.05, 2.0, "thigh mass (the main body takes the rest)"},
-      {"shank.mass", "kg", 0.05, 2.0, "shank mass (the main body takes the rest)"},
+      // Masses: a thigh carries the knee's drive (belt, pulleys, bearings), at least 0.3 kg; a
+      // shank is a tube with the knee's bearing and a foot, at least 0.15 kg (a 25 mm aluminium
+      // tube of 1.5 mm wall weighs 0.07 kg over 0.23 m). Inertias: at most 0.8 of the two-end
+      // maximum m c (L - c), some mass lying between the ends (a uniform rod is 1/3).
+      {"thigh.mass", "kg", 0.3, 2.0, "thigh mass (the main body takes the rest)"},
+      {"shank.mass", "kg", 0.15, 2.0, "shank mass (the main body takes the rest)"},
       {"thigh.length", "m", 0.15, 0.30, "hip to knee"},
       {"shank.length", "m", 0.15, 0.30, "knee to foot"},
       {"thigh.com_fraction", "", 0.05, 0.95, "thigh CoM from the hip / thigh length"},
       {"shank.com_fraction", "", 0.05, 0.95, "shank CoM from the knee / shank length"},
-      {"thigh.inertia_ratio", "", 0.05, 1.0,
+      {"thigh.inertia_ratio", "", 0.05, 0.8,
        "thigh inertia / (mass com (length - com)); 1/3 a uniform rod"},
-      {"shank.inertia_ratio", "", 0.05, 1.0,
+      {"shank.inertia_ratio", "", 0.05, 0.8,
        "shank inertia / (mass com (length - com)); 1/3 a uniform rod"},
   };
   return coordinates;

@@ -5,15 +5,17 @@
 namespace hoplab {
 namespace {
 
-// The result of the full fit (scripts/fit_leg.lua --set fit=1; its table is in the README),
-// to 4 significant digits: 5.4 kg in all, a nearly massless shank, the backward knee. The fit
-// ends on the bound of the Fig. 4 energy step (11.5 J), so the shank is 0.2 mm longer than the
-// fit's 0.2282 m (CoM fraction kept, inertia at its cap m c (L - c)): rounded, the step fits.
+// The result of the full fit with the physical bounds of hop.fit_leg (thigh >= 0.3 kg, shank
+// >= 0.15 kg, inertias <= 0.8 of their two-end maximum) on the physical ODE leg (contact and
+// friction in every phase, motors, a 5 mm reach margin): scripts/fit_leg.lua --set fit=1 --set
+// start=paper from the previous preset, to 4 significant digits; the README has its table. The
+// segments end on their lightest bounds and the shank's inertia on its largest: the paper's
+// read-outs favour light legs. 5.4 kg in all, the backward knee.
 LegParams paper_leg() {
   LegParams leg;
-  leg.body_mass = 4.246;
-  leg.thigh = {1.104, 0.1685, 0.04988, 0.003114};
-  leg.shank = {0.05, 0.2284, 0.2095, 0.0001979};
+  leg.body_mass = 4.95;
+  leg.thigh = {0.3, 0.1604, 0.05605, 0.001061};
+  leg.shank = {0.15, 0.2406, 0.2134, 0.0006965};
   leg.knee = Knee::backward;
   return leg;
 }

@@ -46,7 +46,7 @@ LegFitSpec spec_from(const LegParams& start, std::vector<LegTarget> targets) {
 
 TEST(LegFit, FromAPerturbedStartItReturnsToTheLegThatMadeTheTargets) {
   const LegParams truth = leg_preset("paper");
-  LegParams start = with_leg_coordinate(truth, "thigh.mass", 0.75 * truth.thigh.mass);
+  LegParams start = with_leg_coordinate(truth, "thigh.mass", 1.5 * truth.thigh.mass);
   start = with_leg_coordinate(start, "shank.length", truth.shank.length - 0.02);
   const LegFitResult fit = fit_leg(spec_from(start, targets_made_by(truth, 100)));
   ASSERT_EQ(fit.parameters.size(), 2u);
