@@ -617,6 +617,10 @@ LegSimResult LegSim::run(const Apex& start, const AlphaLaw& alpha, int steps,
 LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps,
                          const Terrain& terrain, const LegRunState* from) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
+  if (running_)
+    throw InputError("self",
+                     "a simulation that is not running (a callback of its own run called it)",
+                     "the running simulation");
   check_apex(start);
   ensure_ode_ready();  // this thread's ODE data, when another thread made the world
   const double row_dt = std::max(params_.trace_dt, params_.dt);
@@ -624,6 +628,11 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
                                            stiffness_at_rest(params_.spring, params_.l0));
   check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
                    kLegSimColumns);
+  running_ = true;
+  struct Done {
+    bool& running;
+    ~Done() { running = false; }
+  } done{running_};
   return Run(*this, command, steps, terrain).execute(start, from);
 }
 

@@ -154,6 +154,27 @@ TEST_F(LegSimBindingTest, ALegThatLandsMidSwingIsAHopNotACommandError) {
   EXPECT_LT(r.num("alpha_error"), -0.5);
 }
 
+TEST_F(LegSimBindingTest, ATerrainFunctionThatRunsItsOwnSimulationIsAnError) {
+  // Issue 27: the inner run reset the ODE world under the outer one, which went on from the
+  // inner run's end and returned a wrong hop as ok. Now the terrain function's call fails, and
+  // with it the outer run, naming the rule; the simulation is free again afterwards.
+  const char* setup = R"(
+    sim, calls = nil, 0
+    sim = hop.legsim{terrain = function(x)
+      calls = calls + 1
+      if calls == 50 then sim:run{y = 0.5, vx = 2.5, alpha = 0.3} end
+      return 0
+    end})";
+  eval(setup);
+  const std::string error = error_of("sim:run{y = 0.5, vx = 2.5, alpha = 0.3}");
+  EXPECT_NE(error.find("legsim:run: terrain function failed at x = "), std::string::npos) << error;
+  EXPECT_NE(error.find("legsim:run: self must be a simulation that is not running (a callback "
+                       "of its own run called it)"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(eval("return sim:run{y = 0.5, vx = 2.5, alpha = 0.3, terrain = 0}.ok"), "true");
+}
+
 TEST_F(LegSimBindingTest, TheModelSaysWhichReturnMapItIsAndHopsReportTheirPhysics) {
   Results r = results(R"(
     local sim = hop.legsim{}

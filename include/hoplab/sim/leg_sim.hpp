@@ -92,7 +92,9 @@ class LegSim {
   // a command that fails (CommandFailure, InputError: an alpha out of range, a dE the stance
   // cannot take) and Ctrl-C end it as a result like a fall, with every completed hop and row (a
   // command for hop k+1 that fails at hop k's lift-off lets hop k reach its apex). Throws
-  // InputError for steps < 1, a bad start apex (check_apex) or a trace too large to record.
+  // InputError for steps < 1, a bad start apex (check_apex) or a trace too large to record, and
+  // for a run started while this simulation runs (from its own terrain or command callback:
+  // one ODE world cannot run two runs).
   LegSimResult run(const Apex& start, const CommandLaw& command, int steps, const Terrain& terrain,
                    const LegRunState* from = nullptr);
   LegSimResult run(const Apex& start, const AlphaLaw& alpha, int steps, const Terrain& terrain);
@@ -103,6 +105,7 @@ class LegSim {
  private:
   struct Run;
   LegSimParams params_;
+  bool running_ = false;
   std::unique_ptr<LegWorld> world_;
   std::unique_ptr<StepModel> reference_;
 };
