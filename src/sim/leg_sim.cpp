@@ -622,10 +622,17 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
                      "a simulation that is not running (a callback of its own run called it)",
                      "the running simulation");
   check_apex(start);
+  // ODE's coordinates stay within those of the models (a body at 1e308 m overflows ODE).
+  if (!(std::abs(start.y - terrain.height(start.x)) <= kMaxPosition))
+    throw InputError("y", "within 1e6 m of the ground (the ODE leg's coordinates)",
+                     format_number(start.y));
   ensure_ode_ready();  // this thread's ODE data, when another thread made the world
   const double row_dt = std::max(params_.trace_dt, params_.dt);
-  const double hop = hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
-                                           stiffness_at_rest(params_.spring, params_.l0));
+  // A hop lasts at most its flight horizon and a stance (a longer one ends as no_touchdown).
+  const double hop = std::min(
+      hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
+                            stiffness_at_rest(params_.spring, params_.l0)),
+      params_.flight_horizon + 1);
   check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
                    kLegSimColumns);
   running_ = true;

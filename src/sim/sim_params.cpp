@@ -1,6 +1,7 @@
 #include "hoplab/sim/sim_params.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
@@ -8,6 +9,13 @@
 
 namespace hoplab {
 namespace {
+
+// A bound computed from the parameters, to 6 significant digits (176.58, not 176.57999999999998).
+std::string rounded(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 // value finite and in [lo, hi]; the rule names the range and its unit.
 void require_in(const char* name, double value, double lo, double hi, const char* range) {
@@ -35,7 +43,7 @@ void require_standing_torque(const LegSimParams& p) {
   for (int j = 0; j < 2; ++j)
     if (!(joints[j]->torque >= tau[j]))
       throw InputError(names[j],
-                       ">= " + format_number(tau[j]) +
+                       ">= " + rounded(tau[j]) +
                            " N m (the torque that holds the robot's weight standing at l0)",
                        format_number(joints[j]->torque));
 }
@@ -83,6 +91,14 @@ void validate(const LegSimParams& p) {
   require_positive("flight_horizon", p.flight_horizon);
   require_in("flight_horizon", p.flight_horizon, 0, 1000, "in (0, 1000] s");
   require_actuators(p);
+  // A spring too soft to hold the robot's weight within l0 has no stance to simulate (and a
+  // stance period beyond any horizon).
+  const double k = stiffness_at_rest(p.spring, p.l0), holding = p.leg.total_mass() * p.g / p.l0;
+  if (!(k >= holding))
+    throw InputError("k",
+                     ">= m g / l0 = " + rounded(holding) +
+                         " N/m (a spring that holds the robot's weight within l0)",
+                     format_number(k));
 }
 
 SlipicParams equivalent_slipic(const LegSimParams& p) {

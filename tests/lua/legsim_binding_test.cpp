@@ -128,6 +128,13 @@ TEST_F(LegSimBindingTest, PhysicalLimitsAreCheckedNamingTheRule) {
   EXPECT_EQ(
       error_of("hop.legsim{trace_dt = 1e-9}"),
       "test:1: hop.legsim: trace_dt must be 0 (a row every step) or >= dt = 1e-4 s, got 1e-9");
+  // Inputs whose hop could never be simulated name themselves, not the trace (issue 27).
+  EXPECT_EQ(error_of("hop.legsim{}:run{y = 1e308, vx = 2.5, alpha = 0.3}"),
+            "test:1: legsim:run: y must be within 1e6 m of the ground (the ODE leg's "
+            "coordinates), got 1e308");
+  EXPECT_EQ(error_of("hop.legsim{k = 1e-308}"),
+            "test:1: hop.legsim: k must be >= m g / l0 = 176.58 N/m (a spring that holds the "
+            "robot's weight within l0), got 1e-308");
   // Unlimited motors when asked.
   EXPECT_EQ(eval("return hop.legsim{hip_torque_limit = math.huge}:params().actuators.hip.torque"),
             "nil");
