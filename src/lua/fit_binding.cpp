@@ -44,8 +44,9 @@ std::vector<Param> setup_params(std::vector<Param> params) {
                            Rule::whole(2, 1000)));
   params.push_back(integer("fig3c_n_heights", "100", "apex heights per alpha in Fig. 3c",
                            Rule::whole(10, 10000)));
-  params.push_back(
-      number("dt", "s", "1e-4", "ODE step of the Fig. 5 runs", Rule::open_closed(0, 1e-3)));
+  params.push_back(number("dt", "s", "1e-4",
+                          "ODE step of the Fig. 5 runs (the ODE leg takes 1e-6 s at least)",
+                          Rule::closed(1e-6, 1e-3)));
   return params;
 }
 

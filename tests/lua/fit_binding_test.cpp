@@ -108,6 +108,9 @@ TEST_F(FitBindingTest, LargestStableSpeedIsAStableFixedPointAtItsEnergy) {
 }
 
 TEST_F(FitBindingTest, BadInput) {
+  // A step the ODE leg refuses made every Fig. 5 target NaN (issue 27).
+  EXPECT_EQ(error_of("hop.fit_leg{dt = 1e-7}"),
+            "test:1: hop.fit_leg: dt must be in [1e-6, 0.001], got 1e-7");
   EXPECT_EQ(error_of("hop.leg{preset = 'nope'}"),
             "test:1: hop.leg: preset must be one of \"paper\", \"fig2\", \"default\", got "
             "\"nope\"");
