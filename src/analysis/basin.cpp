@@ -19,8 +19,11 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
                                  double edge_tolerance) {
   if (max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(max_iterations));
-  if (!(edge_tolerance > 0) || !std::isfinite(edge_tolerance))
-    throw InputError("basin_tolerance", "> 0 and finite (m)", format_number(edge_tolerance));
+  if (!(edge_tolerance >= kMinBasinTolerance) || !std::isfinite(edge_tolerance))
+    throw InputError(
+        "basin_tolerance",
+        ">= 1e-12 and finite (m; heights resolve to about 1e-16 m in double precision)",
+        format_number(edge_tolerance));
   using namespace basin_search;
   const Attractors a = attractors(all, model.touchdown_length());
   if (a.stable.empty()) return {};

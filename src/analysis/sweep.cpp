@@ -41,8 +41,11 @@ void check_spec(const SweepSpec& spec) {
     throw InputError("y", "at least 2 heights", std::to_string(spec.n_heights));
   if (spec.max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(spec.max_iterations));
-  if (!(spec.basin_tolerance > 0) || !std::isfinite(spec.basin_tolerance))
-    throw InputError("basin_tolerance", "> 0 and finite (m)", format_number(spec.basin_tolerance));
+  if (!(spec.basin_tolerance >= kMinBasinTolerance) || !std::isfinite(spec.basin_tolerance))
+    throw InputError(
+        "basin_tolerance",
+        ">= 1e-12 and finite (m; heights resolve to about 1e-16 m in double precision)",
+        format_number(spec.basin_tolerance));
   // In doubles: the product of four list lengths can overflow std::size_t.
   const double cells = double(spec.variants.size()) * double(spec.alpha.size()) *
                        double(spec.k.size()) * double(spec.E.size());

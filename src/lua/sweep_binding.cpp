@@ -33,8 +33,10 @@ const FunctionSpec& sweep_spec() {
         boolean("basins", "true", "false: fixed points only (no basin columns; much faster)"),
         integer("max_iterations", "1000", "basin: iterations for an apex to return",
                 Rule::whole(1, 1e6)),
-        number("basin_tolerance", "m", "1e-9", "basin edges are bisected to this",
-               Rule::positive()),
+        number("basin_tolerance", "m", "1e-9",
+               "basin edges are bisected to this (heights resolve to about 1e-16 m in double "
+               "precision, so no bisection goes below 1e-12 m)",
+               Rule::at_least(kMinBasinTolerance)),
         terrain_param("the model's (flat at 0)", "the ground")};
     for (Param& engine : study_params()) p.push_back(engine);
     return p;

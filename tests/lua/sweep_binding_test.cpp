@@ -156,7 +156,10 @@ TEST_F(SweepBindingTest, FixedPointsOnlyAndACoarserBasinTolerance) {
   EXPECT_GT(r.num("stable"), 0);
   EXPECT_LT(r.num("worst"), 1e-4);
   EXPECT_EQ(error_of("hop.sweep{model = hop.slip{}, alpha = 0.3, E = 35, basin_tolerance = 0}"),
-            "test:1: hop.sweep: basin_tolerance must be > 0, got 0");
+            "test:1: hop.sweep: basin_tolerance must be >= 1e-12, got 0");
+  // Below the heights' resolution the bisection never ended (issue 27: 1e-17 hung).
+  EXPECT_EQ(error_of("hop.sweep{model = hop.slip{}, alpha = 0.3, E = 35, basin_tolerance = 1e-17}"),
+            "test:1: hop.sweep: basin_tolerance must be >= 1e-12, got 1e-17");
 }
 
 TEST_F(SweepBindingTest, CtrlCStopsTheSweepAndKeepsTheRowsDone) {

@@ -66,8 +66,13 @@ struct BasinInterval {
   double measure = 0.0;             // total length of scanned heights that return (grid estimate)
 };
 
+// The finest basin edge tolerance (m): apex heights resolve to about 1e-16 m in double
+// precision, so a bisection to less would never end.
+inline constexpr double kMinBasinTolerance = 1e-12;
+
 // For each stable fixed point in [y_min, y_max], the apex heights whose iterates return to it
-// (n heights scanned, interval edges bisected to edge_tolerance, 1e-9 m by default; an edge
+// (n heights scanned, interval edges bisected to edge_tolerance, 1e-9 m by default, at least
+// kMinBasinTolerance (InputError "basin_tolerance"); an edge
 // whose bracket holds exactly one unstable fixed point is taken there when the heights
 // edge_tolerance / 2 either side of it return and do not). An iterate has returned when it
 // stays within capture radius of the fixed point; max_iterations bounds the iteration.
