@@ -15,8 +15,8 @@ struct StanceImpact {
   // eq. 17: 0.5 m (|J_CoG qd-|^2 - |J_CoG N_s qd-|^2) (J); negative for a leg that lands still
   // swinging fast enough to speed its CoG up (then nothing is pre-compressed for it)
   double loss = 0.0;
-  double dl = 0.0;    // rest length change (m)
-  double rest = 0.0;  // l0+ (m)
+  double dl = 0.0;                                     // rest length change (m)
+  double rest = 0.0;                                   // l0+ (m)
   Vec2 v_minus = Vec2::Zero(), v_plus = Vec2::Zero();  // CoG velocity across the impact, eq. 15
 };
 
@@ -24,8 +24,8 @@ class StanceController {
  public:
   explicit StanceController(const LegSimParams& params);
 
-  // Touchdown with the foot pinned at `foot`: eq. 16-17 for spring stiffness k (N/m, at rest
-  // when rectified) and `extra_energy` (J) of commanded pre-compression. The result's rest is
+  // Touchdown with the foot at `foot` (eq. 5 assumes it sticks): eq. 16-17 for stiffness k (N/m, at
+  // rest when rectified) and `extra_energy` (J) of commanded pre-compression. The result's rest is
   // NaN when no rest length stores the energy (a rectified spring straighter than the leg).
   // Throws InputError naming "dE" when extra_energy < -loss.
   StanceImpact touchdown(const LegState& pre_impact, const Vec2& foot, double k,
