@@ -56,7 +56,10 @@ TEST(LegWorld, ReadsBackTheStateItWasGiven) {
   EXPECT_NEAR(world.kinetic_energy(), kinetic_energy(leg, q, qd), 1e-12);
 }
 
-// The stance of StanceOsc..., with the ground's contact each step (level ground at the foot).
+// A foot on level ground at rest, under the eq. 12 torque for a leg force F, recomputed from
+// ODE's state each step for 20 steps of 1e-5 s, with the ground's contact (friction mu) each
+// step: the CoG's acceleration over the last step, the ground's force, the foot's shift and
+// velocity.
 struct StanceRun {
   Vec2 acceleration, force, foot_shift, foot_velocity;
 };
@@ -80,6 +83,20 @@ StanceRun run_stance(const Vec2& F, double mu) {
           world.foot_position() - anchor, world.foot_velocity()};
 }
 
+TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
+  // The CoG accelerates at (F + m g) / m and the ground pushes with F (contact feedback). ODE
+  // holds the foot at velocity level, which sees the centripetal term of eq. 3 through the
+  // previous step, so the check is on the last of 20 steps; its position update turns the shank
+  // about its CoM, which moves the held foot point by dt^2 w^2 d / 2 a step (1e-9 m here).
+  const Vec2 F(40, 150);
+  const StanceRun r = run_stance(F, 1.0);
+  const double m = LegParams{}.total_mass();
+  const Vec2 commanded = (F + m * Vec2(0, -kG)) / m;
+  EXPECT_LT((r.acceleration - commanded).norm(), 2e-3 * commanded.norm());
+  EXPECT_LT((r.force - F).norm(), 2e-3 * F.norm());
+  EXPECT_LT(r.foot_shift.norm(), 1e-7);
+}
+
 TEST(LegWorld, AFootInsideTheFrictionConeSticksAndSlidesOnItsEdge) {
   // F_t / F_n = 120 / 150 = 0.8: with mu = 1 the foot sticks; with mu = 0.5 the ground's force
   // lies on the cone's edge (|F_t| = mu F_n), the foot slides the way the leg pushes it
@@ -87,7 +104,7 @@ TEST(LegWorld, AFootInsideTheFrictionConeSticksAndSlidesOnItsEdge) {
   const Vec2 F(120, 150);
   const StanceRun stick = run_stance(F, 1.0);
   EXPECT_LT((stick.force - F).norm(), 2e-3 * F.norm());
-  EXPECT_LT(stick.foot_shift.norm(), 1e-7);  // ODE's velocity-level contact, see below
+  EXPECT_LT(stick.foot_shift.norm(), 1e-7);
   const StanceRun slide = run_stance(F, 0.5);
   EXPECT_NEAR(std::abs(slide.force.x()), 0.5 * slide.force.y(), 1e-6 * slide.force.y());
   EXPECT_LT(slide.foot_velocity.x(), -1e-3);
@@ -100,36 +117,6 @@ TEST(LegWorld, TheGroundNeverPulls) {
   const StanceRun pull = run_stance(Vec2(0, -150), 1.0);
   EXPECT_EQ(pull.force.norm(), 0.0);
   EXPECT_GT(pull.foot_velocity.y(), 1e-3);
-}
-
-TEST(LegWorld, StanceOscGivesTheCommandedCogAccelerationAndGroundForce) {
-  // Foot on the ground at rest; the eq. 12 torque for a leg force F, recomputed from ODE's state
-  // each step, should make ODE's CoG accelerate at (F + m g) / m and the ground push with F
-  // (contact feedback). ODE holds the foot at velocity level, which sees the centripetal term of
-  // eq. 3 through the previous step, so the check is on the last of 20 steps; its position
-  // update turns the shank about its CoM, which moves the held foot point by dt^2 w^2 d / 2 a
-  // step (about 1e-9 m here).
-  const LegParams leg;
-  const double m = leg.total_mass();
-  const Posture posture = posture_at_cog(leg, 0.2, 0.27, Vec2(0, 0.27 * std::cos(0.2)));
-  const Vec4 qd = support_terms(leg, posture.q).N_s * Vec4(2.2, -0.8, 0, 0);
-  const Vec2 F(40, 150);
-  const double dt = 1e-5;
-  LegWorld world(leg, kG);
-  world.set_state(posture.q, qd);
-  const Vec2 anchor = world.foot_position();
-  Vec2 v_before = Vec2::Zero();
-  for (int i = 0; i < 20; ++i) {
-    const LegState s = world.state();
-    v_before = world.cog_velocity();
-    const GroundContact ground{Vec2(0, 1), anchor.y() - world.foot_position().y(), 1.0};
-    world.step(dt, slip_control_torque(leg, s.q, s.qd, F, kG), {ground});
-  }
-  const Vec2 acceleration = (world.cog_velocity() - v_before) / dt;
-  const Vec2 commanded = (F + m * Vec2(0, -kG)) / m;
-  EXPECT_LT((acceleration - commanded).norm(), 2e-3 * commanded.norm());
-  EXPECT_LT((world.foot_force() - F).norm(), 2e-3 * F.norm());
-  EXPECT_LT((world.foot_position() - anchor).norm(), 1e-7);
 }
 
 }  // namespace
