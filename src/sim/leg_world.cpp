@@ -239,6 +239,8 @@ struct FrictionBound {
 
   // The step's forces at bound b: true when consistent; else b becomes the next try.
   bool update(double F_n, double F_t, double mu) {
+    // A step that went numerically wrong is not iterated (the run's checks end it as diverged).
+    if (!std::isfinite(F_n) || !std::isfinite(F_t)) return true;
     const double coulomb = mu * F_n, slack = kFrictionTolerance * (coulomb + 1e-9);
     const bool at_bound = F_t >= b - slack;
     if (at_bound ? std::abs(coulomb - b) <= slack : F_t <= coulomb + slack) return true;
