@@ -89,7 +89,8 @@ StudyResult run_study(const Study& study, const EngineOptions& options) {
 
   std::unique_ptr<Checkpoint> journal;
   if (!options.checkpoint.empty())
-    journal = std::make_unique<Checkpoint>(options.checkpoint, identity, study.cells);
+    journal = std::make_unique<Checkpoint>(options.checkpoint, identity, study.cells,
+                                           options.trust_checkpoint);
   // One worker thread in one process gains nothing from a cell's stages: it computes whole cells.
   const bool staged = distributed || (workers > 1 && study.thread_safe);
   engine::StudyState state(study, options.on_error, journal.get(), staged);
@@ -101,7 +102,10 @@ StudyResult run_study(const Study& study, const EngineOptions& options) {
     engine::compute_cells(study, state, workers, tick);
     result = state.take_result();
   }
-  if (journal) result.checkpoint_note = checkpoint_note(*journal, options.checkpoint);
+  if (journal) {
+    result.checkpoint_note = checkpoint_note(*journal, options.checkpoint);
+    if (result.cells_resumed > 0) result.resumed_unverified = journal->trusted();
+  }
   if (options.progress) options.progress(result.cells_done, study.cells);
   return result;
 }
@@ -183,6 +187,10 @@ Trace study_trace(const Study& study, const StudyResult& result) {
   trace.metadata()["cells_total"] = result.cells.size();
   trace.metadata()["cells_failed"] = result.cells_failed;
   if (!failures.empty()) trace.metadata()["failed_cells"] = failures;
+  if (!result.resumed_unverified.empty()) {
+    trace.metadata()["resume"] = "trust";
+    trace.metadata()["resumed_unverified"] = result.resumed_unverified;
+  }
   return trace;
 }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cell_codec.hpp"
+#include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
@@ -68,7 +69,8 @@ std::string read_whole(int fd, const std::string& path) {
 
 }  // namespace
 
-Checkpoint::Checkpoint(const std::string& path, const nlohmann::json& identity, std::size_t cells)
+Checkpoint::Checkpoint(const std::string& path, const nlohmann::json& identity, std::size_t cells,
+                       bool trust)
     : path_(path), last_sync_(std::chrono::steady_clock::now()) {
   if (path.empty()) throw InputError("checkpoint", "a file name", "\"\"");
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
@@ -88,7 +90,7 @@ Checkpoint::Checkpoint(const std::string& path, const nlohmann::json& identity, 
       write_all(header);
       sync();
     } else {
-      read_existing(text, identity, cells);
+      read_existing(text, identity, cells, trust);
     }
   } catch (...) {
     ::close(fd_);
@@ -104,8 +106,9 @@ Checkpoint::~Checkpoint() {
   ::close(fd_);
 }
 
-void Checkpoint::read_existing(const std::string& text, const nlohmann::json& identity,
-                               std::size_t cells) {
+// The identity in the header of `text`, checked against `identity`; returns where the records
+// begin.
+std::size_t Checkpoint::read_header(const std::string& text, const nlohmann::json& identity) {
   const std::string rule = "a checkpoint of this study (or a new file)";
   if (text.compare(0, kMagic.size(), kMagic) != 0) refuse(rule, path_, "not a hoplab checkpoint");
   ByteReader head(std::string_view(text).substr(kMagic.size()));
@@ -124,12 +127,32 @@ void Checkpoint::read_existing(const std::string& text, const nlohmann::json& id
     refuse(rule, path_, "a damaged header; delete the file to start the study again");
   }
   const nlohmann::json stored = nlohmann::json::parse(stored_text, nullptr, false);
-  if (stored != identity)
+  if (stored.is_discarded())
+    refuse(rule, path_,
+           "a header that does not parse as JSON, so it names no study; delete the file to start "
+           "again");
+  // Compared as text: JSON's == holds nothing equal to a NaN, and text is what the file keeps.
+  if (stored.dump() != identity.dump())
     refuse(rule, path_,
            "written for another study, " + first_difference(stored, identity) +
                "; give another path, or delete it to start again");
+  return kMagic.size() + 12 + stored_text.size();
+}
 
-  std::size_t position = kMagic.size() + 12 + stored_text.size();
+void Checkpoint::read_existing(const std::string& text, const nlohmann::json& identity,
+                               std::size_t cells, bool trust) {
+  std::size_t position = read_header(text, identity);
+  const std::vector<std::string> unchecked = unverified_parts(identity);
+  if (position < text.size() && !unchecked.empty()) {
+    if (!trust) {
+      std::string parts;
+      for (const std::string& part : unchecked) parts += (parts.empty() ? "" : "; ") + part;
+      refuse("a checkpoint of this study (or a new file)", path_,
+             "its cells depend on what hoplab cannot compare: " + parts +
+                 "; resume = \"trust\" resumes it all the same, or delete it to start again");
+    }
+    trusted_ = unchecked;
+  }
   while (position < text.size()) {
     if (text.size() - position < kRecordHead) break;
     ByteReader record_head(std::string_view(text).substr(position, kRecordHead));

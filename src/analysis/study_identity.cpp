@@ -1,22 +1,58 @@
 #include "hoplab/analysis/study_identity.hpp"
 
-#include "hoplab/plan/polyline_terrain.hpp"
-
 namespace hoplab {
+namespace {
+
+constexpr const char* kUnverified = "unverified";
+
+// A JSON pointer's token: "~" as "~0", "/" as "~1".
+std::string escaped(const std::string& key) {
+  std::string out;
+  for (char c : key) out += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  return out;
+}
+
+void collect_unverified(const nlohmann::json& node, const std::string& where,
+                        std::vector<std::string>& out) {
+  if (node.is_object() && node.size() == 1 && node.contains(kUnverified) &&
+      node[kUnverified].is_string()) {
+    out.push_back(where + ": " + node[kUnverified].get<std::string>());
+    return;
+  }
+  if (node.is_object())
+    for (const auto& [key, value] : node.items())
+      collect_unverified(value, where + "/" + escaped(key), out);
+  else if (node.is_array())
+    for (std::size_t i = 0; i < node.size(); ++i)
+      collect_unverified(node[i], where + "/" + std::to_string(i), out);
+}
+
+}  // namespace
 
 nlohmann::json terrain_identity(const Terrain& terrain) {
   double height = 0.0;
   if (terrain.flat(&height)) return {{"flat", height}};
-  if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain)) {
+  if (const std::vector<TerrainVertex>* profile = terrain.profile()) {
     nlohmann::json vertices = nlohmann::json::array();
-    for (const TerrainVertex& v : polyline->vertices()) vertices.push_back({v.x, v.h});
+    for (const TerrainVertex& v : *profile) vertices.push_back({v.x, v.h});
     return {{"polyline", vertices}};
   }
-  return {{"unknown", "a terrain hoplab cannot compare (a Lua function h(x))"}};
+  nlohmann::json own = terrain.identity();
+  return own.is_null() ? unverified("a terrain without a profile or an identity") : own;
 }
 
 nlohmann::json model_identity(const StepModel& model) {
   return {{"model", model.name()}, {"parameters", model.parameters()}};
+}
+
+nlohmann::json unverified(const std::string& why) {
+  return {{kUnverified, why}};
+}
+
+std::vector<std::string> unverified_parts(const nlohmann::json& identity) {
+  std::vector<std::string> out;
+  collect_unverified(identity, "", out);
+  return out;
 }
 
 }  // namespace hoplab

@@ -26,6 +26,12 @@ bool RaisedTerrain::flat(double* height_out) const {
   return true;
 }
 
+nlohmann::json RaisedTerrain::identity() const {
+  nlohmann::json base = base_->identity();
+  if (base.is_null()) return nullptr;
+  return {{"raised_by", offset_}, {"base", std::move(base)}};
+}
+
 std::shared_ptr<const Terrain> raised_terrain(std::shared_ptr<const Terrain> base, double offset) {
   if (!base) base = std::make_shared<FlatTerrain>(0.0);
   if (offset == 0) return base;

@@ -6,6 +6,7 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/interrupt_hook.hpp"
+#include "hoplab/lua/value_identity.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -35,6 +36,13 @@ lua_State* LuaCallback::prepare() const {
   luaL_checkstack(L, 8, "hoplab callback");
   lua_rawgeti(L, LUA_REGISTRYINDEX, ref_);
   return L;
+}
+
+nlohmann::json LuaCallback::identity() const {
+  lua_State* L = prepare();
+  nlohmann::json out = value_identity(L, -1);
+  lua_pop(L, 1);
+  return out;
 }
 
 double LuaCallback::finish(lua_State* L, int nargs, const std::string& parameter,

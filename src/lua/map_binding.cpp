@@ -40,7 +40,8 @@ const FunctionSpec& map_spec() {
               "returns a row {name = number | boolean, ...}, a list of rows, or nil (no rows)"),
         strings("columns", "every name fn returns, sorted", "the value columns, in this order"),
         value("identity", "any value", "none",
-              "what fn depends on beyond jobs and the values it closes over (checkpoints)")};
+              "what fn depends on beyond jobs, its code, the values it closes over and the globals "
+              "it reads, which a checkpoint records already")};
     for (Param& engine : study_params(false)) p.push_back(engine);
     return p;
   }();

@@ -15,7 +15,8 @@
 namespace hoplab::lua {
 namespace {
 
-constexpr const char* kEngineOptions[] = {"workers", "progress", "checkpoint", "on_error"};
+constexpr const char* kEngineOptions[] = {"workers", "progress", "checkpoint", "on_error",
+                                          "resume"};
 
 std::string read_checkpoint(Options& options) {
   std::optional<std::string> given = options.string("checkpoint");
@@ -116,7 +117,15 @@ std::vector<Param> study_params(bool with_workers) {
   params.push_back(value("progress", "boolean", "on a terminal, after 1 s",
                          "draw a progress bar on stderr (batch mode: only when true)"));
   params.push_back(
-      text("checkpoint", "none", "journal of finished cells: a rerun computes only the others"));
+      text("checkpoint", "none",
+           "journal of finished cells: a rerun computes only the others; it records what the "
+           "cells depend on (grid, models, terrain, and the code, upvalues and globals of Lua "
+           "functions) and refuses a rerun of another study, naming the difference"));
+  params.push_back(choice(
+      "resume", "verify", {"verify", "trust"},
+      "a checkpoint whose study hoplab cannot compare whole (a C function it does not know, a "
+      "userdata that is no hoplab object): refused (verify), or resumed all the same (trust, "
+      "which the sidecar records as resume and resumed_unverified)"));
   params.push_back(choice("on_error", "stop", {"stop", "record"},
                           "a cell that raises: stop the study, or record it as failed and go on"));
   return params;
@@ -144,6 +153,7 @@ StudyCall read_study_call(Options& options, bool with_workers) {
   call.progress = read_progress(options);
   call.engine.checkpoint = read_checkpoint(options);
   call.engine.on_error = options.choice("on_error") == "record" ? OnError::record : OnError::stop;
+  call.engine.trust_checkpoint = options.choice("resume") == "trust";
   return call;
 }
 

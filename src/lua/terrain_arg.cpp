@@ -28,6 +28,7 @@ class LuaFunctionTerrain final : public Terrain {
     return h;
   }
   bool thread_safe() const override { return false; }
+  nlohmann::json identity() const override { return function_.identity(); }
 
  private:
   LuaCallback function_;

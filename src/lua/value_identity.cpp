@@ -1,6 +1,6 @@
 #include "hoplab/lua/value_identity.hpp"
 
-#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -11,24 +11,56 @@
 #include "hoplab/leg/params.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
+#include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/function_code.hpp"
+#include "hoplab/plan/deadbeat.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 
 namespace hoplab::lua {
 namespace {
 
-constexpr int kDepth = 6;
+constexpr int kDepth = 8;
+// The standard libraries' tables in package.loaded ("_G" is the globals).
+constexpr const char* kLibraries[] = {"_G",     "coroutine", "table", "io",    "os",
+                                      "string", "math",      "utf8",  "debug", "package"};
+constexpr const char* kBaseFunctions[] = {
+    "assert",   "error",    "getmetatable", "ipairs", "next",          "pairs",  "pcall",
+    "print",    "rawequal", "rawget",       "rawlen", "rawset",        "select", "setmetatable",
+    "tonumber", "tostring", "type",         "xpcall", "collectgarbage"};
 
-// "0x1.8p+1": the exact bits of a number, also NaN and infinities.
-std::string exact_number(lua_State* L, int index) {
-  if (lua_isinteger(L, index)) return std::to_string(lua_tointeger(L, index));
-  char text[64];
-  std::snprintf(text, sizeof text, "%a", lua_tonumber(L, index));
-  return text;
+// A finite number as JSON (an integer stays one: 3 and 3.0 are other values in Lua); NaN and
+// the infinities as text.
+nlohmann::json number_identity(lua_State* L, int index) {
+  if (lua_isinteger(L, index)) return static_cast<std::int64_t>(lua_tointeger(L, index));
+  const double x = lua_tonumber(L, index);
+  if (std::isfinite(x)) return x;
+  return {{"number", std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf"}};
 }
 
-int collect_bytes(lua_State*, const void* data, size_t size, void* out) {
-  static_cast<std::string*>(out)->append(static_cast<const char*>(data), size);
-  return 0;
+nlohmann::json trace_identity(const Trace& trace) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (std::size_t c = 0; c < trace.column_count(); ++c)
+    for (double v : trace.column(c)) {
+      unsigned char bytes[sizeof v];
+      std::memcpy(bytes, &v, sizeof v);
+      for (unsigned char b : bytes) hash = (hash ^ b) * 0x100000001b3ull;
+    }
+  return {{"columns", trace.names()}, {"rows", trace.row_count()}, {"values", hash}};
+}
+
+// The parameters of the hoplab object at `index`; null for a userdata that is none.
+nlohmann::json object_parameters(lua_State* L, int index) {
+  if (const StepModel* model = test_object<StepModel>(L, index)) return model_identity(*model);
+  if (const LegSim* sim = test_object<LegSim>(L, index))
+    return {{"parameters", to_json(sim->params())}};
+  if (const LegParams* leg = test_object<LegParams>(L, index))
+    return {{"parameters", to_json(*leg)}};
+  if (const auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index))
+    return {{"terrain", terrain_identity(**terrain)}};
+  if (const Trace* trace = test_object<Trace>(L, index)) return {{"trace", trace_identity(*trace)}};
+  if (const DeadbeatPlanner* planner = test_object<DeadbeatPlanner>(L, index))
+    return {{"planner", to_json(planner->options())}, {"model", model_identity(planner->model())}};
+  return nullptr;
 }
 
 class Identity {
@@ -40,7 +72,7 @@ class Identity {
     luaL_checkstack(L_, 8, "hoplab value identity");
     switch (lua_type(L_, index)) {
       case LUA_TNUMBER:
-        return {{"number", exact_number(L_, index)}};
+        return number_identity(L_, index);
       case LUA_TSTRING:
         return std::string(lua_tostring(L_, index), lua_rawlen(L_, index));
       case LUA_TBOOLEAN:
@@ -50,101 +82,142 @@ class Identity {
       default:
         break;
     }
-    const void* address = lua_topointer(L_, index);
-    if (depth >= kDepth) return "(nested deeper than " + std::to_string(kDepth) + ")";
-    if (!seen_.insert(address).second) return "(seen before)";
+    if (depth >= kDepth) return unverified("nested deeper than " + std::to_string(kDepth));
+    if (!seen_.insert(lua_topointer(L_, index)).second) return "(seen before)";
     if (lua_istable(L_, index)) return table(index, depth);
-    if (lua_isfunction(L_, index)) return function(index, depth);
+    if (lua_iscfunction(L_, index)) return c_function(index, depth);
+    if (lua_isfunction(L_, index)) return lua_function(index, depth);
     if (lua_type(L_, index) == LUA_TUSERDATA) return object(index, depth);
-    return describe_value(L_, index);
+    return unverified(std::string("a ") + luaL_typename(L_, index));
   }
 
  private:
-  // The entries in the order of their keys' text, so what is followed first (and a value met
-  // twice named "seen before") does not depend on Lua's hash order.
+  // The entries keyed by their keys' text (a number key [1], another key by its identity).
   nlohmann::json table(int index, int depth) {
-    std::vector<std::pair<std::string, int>> keys;  // the key's text, its slot in `slots`
-    lua_newtable(L_);
-    const int slots = lua_gettop(L_);
+    if (const std::string library = library_name(index); !library.empty())
+      return {{"library", library}};
+    nlohmann::json out = nlohmann::json::object();
     lua_pushnil(L_);
     while (lua_next(L_, index)) {
-      lua_pop(L_, 1);
-      const std::string key = lua_type(L_, -1) == LUA_TSTRING ? lua_tostring(L_, -1)
-                              : lua_type(L_, -1) == LUA_TNUMBER
-                                  ? "[" + exact_number(L_, -1) + "]"
-                                  : "[" + describe_value(L_, -1) + "]";
-      keys.emplace_back(key, static_cast<int>(keys.size()) + 1);
-      lua_pushvalue(L_, -1);
-      lua_rawseti(L_, slots, keys.back().second);
-    }
-    std::sort(keys.begin(), keys.end());
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& [key, slot] : keys) {
-      lua_rawgeti(L_, slots, slot);
-      lua_rawget(L_, index);
-      out.push_back({key, of(-1, depth + 1)});
+      const int key = lua_gettop(L_) - 1;
+      std::string text;
+      if (lua_type(L_, key) == LUA_TSTRING)
+        text = std::string(lua_tostring(L_, key), lua_rawlen(L_, key));
+      else if (lua_type(L_, key) == LUA_TNUMBER)
+        text = "[" + number_identity(L_, key).dump() + "]";
+      else
+        text = "[" + of(key, depth + 1).dump() + "]";
+      out[text] = of(-1, depth + 1);
       lua_pop(L_, 1);
     }
-    lua_pop(L_, 1);
     return out;
   }
 
-  nlohmann::json function(int index, int depth) {
+  // "math", "hop", "_G": a standard library table, or hoplab's own; "" for another table (a
+  // module of the user's, which require also keeps in package.loaded, is compared as a table).
+  std::string library_name(int index) {
+    push_hop_table(L_);
+    const bool hop = lua_rawequal(L_, -1, index);
+    lua_pop(L_, 1);
+    if (hop) return "hop";
+    for (const char* name : kLibraries) {
+      push_library(name);
+      const bool same = lua_rawequal(L_, -1, index);
+      lua_pop(L_, 1);
+      if (same) return name;
+    }
+    return "";
+  }
+
+  void push_library(const char* name) {
+    luaL_getsubtable(L_, LUA_REGISTRYINDEX, LUA_LOADED_TABLE);
+    lua_getfield(L_, -1, name);
+    lua_remove(L_, -2);
+  }
+
+  // A hoplab function by its name, a standard library's by its table and key ("string.format");
+  // another C function (a coroutine.wrap) cannot be compared.
+  nlohmann::json c_function(int index, int depth) {
+    const Registered registered = find_registered(L_, index);
+    if (!registered.name.empty()) return {{"c_function", registered.name}};
+    std::string name;
+    for (const char* library : kLibraries) {
+      if (std::strcmp(library, "_G") == 0) continue;  // the user's globals: not a library's
+      push_library(library);
+      const int table = lua_gettop(L_);
+      if (lua_istable(L_, table))
+        for (lua_pushnil(L_); name.empty() && lua_next(L_, table); lua_pop(L_, 1))
+          if (lua_type(L_, -2) == LUA_TSTRING && lua_rawequal(L_, -1, index))
+            name = std::string(library) + "." + lua_tostring(L_, -2);
+      lua_settop(L_, table - 1);
+      if (!name.empty()) break;
+    }
+    if (name.empty()) {  // print, pairs, ...: the base library's, unless a script set them
+      lua_rawgeti(L_, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+      for (const char* base : kBaseFunctions) {
+        lua_getfield(L_, -1, base);
+        if (lua_rawequal(L_, -1, index)) name = base;
+        lua_pop(L_, 1);
+      }
+      lua_pop(L_, 1);
+    }
+    if (name.empty()) return unverified("a C function");
+    nlohmann::json out = {{"c_function", name}};
+    if (lua_getupvalue(L_, index, 1)) {  // a C closure's values (none for the libraries')
+      lua_pop(L_, 1);
+      out["upvalues"] = upvalues(index, depth);
+    }
+    return out;
+  }
+
+  nlohmann::json lua_function(int index, int depth) {
+    const FunctionCode code = function_code(L_, index);
+    nlohmann::json out = {{"code", code.hash}, {"upvalues", upvalues(index, depth)}};
+    if (!code.globals_complete)
+      out["globals_unread"] = unverified("a function that reads globals by computed names");
+    nlohmann::json globals = nlohmann::json::object();
+    for (int i = 1; const char* name = lua_getupvalue(L_, index, i); ++i) {
+      if (std::strcmp(name, "_ENV") == 0 && lua_istable(L_, -1)) {
+        for (const std::string& global : code.globals) {
+          lua_pushlstring(L_, global.data(), global.size());
+          lua_rawget(L_, -2);
+          globals[global] = of(-1, depth + 1);
+          lua_pop(L_, 1);
+        }
+      }
+      lua_pop(L_, 1);
+    }
+    if (!code.globals.empty()) out["globals"] = globals;
+    return out;
+  }
+
+  // By name ("#2" for a C closure's nameless ones); _ENV, the globals, is left to the globals
+  // the function reads.
+  nlohmann::json upvalues(int index, int depth) {
     nlohmann::json out = nlohmann::json::object();
-    if (lua_iscfunction(L_, index)) {
-      const Registered registered = find_registered(L_, index);
-      out["c_function"] = registered.name.empty() ? "(a C function)" : registered.name;
-    } else {
-      std::string code;
-      lua_pushvalue(L_, index);
-      lua_dump(L_, collect_bytes, &code, 1);  // 1: no debug information (lines, names)
+    for (int i = 1; const char* name = lua_getupvalue(L_, index, i); ++i) {
+      std::string key = *name ? name : "#" + std::to_string(i);
+      if (out.contains(key)) key += "#" + std::to_string(i);
+      lua_rawgeti(L_, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+      const bool globals = key == "_ENV" && lua_rawequal(L_, -1, -2);
       lua_pop(L_, 1);
-      char fingerprint[17];
-      std::uint64_t hash = 0xcbf29ce484222325ull;
-      for (char c : code) hash = (hash ^ static_cast<unsigned char>(c)) * 0x100000001b3ull;
-      std::snprintf(fingerprint, sizeof fingerprint, "%016llx",
-                    static_cast<unsigned long long>(hash));
-      out["code"] = fingerprint;
-    }
-    nlohmann::json upvalues = nlohmann::json::array();
-    for (int i = 1;; ++i) {
-      const char* name = lua_getupvalue(L_, index, i);
-      if (!name) break;
-      // _ENV is the globals table: the whole environment, not what the function depends on.
-      upvalues.push_back(std::strcmp(name, "_ENV") == 0 ? nlohmann::json("_ENV")
-                                                        : of(-1, depth + 1));
+      out[key] = globals ? nlohmann::json("(the globals)") : of(-1, depth + 1);
       lua_pop(L_, 1);
     }
-    out["upvalues"] = upvalues;
     return out;
   }
 
   nlohmann::json object(int index, int depth) {
-    nlohmann::json out = {{"class", describe_value(L_, index)}};
-    if (const StepModel* model = test_object<StepModel>(L_, index))
-      out["parameters"] = model_identity(*model);
-    else if (const LegSim* sim = test_object<LegSim>(L_, index))
-      out["parameters"] = to_json(sim->params());
-    else if (const LegParams* leg = test_object<LegParams>(L_, index))
-      out["parameters"] = to_json(*leg);
-    else if (const auto* terrain = test_object<std::shared_ptr<const Terrain>>(L_, index))
-      out["terrain"] = terrain_identity(**terrain);
-    else if (const Trace* trace = test_object<Trace>(L_, index))
-      out["trace"] = trace_identity(*trace);
+    nlohmann::json out = object_parameters(L_, index);
+    if (out.is_null()) {
+      const ClassSpec* spec = find_class(L_, index);
+      return unverified(spec ? std::string("a ") + spec->name + " hoplab cannot compare"
+                             : "a userdata that is no hoplab object");
+    }
+    out["class"] = describe_value(L_, index);
     if (lua_getiuservalue(L_, index, 1) != LUA_TNONE) out["attached"] = of(-1, depth + 1);
     lua_pop(L_, 1);
     return out;
-  }
-
-  static nlohmann::json trace_identity(const Trace& trace) {
-    std::uint64_t hash = 0xcbf29ce484222325ull;
-    for (std::size_t c = 0; c < trace.column_count(); ++c)
-      for (double v : trace.column(c)) {
-        unsigned char bytes[sizeof v];
-        std::memcpy(bytes, &v, sizeof v);
-        for (unsigned char b : bytes) hash = (hash ^ b) * 0x100000001b3ull;
-      }
-    return {{"columns", trace.names()}, {"rows", trace.row_count()}, {"values", hash}};
   }
 
   lua_State* L_;

@@ -176,4 +176,20 @@ CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& 
   };
 }
 
+nlohmann::json to_json(const PlannerOptions& options) {
+  return {{"control", options.control == PlannerControl::alpha ? "alpha" : "k"},
+          {"alpha_min", options.alpha_min},
+          {"alpha_max", options.alpha_max},
+          {"k_min", options.k_min},
+          {"k_max", options.k_max},
+          {"alpha", options.alpha},
+          {"scan", options.scan},
+          {"on_infeasible", options.closest_when_infeasible ? "closest" : "error"},
+          {"foothold_margin", options.foothold_margin},
+          {"y_tolerance", options.y_tolerance},
+          {"vx_tolerance", options.vx_tolerance},
+          {"lookahead", options.lookahead},
+          {"continuity", options.continuity}};
+}
+
 }  // namespace hoplab

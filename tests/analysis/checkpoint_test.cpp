@@ -198,6 +198,45 @@ TEST_F(CheckpointTest, AJournalOfAnotherStudyIsRefusedAndLeftAsItWas) {
   EXPECT_NE(refusal(s).find("a damaged header"), std::string::npos);
 }
 
+// A header whose checksum is right but whose text is no JSON (a journal written by hand, or by
+// another tool) names no study: it is refused, whatever study reads it.
+TEST_F(CheckpointTest, AHeaderThatDoesNotParseIsRefused) {
+  const Study s = study();
+  run(s);
+  const std::string kept = bytes();
+  const std::string magic = "HOPLAB-CHECKPOINT\n";
+  const std::string garbage = "{\"grid\": [0.1, 0.2], \"k\": 4000";  // no closing brace
+  auto u32 = [](std::uint32_t v) {
+    std::string out(4, '\0');
+    for (int i = 0; i < 4; ++i) out[i] = static_cast<char>((v >> (8 * i)) & 0xff);
+    return out;
+  };
+  const std::uint32_t crc = [&] {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char byte : garbage) {
+      c ^= byte;
+      for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+  }();
+  const std::uint32_t length = [&] {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+      v |= static_cast<std::uint32_t>(static_cast<unsigned char>(kept[magic.size() + 4 + i]))
+           << (8 * i);
+    return v;
+  }();
+  const std::string records = kept.substr(magic.size() + 12 + length);
+  write_bytes(magic + u32(1) + u32(static_cast<std::uint32_t>(garbage.size())) + u32(crc) +
+              garbage + records);
+  Study other = s;
+  other.identity["k"] = 5000;
+  for (const Study* reader : std::vector<const Study*>{&s, &other})
+    EXPECT_NE(refusal(*reader).find("a header that does not parse"), std::string::npos)
+        << refusal(*reader);
+  EXPECT_EQ(computed_.load(), 0);
+}
+
 TEST_F(CheckpointTest, APathThatCannotBeAJournalIsRefusedBeforeAnyCellRuns) {
   const Study s = study();
   path_ = (dir_ / "missing" / "study.ckpt").string();

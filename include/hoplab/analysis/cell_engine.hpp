@@ -106,6 +106,9 @@ struct EngineOptions {
   int workers = 0;
   OnError on_error = OnError::stop;
   std::string checkpoint;  // the journal's path; empty: none
+  // Resume a journal whose study has parts hoplab cannot compare (checkpoint.hpp); false: such
+  // a journal with records is refused.
+  bool trust_checkpoint = false;
   // Called on the calling thread, about ten times a second and once at the end (rank 0 only
   // under MPI, counting every rank's cells).
   std::function<void(std::size_t done, std::size_t total)> progress;
@@ -123,6 +126,9 @@ struct StudyResult {
   std::string message;          // end == failed: its error (failed_cell = kNoCell: not a cell's)
   // What opening the checkpoint found worth saying ("dropped a partial last record ..."); rank 0.
   std::string checkpoint_note;
+  // The parts of the study's identity hoplab could not compare, when its cells were resumed on
+  // trust (EngineOptions::trust_checkpoint): "/pointer: why".
+  std::vector<std::string> resumed_unverified;
   static constexpr std::size_t kNoCell = static_cast<std::size_t>(-1);
 };
 
@@ -133,7 +139,8 @@ StudyResult run_study(const Study& study, const EngineOptions& options);
 // Every finished cell's rows in cell order, each row its key then its values; a failed cell
 // gives one row of its key and NaN. With per-cell columns the value columns are their union in
 // order of first appearance (missing values NaN). Metadata: complete, cells_done, cells_total,
-// cells_failed, and failed_cells ([{cell (1-based), message}]) when some failed.
+// cells_failed, failed_cells ([{cell (1-based), message}]) when some failed, and resume =
+// "trust" with resumed_unverified when cells were resumed on trust.
 Trace study_trace(const Study& study, const StudyResult& result);
 
 // "cell 7 (alpha = 0.2, k = 4000)": a cell (0-based `index`) as messages name it.

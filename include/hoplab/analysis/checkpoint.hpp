@@ -13,7 +13,11 @@
 // runs past the end of the file (the write a crash cut short) or fails its checksum is dropped
 // with everything after it, and the file is cut back to the last good record before anything
 // is appended. The identity (what the results depend on) is compared whole when a journal is
-// reopened: a journal of another study is refused, naming the first difference.
+// reopened: a journal of another study, or one whose identity does not parse, is refused, naming
+// the first difference. An identity with parts hoplab cannot compare (study_identity.hpp's
+// unverified marks: a C function it does not know, a userdata that is no hoplab object) resumes
+// its records only when the caller trusts the journal (resume = "trust"); they are refused
+// otherwise, naming those parts.
 #include <chrono>
 #include <cstddef>
 #include <nlohmann/json.hpp>
@@ -30,8 +34,10 @@ class Checkpoint {
   // Opens `path` (made when missing) for the study `identity` of `cells` cells, and reads the
   // records it holds. InputError (parameter "checkpoint") when its folder is missing or cannot
   // be written, the path is a folder, another process has it open, the file is not a hoplab
-  // checkpoint, or it was written for another identity.
-  Checkpoint(const std::string& path, const nlohmann::json& identity, std::size_t cells);
+  // checkpoint, it was written for another identity, or it holds records of an identity with
+  // unverified parts and `trust` is false.
+  Checkpoint(const std::string& path, const nlohmann::json& identity, std::size_t cells,
+             bool trust = false);
   ~Checkpoint();
   Checkpoint(const Checkpoint&) = delete;
   Checkpoint& operator=(const Checkpoint&) = delete;
@@ -41,6 +47,9 @@ class Checkpoint {
   // Bytes dropped from the end when it was opened (a partial or corrupt tail), 0 if none.
   std::size_t dropped_bytes() const { return dropped_; }
 
+  // The unverified parts of the identity when records were resumed on trust ("/pointer: why").
+  const std::vector<std::string>& trusted() const { return trusted_; }
+
   // Appends the record of `cell` (one write); std::runtime_error when the write fails.
   void append(std::size_t cell, const CellResult& result);
   // fsync when a second has passed since the last one; sync() now.
@@ -48,7 +57,9 @@ class Checkpoint {
   void sync();
 
  private:
-  void read_existing(const std::string& text, const nlohmann::json& identity, std::size_t cells);
+  void read_existing(const std::string& text, const nlohmann::json& identity, std::size_t cells,
+                     bool trust);
+  std::size_t read_header(const std::string& text, const nlohmann::json& identity);
   void write_all(const std::string& bytes);
 
   std::string path_;
@@ -57,6 +68,7 @@ class Checkpoint {
   std::chrono::steady_clock::time_point last_sync_;
   std::vector<std::pair<std::size_t, CellResult>> records_;
   std::size_t dropped_ = 0;
+  std::vector<std::string> trusted_;
 };
 
 }  // namespace hoplab

@@ -18,6 +18,8 @@ class RaisedTerrain final : public Terrain {
                                       double t_end) const override;
   bool flat(double* height_out) const override;
   bool thread_safe() const override { return base_->thread_safe(); }
+  // The offset and the base's identity (null when the base has none).
+  nlohmann::json identity() const override;
   // The base's profile raised (nullptr when the base has none).
   const std::vector<TerrainVertex>* profile() const override {
     return has_profile_ ? &profile_ : nullptr;

@@ -5,6 +5,7 @@
 // refine first_contact or rely on the sampled default. A piecewise-linear terrain also gives its
 // exact profile (profile()), from which the simulation builds its contact geometry and the
 // models find step edges.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,9 @@ class Terrain {
   // riser (a step edge). nullptr when the terrain has no such profile (a Lua function h(x)).
   virtual const std::vector<TerrainVertex>* profile() const { return nullptr; }
 
+  // What the heights of a terrain without a profile depend on, for a study's checkpoint (a Lua
+  // function's code and the values it reads); null when the terrain cannot tell.
+  virtual nlohmann::json identity() const { return nullptr; }
   static constexpr double sample_spacing = 1e-3;  // m
 };
 

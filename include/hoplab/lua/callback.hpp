@@ -8,6 +8,7 @@
 // on a thread that runs no Lua (a sweep worker): that is a std::logic_error, and such
 // computations use one thread when a callback is involved (Terrain::thread_safe()).
 #include <lua.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace hoplab::lua {
@@ -19,6 +20,10 @@ class LuaCallback {
   ~LuaCallback();
   LuaCallback(const LuaCallback&) = delete;
   LuaCallback& operator=(const LuaCallback&) = delete;
+
+  // The function's identity (value_identity.hpp): its code, the values it closes over and the
+  // globals it reads, as they are now. On the thread that runs Lua only.
+  nlohmann::json identity() const;
 
   // Calls the function with the `nargs` arguments that `push_args(L)` pushes and returns its
   // one result as a number. A result that is not a number is an InputError naming

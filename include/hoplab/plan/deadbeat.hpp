@@ -47,6 +47,9 @@ struct PlannerOptions {
   int lookahead = 0;
 };
 
+// Every option, by the names of hop.deadbeat (a study's checkpoint records a planner by them).
+nlohmann::json to_json(const PlannerOptions& options);
+
 struct Plan {
   StepCommand command;      // alpha (or k) and dE for the hop
   Apex predicted;           // the model's next apex with that command
