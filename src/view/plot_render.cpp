@@ -1,8 +1,5 @@
 // Runs gnuplot on a plot's script and moves the finished image into place.
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -16,8 +13,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/signal_cleanup.hpp"
 #include "hoplab/view/plot.hpp"
-
-extern char** environ;
+#include "subprocess.hpp"
 
 namespace hoplab {
 namespace {
@@ -94,31 +90,6 @@ std::string gnuplot_message(const std::string& log) {
   return text.empty() ? "(no message)" : text;
 }
 
-// Runs `gnuplot script` with stdout and stderr into `log`; returns its exit status.
-int run_gnuplot(const std::string& script, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_TRUNC, 0);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::string program = "gnuplot";
-  std::vector<char*> argv = {program.data(), const_cast<char*>(script.c_str()), nullptr};
-  pid_t pid = 0;
-  int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error == ENOENT)
-    throw std::runtime_error(
-        "gnuplot not found on PATH (install the Debian package gnuplot-nox, e.g. with "
-        "scripts/setup)");
-  if (error != 0)
-    throw std::runtime_error(std::string("cannot run gnuplot: ") + std::strerror(error));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR)
-      throw std::runtime_error(std::string("waiting for gnuplot: ") + std::strerror(errno));
-  return status;
-}
-
 }  // namespace
 
 void render_plot(const PlotSpec& spec, const std::string& path) {
@@ -133,23 +104,24 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
                       target.extension().string());
   const std::string script_text = gnuplot_script(spec, image.path());
   TemporaryFile script(temporary_folder() + "/hoplab-plot-XXXXXX");
-  TemporaryFile log(temporary_folder() + "/hoplab-gnuplot-XXXXXX");
   {
     std::ofstream out(script.path());
     out << script_text;
     if (!out.flush()) throw std::runtime_error(std::string("cannot write ") + script.path());
   }
-  int status = run_gnuplot(script.path(), log.path());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  const detail::ProgramOutcome outcome =
+      detail::run_program({"gnuplot", script.path()},
+                          "install the Debian package gnuplot-nox, e.g. with scripts/setup");
+  if (!outcome.succeeded)
     throw std::runtime_error(std::string("gnuplot failed on ") + path + ": " +
-                             gnuplot_message(read_text(log.path())));
+                             gnuplot_message(outcome.output));
   struct stat info {};
   if (stat(image.path().c_str(), &info) != 0 || info.st_size == 0)
     throw std::runtime_error(std::string("gnuplot wrote no image for ") + path + ": " +
-                             gnuplot_message(read_text(log.path())));
+                             gnuplot_message(outcome.output));
   if (!image_complete(read_text(image.path()), ends_with(path, ".svg")))
     throw std::runtime_error("gnuplot wrote an incomplete image for " + path +
-                             " (the disk may be full): " + gnuplot_message(read_text(log.path())));
+                             " (the disk may be full): " + gnuplot_message(outcome.output));
   chmod(image.path().c_str(), 0644);  // mkstemp made it private
   if (std::rename(image.path().c_str(), path.c_str()) != 0)
     throw std::runtime_error(std::string("cannot write ") + path + ": " + std::strerror(errno));

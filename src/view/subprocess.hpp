@@ -1,8 +1,14 @@
 #pragma once
-// Runs a helper program (gnuplot) without a shell: argv as given, stdin from /dev/null, stdout
-// and stderr collected.
+// Runs a helper program (gnuplot, ffmpeg) without a shell: argv as given, found on PATH, stdin
+// from /dev/null, stdout and stderr collected. The helper never outlives hoplab: it leads its
+// own process group (so a terminal's Ctrl-C reaches hoplab, which decides), gets SIGKILL when
+// hoplab dies (PR_SET_PDEATHSIG, also for kill -9), and its group is killed and the helper
+// reaped at Ctrl-C (which then throws hoplab::Interrupted), at SIGTERM and SIGHUP (through
+// core/signal_cleanup.hpp, before the process dies of the signal) and when waiting fails.
 #include <string>
 #include <vector>
+
+#include "hoplab/core/signal_cleanup.hpp"
 
 namespace hoplab::detail {
 
@@ -14,7 +20,8 @@ struct ProgramOutcome {
 // std::runtime_error when argv[0] cannot be started ("NAME not found on PATH (install_hint)").
 ProgramOutcome run_program(const std::vector<std::string>& argv, const std::string& install_hint);
 
-// A private temporary folder, removed with everything in it when this goes out of scope.
+// A private temporary folder, removed with everything in it when this goes out of scope, or at
+// SIGTERM and SIGHUP (core/signal_cleanup.hpp: its files, one level).
 class TemporaryFolder {
  public:
   TemporaryFolder();
@@ -25,6 +32,7 @@ class TemporaryFolder {
 
  private:
   std::string path_;
+  SignalCleanup cleanup_;
 };
 
 }  // namespace hoplab::detail

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +20,7 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
   if (pipe(in) || pipe(out) || pipe(err)) throw std::runtime_error("pipe failed");
   pid_t pid = fork();
   if (pid == 0) {
+    if (options.signal_group) setpgid(0, 0);
     dup2(in[0], 0);
     dup2(out[1], 1);
     dup2(err[1], 2);
@@ -51,7 +53,7 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
   ProcessResult result;
   auto start = std::chrono::steady_clock::now();
   bool signalled = options.sigint_after < 0;
-  bool armed = options.signal_on_output.empty();
+  bool armed = options.signal_on_output.empty() && options.signal_on_file.empty();
   double armed_at = 0;
   pollfd fds[2] = {{out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
   int open_streams = 2;
@@ -59,12 +61,16 @@ ProcessResult run_hoplab(const std::vector<std::string>& args, const ProcessOpti
     int ready = poll(fds, 2, 10);
     double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!signalled && !armed && result.out.find(options.signal_on_output) != std::string::npos) {
+    struct stat info;
+    const bool marked = options.signal_on_file.empty()
+                            ? result.out.find(options.signal_on_output) != std::string::npos
+                            : stat(options.signal_on_file.c_str(), &info) == 0;
+    if (!signalled && !armed && marked) {
       armed = true;
       armed_at = elapsed;
     }
     if (!signalled && armed && elapsed >= armed_at + options.sigint_after) {
-      kill(pid, options.signal_number);
+      kill(options.signal_group ? -pid : pid, options.signal_number);
       signalled = true;
     }
     if (stdin_fd >= 0 && elapsed >= options.hold_stdin) {

@@ -17,6 +17,9 @@ struct ProcessOptions {
   double sigint_after = -1;       // seconds after start to send the signal (< 0: never)
   int signal_number = SIGINT;     // the signal sent then
   std::string signal_on_output;   // if set, the clock starts when stdout first contains it
+  std::string signal_on_file;     // if set, the clock starts when this file exists
+  bool signal_group = false;      // send the signal to hoplab's own process group, as a
+                                  // terminal's Ctrl-C does (hoplab then leads a new group)
   std::string working_directory;  // empty: the test's own
   std::vector<std::string> env;   // extra NAME=VALUE entries
   double hold_stdin = 0;          // seconds stdin stays open after `input` (a REPL waiting)

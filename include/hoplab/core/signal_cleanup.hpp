@@ -30,6 +30,13 @@ class SignalCleanup {
   static SignalCleanup remove_unless(const std::string& created,
                                      const std::atomic<bool>& committed);
 
+  // At a signal: unlink every file in the folder `path` (one level: a helper's private folder),
+  // then rmdir(path).
+  static SignalCleanup remove_folder(const std::string& path);
+  // At a signal: kill(-group, SIGKILL), then waitpid(group): a helper program that leads its
+  // own process group.
+  static SignalCleanup kill_group(int group);
+
   ~SignalCleanup() { release(); }
   SignalCleanup(SignalCleanup&& other) noexcept : slot_(other.slot_) { other.slot_ = -1; }
   SignalCleanup& operator=(SignalCleanup&& other) noexcept;
