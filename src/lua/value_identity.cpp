@@ -1,5 +1,6 @@
 #include "hoplab/lua/value_identity.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -92,24 +93,37 @@ class Identity {
   }
 
  private:
-  // The entries keyed by their keys' text (a number key [1], another key by its identity).
+  // The entries keyed by their keys' text (a number key [1], another key by its identity),
+  // followed in that order, so which of two paths to one value is named "seen before" does not
+  // depend on Lua's hash order (only keys that are tables or functions come in that order).
   nlohmann::json table(int index, int depth) {
     if (const std::string library = library_name(index); !library.empty())
       return {{"library", library}};
+    std::vector<std::pair<std::string, int>> keys;  // the key's text, its slot in `slots`
+    lua_newtable(L_);
+    const int slots = lua_gettop(L_);
+    for (lua_pushnil(L_); lua_next(L_, index);) {
+      lua_pop(L_, 1);
+      const int type = lua_type(L_, -1);
+      keys.emplace_back(type == LUA_TSTRING ? std::string(lua_tostring(L_, -1), lua_rawlen(L_, -1))
+                        : type == LUA_TNUMBER  ? "[" + number_identity(L_, -1).dump() + "]"
+                        : type == LUA_TBOOLEAN ? (lua_toboolean(L_, -1) ? "[true]" : "[false]")
+                                               : std::string(),
+                        static_cast<int>(keys.size()) + 1);
+      lua_pushvalue(L_, -1);
+      lua_rawseti(L_, slots, keys.back().second);
+    }
+    std::stable_sort(keys.begin(), keys.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     nlohmann::json out = nlohmann::json::object();
-    lua_pushnil(L_);
-    while (lua_next(L_, index)) {
-      const int key = lua_gettop(L_) - 1;
-      std::string text;
-      if (lua_type(L_, key) == LUA_TSTRING)
-        text = std::string(lua_tostring(L_, key), lua_rawlen(L_, key));
-      else if (lua_type(L_, key) == LUA_TNUMBER)
-        text = "[" + number_identity(L_, key).dump() + "]";
-      else
-        text = "[" + of(key, depth + 1).dump() + "]";
-      out[text] = of(-1, depth + 1);
+    for (const auto& [text, slot] : keys) {
+      lua_rawgeti(L_, slots, slot);
+      const std::string key = text.empty() ? "[" + of(-1, depth + 1).dump() + "]" : text;
+      lua_rawget(L_, index);
+      out[key] = of(-1, depth + 1);
       lua_pop(L_, 1);
     }
+    lua_pop(L_, 1);
     return out;
   }
 

@@ -75,6 +75,21 @@ TEST_F(StudyIdentityTest, OtherCodeIsAnotherStudyButMovingTheFunctionIsNot) {
       "/study/fn/code");
 }
 
+// One table reached by several keys is followed once, at the first key in their order: a table
+// built in another order (Lua's traversal order with it) is the same study.
+TEST_F(StudyIdentityTest, ATableBuiltInAnotherOrderIsTheSameStudy) {
+  const std::string call =
+      map_call("fn = function(i) calls = calls + 1 return {v = i * cfg.a.k} end");
+  const std::string names = "'a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i', 'j', 'k', 'l', 'm'";
+  auto build = [&](bool reversed) {
+    return "calls = 0 local shared = {k = 2} cfg = {} local names = {" + names +
+           "} for n = 1, #names do cfg[names[" + (reversed ? "#names + 1 - n" : "n") +
+           "]] = shared end ";
+  };
+  EXPECT_EQ(eval(build(false) + "local tr = " + call + " return calls"), "6");
+  EXPECT_EQ(eval(build(true) + "local tr = " + call + " return calls"), "0");
+}
+
 TEST_F(StudyIdentityTest, ACapturedPlannerIsRecordedWithItsOptions) {
   const std::string call = map_call(
       "fn = function(i) return {a = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}"
