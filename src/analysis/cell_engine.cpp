@@ -160,6 +160,12 @@ void push_cell_rows(Trace& trace, const CellResult& cell, const std::vector<doub
 
 }  // namespace
 
+void record_trusted_resume(Trace& trace, const StudyResult& result) {
+  if (result.resumed_unverified.empty()) return;
+  trace.metadata()["resume"] = "trust";
+  trace.metadata()["resumed_unverified"] = result.resumed_unverified;
+}
+
 Trace study_trace(const Study& study, const StudyResult& result) {
   const std::vector<std::string> names = value_columns(study, result);
   std::vector<std::string> columns = study.key_columns, units = study.key_units;
@@ -187,10 +193,7 @@ Trace study_trace(const Study& study, const StudyResult& result) {
   trace.metadata()["cells_total"] = result.cells.size();
   trace.metadata()["cells_failed"] = result.cells_failed;
   if (!failures.empty()) trace.metadata()["failed_cells"] = failures;
-  if (!result.resumed_unverified.empty()) {
-    trace.metadata()["resume"] = "trust";
-    trace.metadata()["resumed_unverified"] = result.resumed_unverified;
-  }
+  record_trusted_resume(trace, result);
   return trace;
 }
 

@@ -56,11 +56,7 @@ class Child {
   Child(const std::vector<std::string>& argv, const std::string& log,
         const std::string& install_hint);
   ~Child() {
-    if (pid_ > 0) {
-      kill(-pid_, SIGKILL);
-      while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
-      }
-    }
+    if (pid_ > 0) kill_and_reap();
   }
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
@@ -69,6 +65,18 @@ class Child {
   int wait(const std::string& name);
 
  private:
+  // Reaped: nothing to kill, now or at a signal (its pid may be another process's soon).
+  void forget() {
+    on_signal_.release();
+    pid_ = -1;
+  }
+  void kill_and_reap() {
+    kill(-pid_, SIGKILL);
+    while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    forget();
+  }
+
   pid_t pid_ = -1;
   SignalCleanup on_signal_;
 };
@@ -99,9 +107,7 @@ Child::Child(const std::vector<std::string>& argv, const std::string& log,
   }
   close(report[0]);
   if (got <= 0) return;  // the exec succeeded
-  while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
-  }
-  pid_ = -1;
+  kill_and_reap();
   if (error == ENOENT)
     throw std::runtime_error(args[0] + " not found on PATH (" + install_hint + ")");
   throw std::runtime_error("cannot run " + args[0] + ": " + std::strerror(error));
@@ -115,15 +121,12 @@ int Child::wait(const std::string& name) {
     if (done < 0 && errno != EINTR)
       throw std::runtime_error("waiting for " + name + ": " + std::strerror(errno));
     if (interrupt_requested()) {
-      kill(-pid_, SIGKILL);
-      while (waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
-      }
-      pid_ = -1;
+      kill_and_reap();
       throw Interrupted();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  pid_ = -1;
+  forget();
   return status;
 }
 

@@ -134,6 +134,25 @@ TEST_F(StudyIdentityTest, WhatCannotBeComparedResumesOnlyOnTrust) {
   EXPECT_EQ(eval("local fmt = string.format return #" + known), "6");
 }
 
+// hop.viability's traces record a resume on trust too (its terrain reads a userdata).
+TEST_F(StudyIdentityTest, AViabilityStudyResumedOnTrustSaysSoInItsTraces) {
+  const std::string call =
+      "hop.viability{model = hop.slip{}, state = {s = hop.range(0.6, 0.9, 4)}, E = 35, "
+      "action = {alpha = hop.range(0.3, 0.5, 3)}, checkpoint = '" +
+      journal_ + "', terrain = function(x) local _ = out return 0 end";
+  EXPECT_NE(eval("out = io.stdout return " + call + "}.viable_pairs"), "");
+  EXPECT_NE(error_of("out = io.stdout return " + call + "}").find("resume = \"trust\""),
+            std::string::npos);
+  const std::string csv = (dir_ / "v.csv").string();
+  EXPECT_EQ(eval("out = io.stdout local v = " + call + ", resume = 'trust'} return v.states:csv('" +
+                 csv + "')"),
+            csv);
+  std::ifstream in(csv + ".json");
+  const nlohmann::json meta = nlohmann::json::parse(in, nullptr, false);
+  ASSERT_FALSE(meta.is_discarded());
+  EXPECT_EQ(meta.value("resume", ""), "trust") << meta.dump();
+}
+
 TEST_F(StudyIdentityTest, AnUnknownCFunctionIsNotCompared) {
   const std::string call = map_call("fn = function(i) return {v = i + next_value()} end");
   const std::string wrap =

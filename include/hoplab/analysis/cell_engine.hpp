@@ -142,6 +142,9 @@ StudyResult run_study(const Study& study, const EngineOptions& options);
 // cells_failed, failed_cells ([{cell (1-based), message}]) when some failed, and resume =
 // "trust" with resumed_unverified when cells were resumed on trust.
 Trace study_trace(const Study& study, const StudyResult& result);
+// resume = "trust" and resumed_unverified in a trace's metadata when `result` was resumed on
+// trust; nothing otherwise. For the traces a study's caller makes of its result.
+void record_trusted_resume(Trace& trace, const StudyResult& result);
 
 // "cell 7 (alpha = 0.2, k = 4000)": a cell (0-based `index`) as messages name it.
 std::string describe_cell(const Study& study, std::size_t index);
