@@ -95,7 +95,8 @@ class Identity {
  private:
   // The entries keyed by their keys' text (a number key [1], another key by its identity),
   // followed in that order, so which of two paths to one value is named "seen before" does not
-  // depend on Lua's hash order (only keys that are tables or functions come in that order).
+  // depend on Lua's hash order (only keys that are tables or functions come in that order); then
+  // its metatable as "(metatable)".
   nlohmann::json table(int index, int depth) {
     if (const std::string library = library_name(index); !library.empty())
       return {{"library", library}};
@@ -124,6 +125,10 @@ class Identity {
       lua_pop(L_, 1);
     }
     lua_pop(L_, 1);
+    if (lua_getmetatable(L_, index)) {  // what it inherits (__index) and how it behaves
+      out["(metatable)"] = of(-1, depth + 1);
+      lua_pop(L_, 1);
+    }
     return out;
   }
 
@@ -187,7 +192,9 @@ class Identity {
   nlohmann::json lua_function(int index, int depth) {
     const FunctionCode code = function_code(L_, index);
     nlohmann::json out = {{"code", code.hash}, {"upvalues", upvalues(index, depth)}};
-    if (!code.globals_complete)
+    // _ENV as a value, or _G[name]: globals whose names are computed as the function runs.
+    if (!code.globals_complete ||
+        std::find(code.globals.begin(), code.globals.end(), "_G") != code.globals.end())
       out["globals_unread"] = unverified("a function that reads globals by computed names");
     nlohmann::json globals = nlohmann::json::object();
     for (int i = 1; const char* name = lua_getupvalue(L_, index, i); ++i) {

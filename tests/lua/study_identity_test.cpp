@@ -90,6 +90,22 @@ TEST_F(StudyIdentityTest, ATableBuiltInAnotherOrderIsTheSameStudy) {
   EXPECT_EQ(eval(build(true) + "local tr = " + call + " return calls"), "0");
 }
 
+// What a table inherits through its metatable (__index) is part of it; globals read through _G
+// by computed names cannot be listed, so such a study resumes only on trust.
+TEST_F(StudyIdentityTest, MetatablesCountAndComputedGlobalNamesNeedTrust) {
+  const std::string call = map_call("fn = function(i) return {v = i * cfg.mul} end");
+  const std::string cfg = "cfg = setmetatable({}, {__index = {mul = ";
+  EXPECT_EQ(eval(cfg + "1}}) return #" + call), "6");
+  expect_refused(cfg + "3}}) return " + call,
+                 "/study/fn/globals/cfg/(metatable)/__index/mul: 1 in the file, 3 here");
+  std::filesystem::remove(journal_);
+  const std::string computed = map_call("fn = function(i) return {v = i * _G['m' .. 'ul']} end");
+  EXPECT_EQ(eval("mul = 1 return #" + computed), "6");
+  const std::string error = error_of("mul = 1 return " + computed);
+  EXPECT_NE(error.find("a function that reads globals by computed names"), std::string::npos)
+      << error;
+}
+
 TEST_F(StudyIdentityTest, ACapturedPlannerIsRecordedWithItsOptions) {
   const std::string call = map_call(
       "fn = function(i) return {a = planner:plan{apex = {y = 0.5, vx = 2.5}, target = {y = 0.5}}"
