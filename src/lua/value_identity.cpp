@@ -25,9 +25,10 @@ constexpr int kDepth = 8;
 constexpr const char* kLibraries[] = {"_G",     "coroutine", "table", "io",    "os",
                                       "string", "math",      "utf8",  "debug", "package"};
 constexpr const char* kBaseFunctions[] = {
-    "assert",   "error",    "getmetatable", "ipairs", "next",          "pairs",  "pcall",
-    "print",    "rawequal", "rawget",       "rawlen", "rawset",        "select", "setmetatable",
-    "tonumber", "tostring", "type",         "xpcall", "collectgarbage"};
+    "assert",         "error",        "getmetatable", "ipairs",   "next",   "pairs",
+    "pcall",          "print",        "rawequal",     "rawget",   "rawlen", "rawset",
+    "select",         "setmetatable", "tonumber",     "tostring", "type",   "xpcall",
+    "collectgarbage", "require",      "load",         "loadfile", "dofile", "warn"};
 
 // A finite number as JSON (an integer stays one: 3 and 3.0 are other values in Lua); NaN and
 // the infinities as text.

@@ -145,7 +145,8 @@ TEST_F(StudyIdentityTest, WhatCannotBeComparedResumesOnlyOnTrust) {
             "[\"/study/fn/globals/out: a userdata that is no hoplab object\"]");
   // A standard library function is known by its name: no trust needed.
   std::filesystem::remove(journal_);
-  const std::string known = map_call("fn = function(i) return {v = tonumber(fmt('%d', i))} end");
+  const std::string known =
+      map_call("fn = function(i) local _ = require return {v = tonumber(fmt('%d', i))} end");
   EXPECT_EQ(eval("local fmt = string.format return #" + known), "6");
   EXPECT_EQ(eval("local fmt = string.format return #" + known), "6");
 }
