@@ -30,11 +30,14 @@ constexpr const char* kBaseFunctions[] = {
     "select",         "setmetatable", "tonumber",     "tostring", "type",   "xpcall",
     "collectgarbage", "require",      "load",         "loadfile", "dofile", "warn"};
 
-// A finite number as JSON (an integer stays one: 3 and 3.0 are other values in Lua); NaN and
-// the infinities as text.
+// A number as JSON: a whole one as an integer, whether Lua holds it as one or as a float (0 and
+// 0.0, as --set gives them, are one value to every computation here); NaN and the infinities as
+// text.
 nlohmann::json number_identity(lua_State* L, int index) {
   if (lua_isinteger(L, index)) return static_cast<std::int64_t>(lua_tointeger(L, index));
   const double x = lua_tonumber(L, index);
+  if (x == std::floor(x) && std::abs(x) < 9.2e18 && !(x == 0 && std::signbit(x)))
+    return static_cast<std::int64_t>(x);
   if (std::isfinite(x)) return x;
   return {{"number", std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf"}};
 }

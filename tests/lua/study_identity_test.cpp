@@ -50,6 +50,10 @@ TEST_F(StudyIdentityTest, AFunctionReadingParamsIsAnotherStudyWithOtherParams) {
   Results same =
       results("params = {mul = 1} local tr = " + call + " return {v6 = tr:column('v')[6]}");
   EXPECT_EQ(same.num("v6"), 6);
+  // 1.0 (a float, as arithmetic or --set may give it) is the same value as 1.
+  Results again =
+      results("params = {mul = 1.0} local tr = " + call + " return {v6 = tr:column('v')[6]}");
+  EXPECT_EQ(again.num("v6"), 6);
 }
 
 TEST_F(StudyIdentityTest, AHelperFunctionsGlobalsArePartOfTheStudy) {
