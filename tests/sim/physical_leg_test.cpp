@@ -202,9 +202,12 @@ TEST(PhysicalLeg, IteratingTheContinuousMapIsARunAndTheResetMapAgreesOnlyWhenThe
   LegSim sim(params);
   const LegSimResult lead_in = sim.run(start, alpha, 1, FlatTerrain(0));
   ASSERT_TRUE(lead_in.end.has_value());
-  const LegSimResult run = sim.run(
-      start, [alpha](int, const Apex&) { return StepCommand{alpha}; }, 4, FlatTerrain(0),
-      &*lead_in.end);
+  const CommandLaw law = [alpha](int, const Apex&) {
+    StepCommand c;
+    c.alpha = alpha;
+    return c;
+  };
+  const LegSimResult run = sim.run(start, law, 4, FlatTerrain(0), &*lead_in.end);
   ASSERT_TRUE(run.ok) << run.detail;
   LegSimStepModel continuous(params, LegReturnMap::continuous);
   const std::vector<Apex> mapped = iterate(continuous, start, alpha, 4);
