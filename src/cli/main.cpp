@@ -91,6 +91,12 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
               const std::string& command) {
   const std::string& out_dir = line.out_dir;
   std::error_code error;
+  // A script that cannot be read makes no --out folder (issue 24: an empty one was left).
+  const bool from_stdin = line.script == "-";
+  if (!from_stdin &&
+      (!fs::is_regular_file(line.script, error) || access(line.script.c_str(), R_OK) != 0))
+    return usage_error("run: cannot open " + line.script + " (" +
+                       (error ? error.message() : std::string("not a readable file")) + ")");
   fs::create_directories(out_dir, error);
   if (!error && (!fs::is_directory(out_dir, error) || access(out_dir.c_str(), W_OK) != 0))
     error = std::make_error_code(std::errc::permission_denied);

@@ -23,6 +23,16 @@ tr:push{t = 1, y = 0/0, E_total = params.E}
 print(tr:csv(params.name .. ".csv"))
 )";
 
+TEST_F(BatchTest, AScriptThatCannotBeReadMakesNoOutFolder) {
+  // Issue 24: hoplab run nofile.lua --out o left an empty o/.
+  auto out = dir_ / "o";
+  auto result = run_hoplab({"run", (dir_ / "nofile.lua").string(), "--out", out.string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(Contains(result.err, "run: cannot open " + (dir_ / "nofile.lua").string()))
+      << result.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(BatchTest, WritesCsvUnderOutWithParams) {
   auto script = write("fall.lua", kTraceScript);
   auto out = dir_ / "out";
