@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "hoplab/leg/dynamics.hpp"
-#include "hoplab/leg/inverse_kinematics.hpp"
 
 namespace hoplab {
 namespace {
@@ -16,14 +15,16 @@ constexpr double kDifferenceStep = 1e-3;  // s, for the reference's rates and ac
 }  // namespace
 
 FlightController::FlightController(const LegParams& leg, double g, double bandwidth)
-    : leg_(leg), g_(g), bandwidth_(bandwidth) {}
+    : leg_(leg),
+      g_(g),
+      bandwidth_(bandwidth),
+      range_(leg_length_range(leg)),
+      longest_(range_.l_max - 0.05 * (range_.l_max - range_.l_min)) {}
 
 Vec2 FlightController::reference(double t) const {
-  const LegLengthRange range = leg_length_range(leg_);
   const LegPolar p = swing_.at(t);
   const double phi = std::clamp(p.phi, -1.5, 1.5);  // within (-pi/2, pi/2)
-  // Never the straight knee, where the joint reference is singular.
-  const double l = std::clamp(p.l, range.l_min, range.l_max - 0.05 * (range.l_max - range.l_min));
+  const double l = std::clamp(p.l, range_.l_min, longest_);
   return posture_at_cog(leg_, phi, l, Vec2::Zero()).q.tail<2>();
 }
 

@@ -37,8 +37,6 @@ constexpr double kContactMargin = 1e-7;
 // step (w the shank's rate, d the foot's distance to the shank's CoM), a few 1e-8 m, never
 // pulled back (the contact cannot pull). Over a stance that is tens of micrometres.
 constexpr double kStanceContactLayer = 1e-3;
-// The swing stays this part of the leg's range of lengths short of the straight knee.
-constexpr double kSwingReachMargin = 0.05;
 enum class Phase { rising, descending, stance };
 
 StepCommand checked_command(const StepCommand& c) {
@@ -217,10 +215,10 @@ void LegSim::Run::plan_swing(const StepCommand& next, const Observation& o) {
   spec.cog = o.cog;
   spec.cog_velocity = o.v;
   spec.g = g_;
-  const Vec2 d = world_.foot_position() - o.cog, d_rate = world_.foot_velocity() - o.v;
-  spec.phi = std::atan2(d.x(), -d.y());
+  const Vec2 foot = world_.foot_position();
+  const Vec2 d = foot - o.cog, d_rate = world_.foot_velocity() - o.v;
+  std::tie(spec.phi, spec.l) = leg_polar(o.cog, foot);
   spec.phi_rate = (d.x() * d_rate.y() - d.y() * d_rate.x()) / d.squaredNorm();
-  spec.l = d.norm();
   spec.l_rate = d.dot(d_rate) / spec.l;
   spec.alpha = next.alpha;
   spec.l_touchdown = p_.l0;
@@ -237,7 +235,7 @@ void LegSim::Run::plan_swing(const StepCommand& next, const Observation& o) {
   spec.clearance = p_.clearance;
   const LegLengthRange range = leg_length_range(leg_);
   spec.l_shortest = range.l_min + 0.1 * (range.l_max - range.l_min);
-  spec.l_longest = range.l_max - kSwingReachMargin * (range.l_max - range.l_min);
+  spec.l_longest = flight_.longest_length();
   flight_.set_swing(SwingTrajectory::plan(spec));
   knee_reference_ = posture_at_cog(leg_, next.alpha, p_.l0, Vec2::Zero()).q[3];
 }
@@ -515,12 +513,13 @@ void LegSim::Run::advance(const Vec2& tau) {
     ++stance_steps_;
     return;
   }
-  const std::optional<FootContact> contact =
-      ground_.contact(world_.foot_position(), kContactMargin);
-  if (!contact) {
+  // One look for both: the ground within the stance's contact layer, and whether it touches.
+  const std::optional<FootContact> near =
+      ground_.contact(world_.foot_position(), kStanceContactLayer);
+  if (!near || near->clearance > kContactMargin) {
     book(work);
     // The foot has left the ground once it is clear of the stance's contact layer.
-    if (!ground_.contact(world_.foot_position(), kStanceContactLayer)) foot_clear_ = true;
+    if (!near) foot_clear_ = true;
     return;
   }
   if (phase_ == Phase::rising) {  // the swing foot meets the ground on its way: a scuff
@@ -629,10 +628,10 @@ LegSimResult LegSim::run(const Apex& start, const CommandLaw& command, int steps
   ensure_ode_ready();  // this thread's ODE data, when another thread made the world
   const double row_dt = std::max(params_.trace_dt, params_.dt);
   // A hop lasts at most its flight horizon and a stance (a longer one ends as no_touchdown).
-  const double hop = std::min(
-      hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
-                            stiffness_at_rest(params_.spring, params_.l0)),
-      params_.flight_horizon + 1);
+  const double hop =
+      std::min(hop_duration_estimate(start.y, params_.l0, params_.g, params_.leg.total_mass(),
+                                     stiffness_at_rest(params_.spring, params_.l0)),
+               params_.flight_horizon + 1);
   check_trace_size(params_.trace_dt > 0 ? "trace_dt" : "dt", steps * (hop / row_dt + 8),
                    kLegSimColumns);
   running_ = true;

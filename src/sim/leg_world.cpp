@@ -358,8 +358,4 @@ Vec2 LegWorld::foot_force() const {
   return impl_->total_force;
 }
 
-const std::vector<Vec2>& LegWorld::contact_forces() const {
-  return impl_->forces;
-}
-
 }  // namespace hoplab

@@ -74,10 +74,9 @@ StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
     from = running_state(start, command, terrain, failure);
     if (!from) return failure;
   }
-  const LegRunState carried = from ? *from : LegRunState{};
+  // `from` (in last_) is read when the run starts; last_ is replaced only after it.
   LegSimResult run = sim_.run(
-      start, [&command](int, const Apex&) { return command; }, 1, terrain,
-      from ? &carried : nullptr);
+      start, [&command](int, const Apex&) { return command; }, 1, terrain, from);
   record_rows(run.trace, recorder);
   last_ = run.ok ? run.end : std::nullopt;
   return step_of(run);

@@ -16,6 +16,18 @@ Vec2 segment_normal(const TerrainVertex& a, const TerrainVertex& b) {
   return n / n.norm();
 }
 
+// The point of segment a -> b closest to p, at parameter w in [0, 1].
+struct SegmentPoint {
+  Vec2 q;
+  double w, distance;
+};
+SegmentPoint closest_on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 d = b - a;
+  const double w = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  const Vec2 q = a + w * d;
+  return {q, w, (p - q).norm()};
+}
+
 }  // namespace
 
 TerrainContact::TerrainContact(const Terrain& terrain, double foot_radius)
@@ -64,10 +76,9 @@ FootContact TerrainContact::nearest(const Vec2& p, double reach) const {
   double best = std::numeric_limits<double>::infinity(), ground = v.front().h;
   for (std::size_t i = 0; i + 1 < v.size(); ++i) {
     const Vec2 a(v[i].x, v[i].h), b(v[i + 1].x, v[i + 1].h), d = b - a;
-    const double w = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    const Vec2 q = a + w * d;
-    const double distance = (p - q).norm();
-    if (distance < best) best = distance, c.point = q, c.normal = segment_normal(v[i], v[i + 1]);
+    const SegmentPoint s = closest_on_segment(a, b, p);
+    if (s.distance < best)
+      best = s.distance, c.point = s.q, c.normal = segment_normal(v[i], v[i + 1]);
     // The lowered height under p (right-continuous at a riser).
     if (v[i].x <= p.x() && p.x() < v[i + 1].x) ground = a.y() + (p.x() - a.x()) / d.x() * d.y();
   }
@@ -89,23 +100,20 @@ std::vector<FootContact> TerrainContact::contacts(const Vec2& p, double margin) 
   if (!nearest_contact) return out;
   out.push_back(*nearest_contact);
   // The other segments within the margin (contact() left their vertices in scratch_).
-  const std::vector<TerrainVertex> v = scratch_;
+  const std::vector<TerrainVertex>& v = scratch_;
   for (std::size_t i = 0; i + 1 < v.size(); ++i) {
-    const Vec2 a(v[i].x, v[i].h), b(v[i + 1].x, v[i + 1].h), d = b - a;
-    const double w = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    const Vec2 q = a + w * d;
-    const double distance = (p - q).norm();
-    if (!(distance > 0)) continue;
+    const SegmentPoint s = closest_on_segment({v[i].x, v[i].h}, {v[i + 1].x, v[i + 1].h}, p);
+    if (!(s.distance > 0)) continue;
     // Along a segment the side of its line tells inside from outside; at a vertex (a convex
     // corner, rounded) the foot is outside.
-    const bool along = w > 0 && w < 1;
-    const Vec2 normal = along ? segment_normal(v[i], v[i + 1]) : (p - q) / distance;
-    const double clearance = (along ? (p - q).dot(normal) : distance) - radius_;
+    const bool along = s.w > 0 && s.w < 1;
+    const Vec2 normal = along ? segment_normal(v[i], v[i + 1]) : (p - s.q) / s.distance;
+    const double clearance = (along ? (p - s.q).dot(normal) : s.distance) - radius_;
     if (!(clearance <= margin)) continue;
     const bool seen = std::any_of(out.begin(), out.end(), [&](const FootContact& c) {
       return c.normal.dot(normal) > 1 - 1e-9;
     });
-    if (!seen) out.push_back({q, normal, clearance});
+    if (!seen) out.push_back({s.q, normal, clearance});
   }
   return out;
 }

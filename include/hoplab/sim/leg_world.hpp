@@ -68,10 +68,8 @@ class LegWorld {
   // The snapshot moved by `shift` (m) with `dvx` (m/s) added to every body's x velocity.
   static BodySnapshot moved(const BodySnapshot& snapshot, const Vec2& shift, double dvx);
 
-  // Force of the ground on the foot during the last step (zero when it had no contact), and
-  // that of each contact.
+  // Force of the ground on the foot during the last step (zero when it had no contact).
   Vec2 foot_force() const;
-  const std::vector<Vec2>& contact_forces() const;
   // The last step's contact slid: a friction force was on the cone, mu times its normal force.
   bool foot_sliding() const;
 
