@@ -25,11 +25,7 @@ ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepComma
 }
 
 void check_command(const StepCommand& command) {
-  require_finite("alpha", command.alpha);
-  if (!(std::abs(command.alpha) < M_PI / 2))
-    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
-  if (command.k) require_positive("k", *command.k);
-  require_finite("dE", command.dE);
+  validate(command);
 }
 
 void check_scan(double E, const char* lo_name, double lo, const char* hi_name, double hi, int n) {

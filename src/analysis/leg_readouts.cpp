@@ -12,6 +12,7 @@
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/analysis/stable_speed.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/model/trajectory.hpp"
@@ -237,9 +238,7 @@ void compute(Figure f, const LegParams& leg, const ReadoutSetup& setup, Values& 
 }  // namespace
 
 void validate(const ReadoutSetup& s) {
-  auto alpha = [](const char* name, double a) {
-    if (!(std::abs(a) < M_PI / 2)) throw InputError(name, "in (-pi/2, pi/2)", format_number(a));
-  };
+  auto alpha = [](const char* name, double a) { rules::angle_of_attack().check(name, a); };
   alpha("fig3c_alpha_min", s.fig3c_alpha_min);
   alpha("fig3c_alpha_max", s.fig3c_alpha_max);
   if (!(s.fig3c_alpha_min < s.fig3c_alpha_max))

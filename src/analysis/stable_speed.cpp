@@ -6,6 +6,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 
 namespace hoplab {
 namespace {
@@ -13,8 +14,7 @@ namespace {
 void check(const StableSpeedSpec& spec) {
   if (!std::isfinite(spec.E)) throw InputError("E", "finite", format_number(spec.E));
   auto check_alpha = [](const char* name, double alpha) {
-    if (!(std::abs(alpha) < M_PI / 2))
-      throw InputError(name, "in (-pi/2, pi/2)", format_number(alpha));
+    rules::angle_of_attack().check(name, alpha);
   };
   check_alpha("alpha_min", spec.alpha_min);
   check_alpha("alpha_max", spec.alpha_max);

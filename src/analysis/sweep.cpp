@@ -7,6 +7,7 @@
 
 #include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "sweep_cell.hpp"
 
 namespace hoplab {
@@ -15,25 +16,19 @@ namespace {
 using sweep_cell::cell_index;
 using sweep_cell::CellIndex;
 
-void check_list(const char* name, const std::vector<double>& values, double lower, bool open_lower,
-                double upper, const std::string& rule) {
+void check_list(const char* name, const std::vector<double>& values, const Rule& rule) {
   if (values.empty()) throw InputError(name, "a non-empty list", "an empty one");
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    double v = values[i];
-    bool inside = std::isfinite(v) && (open_lower ? v > lower : v >= lower) && v < upper;
-    if (!inside)
-      throw InputError(std::string(name) + "[" + std::to_string(i + 1) + "]", rule,
-                       format_number(v));
-  }
+  for (std::size_t i = 0; i < values.size(); ++i)
+    rule.check(std::string(name) + "[" + std::to_string(i + 1) + "]", values[i]);
 }
 
 void check_spec(const SweepSpec& spec) {
   if (spec.variants.empty()) throw InputError("model", "a hopping model", "none");
   for (const SweepVariant& variant : spec.variants)
     if (!variant.model) throw InputError("model", "a hopping model", "null");
-  check_list("alpha", spec.alpha, -M_PI / 2, true, M_PI / 2, "in (-pi/2, pi/2) rad");
-  check_list("k", spec.k, 0.0, true, INFINITY, "a finite number > 0 (N/m)");
-  check_list("E", spec.E, 0.0, true, INFINITY, "a finite number > 0 (J)");
+  check_list("alpha", spec.alpha, rules::angle_of_attack());
+  check_list("k", spec.k, rules::stiffness());
+  check_list("E", spec.E, Rule::positive());
   if (!std::isfinite(spec.y_min) || !std::isfinite(spec.y_max) || spec.y_min >= spec.y_max)
     throw InputError("y", "an ascending range of finite heights (m)",
                      "[" + format_number(spec.y_min) + ", " + format_number(spec.y_max) + "]");

@@ -24,6 +24,7 @@ const char* const kUsage =
     "  -e CHUNK      run CHUNK before the script\n"
     "  -i            enter the REPL after any script or chunk\n"
     "  -v, --version print the version\n"
+    "  --dump-api    print the Lua API reference (Markdown, docs/API.md)\n"
     "  -h, --help    print this help\n"
     "  --            end of options: the next argument is the script\n"
     "Exit status: 0 success, 1 Lua error, 2 usage error or missing script, 130 Ctrl-C,\n"
@@ -107,7 +108,9 @@ ParseResult parse_command_line(const std::vector<std::string>& args) {
     if (arg.size() < 2 || arg[0] != '-') break;  // the script (or "-")
     if (arg == "-h" || arg == "--help") return exit_with(kUsage);
     if (arg == "-v" || arg == "--version") return exit_with(version_text());
-    if (arg == "-i") {
+    if (arg == "--dump-api") {
+      command.dump_api = true;
+    } else if (arg == "-i") {
       command.interactive = true;
     } else if (arg.compare(0, 2, "-e") == 0) {
       // -e CHUNK or -eCHUNK, as lua.c takes it; the chunk may start with "-".

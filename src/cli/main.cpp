@@ -13,6 +13,7 @@
 #include "hoplab/cli/command_line.hpp"
 #include "hoplab/core/mpi.hpp"
 #include "hoplab/core/version.hpp"
+#include "hoplab/lua/api_reference.hpp"
 #include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
 
@@ -120,6 +121,10 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
 int run_script(const std::string& program, const hoplab::cli::CommandLine& line,
                const std::string& command) {
   hoplab::lua::Runtime runtime({{}, command, {}});
+  if (line.dump_api) {
+    std::fputs(hoplab::lua::api_reference(runtime.state()).c_str(), stdout);
+    return 0;
+  }
   runtime.context().writes_files = hoplab::mpi::rank() == 0;
   runtime.set_args(program, line.script, line.script_args);
   for (const auto& chunk : line.chunks) {

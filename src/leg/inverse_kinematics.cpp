@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "leg_terms.hpp"
 
@@ -30,9 +31,7 @@ LegLengthRange leg_length_range(const LegParams& p) {
 }
 
 Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog) {
-  if (!(std::abs(alpha) < M_PI / 2))
-    throw InputError("alpha", "in (-pi/2, pi/2) rad (the foot below the CoG)",
-                     format_number(alpha));
+  rules::angle_of_attack().check("alpha", alpha);
   const LegLengthRange range = leg_length_range(p);
   if (!(l >= range.l_min && l <= range.l_max))
     throw InputError("l",

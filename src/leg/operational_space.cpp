@@ -19,8 +19,7 @@ void check_state(const Vec4& q, const Vec4& qd, double g) {
     if (!(std::abs(qd[i]) <= kMaxLegSpeed))
       throw InputError(qd_names[i], "within +-1000 (m/s, rad/s)", format_number(qd[i]));
   }
-  if (!(g > 0 && g <= kMaxLegGravity))
-    throw InputError("g", "in (0, 1000] m/s^2", format_number(g));
+  rules::gravity().check("g", g);
 }
 
 }  // namespace

@@ -4,21 +4,19 @@
 #include <string>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 
 namespace hoplab {
 
 namespace {
 
 void validate_segment(const Segment& segment, const std::string& name) {
-  require_positive((name + ".mass").c_str(), segment.mass);
-  require_positive((name + ".length").c_str(), segment.length);
+  check_fields(parameter_table<Segment>(), segment, name + ".");
   const std::string com = name + ".com";
-  require_finite(com.c_str(), segment.com);
   if (!(segment.com >= 0 && segment.com <= segment.length))
     throw InputError(com, "within [0, " + name + ".length = " + format_number(segment.length) + "]",
                      format_number(segment.com));
   const std::string inertia = name + ".inertia";
-  require_nonnegative(inertia.c_str(), segment.inertia);
   if (segment.com == 0 && segment.inertia == 0)
     throw InputError(inertia,
                      "> 0 when " + com + " is 0 (the segment needs inertia about its joint)",
@@ -26,6 +24,31 @@ void validate_segment(const Segment& segment, const std::string& name) {
 }
 
 }  // namespace
+
+template <>
+const ParameterTable<Segment>& parameter_table<Segment>() {
+  static const ParameterTable<Segment> table = {
+      number_field("mass", &Segment::mass, "kg", rules::mass(), "segment mass"),
+      number_field("length", &Segment::length, "m", rules::length(),
+                   "joint to joint (or to the foot)"),
+      number_field("com", &Segment::com, "m", Rule::finite(),
+                   "distance of the CoM from the proximal joint, in [0, length]"),
+      number_field("inertia", &Segment::inertia, "kg m^2", Rule::nonnegative(),
+                   "rotational inertia about the segment's CoM"),
+  };
+  return table;
+}
+
+template <>
+const ParameterTable<LegParams>& parameter_table<LegParams>() {
+  static const ParameterTable<LegParams> table = {
+      number_field("body_mass", &LegParams::body_mass, "kg", rules::mass(),
+                   "main body mass (motors, gearboxes, springs)"),
+      choice_field("knee", &LegParams::knee, {"forward", "backward"},
+                   "knee direction: forward (Fig. 1c, phi_knee < 0) or backward (Fig. 1b)"),
+  };
+  return table;
+}
 
 const char* knee_name(Knee knee) {
   return knee == Knee::forward ? "forward" : "backward";
@@ -38,24 +61,30 @@ Knee knee_from_name(const std::string& name) {
 }
 
 void validate(const LegParams& params) {
-  require_positive("body_mass", params.body_mass);
+  check_fields(parameter_table<LegParams>(), params);
   validate_segment(params.thigh, "thigh");
   validate_segment(params.shank, "shank");
-  if (params.knee != Knee::forward && params.knee != Knee::backward)
-    throw InputError("knee", "\"forward\" or \"backward\"",
-                     std::to_string(static_cast<int>(params.knee)));
 }
 
 nlohmann::json to_json(const LegParams& p) {
   auto segment = [](const Segment& s) {
-    return nlohmann::json{
-        {"mass", s.mass}, {"length", s.length}, {"com", s.com}, {"inertia", s.inertia}};
+    nlohmann::json j = nlohmann::json::object();
+    add_fields_to_json(parameter_table<Segment>(), s, j);
+    return j;
   };
-  return {{"body_mass", p.body_mass},
-          {"thigh", segment(p.thigh)},
-          {"shank", segment(p.shank)},
-          {"knee", knee_name(p.knee)},
-          {"total_mass", p.total_mass()}};
+  nlohmann::json j = {{"thigh", segment(p.thigh)}, {"shank", segment(p.shank)}};
+  add_fields_to_json(parameter_table<LegParams>(), p, j);
+  j["total_mass"] = p.total_mass();
+  return j;
+}
+
+LegParams leg_from_json(const nlohmann::json& j) {
+  LegParams p;
+  read_fields_from_json(parameter_table<LegParams>(), j, p);
+  read_fields_from_json(parameter_table<Segment>(), j.at("thigh"), p.thigh);
+  read_fields_from_json(parameter_table<Segment>(), j.at("shank"), p.shank);
+  validate(p);
+  return p;
 }
 
 }  // namespace hoplab

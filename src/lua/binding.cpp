@@ -1,5 +1,6 @@
 #include "hoplab/lua/binding.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <new>
 
@@ -171,9 +172,11 @@ const ClassSpec* find_class(lua_State* L, int index) {
   return spec;
 }
 
-std::vector<Registered> class_methods(lua_State* L, int index) {
+namespace {
+// The methods of the class whose metatable is on top of the stack (popped), in registration
+// order.
+std::vector<Registered> metatable_methods(lua_State* L) {
   std::vector<Registered> result;
-  if (!find_class(L, index) || !lua_getmetatable(L, index)) return result;
   int meta = lua_gettop(L);
   lua_pushstring(L, "__methods");
   lua_rawget(L, meta);
@@ -190,6 +193,49 @@ std::vector<Registered> class_methods(lua_State* L, int index) {
   }
   lua_settop(L, meta - 1);
   return result;
+}
+}  // namespace
+
+std::vector<Registered> class_methods(lua_State* L, int index) {
+  if (!find_class(L, index) || !lua_getmetatable(L, index)) return {};
+  return metatable_methods(L);
+}
+
+std::vector<RegisteredClass> registered_classes(lua_State* L) {
+  std::vector<RegisteredClass> classes;
+  lua_pushnil(L);
+  while (lua_next(L, LUA_REGISTRYINDEX)) {
+    if (lua_type(L, -2) == LUA_TSTRING && lua_istable(L, -1)) {
+      lua_pushstring(L, kClassField);
+      lua_rawget(L, -2);
+      const auto* spec = static_cast<const ClassSpec*>(lua_touserdata(L, -1));
+      lua_pop(L, 1);
+      if (spec) {
+        lua_pushvalue(L, -1);
+        classes.push_back({spec, metatable_methods(L)});
+      }
+    }
+    lua_pop(L, 1);
+  }
+  std::sort(classes.begin(), classes.end(), [](const RegisteredClass& a, const RegisteredClass& b) {
+    return a.spec->name < b.spec->name;
+  });
+  return classes;
+}
+
+std::vector<Registered> registered_functions(lua_State* L) {
+  std::vector<Registered> functions;
+  push_registry(L);
+  lua_pushnil(L);
+  while (lua_next(L, -2)) {
+    const Registered found = find_registered(L, -2);
+    if (found.spec) functions.push_back(found);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  std::sort(functions.begin(), functions.end(),
+            [](const Registered& a, const Registered& b) { return a.name < b.name; });
+  return functions;
 }
 
 void detail::type_error(lua_State* L, int index, const std::string& parameter,

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -13,8 +14,6 @@
 namespace hoplab::lua {
 namespace {
 
-const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
-
 const FunctionSpec& deadbeat_spec() {
   static const FunctionSpec spec{
       "hop.deadbeat",
@@ -23,12 +22,12 @@ const FunctionSpec& deadbeat_spec() {
       {value("model", "hopping model", Param::kRequired,
              "the model that plans (hop.slip, hop.slipic, sim:model())"),
        choice("control", "alpha", {"alpha", "k"}, "what the planner chooses"),
-       number("alpha_min", "rad", "0.5 deg", "smallest alpha searched", kAlphaRule),
-       number("alpha_max", "rad", "45 deg", "largest alpha searched", kAlphaRule),
+       number("alpha_min", "rad", "0.5 deg", "smallest alpha searched", rules::angle_of_attack()),
+       number("alpha_max", "rad", "45 deg", "largest alpha searched", rules::angle_of_attack()),
        number("k_min", "N/m", "k / 10", "smallest k searched (control = \"k\")", Rule::positive()),
        number("k_max", "N/m", "10 k", "largest k searched (control = \"k\")", Rule::positive()),
        number("alpha", "rad", "required with control = \"k\"", "the fixed angle of attack",
-              kAlphaRule),
+              rules::angle_of_attack()),
        integer("scan", "32", "values scanned before refinement", Rule::whole(4, 10000)),
        choice("on_infeasible", "error", {"error", "closest"},
               "an unreachable target: an error, or the closest plan flagged feasible = false"),

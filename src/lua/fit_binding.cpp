@@ -5,6 +5,7 @@
 
 #include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
@@ -38,8 +39,7 @@ std::vector<Param> setup_params(std::vector<Param> params) {
                           "knee of Fig. 2, 4 and 5 (the paper does not name it; Fig. 3c uses "
                           "the backward knee, as the paper)"));
   params.push_back(numbers("fig3c_alpha", "rad", "{-30 deg, 35 deg}",
-                           "alpha range of the Fig. 3c scan",
-                           Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2"), 2));
+                           "alpha range of the Fig. 3c scan", rules::angle_of_attack(), 2));
   params.push_back(integer("fig3c_n_alpha", "33", "alphas of the Fig. 3c scan (then refined)",
                            Rule::whole(2, 1000)));
   params.push_back(integer("fig3c_n_heights", "100", "apex heights per alpha in Fig. 3c",

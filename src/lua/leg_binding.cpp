@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/dynamics.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
@@ -11,40 +12,37 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {
 namespace {
 
-const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
-
 // "the preset's (fig2: 1.2, paper: 0.4)": a field's default under each named leg.
+std::string preset_default_of(double fig2, double paper) {
+  return "the preset's (fig2: " + display_number(fig2) + ", paper: " + display_number(paper) + ")";
+}
 std::string preset_default(double (*field)(const LegParams&)) {
-  return "the preset's (fig2: " + display_number(field(leg_preset("fig2"))) +
-         ", paper: " + display_number(field(leg_preset("paper"))) + ")";
+  return preset_default_of(field(leg_preset("fig2")), field(leg_preset("paper")));
 }
 
+// The options of a segment, each defaulting to the preset's value.
 template <Segment LegParams::*segment>
-std::vector<Param> segment_fields(const char* which) {
-  return {
-      number("mass", "kg", preset_default([](const LegParams& p) { return (p.*segment).mass; }),
-             std::string(which) + " mass", Rule::positive()),
-      number("length", "m", preset_default([](const LegParams& p) { return (p.*segment).length; }),
-             "joint to joint (or to the foot)", Rule::positive()),
-      number("com", "m", preset_default([](const LegParams& p) { return (p.*segment).com; }),
-             "distance of the CoM from the proximal joint, in [0, length]"),
-      number("inertia", "kg m^2",
-             preset_default([](const LegParams& p) { return (p.*segment).inertia; }),
-             "rotational inertia about the segment's CoM", Rule::nonnegative())};
+std::vector<Param> segment_fields() {
+  return option_params<Segment>(parameter_table<Segment>(), Segment{},
+                                [](const ParameterField<Segment>& field) {
+                                  return preset_default_of(field.get((leg_preset("fig2").*segment)),
+                                                           field.get(leg_preset("paper").*segment));
+                                });
 }
 
 const std::vector<Param>& thigh_fields() {
-  static const std::vector<Param> fields = segment_fields<&LegParams::thigh>("thigh");
+  static const std::vector<Param> fields = segment_fields<&LegParams::thigh>();
   return fields;
 }
 
 const std::vector<Param>& shank_fields() {
-  static const std::vector<Param> fields = segment_fields<&LegParams::shank>("shank");
+  static const std::vector<Param> fields = segment_fields<&LegParams::shank>();
   return fields;
 }
 
@@ -75,19 +73,13 @@ const FunctionSpec& leg_spec() {
 
 Segment read_segment(Options& leg_options, const char* name, Segment segment) {
   Options options = leg_options.table(name);
-  segment.mass = options.optional_number("mass").value_or(segment.mass);
-  segment.length = options.optional_number("length").value_or(segment.length);
-  segment.com = options.optional_number("com").value_or(segment.com);
-  segment.inertia = options.optional_number("inertia").value_or(segment.inertia);
+  read_fields(options, parameter_table<Segment>(), segment);
   options.finish();
   return segment;
 }
 
 void push_segment(lua_State* L, const Segment& segment) {
-  push_record(L, {{"mass", segment.mass},
-                  {"length", segment.length},
-                  {"com", segment.com},
-                  {"inertia", segment.inertia}});
+  push_fields(L, parameter_table<Segment>(), segment);
 }
 
 Vec4 to_vec4(const std::vector<double>& values) {
@@ -178,7 +170,8 @@ const FunctionSpec& posture_spec() {
       "leg:posture",
       "inverse kinematics: the posture with the foot at l (sin alpha, -cos alpha) from the CoG "
       "at (x, y)",
-      {number("alpha", "rad", Param::kRequired, "leg angle from the vertical", kAlphaRule),
+      {number("alpha", "rad", Param::kRequired, "leg angle from the vertical",
+              rules::angle_of_attack()),
        number("l", "m", Param::kRequired, "CoG-foot distance", Rule::positive()),
        number("x", "m", "0", "CoG x"), number("y", "m", "0", "CoG y")},
       CallShape::options,
@@ -206,7 +199,7 @@ int leg_posture(lua_State* L) {
 
 std::vector<Param> touchdown_params() {
   return {number("alpha", "rad", Param::kRequired, "leg angle from the vertical at touchdown",
-                 kAlphaRule),
+                 rules::angle_of_attack()),
           number("l", "m", Param::kRequired, "CoG-foot distance at touchdown", Rule::positive())};
 }
 
@@ -285,7 +278,7 @@ const FunctionSpec& osc_torque_spec() {
        numbers("qd", "m/s, m/s, rad/s, rad/s", Param::kRequired, "the rates of q", Rule::finite(),
                4),
        numbers("F", "N", Param::kRequired, "leg force on the CoG {Fx, Fy}", Rule::finite(), 2),
-       number("g", "m/s^2", "9.81", "gravity", Rule::open_closed(0, 1e3))},
+       number("g", "m/s^2", "9.81", "gravity", rules::gravity())},
       CallShape::options,
       "{tau_hip=, tau_knee=}",
       &fields};

@@ -8,9 +8,9 @@
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/model_binding.hpp"
+#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/run_commands.hpp"
 #include "hoplab/lua/run_result.hpp"
-#include "hoplab/lua/spring_options.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/sim/knee_torque.hpp"
@@ -34,50 +34,17 @@ const FunctionSpec& legsim_spec() {
         "hop.legsim",
         "the articulated leg simulated in ODE under the SLIPic operational space controller "
         "(paper sec. III.A)",
-        {value("leg", "hop.Leg", "hop.leg{}", "the leg's bodies (masses, lengths, inertias, knee)"),
-         number("k", "N/m", "4000", "stiffness of the virtual SLIP spring", Rule::positive()),
-         number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
-         number("g", "m/s^2", "9.81", "gravity", Rule::open_closed(0, 1000)),
-         number("dt", "s", "0.0001", "ODE time step", Rule::closed(1e-6, 0.01)),
-         number("mu", "", "1",
-                "Coulomb friction coefficient of the foot on the ground (the foot sticks "
-                "while |F_t| < mu F_n and slides beyond)",
-                Rule::nonnegative()),
-         number("foot_radius", "m", "0.001", "radius of the foot sphere",
-                Rule::open_closed(0, 0.05)),
-         number("flight_bandwidth", "rad/s", "40",
-                "natural frequency of the flight joint tracking (critically damped)",
-                Rule::open_closed(0, 1e5)),
-         number("trace_dt", "s", "0.001", "time between trace rows (0: every ODE step)",
-                Rule::closed(0, 1)),
-         number("flight_horizon", "s", "10", "longest flight before failure no_touchdown",
-                Rule::open_closed(0, 1000)),
-         number("clearance", "m", "0.02",
-                "the swing foot retracts to pass this far above the highest ground before the "
-                "next touchdown",
-                Rule::closed(0, 1)),
-         number("reach_margin", "m", "0.005",
-                "the stance rest length l0+ stays this far below the stretched leg's reach "
-                "(beyond: failure beyond_reach)",
-                Rule::nonnegative()),
-         number("hip_torque_limit", "N m", "150",
-                "hip motor's stall torque (hoplab's assumption: about twice Fig. 5's 72 N m)",
-                Rule::limit()),
-         number("knee_torque_limit", "N m", "150", "knee motor's stall torque", Rule::limit()),
-         number("hip_speed_limit", "rad/s", "60",
-                "hip motor's no-load speed (driving torque falls linearly to 0 at it)",
-                Rule::limit()),
-         number("knee_speed_limit", "rad/s", "60", "knee motor's no-load speed", Rule::limit()),
-         choice("on_saturation", "flag", {"flag", "fail"},
-                "a demand beyond its motor: clipped and counted (flag) or failure "
-                "torque_saturated (fail)")},
+        {
+            value("leg", "hop.Leg", "hop.leg{}",
+                  "the leg's bodies (masses, lengths, inertias, knee)"),
+        },
         CallShape::options,
         "a hop.LegSim simulation (help(hop.legsim{}) lists its methods)",
         nullptr,
         nullptr,
         "sim = hop.legsim{dt = 1e-4}\nrun = sim:run{y = 0.5, vx = 2.5, alpha = hop.deg(18.5), "
         "steps = 3}"};
-    for (const Param& p : spring_law_params()) s.params.push_back(p);
+    for (const Param& p : option_params(parameter_table<LegSimParams>())) s.params.push_back(p);
     s.params.push_back(terrain_param("0", "the default ground of sim:run and sim:model()"));
     return s;
   }();
@@ -89,21 +56,7 @@ int legsim_new(lua_State* L) {
   LegSimParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  params.spring = read_spring_law(options);
-  params.l0 = options.number("l0");
-  params.g = options.number("g");
-  params.dt = options.number("dt");
-  params.mu = options.number("mu");
-  params.foot_radius = options.number("foot_radius");
-  params.flight_bandwidth = options.number("flight_bandwidth");
-  params.trace_dt = options.number("trace_dt");
-  params.flight_horizon = options.number("flight_horizon");
-  params.clearance = options.number("clearance");
-  params.reach_margin = options.number("reach_margin");
-  params.actuators.hip = {options.number("hip_torque_limit"), options.number("hip_speed_limit")};
-  params.actuators.knee = {options.number("knee_torque_limit"), options.number("knee_speed_limit")};
-  params.actuators.on_saturation =
-      options.choice("on_saturation") == "fail" ? OnSaturation::fail : OnSaturation::flag;
+  read_fields(options, parameter_table<LegSimParams>(), params);
   options.push("terrain");
   read_terrain(L, -1);  // checked now, kept as the default terrain
   options.finish();

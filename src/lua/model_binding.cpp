@@ -7,9 +7,11 @@
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/column_docs.hpp"
+#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/run_commands.hpp"
 #include "hoplab/lua/run_result.hpp"
 #include "hoplab/lua/study_call.hpp"
@@ -20,8 +22,6 @@
 namespace hoplab::lua {
 namespace {
 
-const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
-
 Param apex_y() {
   return number("y", "m", Param::kRequired, "apex height of the CoG");
 }
@@ -31,7 +31,7 @@ Param apex_vx() {
 Param alpha_param() {
   return number("alpha", "rad", Param::kRequired,
                 "angle of attack: the leg from the vertical at touchdown, + with the foot ahead",
-                kAlphaRule);
+                rules::angle_of_attack());
 }
 Param k_param() {
   return number("k", "N/m", "the model's", "leg stiffness of this stance", Rule::positive());
@@ -359,8 +359,8 @@ const FunctionSpec& periodic_alpha_spec() {
       "m:periodic_alpha",
       "the angles of attack that make this apex a fixed point (same y and vx after a step)",
       {apex_y(), apex_vx(),
-       number("alpha_min", "rad", "1 deg", "smallest alpha searched", kAlphaRule),
-       number("alpha_max", "rad", "60 deg", "largest alpha searched", kAlphaRule),
+       number("alpha_min", "rad", "1 deg", "smallest alpha searched", rules::angle_of_attack()),
+       number("alpha_max", "rad", "60 deg", "largest alpha searched", rules::angle_of_attack()),
        count_param("n", "64", "alphas scanned before refinement"), k_param(), terrain_option()},
       CallShape::options,
       "{ok=true, alpha=, slope=, stable=, solutions=}, or {ok=false, failure=, reason=}",
@@ -432,18 +432,8 @@ const std::vector<Field>& stability_map_columns() {
 
 const FunctionSpec& stability_map_spec() {
   static const std::vector<Param> params = [] {
-    std::vector<Param> p = {
-        number("alpha_min", "rad", Param::kRequired, "smallest alpha", kAlphaRule),
-        number("alpha_max", "rad", Param::kRequired, "largest alpha", kAlphaRule),
-        count_param("n_alpha", "20", "alphas (evenly spaced)"),
-        number("k_min", "N/m", Param::kRequired, "smallest k", Rule::positive()),
-        number("k_max", "N/m", Param::kRequired, "largest k", Rule::positive()),
-        count_param("n_k", "20", "stiffnesses (evenly spaced)"),
-        energy_param(),
-        number("y_min", "m", Param::kRequired, "lowest apex height scanned"),
-        number("y_max", "m", Param::kRequired, "highest apex height scanned"),
-        count_param("n", "200", "apex heights scanned per cell"),
-        terrain_option()};
+    std::vector<Param> p = option_params(parameter_table<StabilityMapSpec>());
+    p.push_back(terrain_option());
     for (Param& engine : study_params()) p.push_back(engine);
     return p;
   }();
@@ -463,25 +453,11 @@ const FunctionSpec& stability_map_spec() {
   return spec;
 }
 
-StabilityMapSpec read_stability_map(Options& options) {
-  StabilityMapSpec spec;
-  spec.alpha_min = options.number("alpha_min");
-  spec.alpha_max = options.number("alpha_max");
-  spec.n_alpha = options.integer("n_alpha");
-  spec.k_min = options.number("k_min");
-  spec.k_max = options.number("k_max");
-  spec.n_k = options.integer("n_k");
-  spec.E = options.number("E");
-  spec.y_min = options.number("y_min");
-  spec.y_max = options.number("y_max");
-  spec.n_heights = options.integer("n");
-  return spec;
-}
-
 int model_stability_map(lua_State* L) {
   StepModel& model = self(L);
   Options options(L, 2, stability_map_spec());
-  StabilityMapSpec map = read_stability_map(options);
+  StabilityMapSpec map;
+  read_fields(options, parameter_table<StabilityMapSpec>(), map);
   StudyCall call = read_study_call(options);
   auto terrain = read_model_terrain(L, options);
   options.finish();

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/lua/callback.hpp"
 #include "hoplab/lua/planner_arg.hpp"
 #include "hoplab/lua/values.hpp"
@@ -21,8 +22,7 @@ CommandLaw read_command_law(Options& options, const StepCommand& fixed) {
     command.alpha = check_number(L, -1, "alpha");
     lua_pop(L, 1);
     // A fixed alpha out of range is bad input, found before the run starts.
-    if (!(std::abs(command.alpha) < M_PI / 2))
-      throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
+    rules::angle_of_attack().check("alpha", command.alpha);
     return [command](int, const Apex&) { return command; };
   }
   if (type != LUA_TFUNCTION)

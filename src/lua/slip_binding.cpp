@@ -3,7 +3,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/spring_options.hpp"
+#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
@@ -14,20 +14,15 @@ constexpr const char* kSlipClass = "hop.Slip";
 
 const FunctionSpec& slip_spec() {
   static const FunctionSpec spec = [] {
-    FunctionSpec s{
-        "hop.slip",
-        "the SLIP model (paper sec. II.A): a point mass on a massless spring leg",
-        {number("m", "kg", "5.4", "body mass", Rule::positive()),
-         number("k", "N/m", "4000", "leg stiffness (the stiffness at rest when rectified)",
-                Rule::positive()),
-         number("l0", "m", "0.3", "rest length of the leg (= touchdown length)", Rule::positive()),
-         number("g", "m/s^2", "9.81", "gravity", Rule::positive())},
-        CallShape::options,
-        "a hop.Slip model (help(hop.slip{}) lists its methods)",
-        nullptr,
-        nullptr,
-        "s = hop.slip{k = 5000}\nr = s:step{y = 0.5, vx = 2.5, alpha = hop.deg(24.3)}"};
-    for (Param& p : hybrid_model_params()) s.params.push_back(p);
+    FunctionSpec s{"hop.slip",
+                   "the SLIP model (paper sec. II.A): a point mass on a massless spring leg",
+                   option_params(parameter_table<SlipParams>()),
+                   CallShape::options,
+                   "a hop.Slip model (help(hop.slip{}) lists its methods)",
+                   nullptr,
+                   nullptr,
+                   "s = hop.slip{k = 5000}\nr = s:step{y = 0.5, vx = 2.5, alpha = hop.deg(24.3)}"};
+    s.params.push_back(terrain_param("0", "the default ground of every call"));
     return s;
   }();
   return spec;
@@ -36,8 +31,9 @@ const FunctionSpec& slip_spec() {
 int slip_new(lua_State* L) {
   Options options(L, 1, slip_spec(), true);
   SlipParams params;
-  params.m = options.number("m");
-  read_hybrid_model_options(options, params);
+  read_fields(options, parameter_table<SlipParams>(), params);
+  options.push("terrain");
+  read_terrain(L, -1);  // checked now, kept as the model's default ground
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slip_model(params)), kSlipClass, -1);
   return 1;

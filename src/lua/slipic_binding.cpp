@@ -3,7 +3,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/spring_options.hpp"
+#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
@@ -18,14 +18,9 @@ const FunctionSpec& slipic_spec() {
         "hop.slipic",
         "SLIP with impact compensation (paper sec. II.G): the leg's impact map at touchdown "
         "(eq. 15), the loss put back as pre-compression (eq. 16-17)",
-        {value("leg", "hop.Leg", "hop.leg{}", "the articulated leg (its mass is the model's)"),
-         number("k", "N/m", "4000", "leg stiffness (the stiffness at rest when rectified)",
-                Rule::positive()),
-         number("l0", "m", "0.3", "touchdown length l0- (CoG to foot)", Rule::positive()),
-         number("g", "m/s^2", "9.81", "gravity", Rule::positive()),
-         number("reach_margin", "m", "0.005",
-                "a dE > 0 is refused when l0+ comes closer than this to the stretched leg",
-                Rule::nonnegative())},
+        {
+            value("leg", "hop.Leg", "hop.leg{}", "the articulated leg (its mass is the model's)"),
+        },
         CallShape::options,
         "a hop.Slipic model (help(hop.slipic{}) lists its methods); steps report dl, loss and "
         "l0_stance = l0+",
@@ -33,7 +28,8 @@ const FunctionSpec& slipic_spec() {
         nullptr,
         "s = hop.slipic{leg = hop.leg{knee = \"backward\"}}\n"
         "p = s:periodic_alpha{y = 0.5, vx = 2.5}"};
-    for (Param& p : hybrid_model_params()) s.params.push_back(p);
+    for (Param& p : option_params(parameter_table<SlipicParams>())) s.params.push_back(p);
+    s.params.push_back(terrain_param("0", "the default ground of every call"));
     return s;
   }();
   return spec;
@@ -44,8 +40,9 @@ int slipic_new(lua_State* L) {
   SlipicParams params;
   if (options.push("leg") != LUA_TNIL) params.leg = check_leg(L, -1, "leg");
   lua_pop(L, 1);
-  read_hybrid_model_options(options, params);
-  params.reach_margin = options.number("reach_margin");
+  read_fields(options, parameter_table<SlipicParams>(), params);
+  options.push("terrain");
+  read_terrain(L, -1);  // checked now, kept as the model's default ground
   options.finish();
   push_model(L, std::make_unique<HybridModel>(slipic_model(params)), kSlipicClass, -1);
   return 1;

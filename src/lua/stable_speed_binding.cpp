@@ -4,6 +4,7 @@
 
 #include "hoplab/analysis/stable_speed.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
@@ -12,8 +13,6 @@
 
 namespace hoplab::lua {
 namespace {
-
-const Rule kAlphaRule = Rule::open(-M_PI / 2, M_PI / 2, "-pi/2", "pi/2");
 
 const std::vector<Field>& stable_speed_columns() {
   static const std::vector<Field> columns = {
@@ -37,8 +36,10 @@ const FunctionSpec& stable_speed_spec() {
       "flagged",
       {value("model", "hopping model", Param::kRequired, "the model"),
        value("E", "number | list (J)", Param::kRequired, "energy levels"),
-       number("alpha_min", "rad", Param::kRequired, "lowest alpha scanned", kAlphaRule),
-       number("alpha_max", "rad", Param::kRequired, "highest alpha scanned", kAlphaRule),
+       number("alpha_min", "rad", Param::kRequired, "lowest alpha scanned",
+              rules::angle_of_attack()),
+       number("alpha_max", "rad", Param::kRequired, "highest alpha scanned",
+              rules::angle_of_attack()),
        integer("n_alpha", "31", "alphas scanned before refinement", Rule::whole(2, 100000)),
        numbers("y", "m", "hop.range(0.2, 1.0, 100)",
                "apex heights scanned at each alpha, evenly spaced (hop.range)"),

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 
 namespace hoplab {
 namespace {
@@ -45,6 +46,24 @@ const FailureEntry& entry(Failure failure) {
 }
 
 }  // namespace
+
+template <>
+const ParameterTable<StepCommand>& parameter_table<StepCommand>() {
+  static const ParameterTable<StepCommand> table = {
+      number_field(
+          "alpha", &StepCommand::alpha, "rad", rules::angle_of_attack(),
+          "angle of attack: the leg from the vertical at touchdown, + with the foot ahead"),
+      optional_field("k", &StepCommand::k, "N/m", rules::stiffness(), "the model's",
+                     "leg stiffness of this stance"),
+      number_field("dE", &StepCommand::dE, "J", Rule::finite(),
+                   "energy added through pre-compression (SLIPic)"),
+  };
+  return table;
+}
+
+void validate(const StepCommand& command) {
+  check_fields(parameter_table<StepCommand>(), command);
+}
 
 void check_apex(const Apex& apex) {
   require_finite("x", apex.x);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "plan_search.hpp"
 
 namespace hoplab {
@@ -17,9 +18,7 @@ std::string apex_text(const Apex& apex) {
 constexpr double kLookaheadShare = 0.75;
 
 void check_alpha(const char* name, double value) {
-  require_finite(name, value);
-  if (!(std::abs(value) < M_PI / 2))
-    throw InputError(name, "in (-pi/2, pi/2)", format_number(value));
+  rules::angle_of_attack().check(name, value);
 }
 
 void check_tolerance(const char* name, double value, double most, const char* unit) {

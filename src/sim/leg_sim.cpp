@@ -40,11 +40,7 @@ constexpr double kStanceContactLayer = 1e-3;
 enum class Phase { rising, descending, stance };
 
 StepCommand checked_command(const StepCommand& c) {
-  require_finite("alpha", c.alpha);
-  if (!(std::abs(c.alpha) < M_PI / 2))
-    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(c.alpha));
-  if (c.k) require_positive("k", *c.k);
-  require_finite("dE", c.dE);
+  validate(c);
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/operational_space.hpp"
 
@@ -48,19 +49,62 @@ void require_standing_torque(const LegSimParams& p) {
                        format_number(joints[j]->torque));
 }
 
-void require_limit(const char* name, double value) {
-  if (!(value > 0)) throw InputError(name, "> 0 (math.huge: no limit)", format_number(value));
-}
-
-void require_actuators(const LegSimParams& p) {
-  require_limit("hip_torque_limit", p.actuators.hip.torque);
-  require_limit("knee_torque_limit", p.actuators.knee.torque);
-  require_limit("hip_speed_limit", p.actuators.hip.speed);
-  require_limit("knee_speed_limit", p.actuators.knee.speed);
-  require_standing_torque(p);
+ParameterTable<ActuatorLimits> actuator_table() {
+  using A = ActuatorLimits;
+  auto torque = [](const char* which) {
+    return number_field("torque", &JointActuator::torque, "N m", Rule::limit(),
+                        std::string(which) + " motor's stall torque");
+  };
+  auto speed = [](const char* which) {
+    return number_field(
+        "speed", &JointActuator::speed, "rad/s", Rule::limit(),
+        std::string(which) + " motor's no-load speed (driving torque falls linearly to 0 at it)");
+  };
+  return {
+      renamed(nested_field(&A::hip, torque("hip")), "hip_torque_limit"),
+      renamed(nested_field(&A::knee, torque("knee")), "knee_torque_limit"),
+      renamed(nested_field(&A::hip, speed("hip")), "hip_speed_limit"),
+      renamed(nested_field(&A::knee, speed("knee")), "knee_speed_limit"),
+      choice_field("on_saturation", &A::on_saturation, {"flag", "fail"},
+                   "a demand beyond its motor: clipped and counted (flag) or failure "
+                   "torque_saturated (fail)"),
+  };
 }
 
 }  // namespace
+
+template <>
+const ParameterTable<LegSimParams>& parameter_table<LegSimParams>() {
+  using P = LegSimParams;
+  static const ParameterTable<P> table = [] {
+    ParameterTable<P> t = {
+        number_field("l0", &P::l0, "m", rules::length(), "touchdown length l0- (CoG to foot)"),
+        number_field("g", &P::g, "m/s^2", rules::gravity(), "gravity"),
+        number_field("dt", &P::dt, "s", Rule::closed(1e-6, 0.01), "ODE time step"),
+        number_field("mu", &P::mu, "", Rule::nonnegative(),
+                     "Coulomb friction coefficient of the foot on the ground (the foot sticks "
+                     "while |F_t| < mu F_n and slides beyond)"),
+        number_field("foot_radius", &P::foot_radius, "m", Rule::open_closed(0, 0.05),
+                     "radius of the foot sphere"),
+        number_field("flight_bandwidth", &P::flight_bandwidth, "rad/s", Rule::open_closed(0, 1e5),
+                     "natural frequency of the flight joint tracking (critically damped)"),
+        number_field("trace_dt", &P::trace_dt, "s", Rule::closed(0, 1),
+                     "time between trace rows (0: every ODE step)"),
+        number_field("flight_horizon", &P::flight_horizon, "s", Rule::open_closed(0, 1000),
+                     "longest flight before failure no_touchdown"),
+        number_field("clearance", &P::clearance, "m", Rule::closed(0, 1),
+                     "the swing foot retracts to pass this far above the highest ground before "
+                     "the next touchdown"),
+        number_field("reach_margin", &P::reach_margin, "m", Rule::nonnegative(),
+                     "the stance rest length l0+ stays this far below the stretched leg's reach "
+                     "(beyond: failure beyond_reach)"),
+    };
+    append_fields(t, &P::actuators, actuator_table());
+    append_fields(t, &P::spring, parameter_table<SpringLaw>());
+    return t;
+  }();
+  return table;
+}
 
 void validate(const LegSimParams& p) {
   // The leg, k, l0 within reach, g and the spring law: those of its SLIPic model.
@@ -68,29 +112,17 @@ void validate(const LegSimParams& p) {
   require_in("body_mass", p.leg.body_mass, 0, 1e4, "in (0, 1e4] kg (the ODE leg)");
   require_simulable("thigh", p.leg.thigh);
   require_simulable("shank", p.leg.shank);
-  require_in("g", p.g, 0, 1000, "in (0, 1000] m/s^2 (the ODE leg)");
-  require_in("dt", p.dt, 1e-6, 1e-2, "in [1e-6, 0.01] s");
-  require_nonnegative("mu", p.mu);
-  require_in("clearance", p.clearance, 0, 1, "in [0, 1] m");
+  check_fields(parameter_table<LegSimParams>(), p);
   const double reach = leg_length_range(p.leg).l_max;
-  require_nonnegative("reach_margin", p.reach_margin);
   if (!(p.reach_margin < reach - p.l0))
     throw InputError("reach_margin",
                      "< " + format_number(reach - p.l0) + " m (the leg's reach " +
                          format_number(reach) + " m less l0)",
                      format_number(p.reach_margin));
-  require_positive("foot_radius", p.foot_radius);
-  if (!(p.foot_radius <= 0.05))
-    throw InputError("foot_radius", "<= 0.05", format_number(p.foot_radius));
-  require_positive("flight_bandwidth", p.flight_bandwidth);
-  require_in("flight_bandwidth", p.flight_bandwidth, 0, 1e5, "in (0, 1e5] rad/s");
-  require_in("trace_dt", p.trace_dt, 0, 1, "in [0, 1] s (0: a row every step)");
   if (p.trace_dt > 0 && p.trace_dt < p.dt)
     throw InputError("trace_dt", "0 (a row every step) or >= dt = " + format_number(p.dt) + " s",
                      format_number(p.trace_dt));
-  require_positive("flight_horizon", p.flight_horizon);
-  require_in("flight_horizon", p.flight_horizon, 0, 1000, "in (0, 1000] s");
-  require_actuators(p);
+  require_standing_torque(p);
   // A spring too soft to hold the robot's weight within l0 has no stance to simulate (and a
   // stance period beyond any horizon).
   const double k = stiffness_at_rest(p.spring, p.l0), holding = p.leg.total_mass() * p.g / p.l0;

@@ -46,10 +46,7 @@ std::vector<std::string> hybrid_trajectory_columns() {
 
 void check_step_input(const Apex& start, const StepCommand& command) {
   check_apex(start);
-  require_finite("alpha", command.alpha);
-  if (!(std::abs(command.alpha) < M_PI / 2))
-    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(command.alpha));
-  if (command.k) require_positive("k", *command.k);
+  validate(command);
 }
 
 namespace {

@@ -1,17 +1,32 @@
 #include "hoplab/slip/spring_law.hpp"
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 
 namespace hoplab {
 
+template <>
+const ParameterTable<SpringLaw>& parameter_table<SpringLaw>() {
+  static const ParameterTable<SpringLaw> table = {
+      number_field("k", &SpringLaw::k, "N/m", rules::stiffness(),
+                   "leg stiffness (the stiffness at rest when rectified)"),
+      choice_field("spring", &SpringLaw::kind, {"linear", "rectified"},
+                   "the leg's force law: linear (eq. 1) or a knee torsion spring seen along the "
+                   "leg (eq. 13-14)"),
+      number_field("s_seg", &SpringLaw::s_seg, "m", rules::length(),
+                   "segment length of the rectified law's two-segment leg"),
+      optional_field("c_rot", &SpringLaw::c_rot, "N m/rad", rules::stiffness(),
+                     "stiffness at rest = k", "knee torsion stiffness of the rectified law"),
+  };
+  return table;
+}
+
 void validate(const SpringLaw& law, double l0) {
-  require_positive("k", law.k);
+  check_fields(parameter_table<SpringLaw>(), law);
   if (law.kind == SpringKind::linear) return;
-  require_positive("s_seg", law.s_seg);
   if (!(l0 < 2 * law.s_seg))
     throw InputError("s_seg", "> l0 / 2 = " + format_number(l0 / 2) + " (a bent knee)",
                      format_number(law.s_seg));
-  if (law.c_rot) require_positive("c_rot", *law.c_rot);
 }
 
 double stiffness_at_rest(const SpringLaw& law, double l0) {

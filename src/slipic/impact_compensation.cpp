@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 
@@ -27,9 +28,7 @@ Precompression precompress(const SpringLaw& law, double l0, double k, double los
 
 ImpactCompensation impact_compensation(const SlipicParams& params, double alpha, double k,
                                        const Vec2& v_minus, double dE) {
-  require_finite("alpha", alpha);
-  if (!(std::abs(alpha) < M_PI / 2))
-    throw InputError("alpha", "in (-pi/2, pi/2)", format_number(alpha));
+  rules::angle_of_attack().check("alpha", alpha);
   require_positive("k", k);
   require_finite("dE", dE);
   const ImpactLoss impact = impact_loss(params.leg, alpha, params.l0, v_minus.x(), v_minus.y());

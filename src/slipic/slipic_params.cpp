@@ -1,9 +1,28 @@
 #include "hoplab/slipic/slipic_params.hpp"
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 
 namespace hoplab {
+
+template <>
+const ParameterTable<SlipicParams>& parameter_table<SlipicParams>() {
+  static const ParameterTable<SlipicParams> table = [] {
+    ParameterTable<SlipicParams> t = {
+        number_field("l0", &SlipicParams::l0, "m", rules::length(),
+                     "touchdown length l0- (CoG to foot)"),
+        number_field("g", &SlipicParams::g, "m/s^2", rules::gravity(), "gravity"),
+        number_field("reach_margin", &SlipicParams::reach_margin, "m", Rule::nonnegative(),
+                     "a dE > 0 is refused when l0+ comes closer than this to the stretched leg"),
+    };
+    append_fields(t, &SlipicParams::spring, parameter_table<SpringLaw>());
+    append_fields(t, &SlipicParams::stance, parameter_table<StanceSettings>());
+    append_fields(t, &SlipicParams::edge, parameter_table<EdgeContactRule>());
+    return t;
+  }();
+  return table;
+}
 
 void validate(const SlipicParams& p) {
   validate(p.leg);
@@ -14,7 +33,7 @@ void validate(const SlipicParams& p) {
                      "within (" + format_number(reach.l_min) + ", " + format_number(reach.l_max) +
                          ") (the leg's CoG-to-foot reach, knee bent)",
                      format_number(p.l0));
-  require_nonnegative("reach_margin", p.reach_margin);
+  check_fields(parameter_table<SlipicParams>(), p);
   if (!(p.reach_margin < reach.l_max - p.l0))
     throw InputError("reach_margin",
                      "< " + format_number(reach.l_max - p.l0) + " m (the leg's reach " +

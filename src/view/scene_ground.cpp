@@ -68,16 +68,7 @@ LegParams leg_from_metadata(const nlohmann::json& metadata) {
                      "a trace from sim:run, whose metadata holds them)",
                      "none");
   try {
-    LegParams p;
-    p.body_mass = leg->at("body_mass").get<double>();
-    for (auto [name, segment] : {std::pair{"thigh", &p.thigh}, std::pair{"shank", &p.shank}}) {
-      const nlohmann::json& s = leg->at(name);
-      *segment = {s.at("mass").get<double>(), s.at("length").get<double>(),
-                  s.at("com").get<double>(), s.at("inertia").get<double>()};
-    }
-    p.knee = knee_from_name(leg->at("knee").get<std::string>());
-    validate(p);
-    return p;
+    return leg_from_json(*leg);
   } catch (const nlohmann::json::exception& e) {
     throw InputError("leg", "complete leg parameters in the trace metadata",
                      std::string("model.leg (") + e.what() + ")");

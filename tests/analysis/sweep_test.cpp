@@ -224,10 +224,10 @@ TEST(Sweep, BadInputNamesTheParameter) {
   EXPECT_EQ(message_of(bad), "alpha must be a non-empty list, got an empty one");
   bad = spec;
   bad.alpha[1] = M_PI / 2;
-  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2) rad"), std::string::npos);
+  EXPECT_NE(message_of(bad).find("alpha[2] must be in (-pi/2, pi/2)"), std::string::npos);
   bad = spec;
   bad.k[0] = -5;
-  EXPECT_EQ(message_of(bad), "k[1] must be a finite number > 0 (N/m), got -5");
+  EXPECT_EQ(message_of(bad), "k[1] must be > 0, got -5");
   bad = spec;
   bad.E[0] = NAN;
   EXPECT_NE(message_of(bad).find("E[1] must be"), std::string::npos);

@@ -40,3 +40,10 @@ add_test(NAME scripts.fig3_legsim_no_stable_cell
 set_tests_properties(scripts.fig3_legsim_no_stable_cell PROPERTIES
                      PASS_REGULAR_EXPRESSION "fig3_legsim.png not drawn: no cell has a stable fixed point"
                      FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The committed API reference equals the one the specs generate.
+add_test(NAME docs.api_reference
+         COMMAND ${CMAKE_COMMAND} -DHOPLAB=$<TARGET_FILE:hoplab>
+                 -DEXPECTED=${PROJECT_SOURCE_DIR}/docs/API.md
+                 -DOUT=${PROJECT_BINARY_DIR}/API.generated.md
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/compare_api.cmake)

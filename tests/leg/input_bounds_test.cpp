@@ -31,7 +31,8 @@ TEST(LegInputBounds, PostureNeedsAnAlphaBelowTheCog) {
   const LegParams p;
   for (double alpha : {1e308, M_PI / 2, -M_PI / 2, 2.0, std::nan("")}) {
     const std::string e = error_of([&] { posture_at_cog(p, alpha, 0.3, Vec2::Zero()); });
-    EXPECT_TRUE(has(e, "alpha must be in (-pi/2, pi/2) rad")) << alpha << ": " << e;
+    EXPECT_TRUE(has(e, "alpha must be")) << alpha << ": " << e;
+    EXPECT_TRUE(has(e, "in (-pi/2, pi/2)")) << alpha << ": " << e;
   }
   EXPECT_TRUE(has(error_of([&] { cog_impact_map(p, 1e308, 0.3); }), "alpha must be"));
   EXPECT_NO_THROW(posture_at_cog(p, 1.5, 0.3, Vec2::Zero()));
@@ -57,7 +58,7 @@ TEST(LegInputBounds, OscTorqueBoundsGravityRatesAndForce) {
   const Vec4 qd(1, -1, 2, -2);
   const Vec2 F(10, 100);
   EXPECT_TRUE(has(error_of([&] { slip_control_torque(p, q, qd, F, 1e308); }),
-                  "g must be in (0, 1000] m/s^2, got 1e308"));
+                  "g must be in (0, 1000], got 1e308"));
   EXPECT_TRUE(has(error_of([&] { slip_control_torque(p, q, qd, F, 0); }), "g must be"));
   EXPECT_TRUE(has(error_of([&] { slip_control_torque(p, q, Vec4(0, 0, 1e308, 0), F, 9.81); }),
                   "qd[3] must be within +-1000"));

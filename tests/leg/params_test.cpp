@@ -34,16 +34,15 @@ void expect_rejected(const std::function<void(LegParams&)>& change, const std::s
 TEST(LegParams, BadFieldsNameTheParameter) {
   expect_rejected([](LegParams& p) { p.body_mass = -1; }, "body_mass must be > 0");
   expect_rejected([](LegParams& p) { p.thigh.mass = 0; }, "thigh.mass must be > 0");
-  expect_rejected([](LegParams& p) { p.shank.mass = NAN; }, "shank.mass must be > 0");
+  expect_rejected([](LegParams& p) { p.shank.mass = NAN; }, "shank.mass must be finite and > 0");
   expect_rejected([](LegParams& p) { p.thigh.length = INFINITY; },
-                  "thigh.length must be > 0");
+                  "thigh.length must be finite and > 0");
   expect_rejected([](LegParams& p) { p.shank.length = 0; }, "shank.length must be > 0");
   expect_rejected([](LegParams& p) { p.thigh.com = 0.25; },
                   "thigh.com must be within [0, thigh.length = 0.2], got 0.25");
   expect_rejected([](LegParams& p) { p.shank.com = -0.01; }, "shank.com must be within");
   expect_rejected([](LegParams& p) { p.shank.com = NAN; }, "shank.com must be finite");
-  expect_rejected([](LegParams& p) { p.thigh.inertia = -1e-3; },
-                  "thigh.inertia must be >= 0");
+  expect_rejected([](LegParams& p) { p.thigh.inertia = -1e-3; }, "thigh.inertia must be >= 0");
   expect_rejected(
       [](LegParams& p) {
         p.shank.com = 0;

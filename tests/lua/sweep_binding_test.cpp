@@ -79,7 +79,7 @@ TEST_F(SweepBindingTest, BadInputNamesTheParameter) {
             "test:1: hop.sweep: y must be evenly spaced ascending heights (hop.range(y_min, "
             "y_max, n)), got {0.3, ..., 0.5} (3 values)");
   EXPECT_EQ(error_of(base + ", alpha = hop.range(0, 2, 3)}"),
-            "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2) rad, got 2");
+            "test:1: hop.sweep: alpha[3] must be in (-pi/2, pi/2), got 2");
   EXPECT_EQ(error_of(base + ", workers = 0}"),
             "test:1: hop.sweep: workers must be a whole number in [1, 1024], got 0");
   EXPECT_EQ(error_of("hop.sweep{alpha = 0.2, E = 35}"),

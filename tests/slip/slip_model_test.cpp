@@ -244,7 +244,7 @@ TEST(SlipParams, ValidationNamesTheParameter) {
   };
   SlipParams p;
   p.spring.k = -5;
-  EXPECT_EQ(message(p), "k must be > 0 and finite, got -5");
+  EXPECT_EQ(message(p), "k must be > 0, got -5");
   p = {};
   p.m = NAN;
   EXPECT_NE(message(p).find("m must"), std::string::npos);

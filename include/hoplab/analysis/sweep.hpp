@@ -59,14 +59,18 @@ Study sweep_study(const SweepSpec& spec, const Terrain& terrain);
 Trace sweep_trace(const SweepSpec& spec, const Study& study, const StudyResult& result);
 
 struct StabilityMapSpec {
-  double alpha_min = 0.0, alpha_max = 0.0;
-  int n_alpha = 0;
-  double k_min = 0.0, k_max = 0.0;
-  int n_k = 0;
-  double E = 0.0;
-  double y_min = 0.0, y_max = 0.0;
+  double alpha_min = 0.0, alpha_max = 0.0;  // rad
+  int n_alpha = 20;
+  double k_min = 0.0, k_max = 0.0;  // N/m
+  int n_k = 20;
+  double E = 0.0;                   // J
+  double y_min = 0.0, y_max = 0.0;  // m
   int n_heights = 200;
 };
+
+// alpha_min, alpha_max, n_alpha, k_min, k_max, n_k, E, y_min, y_max, n (= n_heights)
+template <>
+const ParameterTable<StabilityMapSpec>& parameter_table<StabilityMapSpec>();
 
 // The evenly spaced (alpha, k) grid of a stability map at one energy level, as a sweep of
 // `model` without basins. InputError for a bad range, alpha or k_min.

@@ -22,6 +22,7 @@ inline constexpr int kExitUsage = 2;
 struct CommandLine {
   std::vector<std::string> chunks;  // -e CHUNK, in order
   bool interactive = false;         // -i
+  bool dump_api = false;            // --dump-api: print the API reference and exit
   std::string script;               // FILE.lua, "-" for standard input, empty for none
   std::vector<std::string> script_args;
   bool batch = false;  // hoplab run

@@ -19,6 +19,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "hoplab/core/parameter_table.hpp"
+#include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/core/units.hpp"  // kStandardGravity
 
 namespace hoplab {
@@ -32,9 +34,9 @@ using Mat42 = Eigen::Matrix<double, 4, 2>;
 
 // Physical bounds of the leg's inputs (posture, impact and control functions), far beyond any
 // legged robot or animal, so no product in M, b, g or the impact map can overflow to NaN.
-inline constexpr double kMaxLegSpeed = 1e3;    // m/s of the CoG or body, rad/s of a joint
-inline constexpr double kMaxLegGravity = 1e3;  // m/s^2 (about 100 g)
-inline constexpr double kMaxLegForce = 1e7;    // N, a leg force on the CoG
+inline constexpr double kMaxLegSpeed = 1e3;            // m/s of the CoG or body, rad/s of a joint
+inline constexpr double kMaxLegGravity = kMaxGravity;  // m/s^2 (rules::gravity)
+inline constexpr double kMaxLegForce = 1e7;            // N, a leg force on the CoG
 
 enum class Knee { forward, backward };
 const char* knee_name(Knee knee);
@@ -66,6 +68,13 @@ struct LegParams {
   double total_mass() const { return body_mass + thigh.mass + shank.mass; }
 };
 
+// mass, length, com, inertia
+template <>
+const ParameterTable<Segment>& parameter_table<Segment>();
+// body_mass, knee (the segments are tables of their own: thigh = {...}, shank = {...})
+template <>
+const ParameterTable<LegParams>& parameter_table<LegParams>();
+
 // Throws InputError etc. on the first bad field: masses and lengths
 // positive and finite, com within [0, length], inertia >= 0 and finite, and each segment with
 // rotational inertia about its proximal joint (mass com^2 + inertia > 0), which keeps M
@@ -74,5 +83,7 @@ void validate(const LegParams& params);
 
 // {body_mass, thigh {mass, length, com, inertia}, shank {...}, knee, total_mass}
 nlohmann::json to_json(const LegParams& params);
+// The leg that to_json wrote (validated); a missing member is an nlohmann::json exception.
+LegParams leg_from_json(const nlohmann::json& j);
 
 }  // namespace hoplab

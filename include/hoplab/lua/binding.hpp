@@ -104,6 +104,14 @@ Registered find_registered(lua_State* L, int index);
 // registration order.
 const ClassSpec* find_class(lua_State* L, int index);
 std::vector<Registered> class_methods(lua_State* L, int index);
+// Every class defined in L, by name, with its methods; every registered function (hop.* and
+// the methods), by name. For the generated API reference (api_reference.hpp).
+struct RegisteredClass {
+  const ClassSpec* spec = nullptr;
+  std::vector<Registered> methods;
+};
+std::vector<RegisteredClass> registered_classes(lua_State* L);
+std::vector<Registered> registered_functions(lua_State* L);
 
 // Pushes a new object of class `class_name` (made with define_class), with `user_values` Lua
 // values attached (lua_setiuservalue); Lua owns it from here.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hoplab/core/parameter_table.hpp"
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
 
@@ -55,6 +56,12 @@ struct StepCommand {
   std::optional<double> k;  // leg stiffness for this stance (N/m); the model's when unset
   double dE = 0.0;          // commanded energy change through pre-compression (J, SLIPic)
 };
+
+// alpha (rules::angle_of_attack), k (a stiffness when given), dE (finite)
+template <>
+const ParameterTable<StepCommand>& parameter_table<StepCommand>();
+// The table's rules; throws InputError("alpha" | "k" | "dE").
+void validate(const StepCommand& command);
 
 // State of the CoG at an event, with the foot point.
 struct EventState {

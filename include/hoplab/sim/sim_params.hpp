@@ -53,6 +53,14 @@ struct LegSimParams {
   ActuatorLimits actuators;
 };
 
+// l0, g, dt, mu, foot_radius, flight_bandwidth, trace_dt, flight_horizon, clearance,
+// reach_margin, the actuators' hip/knee_torque_limit, hip/knee_speed_limit and on_saturation,
+// then the spring law's (the leg is a hop.Leg, read as one value).
+template <>
+const ParameterTable<LegSimParams>& parameter_table<LegSimParams>();
+
+// The table's rules, then those that join fields: the leg simulable by ODE, l0 within reach,
+// trace_dt >= dt, motors that hold the robot standing, a spring that holds its weight.
 void validate(const LegSimParams& params);
 // The SLIPic model whose CoG motion the controller imposes (same leg, spring, l0, g and foot
 // radius; an edge contact fails).

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "hoplab/core/parameter_table.hpp"
 #include "hoplab/core/units.hpp"
 #include "hoplab/slip/spring_law.hpp"
 
@@ -40,7 +41,18 @@ struct SlipParams {
 double default_rtol(StanceIntegratorKind integrator);
 double default_atol(StanceIntegratorKind integrator);
 
-// Each throws InputError naming the first bad parameter.
+// integrator, rtol, atol
+template <>
+const ParameterTable<StanceSettings>& parameter_table<StanceSettings>();
+// foot_radius, edge_contact
+template <>
+const ParameterTable<EdgeContactRule>& parameter_table<EdgeContactRule>();
+// m, l0, g, then those of the spring law, the stance settings and the edge rule.
+template <>
+const ParameterTable<SlipParams>& parameter_table<SlipParams>();
+
+// Each throws InputError naming the first bad parameter (the table's rules, then the rules
+// that join fields).
 void validate(const SlipParams& params);
 // rtol, atol: positive, below 0.01.
 void validate(const StanceSettings& settings);
@@ -51,7 +63,5 @@ nlohmann::json to_json(const SlipParams& params);
 void add_to_json(const StanceSettings& settings, nlohmann::json& j);
 // foot_radius and edge_contact ("fail" or "allow") added to `j`.
 void add_to_json(const EdgeContactRule& rule, nlohmann::json& j);
-
-const char* integrator_name(StanceIntegratorKind integrator);
 
 }  // namespace hoplab

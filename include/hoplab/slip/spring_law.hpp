@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "hoplab/core/parameter_table.hpp"
 #include "hoplab/slip/spring.hpp"
 
 namespace hoplab {
@@ -20,7 +21,11 @@ struct SpringLaw {
   std::optional<double> c_rot;  // N m/rad, knee stiffness (rectified); unset: from k
 };
 
-// k > 0 and finite; rectified: s_seg > l0 / 2 (a bent knee at the touchdown length l0) and
+// k, spring, s_seg, c_rot.
+template <>
+const ParameterTable<SpringLaw>& parameter_table<SpringLaw>();
+
+// The table's rules, and rectified: s_seg > l0 / 2 (a bent knee at the touchdown length l0) and
 // c_rot > 0 when given. Throws InputError naming the field.
 void validate(const SpringLaw& law, double l0);
 // The law's stiffness at rest at the touchdown length l0 (N/m): k, or that of c_rot.

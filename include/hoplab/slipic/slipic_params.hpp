@@ -24,6 +24,11 @@ struct SlipicParams {
   double reach_margin = 0.005;
 };
 
+// l0, g, reach_margin, then those of the spring law, the stance settings and the edge rule (the
+// leg is a hop.Leg, read as one value).
+template <>
+const ParameterTable<SlipicParams>& parameter_table<SlipicParams>();
+
 // The leg (hop.leg errors), the SLIP part, l0 strictly inside the leg's reach, and a reach
 // margin in [0, reach - l0).
 void validate(const SlipicParams& params);
