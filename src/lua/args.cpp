@@ -83,6 +83,16 @@ const char* type_word(ParamType type) {
   return "a value";
 }
 
+// Whether the key at `index` is the name of one of the options read.
+bool was_read(lua_State* L, int index, const std::vector<const Param*>& used) {
+  if (lua_type(L, index) != LUA_TSTRING) return false;
+  std::size_t length = 0;
+  const char* key = lua_tolstring(L, index, &length);
+  for (const Param* p : used)
+    if (p->name.size() == length && p->name.compare(0, length, key, length) == 0) return true;
+  return false;
+}
+
 }  // namespace
 
 std::string describe_value(lua_State* L, int index) {
@@ -135,6 +145,7 @@ Options::Options(lua_State* L, int index, const FunctionSpec& spec, bool optiona
 Options::Options(lua_State* L, int index, const std::vector<Param>& params, std::string prefix,
                  bool optional)
     : L_(L), params_(&params), prefix_(std::move(prefix)) {
+  used_.reserve(params.size());
   index = lua_absindex(L, index);
   if (lua_istable(L, index)) {
     lua_pushvalue(L, index);
@@ -190,21 +201,35 @@ void Options::anchor() {
 }
 
 int Options::push(const char* key) {
-  param(key, ParamType::value);
-  used_.emplace_back(key);
+  return push_param(param(key, ParamType::value));
+}
+
+int Options::push_param(const Param& p) {
+  used_.push_back(&p);
   if (table_ == LUA_NOREF) {
     lua_pushnil(L_);
     return LUA_TNIL;
   }
   lua_rawgeti(L_, LUA_REGISTRYINDEX, table_);
-  lua_pushstring(L_, key);
+  lua_pushlstring(L_, p.name.data(), p.name.size());
   int type = lua_rawget(L_, -2);
   lua_remove(L_, -2);
-  if (type != LUA_TNIL) {
-    anchor();
-    inputs_[key] = to_json(L_, -1);
-  }
+  if (type != LUA_TNIL) anchor();
   return type;
+}
+
+const nlohmann::json& Options::inputs() const {
+  if (inputs_) return *inputs_;
+  inputs_ = nlohmann::json::object();
+  if (table_ == LUA_NOREF) return *inputs_;
+  lua_rawgeti(L_, LUA_REGISTRYINDEX, table_);
+  for (const Param* p : used_) {
+    lua_pushlstring(L_, p->name.data(), p->name.size());
+    if (lua_rawget(L_, -2) != LUA_TNIL) (*inputs_)[p->name] = to_json(L_, -1);
+    lua_pop(L_, 1);
+  }
+  lua_pop(L_, 1);
+  return *inputs_;
 }
 
 bool Options::has(const char* key) {
@@ -218,8 +243,11 @@ double Options::checked_number(const Param& p, int index) const {
 }
 
 std::optional<double> Options::optional_number(const char* key) {
-  const Param& p = param(key, ParamType::number);
-  if (push(key) == LUA_TNIL) {
+  return optional_number_of(param(key, ParamType::number));
+}
+
+std::optional<double> Options::optional_number_of(const Param& p) {
+  if (push_param(p) == LUA_TNIL) {
     lua_pop(L_, 1);
     return std::nullopt;
   }
@@ -249,8 +277,9 @@ double literal_default(const Param& param, const std::string& name) {
 
 double Options::number(const char* key) {
   const Param& p = param(key, ParamType::number);
-  auto value = optional_number(key);
-  return value ? *value : literal_default(p, name(key));
+  auto value = optional_number_of(p);
+  if (value) return *value;
+  return p.number_default ? *p.number_default : literal_default(p, name(key));
 }
 
 std::optional<int> Options::optional_integer(const char* key) {
@@ -403,8 +432,8 @@ void Options::finish() {
   lua_pushnil(L_);
   while (lua_next(L_, -2)) {
     lua_pop(L_, 1);  // value; keep the key for lua_next
+    if (was_read(L_, -1, used_)) continue;
     std::string key = lua_type(L_, -1) == LUA_TSTRING ? lua_tostring(L_, -1) : "";
-    if (!key.empty() && std::find(used_.begin(), used_.end(), key) != used_.end()) continue;
     std::string known;
     for (const Param& p : *params_) known += (known.empty() ? " " : ", ") + p.name;
     std::string shown = key.empty() ? "[" + describe_value(L_, -1) + "]" : name(key.c_str());

@@ -144,9 +144,9 @@ int legsim_run(lua_State* L) {
   auto terrain = read_terrain_option(options, lua_gettop(L));
   RunCommands commands(options, start, *terrain, steps);
   options.finish();
+  nlohmann::json call = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
   LegSimResult result = sim.run(start, commands.law(), steps, *terrain);
-  result.trace.metadata()["call"] = {{"function", current_function_name(L)},
-                                     {"inputs", options.inputs()}};
+  result.trace.metadata()["call"] = std::move(call);
   const double m = sim.params().leg.total_mass(), g = sim.params().g;
   RunOutcome outcome{result.ok, result.failure, result.detail,
                      result.ok ? 0 : static_cast<int>(result.hops.size())};

@@ -133,9 +133,9 @@ int model_trajectory(lua_State* L) {
   auto terrain = read_model_terrain(L, options);
   RunCommands commands(options, start, *terrain, steps);
   options.finish();
+  nlohmann::json call = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
   TrajectoryResult result = run_trajectory(model, start, commands.law(), steps, *terrain, dt);
-  result.trace.metadata()["call"] = {{"function", current_function_name(L)},
-                                     {"inputs", options.inputs()}};
+  result.trace.metadata()["call"] = std::move(call);
   RunOutcome outcome{result.ok, result.failure, result.detail,
                      result.ok ? 0 : static_cast<int>(result.steps.size())};
   push_run_result(

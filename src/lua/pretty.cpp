@@ -4,6 +4,8 @@
 #include <cctype>
 #include <vector>
 
+#include "hoplab/lua/step_events.hpp"
+
 namespace hoplab::lua {
 namespace {
 
@@ -65,6 +67,7 @@ class Printer {
       lua_pop(L_, 1);
     }
     std::vector<std::pair<std::string, std::string>> fields;
+    complete_step_events(L_, index);
     std::size_t extra = length > static_cast<lua_Integer>(kMaxItems) ? length - kMaxItems : 0;
     lua_pushnil(L_);
     while (lua_next(L_, index)) {

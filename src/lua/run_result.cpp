@@ -6,6 +6,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/bindings.hpp"
+#include "hoplab/lua/step_events.hpp"
 #include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 
@@ -14,18 +15,9 @@ namespace {
 
 constexpr const char* kRunClass = "hop.Run";
 
-void push_event(lua_State* L, const EventState& e) {
-  push_record(L, {{"t", e.t},
-                  {"x", e.x},
-                  {"y", e.y},
-                  {"vx", e.vx},
-                  {"vy", e.vy},
-                  {"foot_x", e.foot_x},
-                  {"foot_y", e.foot_y}});
-}
-
 // t[key] (or t[key][sub]) as a number, NaN when absent; raw, so printing runs no user code.
 double number_field(lua_State* L, int table, const char* key, const char* sub = nullptr) {
+  if (sub) complete_step_events(L, table);
   lua_pushstring(L, key);
   lua_rawget(L, table);
   if (sub && lua_istable(L, -1)) {
@@ -106,10 +98,7 @@ void push_step_result(lua_State* L, const StepResult& r, double mass, double gra
   set_number(L, "dl", r.dl);
   set_number(L, "loss", r.loss);
   set_number(L, "l0_stance", r.l0_stance);
-  push_event(L, r.touchdown);
-  lua_setfield(L, -2, "touchdown");
-  push_event(L, r.liftoff);
-  lua_setfield(L, -2, "liftoff");
+  attach_step_events(L, r.touchdown, r.liftoff);
 }
 
 void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_count,

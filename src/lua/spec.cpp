@@ -14,6 +14,9 @@ Param make(std::string name, ParamType type, std::string fallback, std::string d
   param.type = type;
   param.fallback = std::move(fallback);
   param.doc = std::move(doc);
+  char* end = nullptr;
+  const double value = std::strtod(param.fallback.c_str(), &end);
+  if (!param.fallback.empty() && *end == '\0') param.number_default = value;
   return param;
 }
 }  // namespace

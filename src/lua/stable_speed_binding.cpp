@@ -109,6 +109,7 @@ int largest_stable_speed_fn(lua_State* L) {
   push_model_terrain(L, model_index);
   auto terrain = read_terrain_option(options, lua_gettop(L));
   options.finish();
+  options.inputs();  // read before a terrain function can change the options table
 
   std::vector<std::string> names, units;
   for (const Field& c : stable_speed_columns()) {

@@ -164,6 +164,7 @@ nlohmann::json call_record(lua_State* L, const Options& options) {
 StudyResult run_complete_study(lua_State* L, const Options& options, const Study& study,
                                StudyCall call,
                                const std::function<Trace(const StudyResult&)>& make_trace) {
+  options.inputs();  // read before any cell's Lua code can change the options table
   StudyResult result;
   {
     ProgressBar bar(current_function_name(L), call.progress);

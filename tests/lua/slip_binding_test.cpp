@@ -37,6 +37,31 @@ TEST_F(SlipBindingTest, StepConservesEnergyAndTouchesDownWhereFlightSays) {
   EXPECT_EQ(r.num("dl"), 0);
 }
 
+// The event tables are built when first read (step_events.hpp): they must read as plain fields,
+// by index, by traversal and in printing, and hold the touchdown geometry (the foot on the
+// ground at l0 from the CoG, at alpha from the vertical).
+TEST_F(SlipBindingTest, TouchdownAndLiftoffReadAsPlainFields) {
+  Results r = results(R"(
+    local s = hop.slip{}
+    local alpha = hop.deg(24.3)
+    local r = s:step{y = 0.5, vx = 2.5, alpha = alpha}
+    local keys = {}
+    for k in pairs(r) do keys[k] = true end
+    local td = r.touchdown
+    return {listed = keys.touchdown and keys.liftoff or false, same = rawequal(td, r.touchdown),
+            dx = td.x - td.foot_x + 0.3 * math.sin(alpha), dy = td.y - 0.3 * math.cos(alpha),
+            foot_y = td.foot_y, after = r.liftoff.t > td.t, raw = rawget(r, "liftoff") ~= nil}
+  )");
+  ASSERT_EQ(r.error, "");
+  EXPECT_EQ(r.text["listed"], "true");
+  EXPECT_EQ(r.text["same"], "true");
+  EXPECT_NEAR(r.num("dx"), 0, 1e-12);
+  EXPECT_NEAR(r.num("dy"), 0, 1e-12);
+  EXPECT_NEAR(r.num("foot_y"), 0, 1e-12);
+  EXPECT_EQ(r.text["after"], "true");
+  EXPECT_EQ(r.text["raw"], "true");  // built and kept by the traversal
+}
+
 TEST_F(SlipBindingTest, TrajectoryIsOneRunResultWithItsTraceAndHops) {
   Results r = results(R"(
     local s = hop.slip{}

@@ -63,13 +63,18 @@ class Options {
   void finish();
 
   // What the call was given, by key (numbers, strings, lists, nested tables; other values by
-  // their description), for the sidecars of the files the call makes.
-  const nlohmann::json& inputs() const { return inputs_; }
+  // their description), for the sidecars of the files the call makes. Read from the table at
+  // the first call and kept (so a call that records its inputs asks before it runs user code);
+  // calls that record nothing pay nothing.
+  const nlohmann::json& inputs() const;
   lua_State* state() const { return L_; }
   const std::string& prefix() const { return prefix_; }
 
  private:
   const Param& param(const char* key, ParamType type) const;
+  // Pushes the raw field of `p` (anchored) and returns its Lua type.
+  int push_param(const Param& p);
+  std::optional<double> optional_number_of(const Param& p);
   std::string name(const char* key) const { return prefix_ + key; }
   void anchor();  // keeps the value on top of the stack alive while this Options lives
   // Calls read(name) for each entry of the table `key` (pushed, value on top of the stack).
@@ -81,9 +86,9 @@ class Options {
   int table_ = LUA_NOREF;  // registry reference of the options table (none when absent)
   const std::vector<Param>* params_;
   std::string prefix_;
-  std::vector<std::string> used_;
-  int anchors_ = LUA_NOREF;  // registry reference of the anchor table
-  nlohmann::json inputs_ = nlohmann::json::object();
+  std::vector<const Param*> used_;  // the options read (their params live in the spec)
+  int anchors_ = LUA_NOREF;         // registry reference of the anchor table
+  mutable std::optional<nlohmann::json> inputs_;
 };
 
 // Positional arguments f(a, b, ...) of a spec with CallShape::positional; argument i (1-based

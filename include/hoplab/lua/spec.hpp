@@ -5,6 +5,7 @@
 // does not declare, and help(), so the two cannot drift.
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +40,9 @@ struct Param {
   std::size_t count = 0;                       // ParamType::numbers: exact length when > 0
 
   bool required() const { return fallback == kRequired; }
+  // The default as a number when `fallback` is one ("4000"), parsed once by the builders below
+  // (so reading an absent option parses nothing).
+  std::optional<double> number_default;
   static inline const std::string kRequired = "required";
 };
 
