@@ -38,7 +38,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED CONFIG)
-# MPI (Debian's Open MPI): studies across machines (core/mpi.hpp). On by default when found; a
+# MPI (Debian's Open MPI): studies across machines (engine/mpi.hpp). On by default when found; a
 # build without it runs every study in one process.
 set(MPI_CXX_SKIP_MPICXX TRUE)  # the C API only (no deprecated C++ bindings)
 find_package(MPI QUIET COMPONENTS CXX)
@@ -100,7 +100,7 @@ function(hoplab_bench name)
 endfunction()
 
 # Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
-set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis view lua cli)
+set(HOPLAB_LAYERS core engine model slip leg slipic sim plan analysis view lua cli)
 foreach(layer ${HOPLAB_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

@@ -1,4 +1,4 @@
-// Speed of the cell engine (analysis/cell_engine.hpp) on 1 and 2 workers, in one run so the
+// Speed of the cell engine (engine/cell_engine.hpp) on 1 and 2 workers, in one run so the
 // parallel speedup is the ratio of two rows measured under the same load:
 // - a SLIP 100 x 100 (alpha, k) stability map at E = 35 J, 200 apex heights a cell (Fig. 3a's
 //   robot scale: alpha 15-30 deg, k 2000-10000 N/m, apex 0.26-0.66 m);
@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "hoplab/analysis/sweep.hpp"
-#include "hoplab/core/mpi.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "hoplab/sim/legsim_step_model.hpp"
 #include "hoplab/slip/slip_model.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <memory>
 
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/analysis/model_identity.hpp"
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/analysis/model_identity.hpp"
 #include "hoplab/core/errors.hpp"
 #include "sweep_cell.hpp"
 

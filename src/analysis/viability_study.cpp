@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/analysis/model_identity.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/raised_terrain.hpp"
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "hoplab/cli/command_line.hpp"
-#include "hoplab/core/mpi.hpp"
 #include "hoplab/core/version.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
 
@@ -164,7 +164,7 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-// Under mpirun or srun every rank runs the same command (core/mpi.hpp); otherwise MPI is never
+// Under mpirun or srun every rank runs the same command (engine/mpi.hpp); otherwise MPI is never
 // started.
 int main(int argc, char** argv) {
   try {

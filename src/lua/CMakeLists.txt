@@ -8,5 +8,5 @@ hoplab_layer(lua
           sweep_binding.cpp
           map_binding.cpp periodic_scan_binding.cpp viability_binding.cpp plot_binding.cpp
           animate_binding.cpp fit_binding.cpp stable_speed_binding.cpp trace_lock.cpp
-  DEPS hoplab_core hoplab_model hoplab_leg hoplab_slip hoplab_slipic hoplab_plan hoplab_sim
+  DEPS hoplab_core hoplab_engine hoplab_model hoplab_leg hoplab_slip hoplab_slipic hoplab_plan hoplab_sim
        hoplab_analysis hoplab_view PkgConfig::LUA PkgConfig::EDIT)

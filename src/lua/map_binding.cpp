@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/mpi.hpp"
+#include "hoplab/engine/cell_engine.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"

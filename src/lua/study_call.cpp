@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/mpi.hpp"
 #include "hoplab/core/units.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"

@@ -8,7 +8,7 @@
 #include <set>
 #include <string>
 
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/analysis/model_identity.hpp"
 #include "hoplab/leg/params.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/core/mpi.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {

@@ -1,11 +1,11 @@
 #pragma once
 // Periodic searches over lists of apexes as a study of the cell engine
-// (analysis/cell_engine.hpp): for every (y, vx[, k or alpha]) cell, the alphas (periodic_alpha)
+// (engine/cell_engine.hpp): for every (y, vx[, k or alpha]) cell, the alphas (periodic_alpha)
 // or the stiffnesses (periodic_k) that make that apex a fixed point of the step.
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/analysis/return_map.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Parameter sweeps of the apex return map (paper Fig. 3) as studies of the cell engine
-// (analysis/cell_engine.hpp): over lists of angles of attack alpha, stiffnesses k and energy
+// (engine/cell_engine.hpp): over lists of angles of attack alpha, stiffnesses k and energy
 // levels E, and over one or more models (e.g. the two knee directions of a SLIPic leg), every
 // cell's fixed points with slope and stability, and the basin of attraction of each stable
 // one. A stability map (alpha, k grid, fixed points only) is the same sweep without basins.
@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/core/trace.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 #include "hoplab/model/step_model.hpp"
 
 namespace hoplab {

@@ -1,5 +1,5 @@
 #pragma once
-// Filling a state-action map from a model through the cell engine (analysis/cell_engine.hpp):
+// Filling a state-action map from a model through the cell engine (engine/cell_engine.hpp):
 // one cell per state, whose worker (with its own model copy) steps from the state's apex at x
 // with every action, on the nominal ground and on the ground raised by each disturbance. So the
 // map is the same for any number of workers or MPI ranks, progress, Ctrl-C and checkpoints
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/analysis/state_action_map.hpp"
 #include "hoplab/core/terrain.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 #include "hoplab/model/step_model.hpp"
 
 namespace hoplab {

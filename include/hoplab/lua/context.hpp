@@ -16,7 +16,7 @@ struct RunContext {
   nlohmann::json params = nlohmann::json::object();  // batch mode's --set values, for sidecars
   // With out_dir: refuse absolute paths too, so nothing is written outside out_dir (the fuzzer).
   bool confined = false;
-  // False on MPI ranks other than 0 (core/mpi.hpp): every rank runs the script and sees the same
+  // False on MPI ranks other than 0 (engine/mpi.hpp): every rank runs the script and sees the same
   // results, and only rank 0 writes files; tr:csv, hop.plot, hop.animate and hop.view there
   // check their input and return the path without writing it.
   bool writes_files = true;

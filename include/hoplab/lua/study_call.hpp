@@ -1,5 +1,5 @@
 #pragma once
-// What every function driven by the cell engine (analysis/cell_engine.hpp) shares: its options
+// What every function driven by the cell engine (engine/cell_engine.hpp) shares: its options
 // (workers, progress, checkpoint, on_error) and how its study runs and ends, the same for
 // hop.sweep, m:stability_map and hop.map:
 // - a progress bar labelled with the function's name (rank 0 only under MPI);
@@ -13,7 +13,7 @@
 #include <lua.hpp>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/spec.hpp"
 #include "hoplab/view/progress_bar.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// A Lua value as the identity of the study it feeds (analysis/cell_engine.hpp: a checkpoint is
+// A Lua value as the identity of the study it feeds (engine/cell_engine.hpp: a checkpoint is
 // refused when it differs): numbers bit for bit (integers apart from floats), strings, booleans,
 // tables by content keyed by their keys' text (and their metatables), hoplab objects by all their
 // parameters (models, simulations, legs, terrains, traces, planners, and the values attached to

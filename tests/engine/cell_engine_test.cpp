@@ -1,7 +1,7 @@
-// The cell engine (analysis/cell_engine.hpp) on studies whose cells have known results: order
+// The cell engine (engine/cell_engine.hpp) on studies whose cells have known results: order
 // by cell and independence of the worker count, per-cell columns, failing cells under both
 // on_error choices, Ctrl-C, the thread each worker runs on, and bad input.
-#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 #include <gtest/gtest.h>
 

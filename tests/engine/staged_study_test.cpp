@@ -1,4 +1,4 @@
-// Staged studies (Study::advance, analysis/cell_engine.hpp): cells whose work comes in stages
+// Staged studies (Study::advance, engine/cell_engine.hpp): cells whose work comes in stages
 // of tasks give, for any worker count, the rows a formula here predicts, which are also the
 // rows of the whole-cell computation; one cell's tasks run on several workers at once; a task
 // or an advance that raises fails its cell only; Ctrl-C keeps finished cells; a checkpointed
@@ -14,8 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// Bytes of cell results, for checkpoint records and MPI messages (private to src/analysis):
+// Bytes of cell results, for checkpoint records and MPI messages (private to src/engine):
 // little-endian integers, IEEE doubles bit for bit (so a result read back is the same number),
 // length-prefixed strings. A reader that runs out of bytes or meets an impossible length throws
 // CodecError; nothing is read past the end.
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab::cell_codec {
 

@@ -10,7 +10,7 @@
 
 #include "cell_codec.hpp"
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/core/mpi.hpp"
+#include "hoplab/engine/mpi.hpp"
 
 namespace hoplab::engine {
 namespace {

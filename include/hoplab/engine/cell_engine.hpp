@@ -8,14 +8,14 @@
 // - Threads. A study runs on `workers` threads of this process. When a study is not
 //   thread_safe (a Lua terrain or callback, which must run on the thread that owns the Lua
 //   state) the calling thread computes every cell itself.
-// - MPI. Under mpirun (core/mpi.hpp) every rank runs the same study; rank 0 hands cells to the
+// - MPI. Under mpirun (engine/mpi.hpp) every rank runs the same study; rank 0 hands cells to the
 //   ranks as they ask for them (and computes too), gathers the results and gives them to every
 //   rank, so each rank's script sees the same result.
 // - Ctrl-C (core/interrupt.hpp) stops the study: the finished cells are kept
 //   (end = interrupted); a cell being computed then is not finished.
 // - A cell that throws is, as OnError says, either the end of the study (end = failed, with the
 //   cell's message) or recorded as failed and the study goes on.
-// - Checkpoints (analysis/checkpoint.hpp): each finished cell is appended to a journal; a rerun
+// - Checkpoints (engine/checkpoint.hpp): each finished cell is appended to a journal; a rerun
 //   with the same journal computes only the cells not in it, and ends with exactly the result
 //   of an uninterrupted run. A journal of another study is refused.
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "hoplab/analysis/checkpoint.hpp"
+#include "hoplab/engine/checkpoint.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "cell_codec.hpp"
-#include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/engine/study_identity.hpp"
 
 namespace hoplab {
 namespace {

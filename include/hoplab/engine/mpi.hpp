@@ -1,7 +1,7 @@
 #pragma once
 // MPI for studies that outgrow one machine. When hoplab is built with MPI (CMake HOPLAB_MPI,
 // Debian's Open MPI) and started by an MPI launcher (mpirun, or srun --mpi=pmix), every rank
-// runs the same script and the cell engine (analysis/cell_engine.hpp) hands the cells of each
+// runs the same script and the cell engine (engine/cell_engine.hpp) hands the cells of each
 // study to the ranks. Started any other way, or built without MPI, the process is rank 0 of 1
 // and nothing here calls MPI, so hoplab runs as usual.
 //

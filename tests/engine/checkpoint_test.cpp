@@ -1,9 +1,9 @@
-// Checkpoints of the cell engine (analysis/checkpoint.hpp): a study stopped part way and rerun
+// Checkpoints of the cell engine (engine/checkpoint.hpp): a study stopped part way and rerun
 // with its journal computes only the missing cells and ends with exactly the result of an
 // uninterrupted run; a journal cut short or damaged loses only its bad tail; a journal of
 // another study, a missing folder, a folder, a file in use and a file that is no checkpoint
 // are refused, and the refused file is left as it was.
-#include "hoplab/analysis/checkpoint.hpp"
+#include "hoplab/engine/checkpoint.hpp"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -17,9 +17,9 @@
 #include <sstream>
 #include <thread>
 
-#include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab {
 namespace {

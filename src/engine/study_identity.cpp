@@ -1,4 +1,4 @@
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/engine/study_identity.hpp"
 
 namespace hoplab {
 namespace {
@@ -28,22 +28,6 @@ void collect_unverified(const nlohmann::json& node, const std::string& where,
 }
 
 }  // namespace
-
-nlohmann::json terrain_identity(const Terrain& terrain) {
-  double height = 0.0;
-  if (terrain.flat(&height)) return {{"flat", height}};
-  if (const std::vector<TerrainVertex>* profile = terrain.profile()) {
-    nlohmann::json vertices = nlohmann::json::array();
-    for (const TerrainVertex& v : *profile) vertices.push_back({v.x, v.h});
-    return {{"polyline", vertices}};
-  }
-  nlohmann::json own = terrain.identity();
-  return own.is_null() ? unverified("a terrain without a profile or an identity") : own;
-}
-
-nlohmann::json model_identity(const StepModel& model) {
-  return {{"model", model.name()}, {"parameters", model.parameters()}};
-}
 
 nlohmann::json unverified(const std::string& why) {
   return {{kUnverified, why}};

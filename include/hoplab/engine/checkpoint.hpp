@@ -5,7 +5,7 @@
 //   header   "HOPLAB-CHECKPOINT\n", u32 format version (1), u32 identity length n,
 //            u32 CRC-32 of the identity, n bytes of identity (JSON text)
 //   records  u32 payload length m, u32 CRC-32 of the payload, m bytes of payload
-//            (u64 cell index, then the cell's result; src/analysis/cell_codec.hpp)
+//            (u64 cell index, then the cell's result; src/engine/cell_codec.hpp)
 //
 // integers little-endian. Each record is written with one write() as its cell finishes, and the
 // file is fsynced at most once a second and when the journal closes, so a killed process loses
@@ -25,7 +25,7 @@
 #include <utility>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab {
 

@@ -1,4 +1,4 @@
-#include "hoplab/analysis/cell_engine.hpp"
+#include "hoplab/engine/cell_engine.hpp"
 
 #include <sched.h>
 
@@ -11,11 +11,11 @@
 
 #include "cell_codec.hpp"
 #include "distributed_study.hpp"
-#include "hoplab/analysis/checkpoint.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/core/mpi.hpp"
 #include "hoplab/core/units.hpp"
 #include "hoplab/core/version.hpp"
+#include "hoplab/engine/checkpoint.hpp"
+#include "hoplab/engine/mpi.hpp"
 #include "study_state.hpp"
 
 namespace hoplab {

@@ -1,5 +1,5 @@
 #pragma once
-// A study across MPI ranks (private to src/analysis). Rank 0 holds the StudyState: its own
+// A study across MPI ranks (private to src/engine). Rank 0 holds the StudyState: its own
 // workers take tasks (whole cells, or a staged study's tasks) from it, and a dispatcher thread
 // answers the other ranks, which ask for tasks as their queues run short (as many as their
 // workers take in about 50 ms, judged by the tasks they finished: a batch of quick SLIP cells,

@@ -1,5 +1,5 @@
 #pragma once
-// The working parts of the cell engine (private to src/analysis): where workers get tasks (whole
+// The working parts of the cell engine (private to src/engine): where workers get tasks (whole
 // cells, or the stages' tasks of a staged study) and leave their results (CellSource), the worker
 // pool of one process (compute_cells), and the results of a study on the process that owns them
 // (StudyState: the only process, or rank 0).
@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "hoplab/analysis/cell_engine.hpp"
-#include "hoplab/analysis/checkpoint.hpp"
+#include "hoplab/engine/cell_engine.hpp"
+#include "hoplab/engine/checkpoint.hpp"
 
 namespace hoplab::engine {
 

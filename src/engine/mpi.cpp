@@ -1,4 +1,4 @@
-#include "hoplab/core/mpi.hpp"
+#include "hoplab/engine/mpi.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
