@@ -106,8 +106,8 @@ Study sweep_study(const SweepSpec& spec, const Terrain& terrain) {
   study.make_worker = [shared, &terrain] {
     return std::make_unique<sweep_cell::SweepWorker>(shared, terrain);
   };
-  study.advance = [shared](std::size_t cell, const std::vector<std::vector<CellRows>>& outputs) {
-    return sweep_cell::advance_sweep_cell(*shared, cell, outputs);
+  study.advance = [shared](std::size_t cell, const std::vector<StageOutputs>& stages) {
+    return sweep_cell::advance_sweep_cell(*shared, cell, stages);
   };
   study.thread_safe = terrain.thread_safe();
   for (const SweepVariant& variant : spec.variants)

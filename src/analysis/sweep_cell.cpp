@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "basin_search.hpp"
+#include "sweep_stages.hpp"
 
 namespace hoplab::sweep_cell {
 namespace {
@@ -66,38 +69,6 @@ CellRows cell_rows(const SweepSpec& spec, const std::vector<FixedPoint>& points,
   return rows;
 }
 
-// Stage 0's output, which later stages' inputs begin with: the scan, the number of fixed
-// points, then each fixed point.
-constexpr std::size_t kScanValues = 4, kPointValues = 4;
-
-std::vector<double> encode(const HeightScan& scan, const std::vector<FixedPoint>& points) {
-  std::vector<double> values{scan.y_min, scan.y_max, static_cast<double>(scan.n),
-                             static_cast<double>(points.size())};
-  for (const FixedPoint& p : points)
-    values.insert(values.end(), {p.y, p.vx, p.slope, p.stable ? 1.0 : 0.0});
-  return values;
-}
-
-struct CellScan {
-  HeightScan scan;
-  std::vector<FixedPoint> points;
-  std::vector<double> extra;  // what a task's input adds after them
-};
-
-CellScan decode(const std::vector<double>& values) {
-  CellScan out;
-  out.scan = HeightScan{values[0], values[1], static_cast<int>(values[2])};
-  const auto points = static_cast<std::size_t>(values[3]);
-  for (std::size_t i = 0; i < points; ++i) {
-    const double* p = values.data() + kScanValues + kPointValues * i;
-    out.points.push_back(FixedPoint{p[0], p[1], p[2], p[3] != 0.0});
-  }
-  out.extra.assign(
-      values.begin() + static_cast<std::ptrdiff_t>(kScanValues + kPointValues * points),
-      values.end());
-  return out;
-}
-
 }  // namespace
 
 CellIndex cell_index(const SweepSpec& spec, std::size_t cell) {
@@ -132,69 +103,79 @@ CellRows SweepWorker::compute(std::size_t index) {
   return cell_rows(spec, points, basins);
 }
 
-CellRows SweepWorker::compute_task(const CellTask& task) {
+StagePayload SweepWorker::compute_task(const CellTask& task) {
   const SweepSpec& spec = *spec_;
   const CellIndex c = cell_index(spec, task.cell);
   StepModel& m = model(c.variant);
   const StepCommand command = cell_command(spec, c);
   const double E = spec.E[c.E];
-  CellRows out;
-  if (task.stage == 0) {
-    const HeightScan scan = cell_scan(spec, m, E);
-    out.values = encode(scan, cell_fixed_points(m, command, E, scan, terrain_));
-    return out;
+  switch (static_cast<SweepStage>(task.stage)) {
+    case SweepStage::fixed_points: {
+      const HeightScan scan = cell_scan(spec, m, E);
+      return encode(ScannedCell{scan, cell_fixed_points(m, command, E, scan, terrain_)});
+    }
+    case SweepStage::destinations: {
+      const HeightTask height = decode_height_task(task.input);
+      const Attractors a = basin_search::attractors(height.cell.points, m.touchdown_length());
+      const double y = height.cell.scan.height(height.height);
+      return encode_label(
+          basin_search::destination(m, command, E, terrain_, a, y, spec.max_iterations));
+    }
+    case SweepStage::edges: {
+      const EdgeTask edge = decode_edge_task(task.input);
+      const Attractors a = basin_search::attractors(edge.cell.points, m.touchdown_length());
+      return encode_edge(basin_search::bisect_edge(m, command, E, terrain_, a, edge.edge,
+                                                   spec.max_iterations, spec.basin_tolerance));
+    }
   }
-  // Stages 1 and 2: the input is stage 0's output and then a height's index (1) or an edge (2).
-  const CellScan cell = decode(task.input);
-  const Attractors a = basin_search::attractors(cell.points, m.touchdown_length());
-  if (task.stage == 1) {
-    const double y = cell.scan.height(static_cast<int>(cell.extra[0]));
-    out.values = {
-        double(basin_search::destination(m, command, E, terrain_, a, y, spec.max_iterations))};
-    return out;
-  }
-  const EdgeBracket bracket{static_cast<int>(cell.extra[0]), cell.extra[1], cell.extra[2]};
-  out.values = {basin_search::bisect_edge(m, command, E, terrain_, a, bracket, spec.max_iterations,
-                                          spec.basin_tolerance)};
-  return out;
+  throw std::logic_error("a sweep cell has no stage " + std::to_string(task.stage));
 }
 
+namespace {
+
+CellPlan next_stage(SweepStage stage, std::vector<StagePayload> tasks) {
+  CellPlan plan;
+  plan.stage = static_cast<std::uint32_t>(stage);
+  plan.tasks = std::move(tasks);
+  return plan;
+}
+
+CellPlan rows_plan(CellRows rows) {
+  CellPlan plan;
+  plan.rows = std::move(rows);
+  return plan;
+}
+
+}  // namespace
+
+// After the fixed points: a task per scanned height; after the destinations: a task per basin
+// edge; after the edges (or with no edge): the rows.
 CellPlan advance_sweep_cell(const SweepSpec& spec, std::size_t cell,
-                            const std::vector<std::vector<CellRows>>& outputs) {
-  const std::vector<double>& stage0 = outputs[0][0].values;
-  const CellScan scanned = decode(stage0);
+                            const std::vector<StageOutputs>& stages) {
+  const ScannedCell scanned = decode_scanned(stages.at(0).parts.at(0));
   const StepModel& model = *spec.variants[cell_index(spec, cell).variant].model;
   const Attractors a = basin_search::attractors(scanned.points, model.touchdown_length());
-  CellPlan plan;
-  if (!spec.basins || a.stable.empty()) {
-    plan.rows = cell_rows(spec, scanned.points, {});
-    return plan;
-  }
-  if (outputs.size() == 1) {  // stage 1: every scanned height
-    for (int i = 0; i < scanned.scan.n; ++i) {
-      plan.tasks.push_back(stage0);
-      plan.tasks.back().push_back(i);
-    }
-    return plan;
+  const auto done = static_cast<SweepStage>(stages.back().stage);
+  if (!spec.basins || a.stable.empty()) return rows_plan(cell_rows(spec, scanned.points, {}));
+  if (done == SweepStage::fixed_points) {
+    std::vector<StagePayload> tasks;
+    for (int i = 0; i < scanned.scan.n; ++i) tasks.push_back(encode(HeightTask{scanned, i}));
+    return next_stage(SweepStage::destinations, std::move(tasks));
   }
   std::vector<int> labels;
-  for (const CellRows& label : outputs[1]) labels.push_back(static_cast<int>(label.values.at(0)));
+  for (const StagePayload& label : stages.at(1).parts) labels.push_back(decode_label(label));
   const std::vector<BasinBrackets> brackets = basin_search::brackets(a, scanned.scan, labels);
   const std::vector<EdgeBracket> edges = basin_search::edge_list(brackets);
-  if (outputs.size() == 2 && !edges.empty()) {  // stage 2: every edge
-    for (const EdgeBracket& edge : edges) {
-      plan.tasks.push_back(stage0);
-      plan.tasks.back().insert(plan.tasks.back().end(),
-                               {double(edge.fixed_point), edge.inside, edge.outside});
-    }
-    return plan;
+  if (done == SweepStage::destinations && !edges.empty()) {
+    std::vector<StagePayload> tasks;
+    for (const EdgeBracket& edge : edges) tasks.push_back(encode(EdgeTask{scanned, edge}));
+    return next_stage(SweepStage::edges, std::move(tasks));
   }
   std::vector<double> bisected;
-  if (outputs.size() == 3)
-    for (const CellRows& edge : outputs[2]) bisected.push_back(edge.values.at(0));
-  plan.rows = cell_rows(spec, scanned.points,
-                        basin_search::intervals(a, scanned.scan, labels, brackets, bisected));
-  return plan;
+  if (done == SweepStage::edges)
+    for (const StagePayload& edge : stages.back().parts) bisected.push_back(decode_edge(edge));
+  return rows_plan(cell_rows(spec, scanned.points,
+                             basin_search::intervals(a, scanned.scan, labels, brackets, bisected)));
 }
 
 }  // namespace hoplab::sweep_cell

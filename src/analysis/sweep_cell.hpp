@@ -2,9 +2,10 @@
 // One cell of a sweep (private to src/analysis; the study is analysis/sweep.cpp): its fixed
 // points, and the basin of each stable one, computed whole by SweepWorker::compute, or in
 // three stages that workers share (SweepWorker::compute_task, advance_sweep_cell):
-//   0  the fixed points (one task);
-//   1  the destination of each scanned height (one task per height);
-//   2  each basin edge, bisected (one task per edge).
+//   fixed_points  the fixed points (one task);
+//   destinations  the destination of each scanned height (one task per height);
+//   edges         each basin edge, bisected (one task per edge)
+// (sweep_stages.hpp: their ids and typed messages).
 // Both ways run the same computation, so they give the same rows bit for bit.
 #include <cstddef>
 #include <memory>
@@ -26,7 +27,7 @@ class SweepWorker final : public CellWorker {
       : spec_(std::move(spec)), terrain_(terrain), models_(spec_->variants.size()) {}
 
   CellRows compute(std::size_t index) override;
-  CellRows compute_task(const CellTask& task) override;
+  StagePayload compute_task(const CellTask& task) override;
 
  private:
   StepModel& model(std::size_t variant);
@@ -36,8 +37,8 @@ class SweepWorker final : public CellWorker {
   std::vector<std::unique_ptr<StepModel>> models_;  // a copy of each variant, made when needed
 };
 
-// What follows stage outputs[0..] of `cell` (Study::advance).
+// What follows the finished stages of `cell` (Study::advance).
 CellPlan advance_sweep_cell(const SweepSpec& spec, std::size_t cell,
-                            const std::vector<std::vector<CellRows>>& outputs);
+                            const std::vector<StageOutputs>& stages);
 
 }  // namespace hoplab::sweep_cell

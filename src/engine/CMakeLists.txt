@@ -1,5 +1,5 @@
 hoplab_layer(engine
-  SOURCES cell_codec.cpp checkpoint.cpp study_identity.cpp study_state.cpp cell_pool.cpp
+  SOURCES byte_codec.cpp cell_codec.cpp messages.cpp checkpoint.cpp study_identity.cpp study_state.cpp cell_pool.cpp
           distributed_study.cpp cell_engine.cpp mpi.cpp
   DEPS hoplab_core nlohmann_json::nlohmann_json Boost::headers Threads::Threads)
 if(HOPLAB_MPI)

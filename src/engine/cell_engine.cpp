@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <thread>
 
-#include "cell_codec.hpp"
 #include "distributed_study.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/units.hpp"
 #include "hoplab/core/version.hpp"
+#include "hoplab/engine/byte_codec.hpp"
 #include "hoplab/engine/checkpoint.hpp"
 #include "hoplab/engine/mpi.hpp"
 #include "study_state.hpp"
@@ -67,7 +67,7 @@ std::size_t CellRows::row_count(std::size_t study_columns) const {
   return width == 0 ? 0 : values.size() / width;
 }
 
-CellRows CellWorker::compute_task(const CellTask& task) {
+StagePayload CellWorker::compute_task(const CellTask& task) {
   throw std::logic_error("cell " + std::to_string(task.cell + 1) +
                          ": a staged study's worker does not compute its tasks");
 }
@@ -84,7 +84,7 @@ StudyResult run_study(const Study& study, const EngineOptions& options) {
   const nlohmann::json identity = full_identity(study);
   const bool distributed = mpi::size() > 1;
   const engine::StudyTicket ticket{distributed ? ++distributed_studies : 0,
-                                   cell_codec::fingerprint(identity.dump())};
+                                   fingerprint(identity.dump())};
   if (distributed && mpi::rank() != 0) return engine::join_study(study, workers, ticket);
 
   std::unique_ptr<Checkpoint> journal;

@@ -12,12 +12,15 @@
 namespace hoplab::engine {
 namespace {
 
-CellResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker,
+TaskResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker,
                        const CellTask& task, bool staged) {
-  CellResult result;
+  TaskResult result;
   try {
     if (!worker) worker = study.make_worker();
-    result.rows = staged ? worker->compute_task(task) : worker->compute(task.cell);
+    if (staged)
+      result.output = worker->compute_task(task);
+    else
+      result.rows = worker->compute(task.cell);
     result.status = CellStatus::done;
   } catch (const Interrupted&) {
     throw;
@@ -35,7 +38,7 @@ void run_worker(const Study& study, CellSource& source, const std::function<void
   std::unique_ptr<CellWorker> worker;
   while (std::optional<CellTask> task = source.next()) {
     if (interrupt_requested()) return source.interrupted();
-    CellResult result;
+    TaskResult result;
     try {
       result = compute_one(study, worker, *task, source.staged());
     } catch (const Interrupted&) {

@@ -16,9 +16,6 @@
 namespace hoplab {
 namespace {
 
-using cell_codec::ByteReader;
-using cell_codec::ByteWriter;
-
 constexpr std::string_view kMagic = "HOPLAB-CHECKPOINT\n";
 constexpr std::uint32_t kFormat = 1;
 constexpr std::size_t kRecordHead = 8;  // u32 length, u32 CRC-32
@@ -37,7 +34,7 @@ std::string header_bytes(const std::string& identity) {
   out.raw(kMagic);
   out.u32(kFormat);
   out.u32(static_cast<std::uint32_t>(identity.size()));
-  out.u32(cell_codec::crc32(identity));
+  out.u32(crc32(identity));
   out.raw(identity);
   return out.take();
 }
@@ -120,10 +117,10 @@ std::size_t Checkpoint::read_header(const std::string& text, const nlohmann::jso
              "checkpoint format " + std::to_string(format) + ", this hoplab reads " +
                  std::to_string(kFormat));
     const std::uint32_t length = head.u32(), crc = head.u32();
-    if (length > head.remaining()) throw cell_codec::CodecError("short header");
+    if (length > head.remaining()) throw CodecError("short header");
     stored_text = text.substr(text.size() - head.remaining(), length);
-    if (cell_codec::crc32(stored_text) != crc) throw cell_codec::CodecError("header checksum");
-  } catch (const cell_codec::CodecError&) {
+    if (crc32(stored_text) != crc) throw CodecError("header checksum");
+  } catch (const CodecError&) {
     refuse(rule, path_, "a damaged header; delete the file to start the study again");
   }
   const nlohmann::json stored = nlohmann::json::parse(stored_text, nullptr, false);
@@ -159,14 +156,14 @@ void Checkpoint::read_existing(const std::string& text, const nlohmann::json& id
     const std::uint32_t length = record_head.u32(), crc = record_head.u32();
     if (length > text.size() - position - kRecordHead) break;  // cut short by a crash
     const std::string_view payload = std::string_view(text).substr(position + kRecordHead, length);
-    if (cell_codec::crc32(payload) != crc) break;
+    if (crc32(payload) != crc) break;
     try {
       ByteReader in(payload);
       const std::uint64_t cell = in.u64();
       CellResult result = cell_codec::read_cell(in);
       if (cell >= cells || !in.at_end() || result.status == CellStatus::pending) break;
       records_.emplace_back(static_cast<std::size_t>(cell), std::move(result));
-    } catch (const cell_codec::CodecError&) {
+    } catch (const CodecError&) {
       break;
     }
     position += kRecordHead + length;
@@ -191,27 +188,45 @@ void Checkpoint::write_all(const std::string& bytes) {
   dirty_ = true;
 }
 
-void Checkpoint::append(std::size_t cell, const CellResult& result) {
+std::string Checkpoint::record(std::size_t cell, const CellResult& result) {
   ByteWriter payload;
   payload.u64(cell);
   cell_codec::write_cell(payload, result);
   ByteWriter record;
   record.u32(static_cast<std::uint32_t>(payload.bytes().size()));
-  record.u32(cell_codec::crc32(payload.bytes()));
+  record.u32(crc32(payload.bytes()));
   record.raw(payload.bytes());
-  write_all(record.bytes());
-  sync_if_due();
+  return record.take();
 }
 
-void Checkpoint::sync_if_due() {
-  if (std::chrono::steady_clock::now() - last_sync_ >= std::chrono::seconds(1)) sync();
+void Checkpoint::append(const std::string& record) {
+  bool due = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    write_all(record);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_sync_ >= std::chrono::seconds(1)) {
+      due = true;
+      dirty_ = false;
+      last_sync_ = now;
+    }
+  }
+  if (due) fsync_now();
 }
 
 void Checkpoint::sync() {
-  if (dirty_ && ::fsync(fd_) != 0)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!dirty_) return;
+    dirty_ = false;
+    last_sync_ = std::chrono::steady_clock::now();
+  }
+  fsync_now();
+}
+
+void Checkpoint::fsync_now() const {
+  if (::fsync(fd_) != 0)
     throw std::runtime_error("checkpoint " + path_ + ": " + std::strerror(errno));
-  dirty_ = false;
-  last_sync_ = std::chrono::steady_clock::now();
 }
 
 }  // namespace hoplab

@@ -1,6 +1,7 @@
 #include "distributed_study.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -11,24 +12,25 @@
 #include "cell_codec.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/engine/mpi.hpp"
+#include "messages.hpp"
 
 namespace hoplab::engine {
 namespace {
 
-using cell_codec::ByteReader;
-using cell_codec::ByteWriter;
+using namespace messages;
 
-// Message tags (mpi::kGoodbyeTag is 1).
-enum Tag : int {
-  kHello = 2,   // rank -> 0: u64 sequence, u64 fingerprint
-  kReport = 3,  // rank -> 0: u32 tasks wanted, u8 final, u8 interrupted, text fatal error,
-                //            u32 count, count x (task without input, cell result)
-  kWork = 4,    // 0 -> rank: u8 no more tasks after these, u32 count, count x task
-  kStop = 5,    // 0 -> rank: u8 abandon the cells being computed (Ctrl-C) or finish them
-  kResult = 6,  // 0 -> rank: the study result
+// Wakes a dispatcher blocked in mpi::wait() from another thread, with one message however
+// many threads have news before the dispatcher reads it.
+class Doorbell {
+ public:
+  void ring() {
+    if (!pending_.exchange(true)) mpi::wake(kWake);
+  }
+  void answered() { pending_ = false; }  // the dispatcher reads the news after this
+
+ private:
+  std::atomic<bool> pending_{false};
 };
-
-constexpr auto kPoll = std::chrono::milliseconds(1);
 
 std::string rank_name(int rank) {
   return "MPI rank " + std::to_string(rank);
@@ -48,6 +50,7 @@ struct RankStatus {
   bool joined = false;       // said hello
   bool stop_sent = false;    // was told to stop
   bool final = false;        // sent its last report (or left)
+  bool left = false;         // ended its script (its goodbye came)
   std::uint32_t wanted = 0;  // tasks asked for and not yet sent (none was ready)
 };
 
@@ -56,21 +59,20 @@ class Leader {
   Leader(StudyState& state, const StudyTicket& ticket)
       : state_(state), ticket_(ticket), ranks_(static_cast<std::size_t>(mpi::size())) {}
 
-  // Serves the ranks until they and the local workers (`local_done`) are done, then sends each
-  // the result and returns it.
+  Doorbell& doorbell() { return doorbell_; }
+
+  // Serves the ranks until they and the local workers (`local_done`) are done, then gives each
+  // the result and returns it. Sleeps in mpi::wait() between messages: the ranks' and the
+  // doorbell's (a local task finished, the study stops, the local workers are done).
   StudyResult serve(const std::atomic<bool>& local_done) {
     for (;;) {
-      while (std::optional<mpi::Message> message = mpi::receive()) handle(*message);
       if (state_.stopping()) send_stops();
       serve_wants();
       if (local_done && all_final()) break;
-      std::this_thread::sleep_for(kPoll);
+      handle(mpi::wait());
     }
     StudyResult result = state_.take_result();
-    ByteWriter out;
-    cell_codec::write_study(out, result);
-    for (std::size_t r = 1; r < ranks_.size(); ++r)
-      mpi::send(static_cast<int>(r), kResult, out.bytes());
+    give_result(result);
     return result;
   }
   bool raised_interrupt() const { return raised_interrupt_; }
@@ -82,62 +84,70 @@ class Leader {
     return true;
   }
 
-  void send_stops() {
+  // By broadcast when every rank took part to the end; else to those that did, each its own.
+  void give_result(const StudyResult& result) {
     ByteWriter out;
-    out.u8(state_.end() == StudyEnd::interrupted ? 1 : 0);
+    cell_codec::write_study(out, result);
+    std::string bytes = out.take();
+    bool everyone = true;
+    for (std::size_t r = 1; r < ranks_.size(); ++r) everyone = everyone && !ranks_[r].left;
+    Done done{everyone, everyone ? std::string() : bytes};
+    const std::string notice = encode(done);
+    for (std::size_t r = 1; r < ranks_.size(); ++r)
+      if (!ranks_[r].left) mpi::send(static_cast<int>(r), kDone, notice);
+    if (everyone) mpi::broadcast(bytes);
+  }
+
+  void send_stops() {
+    const std::string stop = encode(Stop{state_.end() == StudyEnd::interrupted});
     for (std::size_t r = 1; r < ranks_.size(); ++r) {
       RankStatus& rank = ranks_[r];
       if (!rank.joined || rank.stop_sent || rank.final) continue;
-      mpi::send(static_cast<int>(r), kStop, out.bytes());
+      mpi::send(static_cast<int>(r), kStop, stop);
       rank.stop_sent = true;
     }
   }
 
   void handle(const mpi::Message& message) {
+    if (message.tag == kWake) return doorbell_.answered();
     RankStatus& rank = ranks_.at(static_cast<std::size_t>(message.source));
-    ByteReader in(message.bytes);
     if (message.tag == mpi::kGoodbyeTag && !rank.final) {
       state_.fatal(rank_name(message.source) +
                    " ended its script without running this study (every rank must run the "
                    "same studies)");
-      rank.joined = rank.final = true;
+      rank.joined = rank.final = rank.left = true;
     } else if (message.tag == kHello) {
       rank.joined = true;
-      const std::uint64_t sequence = in.u64(), fingerprint = in.u64();
-      if (sequence != ticket_.sequence || fingerprint != ticket_.fingerprint)
+      const Hello hello = decode_hello(message.bytes);
+      if (hello.sequence != ticket_.sequence || hello.fingerprint != ticket_.fingerprint)
         state_.fatal(rank_name(message.source) +
                      " runs another study than rank 0 here (its inputs differ, or its script "
                      "took another way); every rank must run the same studies");
     } else if (message.tag == kReport) {
-      report(message.source, rank, in);
+      report(message.source, rank, decode_report(message.bytes));
     }
   }
 
-  void report(int source, RankStatus& rank, ByteReader& in) {
-    const std::uint32_t wanted = in.u32();
-    rank.final = in.u8() != 0;
-    const bool interrupted = in.u8() != 0;
-    const std::string fatal = in.text();
-    const std::uint32_t count = in.u32();
-    for (std::uint32_t i = 0; i < count; ++i) {
-      const CellTask task = cell_codec::read_task(in);
+  void report(int source, RankStatus& rank, Report message) {
+    rank.final = message.final;
+    for (Finished& finished : message.results) {
       try {
-        state_.finish(task, cell_codec::read_cell(in));
+        state_.finish(finished.task, std::move(finished.result));
       } catch (const std::exception& error) {
         state_.fatal(error.what());
       }
     }
-    if (interrupted && !state_.stopping()) {
+    if (message.interrupted && !state_.stopping()) {
       state_.interrupted();
       request_interrupt();  // rank 0's own workers stop too
       raised_interrupt_ = true;
     }
-    if (!fatal.empty()) state_.fatal(rank_name(source) + ": " + fatal);
+    if (!message.fatal.empty()) state_.fatal(rank_name(source) + ": " + message.fatal);
     // A report that asks for nothing (results only) leaves an earlier request standing.
     if (rank.final)
       rank.wanted = 0;
-    else if (wanted > 0)
-      rank.wanted = wanted;
+    else if (message.wanted > 0)
+      rank.wanted = message.wanted;
   }
 
   // Sends the ranks that asked the tasks now ready; a rank whose tasks all wait for stages being
@@ -147,13 +157,11 @@ class Leader {
     for (std::size_t r = 1; r < ranks_.size(); ++r) {
       RankStatus& rank = ranks_[r];
       if (rank.final || rank.wanted == 0) continue;
-      const std::vector<CellTask> tasks = state_.take(rank.wanted);
-      const bool exhausted = state_.exhausted();
-      if (tasks.empty() && !exhausted) continue;
-      ByteWriter out;
-      out.u8(exhausted ? 1 : 0);
-      cell_codec::write_tasks(out, tasks);
-      mpi::send(static_cast<int>(r), kWork, out.bytes());
+      Work work;
+      work.tasks = state_.take(rank.wanted);
+      work.no_more = state_.exhausted();
+      if (work.tasks.empty() && !work.no_more) continue;
+      mpi::send(static_cast<int>(r), kWork, encode(work));
       rank.wanted = 0;
     }
   }
@@ -161,18 +169,20 @@ class Leader {
   StudyState& state_;
   StudyTicket ticket_;
   std::vector<RankStatus> ranks_;
+  Doorbell doorbell_;
   bool raised_interrupt_ = false;
 };
 
 // ---- the other ranks -------------------------------------------------------------------------
 
-// The tasks rank 0 sent, for this rank's workers, and their results until they are reported.
+// The tasks rank 0 sent, for this rank's workers, and their results until they are reported;
+// whatever a worker leaves here rings the dispatcher's doorbell.
 class RemoteQueue final : public CellSource {
  public:
-  explicit RemoteQueue(bool staged) : CellSource(staged) {}
+  RemoteQueue(bool staged, Doorbell& doorbell) : CellSource(staged), doorbell_(doorbell) {}
 
   struct Outbox {
-    std::vector<std::pair<CellTask, CellResult>> results;  // tasks without their input
+    std::vector<Finished> results;  // tasks without their input
     bool interrupted = false;
     std::string fatal;
   };
@@ -186,13 +196,18 @@ class RemoteQueue final : public CellSource {
     started_[std::this_thread::get_id()] = Clock::now();
     return task;
   }
-  void finish(const CellTask& task, CellResult result) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    outbox_.results.emplace_back(CellTask{task.cell, task.stage, task.part, {}}, std::move(result));
-    const auto started = started_.find(std::this_thread::get_id());
-    if (started == started_.end()) return;
-    busy_ += std::chrono::duration<double>(Clock::now() - started->second).count();
-    ++finished_;
+  void finish(const CellTask& task, TaskResult result) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      outbox_.results.push_back(
+          {CellTask{task.cell, task.stage, task.part, {}}, std::move(result)});
+      const auto started = started_.find(std::this_thread::get_id());
+      if (started != started_.end()) {
+        busy_ += std::chrono::duration<double>(Clock::now() - started->second).count();
+        ++finished_;
+      }
+    }
+    doorbell_.ring();
   }
   // The mean time a task of this study took here (s); 0 before the first one.
   double mean_task_seconds() const {
@@ -200,15 +215,21 @@ class RemoteQueue final : public CellSource {
     return finished_ == 0 ? 0.0 : busy_ / static_cast<double>(finished_);
   }
   void interrupted() override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    outbox_.interrupted = stopped_ = true;
-    arrived_.notify_all();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      outbox_.interrupted = stopped_ = true;
+      arrived_.notify_all();
+    }
+    doorbell_.ring();
   }
   void fatal(const std::string& message) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    outbox_.fatal = message;
-    stopped_ = true;
-    arrived_.notify_all();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      outbox_.fatal = message;
+      stopped_ = true;
+      arrived_.notify_all();
+    }
+    doorbell_.ring();
   }
 
   void add(std::vector<CellTask> tasks, bool no_more) {
@@ -238,6 +259,7 @@ class RemoteQueue final : public CellSource {
   }
 
  private:
+  Doorbell& doorbell_;
   mutable std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<CellTask> tasks_;
@@ -268,41 +290,43 @@ Demand demand_for(double mean_task_seconds, std::size_t workers) {
 
 class Follower {
  public:
-  Follower(RemoteQueue& queue, int workers, const StudyTicket& ticket)
-      : queue_(queue), workers_(static_cast<std::size_t>(workers)), ticket_(ticket) {}
+  Follower(RemoteQueue& queue, Doorbell& doorbell, int workers, const StudyTicket& ticket)
+      : queue_(queue),
+        doorbell_(doorbell),
+        workers_(static_cast<std::size_t>(workers)),
+        ticket_(ticket) {}
 
-  // Talks to rank 0 until it sends the result (`pool_done`: this rank's workers have stopped).
+  // Talks to rank 0 until the study is done (`pool_done`: this rank's workers have stopped),
+  // sleeping in mpi::wait() between messages: rank 0's and the doorbell's.
   StudyResult serve(const std::atomic<bool>& pool_done) {
-    ByteWriter hello;
-    hello.u64(ticket_.sequence);
-    hello.u64(ticket_.fingerprint);
-    mpi::send(0, kHello, hello.bytes());
+    mpi::send(0, kHello, encode(Hello{ticket_.sequence, ticket_.fingerprint}));
     for (;;) {
-      while (std::optional<mpi::Message> message = mpi::receive()) {
-        if (message->tag == kResult) {
-          ByteReader in(message->bytes);
-          return cell_codec::read_study(in);
-        }
-        if (message->tag == mpi::kGoodbyeTag) return leader_left();
-        take(*message);
-      }
       if (!final_sent_) report(pool_done);
-      std::this_thread::sleep_for(kPoll);
+      const mpi::Message message = mpi::wait();
+      if (message.tag == kDone) return result(decode_done(message.bytes));
+      if (message.tag == mpi::kGoodbyeTag) return leader_left();
+      take(message);
     }
   }
   bool raised_interrupt() const { return raised_interrupt_; }
 
  private:
+  static StudyResult result(Done done) {
+    if (done.broadcast) mpi::broadcast(done.result);
+    ByteReader in(done.result);
+    return cell_codec::read_study(in);
+  }
+
   void take(const mpi::Message& message) {
-    ByteReader in(message.bytes);
-    if (message.tag == kWork) {
-      const bool no_more = in.u8() != 0;
-      queue_.add(cell_codec::read_tasks(in), no_more);
+    if (message.tag == kWake) {
+      doorbell_.answered();
+    } else if (message.tag == kWork) {
+      Work work = decode_work(message.bytes);
+      queue_.add(std::move(work.tasks), work.no_more);
       asked_ = false;
     } else if (message.tag == kStop) {
-      const bool abandon = in.u8() != 0;
       queue_.stop();
-      if (abandon) {
+      if (decode_stop(message.bytes).abandon) {
         request_interrupt();  // the cells being computed stop where they poll for Ctrl-C
         raised_interrupt_ = true;
       }
@@ -316,17 +340,13 @@ class Follower {
     const Demand demand = demand_for(queue_.mean_task_seconds(), workers_);
     const bool want_more = !done && !asked_ && !queue_.closed() && unstarted <= demand.low;
     if (!done && !want_more && out.results.empty() && !out.interrupted && out.fatal.empty()) return;
-    ByteWriter message;
-    message.u32(want_more ? static_cast<std::uint32_t>(demand.batch) : 0);
-    message.u8(done ? 1 : 0);
-    message.u8(out.interrupted ? 1 : 0);
-    message.text(out.fatal);
-    message.u32(static_cast<std::uint32_t>(out.results.size()));
-    for (const auto& [task, result] : out.results) {
-      cell_codec::write_task(message, task);
-      cell_codec::write_cell(message, result);
-    }
-    mpi::send(0, kReport, message.bytes());
+    Report message;
+    message.wanted = want_more ? static_cast<std::uint32_t>(demand.batch) : 0;
+    message.final = done;
+    message.interrupted = out.interrupted;
+    message.fatal = std::move(out.fatal);
+    message.results = std::move(out.results);
+    mpi::send(0, kReport, encode(message));
     asked_ = asked_ || want_more;
     final_sent_ = done;
   }
@@ -339,6 +359,7 @@ class Follower {
   }
 
   RemoteQueue& queue_;
+  Doorbell& doorbell_;
   std::size_t workers_;
   StudyTicket ticket_;
   bool asked_ = false, final_sent_ = false, raised_interrupt_ = false;
@@ -356,6 +377,7 @@ void wait_for(const std::atomic<bool>& flag, const std::function<void()>& tick) 
 StudyResult lead_study(const Study& study, StudyState& state, int workers,
                        const StudyTicket& ticket, const std::function<void()>& tick) {
   Leader leader(state, ticket);
+  state.on_change([&leader] { leader.doorbell().ring(); });
   std::atomic<bool> local_done{false}, served{false};
   StudyResult result;
   std::thread dispatcher([&] {
@@ -370,6 +392,7 @@ StudyResult lead_study(const Study& study, StudyState& state, int workers,
   });
   compute_cells(study, state, workers, tick);
   local_done = true;
+  leader.doorbell().ring();
   wait_for(served, tick);  // the other ranks may still be computing: the progress goes on
   dispatcher.join();
   if (leader.raised_interrupt()) clear_interrupt();
@@ -377,8 +400,9 @@ StudyResult lead_study(const Study& study, StudyState& state, int workers,
 }
 
 StudyResult join_study(const Study& study, int workers, const StudyTicket& ticket) {
-  RemoteQueue queue(static_cast<bool>(study.advance));
-  Follower follower(queue, workers, ticket);
+  Doorbell doorbell;
+  RemoteQueue queue(static_cast<bool>(study.advance), doorbell);
+  Follower follower(queue, doorbell, workers, ticket);
   std::atomic<bool> pool_done{false};
   StudyResult result;
   std::thread dispatcher([&] {
@@ -391,6 +415,7 @@ StudyResult join_study(const Study& study, int workers, const StudyTicket& ticke
   });
   compute_cells(study, queue, workers, {});
   pool_done = true;
+  doorbell.ring();
   dispatcher.join();
   if (follower.raised_interrupt()) clear_interrupt();
   return result;

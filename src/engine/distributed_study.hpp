@@ -5,7 +5,10 @@
 // workers take in about 50 ms, judged by the tasks they finished: a batch of quick SLIP cells,
 // or one ODE-leg task per worker, so a task that costs 100 times more than the others never
 // waits in one rank's queue while another rank idles), send back their results, and receive
-// the whole result at the end.
+// the whole result at the end, by one broadcast. Nothing polls: each rank's dispatcher sleeps in
+// mpi::wait() until a message comes, from another rank or from its own workers (a finished
+// task, a stop, the workers done), which wake it with a message to their own rank. Every
+// message has its own codec (messages.hpp).
 // A rank asking while every task left waits for a stage still being computed is answered when
 // that stage's tasks are ready. Every message carries the study's sequence number in the script
 // and a fingerprint of its identity, so ranks whose scripts went different ways stop with an

@@ -7,8 +7,7 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <chrono>
-#include <thread>
+#include <cstdint>
 #include <vector>
 #endif
 
@@ -40,8 +39,13 @@ void await_goodbyes(const std::vector<bool>& ranks) {
       if (ranks[r] && !said_goodbye[r]) return true;
     return false;
   };
-  while (waiting())
-    if (!receive()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (waiting()) wait();
+}
+
+void check_size(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(INT32_MAX))
+    throw std::runtime_error("MPI: a message of " + std::to_string(bytes) +
+                             " bytes is larger than MPI's int count");
 }
 
 }  // namespace
@@ -52,11 +56,13 @@ bool built_with_mpi() {
 
 Session::Session(int* argc, char*** argv) {
   if (!started_by_launcher()) return;
+  // Open MPI spins in a blocking call unless it may yield; the user's own setting wins.
+  ::setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
   int provided = 0;
-  check(MPI_Init_thread(argc, argv, MPI_THREAD_SERIALIZED, &provided), "MPI_Init_thread");
+  check(MPI_Init_thread(argc, argv, MPI_THREAD_MULTIPLE, &provided), "MPI_Init_thread");
   initialised_ = true;
-  if (provided < MPI_THREAD_SERIALIZED)
-    throw std::runtime_error("MPI: the library gives no MPI_THREAD_SERIALIZED support");
+  if (provided < MPI_THREAD_MULTIPLE)
+    throw std::runtime_error("MPI: the library gives no MPI_THREAD_MULTIPLE support");
   check(MPI_Comm_dup(MPI_COMM_WORLD, &world), "MPI_Comm_dup");
   MPI_Comm_rank(world, &world_rank);
   MPI_Comm_size(world, &world_size);
@@ -106,29 +112,40 @@ int local_size() {
 }
 
 void send(int destination, int tag, const std::string& bytes) {
-  if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
-    throw std::runtime_error("MPI: a message of " + std::to_string(bytes.size()) +
-                             " bytes is larger than MPI's int count");
+  check_size(bytes.size());
   check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, destination, tag, world),
         "MPI_Send");
 }
 
-std::optional<Message> receive() {
-  int arrived = 0;
+Message wait() {
+  MPI_Message handle;
   MPI_Status status;
-  check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, world, &arrived, &status), "MPI_Iprobe");
-  if (!arrived) return std::nullopt;
+  check(MPI_Mprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, world, &handle, &status), "MPI_Mprobe");
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
   Message message;
   message.source = status.MPI_SOURCE;
   message.tag = status.MPI_TAG;
   message.bytes.resize(static_cast<std::size_t>(count));
-  check(MPI_Recv(message.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, world,
-                 MPI_STATUS_IGNORE),
-        "MPI_Recv");
+  check(MPI_Mrecv(message.bytes.data(), count, MPI_BYTE, &handle, MPI_STATUS_IGNORE), "MPI_Mrecv");
   if (message.tag == kGoodbyeTag) said_goodbye.at(static_cast<std::size_t>(message.source)) = true;
   return message;
+}
+
+void wake(int tag) {
+  static const char nothing = 0;
+  MPI_Request request;
+  check(MPI_Isend(&nothing, 0, MPI_BYTE, world_rank, tag, world, &request), "MPI_Isend");
+  check(MPI_Request_free(&request), "MPI_Request_free");
+}
+
+void broadcast(std::string& bytes) {
+  check_size(bytes.size());
+  std::uint64_t length = bytes.size();
+  check(MPI_Bcast(&length, 1, MPI_UINT64_T, 0, world), "MPI_Bcast");
+  check_size(length);
+  bytes.resize(length);
+  check(MPI_Bcast(bytes.data(), static_cast<int>(length), MPI_BYTE, 0, world), "MPI_Bcast");
 }
 
 #else  // built without MPI: one process, rank 0 of 1
@@ -154,8 +171,14 @@ int local_size() {
 void send(int, int, const std::string&) {
   throw std::logic_error("hoplab: MPI send in a build without MPI");
 }
-std::optional<Message> receive() {
-  return std::nullopt;
+Message wait() {
+  throw std::logic_error("hoplab: MPI wait in a build without MPI");
+}
+void wake(int) {
+  throw std::logic_error("hoplab: MPI wake in a build without MPI");
+}
+void broadcast(std::string&) {
+  throw std::logic_error("hoplab: MPI broadcast in a build without MPI");
 }
 
 #endif

@@ -42,7 +42,7 @@ std::optional<CellTask> StudyState::ready_task() {
   if (cursor_ == todo_.size()) return std::nullopt;
   CellTask task;
   task.cell = todo_[cursor_++];
-  if (staged()) open_[task.cell] = OpenCell{0, {std::vector<CellRows>(1)}, {false}, 1};
+  if (staged()) open_[task.cell] = OpenCell{{StageOutputs{0, {StagePayload()}}}, {false}, 1};
   return task;
 }
 
@@ -53,6 +53,8 @@ std::optional<CellTask> StudyState::next() {
     if (stopping_ || open_.empty()) return std::nullopt;
     if (interrupt_requested()) {
       stop(StudyEnd::interrupted, StudyResult::kNoCell, "");
+      lock.unlock();
+      changed();
       return std::nullopt;
     }
     // Every task left waits for a stage being computed (here or on another rank).
@@ -86,53 +88,56 @@ StudyEnd StudyState::end() const {
   return result_.end;
 }
 
-void StudyState::finish(const CellTask& task, CellResult result) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!staged()) return finish_cell(task.cell, std::move(result));
+void StudyState::finish(const CellTask& task, TaskResult result) {
+  std::string record;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finish_task(task, std::move(result), record);
+  }
+  if (!record.empty()) journal_->append(record);
+  changed();
+}
+
+void StudyState::finish_task(const CellTask& task, TaskResult result, std::string& record) {
+  CellResult cell{result.status, std::move(result.rows), std::move(result.message)};
+  if (!staged()) return finish_cell(task.cell, std::move(cell), record);
   auto open = open_.find(task.cell);
   // A task of a cell that failed meanwhile, or a duplicate report: nothing to do.
-  if (open == open_.end() || open->second.stage != task.stage ||
+  if (open == open_.end() || open->second.stages.back().stage != task.stage ||
       task.part >= open->second.received.size() || open->second.received[task.part])
     return;
-  if (result.status == CellStatus::failed) return finish_cell(task.cell, std::move(result));
-  OpenCell& cell = open->second;
-  cell.outputs.back()[task.part] = std::move(result.rows);
-  cell.received[task.part] = true;
-  if (--cell.missing == 0) advance(task.cell, cell);
+  if (result.status == CellStatus::failed) return finish_cell(task.cell, std::move(cell), record);
+  OpenCell& o = open->second;
+  o.stages.back().parts[task.part] = std::move(result.output);
+  o.received[task.part] = true;
+  if (--o.missing == 0) advance(task.cell, o, record);
 }
 
 // The stage of `cell` is complete: its next stage's tasks join the ready ones, or its rows
 // finish it.
-void StudyState::advance(std::size_t cell, OpenCell& open) {
+void StudyState::advance(std::size_t cell, OpenCell& open, std::string& record) {
   CellPlan plan;
   try {
-    plan = study_.advance(cell, open.outputs);
+    plan = study_.advance(cell, open.stages);
   } catch (const std::exception& error) {
-    CellResult failed;
-    failed.status = CellStatus::failed;
-    failed.message = error.what();
-    return finish_cell(cell, std::move(failed));
+    return finish_cell(cell, CellResult{CellStatus::failed, {}, error.what()}, record);
   }
-  if (plan.tasks.empty()) {
-    CellResult done;
-    done.status = CellStatus::done;
-    done.rows = std::move(plan.rows);
-    return finish_cell(cell, std::move(done));
-  }
-  ++open.stage;
-  open.outputs.emplace_back(plan.tasks.size());
+  if (plan.tasks.empty())
+    return finish_cell(cell, CellResult{CellStatus::done, std::move(plan.rows), ""}, record);
+  open.stages.push_back(StageOutputs{plan.stage, std::vector<StagePayload>(plan.tasks.size())});
   open.received.assign(plan.tasks.size(), false);
   open.missing = plan.tasks.size();
   for (std::size_t part = 0; part < plan.tasks.size(); ++part) {
     const auto index = static_cast<std::uint32_t>(part);
     ready_.emplace(std::make_pair(cell, index),
-                   CellTask{cell, open.stage, index, std::move(plan.tasks[part])});
+                   CellTask{cell, plan.stage, index, std::move(plan.tasks[part])});
   }
   changed_.notify_all();
 }
 
-// Under the lock: the cell's result, journaled; a staged cell closes and its queued tasks go.
-void StudyState::finish_cell(std::size_t cell, CellResult result) {
+// Under the lock: the cell's result, and its journal record in `record`; a staged cell closes
+// and its queued tasks go.
+void StudyState::finish_cell(std::size_t cell, CellResult result, std::string& record) {
   CellResult& slot = result_.cells.at(cell);
   if (slot.status != CellStatus::pending) return;  // a duplicate report
   if (open_.erase(cell) > 0) {
@@ -141,7 +146,8 @@ void StudyState::finish_cell(std::size_t cell, CellResult result) {
   }
   const bool failed = result.status == CellStatus::failed;
   // Under on_error = stop a failed cell is not journaled, so a rerun computes it again.
-  if (journal_ && (!failed || on_error_ == OnError::record)) journal_->append(cell, result);
+  if (journal_ && (!failed || on_error_ == OnError::record))
+    record = Checkpoint::record(cell, result);
   slot = std::move(result);
   ++result_.cells_done;
   if (!failed) return;
@@ -150,13 +156,19 @@ void StudyState::finish_cell(std::size_t cell, CellResult result) {
 }
 
 void StudyState::interrupted() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  stop(StudyEnd::interrupted, StudyResult::kNoCell, "");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop(StudyEnd::interrupted, StudyResult::kNoCell, "");
+  }
+  changed();
 }
 
 void StudyState::fatal(const std::string& message) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  stop(StudyEnd::failed, StudyResult::kNoCell, message);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop(StudyEnd::failed, StudyResult::kNoCell, message);
+  }
+  changed();
 }
 
 // The first reason to stop is kept; a failed cell with a lower index replaces a higher one, so
@@ -175,8 +187,8 @@ void StudyState::stop(StudyEnd end, std::size_t cell, const std::string& message
 }
 
 StudyResult StudyState::take_result() {
-  std::lock_guard<std::mutex> lock(mutex_);
   if (journal_) journal_->sync();
+  std::lock_guard<std::mutex> lock(mutex_);
   return std::move(result_);
 }
 

@@ -20,6 +20,14 @@
 
 namespace hoplab::engine {
 
+// What a worker made of a task: a whole cell's rows, or a staged task's output.
+struct TaskResult {
+  CellStatus status = CellStatus::pending;
+  CellRows rows;        // a whole cell, done
+  StagePayload output;  // a staged task, done
+  std::string message;  // failed: what it threw
+};
+
 class CellSource {
  public:
   explicit CellSource(bool staged) : staged_(staged) {}
@@ -28,7 +36,7 @@ class CellSource {
   // is left for it or the study stops. May wait (for rank 0 to send work, or for the other
   // stages of open cells).
   virtual std::optional<CellTask> next() = 0;
-  virtual void finish(const CellTask& task, CellResult result) = 0;
+  virtual void finish(const CellTask& task, TaskResult result) = 0;
   // A worker stopped at Ctrl-C; its task stays unfinished.
   virtual void interrupted() = 0;
   // An error that is no cell's (a checkpoint that cannot be written): the study stops with it.
@@ -53,8 +61,14 @@ class StudyState final : public CellSource {
   // the tasks of their stages.
   StudyState(const Study& study, OnError on_error, Checkpoint* journal, bool staged);
 
+  // Called after anything that may give another rank work or stop the study (a task finished,
+  // a stop), outside the lock; the MPI dispatcher wakes on it. Set before any worker starts.
+  void on_change(std::function<void()> listener) { listener_ = std::move(listener); }
+
   std::optional<CellTask> next() override;
-  void finish(const CellTask& task, CellResult result) override;
+  // Journals a cell this finishes after the lock is released (the write and its fsync do not
+  // hold up the other workers).
+  void finish(const CellTask& task, TaskResult result) override;
   void interrupted() override;
   void fatal(const std::string& message) override;
 
@@ -71,16 +85,20 @@ class StudyState final : public CellSource {
  private:
   // A staged cell between its first task and its rows.
   struct OpenCell {
-    std::uint32_t stage = 0;
-    std::vector<std::vector<CellRows>> outputs;  // by stage, then part
-    std::vector<bool> received;                  // of the current stage, by part
+    std::vector<StageOutputs> stages;  // the finished ones, then the current one
+    std::vector<bool> received;        // of the current stage, by part
     std::size_t missing = 0;
   };
 
-  std::optional<CellTask> ready_task();  // under the lock
-  void advance(std::size_t cell, OpenCell& open);
-  void finish_cell(std::size_t cell, CellResult result);
+  // Under the lock; `record` gets the journal record of a cell that finished, if any.
+  std::optional<CellTask> ready_task();
+  void finish_task(const CellTask& task, TaskResult result, std::string& record);
+  void advance(std::size_t cell, OpenCell& open, std::string& record);
+  void finish_cell(std::size_t cell, CellResult result, std::string& record);
   void stop(StudyEnd end, std::size_t cell, const std::string& message);
+  void changed() const {
+    if (listener_) listener_();
+  }
 
   const Study& study_;
   mutable std::mutex mutex_;
@@ -97,6 +115,7 @@ class StudyState final : public CellSource {
   std::map<std::size_t, OpenCell> open_;
   StudyResult result_;
   std::atomic<bool> stopping_{false};
+  std::function<void()> listener_;
 };
 
 }  // namespace hoplab::engine

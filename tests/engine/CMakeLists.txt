@@ -1,3 +1,3 @@
 hoplab_gtest(engine_test
-  SOURCES cell_engine_test.cpp staged_study_test.cpp checkpoint_test.cpp
+  SOURCES byte_codec_test.cpp cell_engine_test.cpp staged_study_test.cpp checkpoint_test.cpp
   DEPS hoplab_engine)

@@ -15,14 +15,18 @@
 #include <thread>
 
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/engine/byte_codec.hpp"
 #include "hoplab/engine/cell_engine.hpp"
 
 namespace hoplab {
 namespace {
 
-// Cell i has i % 4 + 1 + extra_parts parts. Stage 0 gives [i]; stage 1 has one task per part p with
-// input [i, p], which gives [sqrt(i) + p]; the rows are one per part, (p, sqrt(i) + p). Cells whose
-// index is in `failing_task` raise in part 1 of stage 1, cell `failing_advance` in its advance.
+// Cell i has i % 4 + 1 + extra_parts parts. Stage 0 gives i (u64); the next stage, whose id is
+// kPartsStage (not 1: ids are the study's, not positions), has one task per part p with input
+// (i as u64, p as u32), which gives sqrt(i) + p (f64); the rows are one per part,
+// (p, sqrt(i) + p). Cells whose index is in `failing_task` raise in part 1 of that stage, cell
+// `failing_advance` in its advance.
+constexpr std::uint32_t kPartsStage = 7;
 struct Recipe {
   std::size_t failing_task = SIZE_MAX, failing_advance = SIZE_MAX;
   std::chrono::milliseconds task_time{0};
@@ -50,22 +54,27 @@ class PartsWorker final : public CellWorker {
     return rows;
   }
 
-  CellRows compute_task(const CellTask& task) override {
+  StagePayload compute_task(const CellTask& task) override {
     std::this_thread::sleep_for(recipe_.task_time);
-    CellRows out;
+    ByteWriter out;
     if (task.stage == 0) {
       ++computed_;
-      out.values = {double(task.cell)};
-      return out;
+      out.u64(task.cell);
+      return out.take();
     }
+    if (task.stage != kPartsStage) throw std::logic_error("no such stage");
     {
       std::lock_guard<std::mutex> lock(mutex_);
       threads_.insert(std::this_thread::get_id());
     }
     if (task.cell == recipe_.failing_task && task.part == 1)
       throw std::runtime_error("part 1 raised");
-    out.values = {std::sqrt(task.input.at(0)) + task.input.at(1)};
-    return out;
+    ByteReader in(task.input);
+    const auto cell = static_cast<double>(in.u64());
+    const std::uint32_t part = in.u32();
+    in.expect_end();
+    out.f64(std::sqrt(cell) + part);
+    return out.take();
   }
 
  private:
@@ -88,16 +97,24 @@ class StagedStudyTest : public ::testing::Test {
     s.make_worker = [this] {
       return std::make_unique<PartsWorker>(recipe_, mutex_, threads_, computed_);
     };
-    s.advance = [this](std::size_t cell, const std::vector<std::vector<CellRows>>& outputs) {
+    s.advance = [this](std::size_t cell, const std::vector<StageOutputs>& stages) {
       CellPlan plan;
-      if (outputs.size() == 1) {
-        for (std::size_t p = 0; p < parts(recipe_, cell); ++p)
-          plan.tasks.push_back({outputs[0][0].values.at(0), double(p)});
+      if (stages.back().stage == 0) {
+        plan.stage = kPartsStage;
+        for (std::size_t p = 0; p < parts(recipe_, cell); ++p) {
+          ByteWriter input;
+          input.raw(stages[0].parts.at(0));  // the cell, as stage 0 gave it
+          input.u32(static_cast<std::uint32_t>(p));
+          plan.tasks.push_back(input.take());
+        }
         return plan;
       }
+      EXPECT_EQ(stages.back().stage, kPartsStage);
       if (cell == recipe_.failing_advance) throw std::runtime_error("advance raised");
-      for (std::size_t p = 0; p < outputs[1].size(); ++p)
-        plan.rows.values.insert(plan.rows.values.end(), {double(p), outputs[1][p].values.at(0)});
+      for (std::size_t p = 0; p < stages[1].parts.size(); ++p) {
+        ByteReader in(stages[1].parts[p]);
+        plan.rows.values.insert(plan.rows.values.end(), {double(p), in.f64()});
+      }
       return plan;
     };
     s.identity = {{"test", "staged parts"}};

@@ -46,12 +46,18 @@ struct CellResult {
   std::string message;  // failed: what the cell threw
 };
 
-// A piece of one cell of a staged study (Study::advance): part `part` of stage `stage`, with
-// the input the cell's previous stage gave it (stage 0 is one task without input).
+// A staged study's task input or output: bytes that the study's own codec for that stage wrote
+// (engine/byte_codec.hpp: ints as ints, flags as flags, doubles bit for bit). The engine carries
+// them between threads and ranks and never reads them.
+using StagePayload = std::string;
+
+// A piece of one cell of a staged study (Study::advance): part `part` of the stage whose id is
+// `stage` (the study's own numbering; the first stage of every cell is 0, one task without
+// input), with the input the cell's previous stage planned for it.
 struct CellTask {
   std::size_t cell = 0;
   std::uint32_t stage = 0, part = 0;
-  std::vector<double> input;
+  StagePayload input;
 };
 
 // Computes cells on one worker thread (made once per worker: its own model copies).
@@ -63,13 +69,20 @@ class CellWorker {
   virtual CellRows compute(std::size_t index) = 0;
   // A staged study's task: its output, which Study::advance reads. The same exceptions as
   // compute. Only a study with stages calls it, and its worker must override it.
-  virtual CellRows compute_task(const CellTask& task);
+  virtual StagePayload compute_task(const CellTask& task);
 };
 
-// What comes after a stage of a cell: the inputs of the next stage's tasks (one task each), or,
-// when there are none, the cell's rows.
+// The outputs of one finished stage of a cell: its id and each part's output.
+struct StageOutputs {
+  std::uint32_t stage = 0;
+  std::vector<StagePayload> parts;
+};
+
+// What comes after a stage of a cell: the next stage (its id and one input per task), or, when
+// there are no tasks, the cell's rows.
 struct CellPlan {
-  std::vector<std::vector<double>> tasks;
+  std::uint32_t stage = 0;
+  std::vector<StagePayload> tasks;
   CellRows rows;
 };
 
@@ -86,13 +99,12 @@ struct Study {
   // A staged study: cells whose work splits into stages of independent tasks (a sweep cell's
   // basin search: its fixed points, then the fate of each scanned height, then each basin edge),
   // which the workers and ranks share as they share cells, so one costly cell does not keep a
-  // study on one core. After each stage of a cell, advance(cell, outputs) says what comes next
-  // from the task outputs of every stage so far (outputs[stage][part]); it runs on the process
-  // that owns the results, under the engine's lock, and must depend on nothing but its
+  // study on one core. After each stage of a cell, advance(cell, stages) says what comes next
+  // from the stages finished so far (in order, the last one just finished); it runs on the
+  // process that owns the results, under the engine's lock, and must depend on nothing but its
   // arguments, so the rows are those compute(cell) gives. Empty: each cell is one task. A study
   // on one worker thread in one process computes whole cells.
-  std::function<CellPlan(std::size_t cell, const std::vector<std::vector<CellRows>>& outputs)>
-      advance;
+  std::function<CellPlan(std::size_t cell, const std::vector<StageOutputs>& stages)> advance;
   // What the results depend on (grid, model parameters, ...); a checkpoint records it, with the
   // cell count, the columns and the hoplab version, and refuses to resume another.
   nlohmann::json identity;

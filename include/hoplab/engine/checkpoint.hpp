@@ -7,6 +7,8 @@
 //   records  u32 payload length m, u32 CRC-32 of the payload, m bytes of payload
 //            (u64 cell index, then the cell's result; src/engine/cell_codec.hpp)
 //
+// Checksums are CRC-32 (IEEE 802.3, as zlib; Boost.CRC's crc_32_type, engine/byte_codec.hpp).
+//
 // integers little-endian. Each record is written with one write() as its cell finishes, and the
 // file is fsynced at most once a second and when the journal closes, so a killed process loses
 // nothing it finished and a machine that goes down loses at most the last second. A record that
@@ -20,6 +22,7 @@
 // otherwise, naming those parts.
 #include <chrono>
 #include <cstddef>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -50,10 +53,13 @@ class Checkpoint {
   // The unverified parts of the identity when records were resumed on trust ("/pointer: why").
   const std::vector<std::string>& trusted() const { return trusted_; }
 
-  // Appends the record of `cell` (one write); std::runtime_error when the write fails.
-  void append(std::size_t cell, const CellResult& result);
-  // fsync when a second has passed since the last one; sync() now.
-  void sync_if_due();
+  // The record of `cell`'s result (head and payload), to append.
+  static std::string record(std::size_t cell, const CellResult& result);
+  // Appends a record (one write), and fsyncs when a second has passed since the last fsync;
+  // std::runtime_error when either fails. Safe from any thread: records never interleave, and
+  // the fsync holds no lock.
+  void append(const std::string& record);
+  // fsync now if anything was written since the last one.
   void sync();
 
  private:
@@ -61,9 +67,11 @@ class Checkpoint {
                      bool trust);
   std::size_t read_header(const std::string& text, const nlohmann::json& identity);
   void write_all(const std::string& bytes);
+  void fsync_now() const;
 
   std::string path_;
   int fd_ = -1;
+  std::mutex mutex_;  // the writes and the sync bookkeeping
   bool dirty_ = false;
   std::chrono::steady_clock::time_point last_sync_;
   std::vector<std::pair<std::size_t, CellResult>> records_;

@@ -5,10 +5,12 @@
 // study to the ranks. Started any other way, or built without MPI, the process is rank 0 of 1
 // and nothing here calls MPI, so hoplab runs as usual.
 //
-// Messages are bytes on hoplab's own communicator (a duplicate of MPI_COMM_WORLD), sent from
-// one thread at a time (MPI_THREAD_SERIALIZED): the engine's dispatcher thread during a study,
-// the main thread at the end.
-#include <optional>
+// Messages are bytes on hoplab's own communicator (a duplicate of MPI_COMM_WORLD). MPI runs with
+// MPI_THREAD_MULTIPLE: a rank's dispatcher thread blocks in wait() for the next message while
+// its worker threads wake it with a message to the rank itself (wake()), so nothing polls.
+// Open MPI's blocking calls spin on the CPU unless told to yield: a Session sets its
+// mpi_yield_when_idle (OMPI_MCA_mpi_yield_when_idle=1, unless the environment says otherwise),
+// so a rank that waits gives its core to the workers.
 #include <string>
 
 namespace hoplab::mpi {
@@ -54,7 +56,13 @@ struct Message {
 
 // Sends `bytes` to rank `destination` (blocking until the buffer can be reused).
 void send(int destination, int tag, const std::string& bytes);
-// The next message from any rank, if one has arrived; never blocks.
-std::optional<Message> receive();
+// Waits for the next message from any rank (this one included), however long it takes.
+Message wait();
+// Sends this rank a message of no bytes with `tag` and returns at once: another thread's wait()
+// receives it. Safe from any thread.
+void wake(int tag);
+// Every rank gets rank 0's `bytes` (MPI_Bcast of the length, then of the bytes). Collective:
+// every rank calls it, at the same point of the same study.
+void broadcast(std::string& bytes);
 
 }  // namespace hoplab::mpi
