@@ -1,11 +1,12 @@
 # Fuzz targets (README "Fuzzing"). With HOPLAB_FUZZ=ON (clang) each is a libFuzzer executable
-# under ASan+UBSan: fuzz_lua, fuzz_terrain_csv, fuzz_cli (scripts/fuzz runs them). In every other
-# build the same entry points get a small driver, and ctest replays the seeds and the inputs of
-# fixed crashes through them (fuzz.*.replay).
-set(HOPLAB_FUZZ_TARGETS lua terrain_csv cli)
+# under ASan+UBSan: fuzz_lua, fuzz_terrain_csv, fuzz_cli, fuzz_journal (scripts/fuzz runs them).
+# In every other build the same entry points get a small driver, and ctest replays the seeds and
+# the inputs of fixed crashes through them (fuzz.*.replay).
+set(HOPLAB_FUZZ_TARGETS lua terrain_csv cli journal)
 set(fuzz_lua_DEPS hoplab_lua)
 set(fuzz_terrain_csv_DEPS hoplab_plan)
 set(fuzz_cli_DEPS hoplab_cli_args)
+set(fuzz_journal_DEPS hoplab_engine)
 
 foreach(target ${HOPLAB_FUZZ_TARGETS})
   if(HOPLAB_FUZZ)
