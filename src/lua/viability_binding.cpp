@@ -222,10 +222,12 @@ void push_capture(lua_State* L, const ViabilityResult& r, int steps) {
   }
 }
 
-// The traces, with the model and the call in their metadata.
+// The traces, with the model and the call in their metadata (the pairs filled on `workers`).
 void push_traces(lua_State* L, const Options& options, const StepModel& model,
-                 const StateActionMap& map, const ViabilityResult& r, const StudyResult& study) {
-  for (Trace trace : {viability_pair_trace(map, r), viability_state_trace(map, r)}) {
+                 const StateActionMap& map, const ViabilityResult& r, const StudyResult& study,
+                 int workers) {
+  Trace traces[] = {viability_pair_trace(map, r, workers), viability_state_trace(map, r)};
+  for (Trace& trace : traces) {
     trace.metadata()["model"] = model.parameters();
     trace.metadata()["call"] = call_record(L, options);
     record_trusted_resume(trace, study);
@@ -237,9 +239,9 @@ void push_traces(lua_State* L, const Options& options, const StepModel& model,
 
 void push_results(lua_State* L, const Options& options, const ViabilityProblem& problem,
                   const StateActionMap& map, const ViabilityResult& r, const StudyResult& study,
-                  int capture_steps) {
+                  int capture_steps, int workers) {
   lua_createtable(L, 0, 16);
-  push_traces(L, options, *problem.model, map, r, study);
+  push_traces(L, options, *problem.model, map, r, study, workers);
   set_integer(L, "kernel_size", static_cast<long long>(r.kernel.size));
   set_integer(L, "viable_pairs", static_cast<long long>(r.viable_pairs));
   const auto [lo, hi] = kernel_bounds(map, r.kernel);
@@ -284,6 +286,7 @@ int viability(lua_State* L) {
   options.finish();
 
   const Study study = viability_study(problem);
+  const int workers = worker_count(call.engine.workers);
   const auto start = std::chrono::steady_clock::now();
   const StudyResult result =
       run_complete_study(L, options, study, std::move(call),
@@ -292,7 +295,7 @@ int viability(lua_State* L) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const StateActionMap map = state_action_map(problem, result);
   const ViabilityResult analysis = analyze_viability(map, settings);
-  push_results(L, options, problem, map, analysis, result, settings.capture_steps);
+  push_results(L, options, problem, map, analysis, result, settings.capture_steps, workers);
   set_number(L, "seconds", seconds);
   push_study_failures(L, study, result);
   lua_setfield(L, -2, "failed_cells");

@@ -2,6 +2,8 @@
 // by hand in the comments.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "analysis/hand_map.hpp"
 #include "hoplab/analysis/capture_sets.hpp"
 #include "hoplab/analysis/terrain_robustness.hpp"
@@ -198,6 +200,28 @@ TEST(ViabilityTrace, DisturbancesAddTheRobustColumns) {
   EXPECT_EQ(pairs.column("robust_upper")[1 * 2 + 0], 0.02);  // state 2, action 0
   EXPECT_EQ(states.column("robust_margin")[2], 0.02);
   EXPECT_EQ(states.units()[*states.find("robust_lower")], "m");
+}
+
+// The pair rows filled on several threads (each its own states) are those of one thread, and
+// the expected ones land where one thread puts them.
+TEST(ViabilityTrace, PairRowsAreTheSameOnAnyNumberOfThreads) {
+  const StateActionMap map = disturbed_map();
+  const ViabilityResult r = analyze_viability(map, {});
+  const Trace one = viability_pair_trace(map, r, 1);
+  for (int workers : {2, 3, 64}) {
+    SCOPED_TRACE(workers);
+    const Trace many = viability_pair_trace(map, r, workers);
+    ASSERT_EQ(many.names(), one.names());
+    for (std::size_t c = 0; c < one.column_count(); ++c) {
+      ASSERT_EQ(many.column(c).size(), one.column(c).size());
+      EXPECT_EQ(std::memcmp(many.column(c).data(), one.column(c).data(),
+                            one.column(c).size() * sizeof(double)),
+                0)
+          << one.names()[c];
+    }
+    EXPECT_EQ(many.column("robust_upper")[1 * 2 + 0], 0.02);  // state 2, action 0
+    EXPECT_EQ(many.column("state")[3 * 2 + 1], 4.0);          // state 4, action 1
+  }
 }
 
 TEST(ViabilityTrace, OutcomeNamesCoverTheCodesThatOccur) {

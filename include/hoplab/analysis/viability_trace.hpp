@@ -27,7 +27,9 @@ int outcome_code(const StateActionMap& map, const ViabilityResult& result, std::
 // The name of each code that occurs in the map ({0: "none", 1: "fall", -1: "off_grid", ...}).
 std::map<int, std::string> outcome_names(const StateActionMap& map, const ViabilityResult& result);
 
-Trace viability_pair_trace(const StateActionMap& map, const ViabilityResult& result);
+// The pair rows are filled on `workers` threads (a study's worker count), each its own states.
+Trace viability_pair_trace(const StateActionMap& map, const ViabilityResult& result,
+                           int workers = 1);
 Trace viability_state_trace(const StateActionMap& map, const ViabilityResult& result);
 
 }  // namespace hoplab
