@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "hoplab/analysis/study_identity.hpp"
+#include "hoplab/analysis/model_identity.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
 #include "sweep_cell.hpp"
@@ -101,8 +101,8 @@ Study sweep_study(const SweepSpec& spec, const Terrain& terrain) {
   study.make_worker = [shared, &terrain] {
     return std::make_unique<sweep_cell::SweepWorker>(shared, terrain);
   };
-  study.advance = [shared](std::size_t cell, const std::vector<std::vector<CellRows>>& outputs) {
-    return sweep_cell::advance_sweep_cell(*shared, cell, outputs);
+  study.advance = [shared](std::size_t cell, const std::vector<StageOutputs>& stages) {
+    return sweep_cell::advance_sweep_cell(*shared, cell, stages);
   };
   study.thread_safe = terrain.thread_safe();
   for (const SweepVariant& variant : spec.variants)
