@@ -1,5 +1,7 @@
 #include "hoplab/core/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -125,11 +127,37 @@ void roll_back(std::vector<Replacement>& done, Replacement& failed) {
   failed.cleanup.release();
 }
 
+// An exclusive flock on the targets' folder while a group is renamed into place, so two writers
+// of the same files (two processes, or two threads) replace them one group after the other.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& target) {
+    std::filesystem::path path(target);
+    const std::string folder = path.has_parent_path() ? path.parent_path().string() : ".";
+    fd_ = open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_ < 0) throw file_error(target, errno);
+    while (flock(fd_, LOCK_EX) != 0) {
+      if (errno == EINTR) continue;
+      const int error = errno;
+      close(fd_);
+      throw file_error(target, error);
+    }
+  }
+  ~FolderLock() { close(fd_); }  // closing releases the lock
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 }  // namespace
 
 void write_files_atomically(const std::vector<FileContent>& files) {
   std::vector<Temporary> temporaries;
   for (const auto& file : files) temporaries.push_back(write_temporary(file));
+  if (files.empty()) return;
+  FolderLock lock(files.front().path);
   std::atomic<bool> committed{false};
   std::vector<Replacement> done;
   for (std::size_t i = 0; i < files.size(); ++i) {

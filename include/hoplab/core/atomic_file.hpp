@@ -7,6 +7,8 @@
 // the temporaries are renamed over the targets one after the other. If a rename fails, or a
 // SIGTERM/SIGHUP/SIGINT arrives before the last one, the targets already replaced get their old
 // content back (or are removed when they did not exist), so the pair on disk always matches.
+// The renames of a group hold an exclusive flock(2) on the first target's folder, so two writers
+// of the same pair (two processes or threads) replace it one whole group after the other.
 // Between two renames (microseconds) a concurrent reader can see a new file beside an old one;
 // a reader that must not, checks the sidecar's row count against the CSV. On a file system
 // without hard links the old content cannot be kept, and a failed second rename leaves the
