@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
 namespace {
+
+constexpr double kMaxCoordinate = 1e9;  // m
 
 // Larger root of the concave clearance a t^2 + b t + c (a < 0): the descending crossing.
 std::optional<double> descending_root(double a, double b, double c) {
@@ -21,6 +24,33 @@ std::optional<double> descending_root(double a, double b, double c) {
   return -b + sq == 0 ? 0.0 : (2 * c) / (-b + sq);
 }
 
+// First contact before t_end of the path with the sloped piece from a to b (a.x < b.x, either
+// may be infinite), in which the path is at t0, `entering` it then (else it starts inside).
+// The clearance and the time spent in the piece are measured from where the path is at t0, so
+// a piece far narrower than the rounding of x and t (a 5 cm spike 1e-20 m wide, issue 27) is met
+// only when the path passes below its top: the slope never multiplies a distance longer than
+// the piece. A slope too steep to multiply by the speed is the riser it is.
+std::optional<double> piece_contact(const BallisticPath& path, TerrainVertex a, TerrainVertex b,
+                                    double t0, double t_end, bool entering) {
+  const bool flat = std::isinf(a.x) || std::isinf(b.x);
+  const double s = flat ? 0.0 : (b.h - a.h) / (b.x - a.x);
+  const bool forward = path.vx > 0;
+  const double y0 = path.y(t0);
+  if (!std::isfinite(s * path.vx))
+    return y0 <= (forward ? b.h : a.h) ? std::optional(t0) : std::nullopt;
+  double ground = forward ? a.h : b.h;  // where the path enters
+  if (!entering && !flat)
+    ground = a.h + (b.h - a.h) * std::clamp((path.x(t0) - a.x) / (b.x - a.x), 0.0, 1.0);
+  // The time to the piece's exit (infinite beyond the last vertex).
+  const double inside = entering && !flat
+                            ? (b.x - a.x) / std::fabs(path.vx)
+                            : std::max(0.0, ((forward ? b.x : a.x) - path.x(t0)) / path.vx);
+  if (y0 <= ground) return t0;
+  auto tau = descending_root(-0.5 * path.g, path.vy - path.g * t0 - s * path.vx, y0 - ground);
+  if (tau && *tau >= 0 && *tau <= std::min(inside, t_end - t0)) return t0 + *tau;
+  return std::nullopt;
+}
+
 }  // namespace
 
 PolylineTerrain::PolylineTerrain(std::vector<TerrainVertex> vertices)
@@ -28,8 +58,11 @@ PolylineTerrain::PolylineTerrain(std::vector<TerrainVertex> vertices)
   if (vertices_.empty()) throw InputError("profile", "at least one point", "none");
   for (std::size_t i = 0; i < vertices_.size(); ++i) {
     const std::string at = "[" + std::to_string(i + 1) + "]";
-    require_finite(("x" + at).c_str(), vertices_[i].x);
-    require_finite(("h" + at).c_str(), vertices_[i].h);
+    // Finite is not enough: between -1e308 and 1e308 the differences overflow and the heights
+    // become NaN (issue 27); 1e9 m keeps x resolved to 1e-7 m.
+    for (auto [name, value] : {std::pair{"x", vertices_[i].x}, std::pair{"h", vertices_[i].h}})
+      if (!(std::fabs(value) <= kMaxCoordinate))
+        throw InputError(name + at, "a number in [-1e9, 1e9] m", format_number(value));
     if (i > 0 && vertices_[i].x < vertices_[i - 1].x)
       throw InputError(
           "x" + at,
@@ -80,14 +113,9 @@ std::optional<double> PolylineTerrain::first_contact(const BallisticPath& path, 
       if (path.y(t0) <= (forward ? hb : ha)) return t0;
       continue;
     }
-    if (t0 > t1) continue;
-    // Ground line h(x) = h_ref + s (x - x_ref) along this piece.
-    double s = std::isinf(xa) || std::isinf(xb) ? 0.0 : (hb - ha) / (xb - xa);
-    double x_ref = std::isinf(xa) ? xb : xa, h_ref = std::isinf(xa) ? hb : ha;
-    if (path.y(t0) <= h_ref + s * (path.x(t0) - x_ref)) return t0;
-    auto t = descending_root(-0.5 * path.g, path.vy - s * path.vx,
-                             path.y0 - h_ref - s * (path.x0 - x_ref));
-    if (t && *t >= t0 && *t <= t1) return *t;
+    // (t0 > t1 for a piece narrower than the rounding of the times: it is tried at t0.)
+    const bool entering = !std::isinf(entry_x) && time_at(entry_x) >= t_begin;
+    if (auto t = piece_contact(path, {xa, ha}, {xb, hb}, t0, t_end, entering)) return t;
   }
   return std::nullopt;
 }

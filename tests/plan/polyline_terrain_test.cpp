@@ -69,6 +69,37 @@ TEST(StepTerrain, FootHitsTheRiserFace) {
   EXPECT_NEAR(path.x(*contact), 2.65, 1e-12);
 }
 
+TEST(PolylineTerrain, ASpikeNarrowerThanRoundingIsMetOnlyBelowItsTop) {
+  // Issue 27: a 5 cm spike 1e-20 m wide gave a CoG path 44 cm above it a contact (a false
+  // fall): the slope 5e18 multiplied a distance of metres. Its top and its foot are where an
+  // independent computation puts them: a path crossing x = 0 above 0.05 m passes, below it
+  // stops at x = 0.
+  PolylineTerrain spike({{-1, 0}, {0, 0}, {1e-20, 0.05}, {2e-20, 0}, {1, 0}});
+  for (double vx : {2.5, -2.5}) {
+    const double x0 = vx > 0 ? -0.3 : 0.3;
+    BallisticPath over{x0, 0.49, vx, 0.0, 9.81};  // at x = 0: 0.49 - 4.905 (0.12)^2 = 0.42 m
+    const auto false_contact = spike.first_contact(over, 0.0, 0.2);
+    EXPECT_FALSE(false_contact) << vx << " at t = " << false_contact.value_or(-1);
+    BallisticPath under{x0 / 6, 0.03, vx, 0.0, 9.81};  // 0.028 m at x = 0: meets the spike
+    auto contact = spike.first_contact(under, 0.0, 0.2);
+    ASSERT_TRUE(contact) << vx;
+    EXPECT_NEAR(under.x(*contact), 0.0, 1e-15);
+  }
+}
+
+TEST(PolylineTerrain, CoordinatesBeyondAMillionKilometresAreRefused) {
+  // Issue 27: x from -1e308 to 1e308 loaded as finite, and the heights between were NaN.
+  try {
+    PolylineTerrain({{-1e308, 0}, {1e308, 1}});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "x[1] must be a number in [-1e9, 1e9] m, got -1e308");
+  }
+  EXPECT_THROW(PolylineTerrain({{0, -1e308}, {1, 1e308}}), InputError);
+  PolylineTerrain wide({{-1e9, -1e9}, {1e9, 1e9}});
+  EXPECT_DOUBLE_EQ(wide.height(0.5), 0.5);
+}
+
 TEST(StepTerrain, BadInput) {
   EXPECT_THROW(step_terrain({}), InputError);
   try {

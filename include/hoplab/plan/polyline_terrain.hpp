@@ -19,8 +19,8 @@ struct TerrainStep {
 
 class PolylineTerrain final : public Terrain {
  public:
-  // Vertices in non-decreasing x, at most two at the same x; throws InputError naming
-  // `function` otherwise.
+  // Vertices in non-decreasing x, at most two at the same x, |x| and |h| at most 1e9 m; throws
+  // InputError otherwise.
   PolylineTerrain(std::vector<TerrainVertex> vertices);
 
   // Right-continuous at a riser: the height after the step.
