@@ -2,6 +2,7 @@
 // and computes tasks from the source until it has none.
 #include <chrono>
 #include <condition_variable>
+#include <new>
 #include <system_error>
 #include <thread>
 
@@ -21,6 +22,9 @@ CellResult compute_one(const Study& study, std::unique_ptr<CellWorker>& worker,
     result.status = CellStatus::done;
   } catch (const Interrupted&) {
     throw;
+  } catch (const std::bad_alloc&) {  // what() is "std::bad_alloc"
+    result.status = CellStatus::failed;
+    result.message = "out of memory";
   } catch (const std::exception& error) {
     result.status = CellStatus::failed;
     result.message = error.what();

@@ -5,6 +5,7 @@
 
 #include "hoplab/analysis/grid_rule.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/memory.hpp"
 
 namespace hoplab {
 namespace {
@@ -37,6 +38,10 @@ void check_viability_size(double states, double actions, double disturbances) {
                      "at most " + gib(kMaxViabilityBytes) + " of map",
                      count(states) + " x " + count(actions) + " x " + count(disturbances) + " = " +
                          count(states * actions * disturbances) + " transitions, " + gib(bytes));
+  // The map and the study's rows (six numbers a transition) are asked for before any cell is
+  // computed: under a memory limit the map would fail only after all of them (issue 27).
+  require_memory(bytes + states * actions * disturbances * 6 * sizeof(double),
+                 "the map of " + count(states * actions * disturbances) + " transitions with its rows");
 }
 
 StateActionMap::StateActionMap(StateGrid states, ActionGrid actions,

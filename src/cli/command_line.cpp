@@ -17,8 +17,9 @@ const char* const kUsage =
     "      e.g. hoplab -e 'print(hop.deg(17.8))'\n"
     "  hoplab -                       run a script read from standard input\n"
     "  hoplab -i                      REPL even on a pipe: printf '1+1\\n' | hoplab -i\n"
-    "  hoplab run FILE.lua --out DIR --set name=value ... [-- ARGS...]\n"
-    "                                 batch mode for CI: CSV under DIR, params.name = value\n"
+    "  hoplab run FILE.lua --out DIR --set name=value ... [--sandbox] [-- ARGS...]\n"
+    "                                 batch mode for CI: CSV under DIR, params.name = value;\n"
+    "                                 --sandbox: no os.execute, io.open, debug, ... (untrusted)\n"
     "      e.g. hoplab run examples/quickstart.lua --out out/quickstart --set steps=5\n"
     "Options (before the script; every argument after the script goes to it):\n"
     "  -e CHUNK      run CHUNK before the script\n"
@@ -74,6 +75,9 @@ ParseResult parse_batch(std::vector<std::string> args) {
   app.add_option("--set", sets, "name=value, readable in the script as params.name")
       ->type_name("NAME=VALUE")
       ->allow_extra_args(false);
+  app.add_flag("--sandbox", command.sandbox,
+               "no os.execute, io.open, io.popen, os.remove, debug, ...: the script writes "
+               "through hoplab under --out only");
   app.footer("Arguments after -- go to the script (arg[1..]).");
   std::reverse(args.begin(), args.end());  // CLI11 takes them last first
   try {

@@ -1,5 +1,6 @@
 // hoplab: the command line. Modes: the REPL, scripts (hoplab FILE.lua ARGS..., -e CHUNK, -),
 // and batch mode for CI (hoplab run FILE.lua --out DIR --set name=value).
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
+#include "hoplab/lua/sandbox.hpp"
 
 namespace {
 
@@ -57,9 +59,19 @@ std::string command_line(int argc, char** argv) {
   return text;
 }
 
+// ~/.hoplab_history, or "" (no history) with a warning when it exists but is not a regular file:
+// reading /dev/zero never ends and a FIFO blocks until a writer comes (issue 27).
 std::string history_path() {
   const char* home = std::getenv("HOME");
-  return home ? (fs::path(home) / ".hoplab_history").string() : std::string();
+  if (!home) return {};
+  const std::string path = (fs::path(home) / ".hoplab_history").string();
+  struct stat info {};
+  if (stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+    std::fprintf(stderr, "hoplab: warning: %s is not a regular file; history is not kept\n",
+                 path.c_str());
+    return {};
+  }
+  return path;
 }
 
 int usage_error(const std::string& message) {
@@ -67,8 +79,8 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
-// "2 files written under OUT (a.csv, fig/b.png)", then ", 1 outside it (/tmp/c.csv)" for the
-// absolute paths a script chose.
+// "2 files written by hoplab under OUT (a.csv, fig/b.png)", then ", 1 outside it (/tmp/c.csv)" for
+// the absolute paths a script chose.
 std::string written_summary(const hoplab::lua::RunContext& context, const std::string& out_dir) {
   std::string under, outside;
   std::size_t n_under = 0, n_outside = 0;
@@ -80,8 +92,10 @@ std::string written_summary(const hoplab::lua::RunContext& context, const std::s
       outside += (n_outside++ ? ", " : "") + path;
     }
   }
+  // Only hoplab's writers are counted: a script is trusted code, and what it does through os or
+  // io is its own (hoplab run --sandbox removes those).
   std::string text = std::to_string(n_under) + (n_under == 1 ? " file" : " files") +
-                     " written under " + out_dir + (n_under ? " (" + under + ")" : "");
+                     " written by hoplab under " + out_dir + (n_under ? " (" + under + ")" : "");
   if (n_outside) text += ", " + std::to_string(n_outside) + " outside it (" + outside + ")";
   return text;
 }
@@ -102,8 +116,13 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
     error = std::make_error_code(std::errc::permission_denied);
   if (error) return usage_error("run: --out " + out_dir + " cannot be written: " + error.message());
 
-  hoplab::lua::Runtime runtime({fs::absolute(out_dir), command, {}});
-  runtime.context().writes_files = hoplab::mpi::rank() == 0;
+  hoplab::lua::RunContext context;
+  context.out_dir = fs::absolute(out_dir);
+  context.command_line = command;
+  context.confined = line.sandbox;  // absolute paths refused too
+  context.writes_files = hoplab::mpi::rank() == 0;
+  hoplab::lua::Runtime runtime(std::move(context));
+  if (line.sandbox) hoplab::lua::remove_system_access(runtime.state());
   runtime.set_params(line.params);
   runtime.set_args(program, line.script, line.script_args);
   auto start = std::chrono::steady_clock::now();

@@ -1,6 +1,6 @@
 hoplab_layer(lua
   SOURCES spec.cpp args.cpp binding.cpp help_text.cpp callback.cpp context.cpp runtime.cpp
-          safe_loading.cpp interrupt_hook.cpp pretty.cpp completion.cpp repl.cpp values.cpp
+          safe_loading.cpp sandbox.cpp interrupt_hook.cpp pretty.cpp completion.cpp repl.cpp values.cpp
           column_docs.cpp run_result.cpp spring_options.cpp basics_binding.cpp
           trace_binding.cpp leg_binding.cpp terrain_arg.cpp model_binding.cpp slip_binding.cpp
           slipic_binding.cpp terrain_binding.cpp deadbeat_binding.cpp run_commands.cpp

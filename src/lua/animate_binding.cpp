@@ -251,6 +251,9 @@ std::optional<RunInput> model_run(CellRuns& cells, const Trace& trace, std::size
       *cells.model, Apex{0, y, vx}, [command](int, const Apex&) { return command; }, cells.steps,
       *cells.terrain, cells.dt));
   const TrajectoryResult& result = cells.results.back();
+  // Ctrl-C during a cell's run stops the view (it said "run.trace must be a trace with at least
+  // one row" and exited 1, issue 27).
+  if (result.failure == Failure::interrupted) throw Interrupted();
   RunInput run;
   run.trace = &result.trace;
   run.ok = result.ok;

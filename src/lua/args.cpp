@@ -111,6 +111,25 @@ double check_number(lua_State* L, int index, const std::string& parameter, const
   return value;
 }
 
+namespace {
+
+// A list's length is where Lua finds a border: {1, 2, nil, 4} may have length 2, and reading to
+// it would drop the 4 (issue 27). An entry past the length is a hole, named.
+void check_no_holes(lua_State* L, int index, const std::string& parameter, std::size_t length) {
+  for (lua_pushnil(L); lua_next(L, index); lua_pop(L, 1)) {
+    if (!lua_isinteger(L, -2)) continue;
+    const lua_Integer key = lua_tointeger(L, -2);
+    if (key > static_cast<lua_Integer>(length)) {
+      lua_pop(L, 2);
+      throw InputError(parameter, "a list without holes",
+                       "nil at [" + std::to_string(length + 1) + "] before an entry at [" +
+                           std::to_string(key) + "]");
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<double> check_number_list(lua_State* L, int index, const std::string& parameter,
                                       const Rule& rule, std::size_t count) {
   index = lua_absindex(L, index);
@@ -118,6 +137,7 @@ std::vector<double> check_number_list(lua_State* L, int index, const std::string
       count ? "a list of " + std::to_string(count) + " numbers" : "a list of numbers";
   if (!lua_istable(L, index)) throw InputError(parameter, wanted, describe_value(L, index));
   const std::size_t length = lua_rawlen(L, index);
+  check_no_holes(L, index, parameter, length);
   if (count && length != count)
     throw InputError(parameter, wanted, "a list of " + std::to_string(length));
   std::vector<double> values(length);
@@ -333,6 +353,7 @@ std::vector<std::string> Options::strings(const char* key) {
     throw InputError(name(key), "a list of strings", describe_value(L_, -1));
   std::vector<std::string> values;
   const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L_, -1));
+  check_no_holes(L_, lua_gettop(L_), name(key), static_cast<std::size_t>(count));
   for (lua_Integer i = 1; i <= count; ++i) {
     if (lua_rawgeti(L_, -1, i) != LUA_TSTRING)
       throw InputError(name(key) + "[" + std::to_string(i) + "]", "a string",

@@ -10,16 +10,22 @@ namespace {
 constexpr const char* kContextKey = "hoplab.context";
 }
 
-std::string RunContext::output_path(const std::string& path, bool make_folders) const {
+std::string RunContext::output_path(const std::string& path, bool make_folders,
+                                    const std::string& parameter) const {
+  // A Lua string may hold NUL bytes, where the system would cut the name (issue 27: 'n\0b.csv'
+  // wrote n).
+  if (const auto nul = path.find('\0'); nul != std::string::npos)
+    throw InputError(parameter, "a file name without NUL bytes",
+                     "\"" + path.substr(0, nul) + "\\0" + path.substr(nul + 1) + "\"");
   std::filesystem::path target(path);
   if (!out_dir.empty()) {
     if (target.is_absolute() && confined)
-      throw InputError("path", "a relative path (this run may write under its folder only)",
+      throw InputError(parameter, "a relative path (this run may write under its folder only)",
                        "\"" + path + "\"");
     if (target.is_relative()) {
       target = (out_dir / target).lexically_normal();
       if (!under_out_dir(target.string()))
-        throw InputError("path", "inside --out " + out_dir.string() + " (no .. out of it)",
+        throw InputError(parameter, "inside --out " + out_dir.string() + " (no .. out of it)",
                          "\"" + path + "\"");
     }
   }

@@ -55,6 +55,9 @@ bool is_interrupt_error(lua_State* L, int index) {
 }
 
 InterruptScope::InterruptScope() {
+  // An ignored SIGINT (nohup, `trap '' INT`) stays ignored (issue 27: it was overridden).
+  sigaction(SIGINT, nullptr, &previous_action);
+  if (previous_action.sa_handler == SIG_IGN) return;
   struct sigaction action {};
   action.sa_handler = on_sigint;
   sigemptyset(&action.sa_mask);

@@ -15,6 +15,7 @@
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/completion.hpp"
 #include "hoplab/lua/pretty.hpp"
+#include "hoplab/lua/safe_loading.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -161,6 +162,7 @@ ChunkRead read_chunk(lua_State* L, LineReader& reader, std::string& chunk) {
       return ChunkRead::compiled;
     lua_pop(L, 1);
     int status = luaL_loadbufferx(L, chunk.data(), chunk.size(), "=stdin", "t");
+    locate_load_error(L, status, "=stdin");
     if (status == LUA_OK) return ChunkRead::compiled;
     if (!incomplete(L, status)) return ChunkRead::syntax_error;
     auto more = reader.read(kContinuation);

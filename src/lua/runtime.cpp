@@ -139,6 +139,7 @@ RunStatus Runtime::report(int lua_status, const char* prefix) {
 
 RunStatus Runtime::run_file(const std::string& path, const std::vector<std::string>& args) {
   int status = luaL_loadfilex(L_, path == "-" ? nullptr : path.c_str(), "t");
+  locate_load_error(L_, status, path == "-" ? "=stdin" : ("@" + path).c_str());
   if (status == LUA_ERRFILE) {
     report(status, "hoplab: ");
     return RunStatus::cannot_open;
@@ -152,6 +153,7 @@ RunStatus Runtime::run_file(const std::string& path, const std::vector<std::stri
 
 RunStatus Runtime::run_chunk(const std::string& chunk, const std::string& chunk_name) {
   int status = luaL_loadbufferx(L_, chunk.data(), chunk.size(), chunk_name.c_str(), "t");
+  locate_load_error(L_, status, chunk_name.c_str());
   if (status == LUA_OK) status = call(0, 0);
   return report(status, "hoplab: ");
 }

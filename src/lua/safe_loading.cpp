@@ -84,4 +84,14 @@ void restrict_chunk_loading(lua_State* L) {
   lua_pop(L, 1);
 }
 
+void locate_load_error(lua_State* L, int status, const char* name) {
+  if (status == LUA_OK || lua_type(L, -1) != LUA_TSTRING ||
+      std::strcmp(lua_tostring(L, -1), "C stack overflow") != 0)
+    return;
+  const char* shown = name && (name[0] == '=' || name[0] == '@') ? name + 1 : name;
+  lua_pop(L, 1);
+  lua_pushfstring(L, "%s: the chunk nests too deeply to compile (C stack overflow)",
+                  shown ? shown : "?");
+}
+
 }  // namespace hoplab::lua

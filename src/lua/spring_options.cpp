@@ -18,10 +18,11 @@ std::vector<Param> integrator_params() {
   return {
       choice("integrator", "odeint", {"odeint", "cvode"},
              "stance integrator: Boost.Odeint RKF78 (fast) or SUNDIALS CVODE (reference)"),
+      // Below 1e-15 CVODE refuses ("too much accuracy requested") and every step diverged.
       number("rtol", "", "the integrator's", "relative tolerance of stance integration",
-             Rule::open(0, 0.01)),
+             Rule::open(1e-15, 0.01)),
       number("atol", "", "the integrator's", "absolute tolerance of stance integration",
-             Rule::open(0, 0.01)),
+             Rule::open(1e-15, 0.01)),
   };
 }
 

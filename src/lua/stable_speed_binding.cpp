@@ -36,7 +36,7 @@ const FunctionSpec& stable_speed_spec() {
       "the alpha scan is refined around its best value; a maximum at an end of the range is "
       "flagged",
       {value("model", "hopping model", Param::kRequired, "the model"),
-       value("E", "number | list (J)", Param::kRequired, "energy levels"),
+       value("E", "number | list (J)", Param::kRequired, "energy levels, each > 0"),
        number("alpha_min", "rad", Param::kRequired, "lowest alpha scanned", kAlphaRule),
        number("alpha_max", "rad", Param::kRequired, "highest alpha scanned", kAlphaRule),
        integer("n_alpha", "31", "alphas scanned before refinement", Rule::whole(2, 100000)),
@@ -60,10 +60,11 @@ std::vector<double> read_energies(Options& options) {
   lua_State* L = options.state();
   const int type = options.push("E");
   std::vector<double> E;
+  // An energy level is > 0 (issue 27: E <= 0 was accepted).
   if (type == LUA_TNUMBER)
-    E.push_back(check_number(L, -1, "E"));
+    E.push_back(check_number(L, -1, "E", Rule::positive()));
   else if (type == LUA_TTABLE)
-    E = check_number_list(L, -1, "E");
+    E = check_number_list(L, -1, "E", Rule::positive());
   else
     throw InputError("E", "a number or a list of numbers (J)", describe_value(L, -1));
   lua_pop(L, 1);

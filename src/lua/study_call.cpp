@@ -22,7 +22,7 @@ std::string read_checkpoint(Options& options) {
   std::optional<std::string> given = options.string("checkpoint");
   if (!given) return "";
   if (given->empty()) throw InputError("checkpoint", "a file name", "\"\"");
-  return run_context(options.state()).output_path(*given, false);
+  return run_context(options.state()).output_path(*given, false, "checkpoint");
 }
 
 // The call's inputs for the trace's sidecar: the engine options do not change the result.

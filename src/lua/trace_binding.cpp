@@ -218,7 +218,8 @@ const FunctionSpec& csv_spec() {
       {text("path", Param::kRequired, "the file name"),
        value("options", "table {parameters=}", "none", "parameters = {...} for the sidecar")},
       CallShape::positional,
-      "the path written",
+      "the path written (under MPI only rank 0 writes: on the other ranks the path where rank 0 "
+      "writes it, which may not exist yet)",
       nullptr,
       nullptr,
       "tr = hop.trace{columns = {\"t\"}}\ntr:push{0}\n"

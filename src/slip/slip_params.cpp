@@ -6,8 +6,8 @@ namespace hoplab {
 namespace {
 void check_tolerance(const char* name, const std::optional<double>& value) {
   if (!value) return;
-  require_positive(name, *value);
-  if (*value >= 1e-2) throw InputError(name, "< 0.01", format_number(*value));
+  if (!(*value > 1e-15 && *value < 1e-2))
+    throw InputError(name, "in (1e-15, 0.01)", format_number(*value));
 }
 }  // namespace
 

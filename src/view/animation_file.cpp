@@ -4,8 +4,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,7 +33,8 @@ std::string shown_path(const std::string& path) {
 void write_text(const std::string& path, const std::string& text) {
   write_files_atomically({{path, [&](std::FILE* file) {
                              if (std::fwrite(text.data(), 1, text.size(), file) != text.size())
-                               throw std::runtime_error("cannot write " + path);
+                               throw std::runtime_error("cannot write " + path + ": " +
+                                                        std::strerror(errno));
                            }}});
 }
 
@@ -59,7 +62,8 @@ std::string draw_gif(const RunScene& scene, const AnimationOptions& options,
   {
     std::ofstream out(script);
     out << gif_script(scene, options, gif);
-    if (!out.flush()) throw std::runtime_error("cannot write " + script);
+    if (!out.flush())
+      throw std::runtime_error("cannot write " + script + ": " + std::strerror(errno));
   }
   program_result(detail::run_program({"gnuplot", script},
                                      "install the Debian package "

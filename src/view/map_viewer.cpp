@@ -2,8 +2,10 @@
 #include "hoplab/view/map_viewer.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "hoplab/core/atomic_file.hpp"
@@ -193,7 +195,8 @@ void write_map_viewer(const MapInput& input, const MapOptions& options, const st
   const std::string text = map_viewer(input, grid, options);
   write_files_atomically({{path, [&](std::FILE* file) {
                              if (std::fwrite(text.data(), 1, text.size(), file) != text.size())
-                               throw std::runtime_error("cannot write " + path);
+                               throw std::runtime_error("cannot write " + path + ": " +
+                                                        std::strerror(errno));
                            }}});
 }
 

@@ -93,7 +93,9 @@ std::string gnuplot_message(const std::string& log) {
 }  // namespace
 
 void render_plot(const PlotSpec& spec, const std::string& path) {
-  if (!ends_with(path, ".png") && !ends_with(path, ".svg"))
+  // ".svg" alone is a hidden file without an extension (issue 27: "the disk may be full").
+  if ((!ends_with(path, ".png") && !ends_with(path, ".svg")) ||
+      std::filesystem::path(path).extension().empty())
     throw InputError("out", "a file name ending in .png or .svg", "\"" + path + "\"");
   // gnuplot gets an absolute path: `set output '|cmd'` would open a pipe to a command.
   std::filesystem::path target = std::filesystem::absolute(path);
@@ -107,7 +109,8 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
   {
     std::ofstream out(script.path());
     out << script_text;
-    if (!out.flush()) throw std::runtime_error(std::string("cannot write ") + script.path());
+    if (!out.flush())
+      throw std::runtime_error("cannot write " + script.path() + ": " + std::strerror(errno));
   }
   const detail::ProgramOutcome outcome =
       detail::run_program({"gnuplot", script.path()},

@@ -1,6 +1,8 @@
 hoplab_gtest(cli_test
   SOURCES cli_test.cpp batch_test.cpp repl_test.cpp repl_api_test.cpp interrupt_test.cpp
-          readme_test.cpp command_line_test.cpp study_test.cpp child_signal_test.cpp process.cpp
+          readme_test.cpp command_line_test.cpp study_test.cpp child_signal_test.cpp sandbox_test.cpp
+          memory_limit_test.cpp
+          process.cpp
   DEPS hoplab_core hoplab_cli_args)
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

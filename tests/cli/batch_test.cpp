@@ -144,7 +144,7 @@ print(pcall(tr.csv, tr, "sub/../../escaped.csv"))
   EXPECT_TRUE(Contains(result.out, "false\ttrace:csv: path must be inside --out " + out.string() +
                                        " (no .. out of it), got \"../escaped.csv\""));
   EXPECT_TRUE(Contains(result.out, "got \"sub/../../escaped.csv\""));
-  EXPECT_TRUE(Contains(result.err, "2 files written under " + out.string() +
+  EXPECT_TRUE(Contains(result.err, "2 files written by hoplab under " + out.string() +
                                        " (a.csv, b.csv), 1 outside it (" + elsewhere.string() +
                                        ")"));
 }

@@ -93,5 +93,39 @@ TEST_F(InterruptTest, ASweepOverALuaTerrainKeepsTheCellsItFinished) {
   EXPECT_FALSE(Contains(result.out, "kept\t0\n"));
 }
 
+TEST_F(InterruptTest, AnIgnoredSigintStaysIgnored) {
+  // Issue 27: `trap '' INT` (or nohup's parent) was overridden by the script's Ctrl-C handler.
+  ProcessOptions options;
+  options.program = "/bin/sh";
+  options.signal_on_output = "started";
+  options.sigint_after = 0.2;
+  auto result = run_hoplab({"-c", std::string("trap '' INT; exec ") + HOPLAB_EXE +
+                                      " -e \"print('started') io.stdout:flush() "
+                                      "local t = os.clock() while os.clock() - t < 1 do end "
+                                      "print('finished')\""},
+                           options);
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(Contains(result.out, "finished"));
+}
+
+TEST_F(InterruptTest, CtrlCDuringTheRunsOfAViewStopsItWith130) {
+  // Issue 27: Ctrl-C while hop.view ran the ODE leg for its cells exited 1 with "run.trace must
+  // be a trace with at least one row".
+  auto script = write("view.lua",
+                      "local n = 40 local a, k, y, vx = {}, {}, {}, {}\n"
+                      "for i = 1, n do a[i] = hop.deg(17 + i / 20) k[i] = 4000 + i y[i] = 0.5 "
+                      "vx[i] = 2.5 end\n"
+                      "local grid = hop.trace{columns = {'alpha', 'k', 'y', 'vx'}, data = {alpha = "
+                      "a, k = k, y = y, vx = vx}}\n"
+                      "print('started') io.stdout:flush()\n"
+                      "hop.view{trace = grid, x = 'alpha', y = 'k', color = 'y', out = 'v.html', "
+                      "model = hop.legsim{}:model(), steps = 20}\n");
+  auto result = interrupted({"run", script, "--out", (dir_ / "out").string()}, "", 0.5, "started");
+  EXPECT_EQ(result.exit_code, 130) << result.err;
+  EXPECT_TRUE(Contains(result.err, "interrupted"));
+  EXPECT_FALSE(Contains(result.err, "at least one row"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "v.html"));
+}
+
 }  // namespace
 }  // namespace hoplab::test

@@ -1,4 +1,6 @@
 // The REPL driven through a pipe with -i (plain prompts, no line editing).
+#include <sys/stat.h>
+
 #include "cli_fixture.hpp"
 
 namespace hoplab::test {
@@ -78,6 +80,31 @@ TEST_F(ReplTest, RunsAfterAChunkWithDashI) {
   options.input = "x * 2\n";
   auto result = run_hoplab({"-e", "x = 21", "-i"}, options);
   EXPECT_EQ(result.out, "hop> 42\nhop> ");
+}
+
+TEST_F(ReplTest, AHistoryThatIsNotARegularFileIsIgnoredWithAWarning) {
+  // Issue 27: with ~/.hoplab_history a FIFO the REPL on a terminal blocked forever reading it
+  // (and with /dev/zero grew to GBs). `script` gives hoplab a terminal.
+  ASSERT_EQ(mkfifo((dir_ / ".hoplab_history").c_str(), 0600), 0);
+  ProcessOptions options;
+  options.program = "/usr/bin/script";
+  options.env = {"HOME=" + dir_.string(), "TERM=dumb"};
+  options.input = "print(6 * 7)\n";
+  options.hold_stdin = 2;  // then EOF: script passes it on as Ctrl-D
+  auto result = run_hoplab({"-qec", HOPLAB_EXE, "/dev/null"}, options);
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_TRUE(Contains(result.out, "is not a regular file; history is not kept"));
+  EXPECT_TRUE(Contains(result.out, "42"));
+}
+
+TEST_F(ReplTest, AChunkNestedTooDeeplyNamesItsChunk) {
+  // Issue 27: 300 parentheses printed a bare "C stack overflow".
+  auto result = session("return " + std::string(300, '(') + "1" + std::string(300, ')') +
+                        "\nprint('after')\n");
+  EXPECT_TRUE(Contains(result.err,
+                       "stdin: the chunk nests too deeply to compile (C stack "
+                       "overflow)"));
+  EXPECT_TRUE(Contains(result.out, "after"));
 }
 
 }  // namespace

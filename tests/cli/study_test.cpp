@@ -2,6 +2,12 @@
 // rerun with its checkpoint writes the CSV an uninterrupted run writes, byte for byte; under
 // mpirun (built with MPI) three ranks write the CSVs of one process, byte for byte, from rank 0
 // alone, and ranks whose scripts run different studies stop with an error instead of waiting.
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <iterator>
+
 #include "cli_fixture.hpp"
 
 namespace hoplab::test {
@@ -101,6 +107,36 @@ TEST_F(StudyCliTest, MpiRanksThatRunDifferentStudiesStopWithAnError) {
   const auto result = mpirun(3, {"run", script, "--out", (dir_ / "out").string()});
   EXPECT_NE(result.exit_code, 0);
   EXPECT_TRUE(Contains(result.err, "hop.sweep: MPI rank 1 runs another study than rank 0"));
+#endif
+}
+
+TEST_F(StudyCliTest, TheDeathOfOneMpiRankEndsTheOthersWithinSeconds) {
+#ifndef HOPLAB_MPIEXEC
+  GTEST_SKIP() << "built without MPI";
+#else
+  // Rank 1 is killed (SIGKILL, by a shell it starts) as a study begins; rank 0, waiting for its
+  // cells, is ended by mpirun, which says which rank died and how (issue 27 item 3).
+  const auto script = write(
+      "die.lua",
+      "local pid = io.open('/proc/self/stat'):read('n')\n"
+      "print('rank ' .. hop.mpi.rank .. ' pid ' .. pid) io.stdout:flush()\n"
+      "if hop.mpi.rank == 1 then os.execute('kill -KILL $PPID') end\n"
+      "hop.sweep{model = hop.slip{}, alpha = hop.range(0.3, 0.5, 400),\n"
+      "  k = hop.range(3000, 6000, 400), E = 35, y = hop.range(0.28, 0.6, 8)}:csv('s.csv')\n");
+  const auto start = std::chrono::steady_clock::now();
+  const auto result = mpirun(2, {"run", script, "--out", (dir_ / "out").string()});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_LT(seconds, 30) << "the sweep alone takes minutes";
+  EXPECT_TRUE(Contains(result.out + result.err, "exited on signal 9")) << result.out << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "s.csv"));
+  // Rank 0 is gone too: no process, or a zombie left to a PID 1 that does not reap.
+  const auto at = result.out.find("rank 0 pid ");
+  ASSERT_NE(at, std::string::npos) << result.out;
+  std::ifstream stat("/proc/" + std::to_string(std::stoi(result.out.substr(at + 11))) + "/stat");
+  const std::string state((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(state.empty() || state.find(") Z ") != std::string::npos) << state;
 #endif
 }
 

@@ -264,6 +264,8 @@ TEST(SlipParams, ValidationNamesTheParameter) {
   p = {};
   p.stance.rtol = 0.0;
   EXPECT_NE(message(p).find("rtol"), std::string::npos);
+  p.stance.rtol = 1e-300;  // accepted before, then every step diverged (issue 27)
+  EXPECT_NE(message(p).find("rtol must be in (1e-15, 0.01), got 1e-300"), std::string::npos);
   EXPECT_EQ(message(SlipParams{}), "no error");
 }
 

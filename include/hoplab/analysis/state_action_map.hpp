@@ -30,7 +30,8 @@ inline constexpr int kCellError = -3;  // the state's cell raised
 // and the most hoplab allocates for one: a larger grid is refused before anything is allocated.
 double viability_bytes(double states, double actions, double disturbances);
 inline constexpr double kMaxViabilityBytes = 4.0 * 1024 * 1024 * 1024;
-// InputError naming the sizes when a map of this size exceeds kMaxViabilityBytes.
+// InputError naming the sizes when a map of this size exceeds kMaxViabilityBytes;
+// std::runtime_error "out of memory: ..." when that memory cannot be had now.
 void check_viability_size(double states, double actions, double disturbances);
 
 class StateActionMap {

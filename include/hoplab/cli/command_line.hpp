@@ -7,7 +7,7 @@
 //       script ("-" reads it from standard input), and every argument after it goes to the
 //       script, whatever it looks like. "--" ends the options: the next argument is the script
 //       even if it starts with "-". An unknown option before the script is a usage error.
-//   hoplab run FILE.lua --out DIR [--set NAME=VALUE]... [-- ARGS...]
+//   hoplab run FILE.lua --out DIR [--set NAME=VALUE]... [--sandbox] [-- ARGS...]
 //       Batch mode ("run" must come first). Arguments for the script go after "--"; any other
 //       unknown argument or option (--sett) is a usage error.
 #include <map>
@@ -27,6 +27,7 @@ struct CommandLine {
   bool batch = false;  // hoplab run
   std::string out_dir;
   std::map<std::string, std::string> params;  // --set NAME=VALUE
+  bool sandbox = false;  // --sandbox (lua/sandbox.hpp), batch mode only
 };
 
 struct ParseResult {

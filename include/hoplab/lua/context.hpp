@@ -26,7 +26,9 @@ struct RunContext {
   // it (InputError for "../x.csv" or "a/../../x.csv", judged on the path's text); an absolute
   // path is used as given (and reported as outside by the batch summary) unless `confined`.
   // Its folders are made when `make_folders` and this process writes files (writes_files).
-  std::string output_path(const std::string& path, bool make_folders = true) const;
+  // A name with a NUL byte is refused (the system would cut it there). Errors name `parameter`.
+  std::string output_path(const std::string& path, bool make_folders = true,
+                          const std::string& parameter = "path") const;
   // True when `path` (as output_path returned it) lies inside out_dir.
   bool under_out_dir(const std::string& path) const;
 };

@@ -10,4 +10,9 @@ namespace hoplab::lua {
 // package.preload and a text-only Lua searcher.
 void restrict_chunk_loading(lua_State* L);
 
+// After a failed load: Lua's parser reports a chunk nested too deeply (300 parentheses) as a
+// bare "C stack overflow"; this gives it the chunk's name (issue 27: the REPL printed it with
+// no location). `name` is the chunk name as given to load ("=stdin", "@file.lua").
+void locate_load_error(lua_State* L, int status, const char* name);
+
 }  // namespace hoplab::lua
