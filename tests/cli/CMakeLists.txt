@@ -42,3 +42,14 @@ add_test(NAME scripts.fig3_legsim_no_stable_cell
 set_tests_properties(scripts.fig3_legsim_no_stable_cell PROPERTIES
                      PASS_REGULAR_EXPRESSION "fig3_legsim.png not drawn: no cell has a stable fixed point"
                      FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The signal campaign of scripts/signal_campaign at a reduced size (CI time): SIGINT, SIGTERM and
+# SIGKILL into plots and checkpointed studies, 3 rounds each; the release check runs 50 rounds of
+# each workload (plots, animations, studies, mpirun -n 2).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.signal_campaign.quick
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/signal_campaign
+                   --hoplab $<TARGET_FILE:hoplab> --rounds 3 --workloads plot,study)
+  set_tests_properties(scripts.signal_campaign.quick PROPERTIES TIMEOUT 300)
+endif()
