@@ -1,5 +1,7 @@
 #include "hoplab/slipic/slipic_params.hpp"
 
+#include <utility>
+
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 
@@ -7,6 +9,12 @@ namespace hoplab {
 
 void validate(const SlipicParams& p) {
   validate(p.leg);
+  // Issue 27: body_mass = 1e308 overflowed the energies and the impact loss read "nan J";
+  // beyond 1e6 kg no spring of this leg carries it anyway.
+  for (auto [name, mass] :
+       {std::pair{"body_mass", p.leg.body_mass}, std::pair{"thigh.mass", p.leg.thigh.mass},
+        std::pair{"shank.mass", p.leg.shank.mass}})
+    if (!(mass <= 1e6)) throw InputError(name, "<= 1e6 kg (SLIPic)", format_number(mass));
   validate(equivalent_slip(p));
   const LegLengthRange reach = leg_length_range(p.leg);
   if (!(p.l0 > reach.l_min && p.l0 < reach.l_max))

@@ -121,5 +121,14 @@ TEST_F(InputEdgesTest, LargestStableSpeedTakesPositiveEnergiesOnly) {
             "test:1: hop.largest_stable_speed: E[2] must be > 0, got -1");
 }
 
+TEST_F(InputEdgesTest, ASlipicLegOfMoreThanAMillionKilogramsIsRefused) {
+  // Issue 27: body_mass = 1e308 overflowed the energies: "dE must be >= -loss (nan J ...)".
+  EXPECT_EQ(error_of("hop.slipic{leg = hop.leg{body_mass = 1e308}}"),
+            "test:1: hop.slipic: body_mass must be <= 1e6 kg (SLIPic), got 1e308");
+  EXPECT_EQ(eval("return hop.slipic{leg = hop.leg{body_mass = 1e6}}:step{y = 0.5, vx = 2.5, "
+                 "alpha = hop.deg(18.5)}.failure"),
+            "no_apex");
+}
+
 }  // namespace
 }  // namespace hoplab::lua
