@@ -30,7 +30,7 @@ const Rule& stiffness() {
 }
 
 const Rule& tolerance() {
-  static const Rule rule = Rule::open(0, 0.01);
+  static const Rule rule = Rule::open(1e-15, 0.01);
   return rule;
 }
 

@@ -1,6 +1,8 @@
 hoplab_gtest(cli_test
   SOURCES cli_test.cpp batch_test.cpp repl_test.cpp repl_api_test.cpp interrupt_test.cpp
-          readme_test.cpp command_line_test.cpp study_test.cpp child_signal_test.cpp process.cpp
+          readme_test.cpp command_line_test.cpp study_test.cpp child_signal_test.cpp sandbox_test.cpp
+          memory_limit_test.cpp
+          process.cpp
   DEPS hoplab_core hoplab_cli_args)
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -47,3 +49,14 @@ add_test(NAME docs.api_reference
                  -DEXPECTED=${PROJECT_SOURCE_DIR}/docs/API.md
                  -DOUT=${PROJECT_BINARY_DIR}/API.generated.md
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/compare_api.cmake)
+
+# The signal campaign of scripts/signal_campaign at a reduced size (CI time): SIGINT, SIGTERM and
+# SIGKILL into plots and checkpointed studies, 3 rounds each; the release check runs 50 rounds of
+# each workload (plots, animations, studies, mpirun -n 2).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.signal_campaign.quick
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/signal_campaign
+                   --hoplab $<TARGET_FILE:hoplab> --rounds 3 --workloads plot,study)
+  set_tests_properties(scripts.signal_campaign.quick PROPERTIES TIMEOUT 300)
+endif()

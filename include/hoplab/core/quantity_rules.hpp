@@ -18,7 +18,8 @@ const Rule& gravity();
 const Rule& mass();
 const Rule& length();
 const Rule& stiffness();
-// A relative or absolute integration tolerance: in (0, 0.01).
+// A relative or absolute integration tolerance: in (1e-15, 0.01) (below 1e-15 CVODE refuses,
+// "too much accuracy requested", and every step would diverge).
 const Rule& tolerance();
 }  // namespace rules
 
