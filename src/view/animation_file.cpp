@@ -83,7 +83,8 @@ void write_mp4(const RunScene& scene, const AnimationOptions& options, const std
   const detail::ProgramOutcome outcome = detail::run_program(
       {"ffmpeg", "-nostdin", "-loglevel", "error", "-i", gif, "-an", "-c:v", "libx264", "-pix_fmt",
        "yuv420p", "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-movflags", "+faststart", mp4},
-      "install the Debian package ffmpeg, e.g. with scripts/setup");
+      "install the Debian package ffmpeg (apt-get install ffmpeg; scripts/setup --tests "
+      "installs it)");
   write_text(path, program_result(outcome, mp4, "ffmpeg", path));
 }
 
