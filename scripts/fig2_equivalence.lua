@@ -134,10 +134,12 @@ slipic_trace:csv("fig2_slipic.csv")
 slip_trace:csv("fig2_slip.csv")
 hop.plot{out = "fig2_cog.png", title = "Fig. 2: CoG of the articulated leg, SLIPic and SLIP",
          xlabel = "x (m)", ylabel = "y (m)",
-         series = {
-           {trace = slipic_trace, x = "x", y = "y", label = "SLIPic"},
-           {trace = legsim.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)"},
-           {trace = slip_trace, x = "x", y = "y", label = "SLIP"},
+         series = {  -- SLIPic lies on the ODE leg: drawn over it, dashed, so both show
+           {trace = legsim.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)",
+            line_color = "red"},
+           {trace = slip_trace, x = "x", y = "y", label = "SLIP", line_color = "green"},
+           {trace = slipic_trace, x = "x", y = "y", label = "SLIPic (dashed)", dash = "dashed",
+            line_color = "blue"},
          }}
 hop.animate{run = legsim, out = "run.html",
             title = "Fig. 2: the articulated leg in ODE under the SLIPic controller (ghost: SLIPic)"}

@@ -85,7 +85,7 @@ local function basin_plot(trace, x, out, title, xrange, yrange, group, label, ke
   hop.plot{
     series = {
       {trace = trace, x = x, y = {"basin_lower", "basin_upper"}, kind = "band", group = group,
-       where = "stable", legend = false},
+       where = "stable", label = "basin"},  -- shaded in the colour of its fixed-point line
       {trace = trace, x = x, y = "y", kind = "linespoints", group = group, where = "stable",
        label = label},
     },
@@ -95,9 +95,9 @@ local function basin_plot(trace, x, out, title, xrange, yrange, group, label, ke
 end
 basin_plot(a_slipic, "k", "fig3a_slipic_forward.png",
            "Fig. 3a: SLIPic, forward knee, E = 35 J", {1000, 8000}, {0.25, 0.65}, "alpha",
-           "SLIPic fwd", "top left")
+           "SLIPic fwd")
 basin_plot(a_slip, "k", "fig3a_slip.png", "Fig. 3a: SLIP, E = 35 J", {1000, 8000}, {0.25, 0.65},
-           "alpha", "SLIP", "top left")
+           "alpha", "SLIP")
 
 -- (b) k = 4000 N/m over alpha and E -----------------------------------------------------------
 local E_b = {25, 35, 50}

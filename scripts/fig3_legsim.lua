@@ -14,12 +14,12 @@
 -- n_y (heights), basin_tolerance (m, the precision of basin edges), max_iterations,
 -- checkpoint (a journal under --out for the ODE sweep), map ("continuous", the leg that runs,
 -- the default; "reset", the paper's idealisation: every hop from the touchdown posture at rest).
-local function list(text)
+local function degrees(values)  -- --set alphas=15 is a number, alphas=13,15 a list
   local out = {}
-  for item in tostring(text):gmatch("[^,]+") do out[#out + 1] = hop.deg(tonumber(item)) end
+  for i, value in ipairs(type(values) == "table" and values or {values}) do out[i] = hop.deg(value) end
   return out
 end
-local alpha = list(params.alphas or "15")
+local alpha = degrees(params.alphas or 15)
 local k = params.n_k and hop.range(1000, 8000, params.n_k) or {params.k or 4000}
 local y = hop.range(0.25, 0.65, params.n_y or 8)
 local E = 35
@@ -121,14 +121,15 @@ local function plot_models(out, a, title)
                          {ode, measured, "ODE leg", "points"}} do
     if has_stable(model[2], a) then
       series[#series + 1] = {trace = model[1], x = x, y = {"basin_lower", "basin_upper"},
-                             kind = "band", where = where, group = group, legend = false}
+                             kind = "band", where = where, group = group,
+                             label = model[3] .. " basin"}  -- in its fixed points' colour
       series[#series + 1] = {trace = model[1], x = x, y = "y", kind = model[4], where = where,
                              group = group, label = model[3]}
     end
   end
   if #series == 0 then return false end
   hop.plot{series = series, out = out, title = title,
-           yrange = {0.25, 0.65}, ylabel = "apex height y (m)", key = "top left"}
+           yrange = {0.25, 0.65}, ylabel = "apex height y (m)"}
   return true
 end
 

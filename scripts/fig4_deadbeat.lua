@@ -153,10 +153,12 @@ hop.plot{out = "fig4_energy.png", series = energy_series, yrange = {0, E_top}, w
          xlabel = "t (s)", ylabel = "energy (J)"}
 hop.plot{out = "fig4_path.png", title = "Fig. 4c: CoG over the Fig. 4 terrain",
          xlabel = "x (m)", ylabel = "y (m)",
-         series = {
-           {trace = trace, x = "x", y = "y", label = "SLIPic"},
-           {trace = run.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)"},
-           {trace = profile, x = "x", y = "h", label = "terrain"},
+         series = {  -- SLIPic lies on the ODE leg: drawn over it, dashed, so both show
+           {trace = run.trace, x = "cog_x", y = "cog_y", label = "articulated leg (ODE)",
+            line_color = "red"},
+           {trace = profile, x = "x", y = "h", label = "terrain", line_color = "black"},
+           {trace = trace, x = "x", y = "y", label = "SLIPic (dashed)", dash = "dashed",
+            line_color = "blue"},
          }}
 hop.plot{out = "fig4_speed.png", title = "Fig. 4b: apex speed per hop", xlabel = "hop",
          ylabel = "apex speed (m/s)",

@@ -57,5 +57,5 @@ end
 table_rows:csv("legsim_numerics.csv")
 print(string.format("headline: | ODE leg numerics | %d-hop apex error at the default dt 1e-4 s " ..
                     "against dt -> 0, worst gait (mm) / energy residual (%% of a hop's actuator " ..
-                    "work) | <= 1 / <= 1 (issue 22) | %.2f / %.2f | - |", hops, 1e3 * default_error,
+                    "work) | <= 1 / <= 1 (target) | %.2f / %.2f | - |", hops, 1e3 * default_error,
                     100 * default_residual))

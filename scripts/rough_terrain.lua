@@ -115,22 +115,22 @@ curve:csv("rough_terrain_curve.csv")
 hop.plot{out = "rough_terrain_curve.png", xlabel = "max_height (m)", ylabel = "success rate",
          title = string.format("8 hops at 2 m/s over random steps (%d seeds a point)", curve_seeds),
          yrange = {0, 1.05}, key = "bottom left",
-         series = {
-           {trace = curve, x = "max_height", y = "slipic", kind = "linespoints",
-            label = "SLIPic alone (edges allowed)"},
+         series = {  -- where the rates coincide, SLIPic alone (drawn last, dashed) stays visible
            {trace = curve, x = "max_height", y = "ode_plain", kind = "linespoints",
-            label = "ODE leg, plain planner"},
+            label = "ODE leg, plain planner", line_color = "red"},
            {trace = curve, x = "max_height", y = "ode_aware", kind = "linespoints",
-            label = "ODE leg, foothold-aware planner"},
+            label = "ODE leg, foothold-aware planner", line_color = "green"},
+           {trace = curve, x = "max_height", y = "slipic", kind = "linespoints",
+            label = "SLIPic alone (edges allowed; dashed)", dash = "dashed", line_color = "blue"},
          }}
 
 print(string.format("headline: | Rough ground | ODE leg over %d random step terrains, mu %g, 8 " ..
                     "hops within 5 mm, no edge or slide: foothold-aware / plain planner | >= 99 " ..
-                    "of 100 (issue 10) | %d / %d of %d | - |", seeds, mu, count.aware, count.plain,
-                    seeds))
+                    "of 100 (target) | %d / %d of %d | - |", seeds, mu, count.aware,
+                    count.plain, seeds))
 -- Issue 10's target was at least 99 % of the runs with the foothold-aware planner, met by a
 -- leg whose stance foot was pinned; on the physical leg (contact and friction in every phase,
 -- issue 22) it is printed, and what is checked is that planning for footholds helps.
-print(string.format("  issue 10's target, >= 99 %% foothold-aware: %s", count.aware >=
+print(string.format("  the target, >= 99 %% foothold-aware: %s", count.aware >=
                     math.ceil(0.99 * seeds) and "met" or "NOT MET on the physical leg"))
 assert(count.aware >= count.plain, "the foothold-aware planner did worse than the plain one")

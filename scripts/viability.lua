@@ -35,8 +35,11 @@ v.pairs:csv("slip80_pairs.csv")
 v.states:csv("slip80_states.csv")
 hop.plot{trace = v.pairs, x = "s", y = "alpha", kind = "image", color = "s_next",
          group = "failure", label = v.failures, outline = "viable", out = "slip80_map.png",
+         xlabel = "s = m g y / E (apex height as a share of the energy, dimensionless)",
          title = "SLIP 80 kg: state-action map (next s or failure), viable set outlined"}
 hop.plot{trace = v.states, x = "s", y = {"measure", "weighted_measure"},
+         xlabel = "s = m g y / E (dimensionless)",
+         ylabel = "measure, weighted_measure (fractions, 0 to 1)",
          out = "slip80_measure.png", title = "SLIP 80 kg: measure of each state"}
 
 assert(v.kernel_size > 0 and v.kernel_size < #v.states, "the kernel is a proper subset")

@@ -49,16 +49,27 @@ AxisCells bracket(const std::vector<double>& axis, double value) {
 GridRule grid_rule_from_name(const std::string& name) {
   if (name == "next_cell") return GridRule::next_cell;
   if (name == "conservative") return GridRule::conservative;
-  throw InputError("rule", "\"next_cell\" or \"conservative\"", "\"" + name + "\"");
+  if (name == "vibly") return GridRule::vibly;
+  throw InputError("rule", "\"next_cell\", \"conservative\" or \"vibly\"", "\"" + name + "\"");
 }
 
 const char* grid_rule_name(GridRule rule) {
-  return rule == GridRule::next_cell ? "next_cell" : "conservative";
+  switch (rule) {
+    case GridRule::next_cell:
+      return "next_cell";
+    case GridRule::conservative:
+      return "conservative";
+    case GridRule::vibly:
+      return "vibly";
+  }
+  return "next_cell";
 }
 
 AxisCells axis_cells(const std::vector<double>& axis, double value, GridRule rule) {
   if (axis.empty() || !std::isfinite(value)) return {};
-  return rule == GridRule::next_cell ? nearest(axis, value) : bracket(axis, value);
+  if (rule == GridRule::next_cell) return nearest(axis, value);
+  if (rule == GridRule::vibly && value > axis.back()) return {axis.size() - 1, 1};
+  return bracket(axis, value);
 }
 
 Landing landing_of(const StateGrid& grid, const std::array<double, 2>& coordinates, GridRule rule) {

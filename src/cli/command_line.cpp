@@ -19,6 +19,7 @@ const char* const kUsage =
     "  hoplab -i                      REPL even on a pipe: printf '1+1\\n' | hoplab -i\n"
     "  hoplab run FILE.lua --out DIR --set name=value ... [-- ARGS...]\n"
     "                                 batch mode for CI: CSV under DIR, params.name = value\n"
+    "                                 (a number, a string, or a list: --set alphas=16,18,20)\n"
     "      e.g. hoplab run examples/quickstart.lua --out out/quickstart --set steps=5\n"
     "Options (before the script; every argument after the script goes to it):\n"
     "  -e CHUNK      run CHUNK before the script\n"
@@ -46,14 +47,36 @@ std::string version_text() {
   return std::string("hoplab ") + kVersion + "\n";
 }
 
-// --set NAME=VALUE into params; a usage error for a missing name or "=".
+// --set NAME=VALUE into params; a usage error for a missing name or "=", or for a list
+// (a value with commas) with an empty item.
 std::optional<std::string> read_sets(const std::vector<std::string>& sets,
                                      std::map<std::string, std::string>& params) {
   for (const auto& set : sets) {
     auto equals = set.find('=');
     if (equals == std::string::npos || equals == 0)
       return "run: --set expects name=value, got '" + set + "'";
-    params[set.substr(0, equals)] = set.substr(equals + 1);
+    const std::string value = set.substr(equals + 1);
+    if (value.find(',') != std::string::npos &&
+        (value.front() == ',' || value.back() == ',' || value.find(",,") != std::string::npos))
+      return "run: --set " + set.substr(0, equals) +
+             ": a list (comma-separated) must have no empty item, got '" + value + "'";
+    params[set.substr(0, equals)] = value;
+  }
+  return std::nullopt;
+}
+
+// Script mode given batch-mode flags (hoplab my.lua --out o): they would reach the script as
+// arguments and its files the current folder, so it is a usage error suggesting hoplab run.
+std::optional<std::string> batch_flag_in_script_mode(const CommandLine& command) {
+  for (const std::string& arg : command.script_args) {
+    if (arg == "--") return std::nullopt;  // hoplab my.lua -- --out: the script's own arguments
+    for (const char* flag : {"--out", "--set"}) {
+      const std::string name = flag;
+      if (arg == name || arg.compare(0, name.size() + 1, name + "=") == 0)
+        return name + " is a batch-mode flag: hoplab run " + command.script +
+               " --out DIR --set name=value (or hoplab " + command.script + " -- " + arg +
+               " to pass it to the script)";
+    }
   }
   return std::nullopt;
 }
@@ -71,7 +94,7 @@ ParseResult parse_batch(std::vector<std::string> args) {
   std::vector<std::string> sets;
   app.add_option("script", command.script, "the experiment script")->required();
   app.add_option("--out", command.out_dir, "folder for the output files (created)")->required();
-  app.add_option("--set", sets, "name=value, readable in the script as params.name")
+  app.add_option("--set", sets, "name=value, readable in the script as params.name (a,b,c: a list)")
       ->type_name("NAME=VALUE")
       ->allow_extra_args(false);
   app.footer("Arguments after -- go to the script (arg[1..]).");
@@ -127,6 +150,7 @@ ParseResult parse_command_line(const std::vector<std::string>& args) {
     if (args[i].empty()) return usage_error("the script name is empty");
     command.script = args[i];
     command.script_args.assign(args.begin() + static_cast<std::ptrdiff_t>(i) + 1, args.end());
+    if (auto message = batch_flag_in_script_mode(command)) return usage_error(*message);
   }
   ParseResult result;
   result.command = std::move(command);

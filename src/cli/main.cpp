@@ -86,6 +86,29 @@ std::string written_summary(const hoplab::lua::RunContext& context, const std::s
   return text;
 }
 
+// The outermost folder of `dir` that does not exist yet ("o" for o/a/b when none exists), or ""
+// when `dir` exists: what create_directories(dir) makes.
+fs::path first_missing(const fs::path& dir) {
+  std::error_code error;
+  fs::path missing;
+  for (fs::path p = fs::absolute(dir, error); !p.empty() && !fs::exists(p, error);
+       p = p.parent_path()) {
+    missing = p;
+    if (p == p.parent_path()) break;
+  }
+  return missing;
+}
+
+// A failed run leaves no output folder it created and wrote nothing into (issue 24).
+void remove_if_no_files(const fs::path& created) {
+  std::error_code error;
+  if (created.empty() || !fs::is_directory(created, error)) return;
+  for (auto it = fs::recursive_directory_iterator(created, error);
+       !error && it != fs::recursive_directory_iterator(); it.increment(error))
+    if (!it->is_directory(error)) return;
+  if (!error) fs::remove_all(created, error);
+}
+
 // Batch mode: --out DIR must be a folder we can write; --set values become params.
 int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
               const std::string& command) {
@@ -97,6 +120,7 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
       (!fs::is_regular_file(line.script, error) || access(line.script.c_str(), R_OK) != 0))
     return usage_error("run: cannot open " + line.script + " (" +
                        (error ? error.message() : std::string("not a readable file")) + ")");
+  const fs::path created = first_missing(out_dir);
   fs::create_directories(out_dir, error);
   if (!error && (!fs::is_directory(out_dir, error) || access(out_dir.c_str(), W_OK) != 0))
     error = std::make_error_code(std::errc::permission_denied);
@@ -109,10 +133,12 @@ int run_batch(const std::string& program, const hoplab::cli::CommandLine& line,
   auto start = std::chrono::steady_clock::now();
   RunStatus status = runtime.run_file(line.script, line.script_args);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (hoplab::mpi::rank() == 0)  // one summary for the job; the other ranks wrote nothing
+  if (hoplab::mpi::rank() == 0) {  // one summary for the job; the other ranks wrote nothing
     std::fprintf(stderr, "hoplab run: %s %s in %.2f s, %s\n", line.script.c_str(),
                  status == RunStatus::ok ? "finished" : "FAILED", seconds,
                  written_summary(runtime.context(), out_dir).c_str());
+    if (status != RunStatus::ok) remove_if_no_files(created);
+  }
   return exit_code(status);
 }
 

@@ -1,6 +1,6 @@
 hoplab_layer(core
   SOURCES errors.cpp interrupt.cpp trace.cpp units.cpp atomic_file.cpp signal_cleanup.cpp csv.cpp csv_format.cpp terrain.cpp raised_terrain.cpp
-          grid_roots.cpp mpi.cpp
+          grid_roots.cpp mpi.cpp suggestion.cpp
   DEPS nlohmann_json::nlohmann_json Boost::headers)
 if(HOPLAB_MPI)
   set_source_files_properties(mpi.cpp PROPERTIES COMPILE_DEFINITIONS HOPLAB_WITH_MPI=1)

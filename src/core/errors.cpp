@@ -10,7 +10,15 @@ std::string format_number(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char buffer[32];
-  // Shortest round-trip form, fixed or scientific, whichever is shorter ("4000", "1e-300").
+  // A whole number in full ("4000", "9007199254740992"); any other rounded to 6 significant
+  // digits, then in its shortest form, fixed or scientific ("0.499833", "400" for
+  // 399.9999999999999, "1e-4", "1e-300").
+  if (!(value == std::floor(value) && std::fabs(value) < 1e16)) {
+    auto rounded_end = std::to_chars(buffer, buffer + sizeof buffer, value,
+                                     std::chars_format::general, kMessageDigits)
+                           .ptr;
+    std::from_chars(buffer, rounded_end, value);
+  }
   auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
   std::string text(buffer, end);
   // "3e+09" -> "3e9", "1e-07" -> "1e-7": exponents as people write them.
@@ -22,6 +30,12 @@ std::string format_number(double value) {
     text = text.substr(0, e + 1) + (negative ? "-" : "") + exponent;
   }
   return text;
+}
+
+std::string format_angle_range(double lo, double hi) {
+  const double deg = 180 / M_PI;
+  return "[" + format_number(lo) + ", " + format_number(hi) + "] rad ([" + format_number(lo * deg) +
+         ", " + format_number(hi * deg) + "] deg)";
 }
 
 namespace {

@@ -40,9 +40,9 @@ std::string unit_of_column(const std::string& name) {
 }
 
 bool is_count_column(const std::string& name) {
-  static const char* const counts[] = {"hop",  "phase",       "stable",      "n_fixed",
-                                       "knee", "slipping",    "viable",      "in_kernel",
-                                       "job",  "n_solutions", "edge_contact"};
+  static const char* const counts[] = {"hop",  "phase",       "stable",       "n_fixed",
+                                       "knee", "slipping",    "viable",       "in_kernel",
+                                       "job",  "n_solutions", "edge_contact", "ok"};
   for (const char* count : counts)
     if (name == count) return true;
   return false;

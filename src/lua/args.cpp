@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/suggestion.hpp"
+#include "hoplab/lua/value_identity.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -38,6 +40,9 @@ nlohmann::json to_json(lua_State* L, int index, int depth = 0) {
       return static_cast<bool>(lua_toboolean(L, index));
     case LUA_TTABLE:
       break;
+    case LUA_TUSERDATA:  // a planner, a leg, a model: all its parameters, not just its name
+      if (nlohmann::json object = object_description(L, index); !object.is_null()) return object;
+      return type_name(L, index);
     default:
       return type_name(L, index);
   }
@@ -129,6 +134,46 @@ std::vector<double> check_number_list(lua_State* L, int index, const std::string
   return values;
 }
 
+namespace {
+// "unknown option p.widht; did you mean 'width'? (known: length, width, ...)"; `key` is "" for a
+// key that is no string (shown then as `shown`) and for several keys ("unknown options a, b").
+[[noreturn]] void unknown_option(const std::string& shown, const std::string& key,
+                                 const std::vector<Param>& params, bool several = false) {
+  std::string known;
+  std::vector<std::string> names;
+  for (const Param& p : params) {
+    known += (known.empty() ? " " : ", ") + p.name;
+    names.push_back(p.name);
+  }
+  throw InputError(std::string(several ? "unknown options " : "unknown option ") + shown +
+                   (key.empty() ? "" : did_you_mean(key, names)) + " (known:" + known + ")");
+}
+
+// Unknown keys are reported before any option is read, so a misspelt key is named before the
+// "must be given" of the option it was meant to be (issue 24). Table at the top of the stack.
+// Several are all named, sorted: "unknown options height, step_width (known: ...)".
+void reject_undocumented_keys(lua_State* L, const std::vector<Param>& params,
+                              const std::string& prefix) {
+  std::vector<std::string> unknown;
+  for (lua_pushnil(L); lua_next(L, -2); lua_pop(L, 1)) {
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      const std::string shown = "[" + describe_value(L, -2) + "]";
+      lua_pop(L, 2);
+      unknown_option(shown, "", params);
+    }
+    const std::string key = lua_tostring(L, -2);
+    if (std::none_of(params.begin(), params.end(), [&](const Param& p) { return p.name == key; }))
+      unknown.push_back(key);
+  }
+  if (unknown.empty()) return;
+  if (unknown.size() == 1) unknown_option(prefix + unknown[0], unknown[0], params);
+  std::sort(unknown.begin(), unknown.end());
+  std::string shown;
+  for (const std::string& key : unknown) shown += (shown.empty() ? "" : ", ") + prefix + key;
+  unknown_option(shown, "", params, true);
+}
+}  // namespace
+
 Options::Options(lua_State* L, int index, const FunctionSpec& spec, bool optional)
     : Options(L, index, spec.params, "", optional) {}
 
@@ -138,6 +183,7 @@ Options::Options(lua_State* L, int index, const std::vector<Param>& params, std:
   index = lua_absindex(L, index);
   if (lua_istable(L, index)) {
     lua_pushvalue(L, index);
+    reject_undocumented_keys(L, params, prefix_);
     table_ = luaL_ref(L, LUA_REGISTRYINDEX);
     return;
   }
@@ -405,11 +451,9 @@ void Options::finish() {
     lua_pop(L_, 1);  // value; keep the key for lua_next
     std::string key = lua_type(L_, -1) == LUA_TSTRING ? lua_tostring(L_, -1) : "";
     if (!key.empty() && std::find(used_.begin(), used_.end(), key) != used_.end()) continue;
-    std::string known;
-    for (const Param& p : *params_) known += (known.empty() ? " " : ", ") + p.name;
     std::string shown = key.empty() ? "[" + describe_value(L_, -1) + "]" : name(key.c_str());
     lua_pop(L_, 2);
-    throw InputError("unknown option " + shown + " (known:" + known + ")");
+    unknown_option(shown, key, *params_);
   }
   lua_pop(L_, 1);
 }

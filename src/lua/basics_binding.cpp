@@ -6,11 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "hoplab/core/suggestion.hpp"
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/help_text.hpp"
+#include "hoplab/lua/run_result.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -120,6 +122,8 @@ void print_table(lua_State* L, int index, const std::string& prefix, int width) 
       std::string summary = found.spec ? found.spec->summary : "";
       for (const auto& [name, doc] : value_docs())
         if (!found.spec && name == key) summary = doc;
+      if (const ClassSpec* object = summary.empty() ? find_class(L, -1) : nullptr)
+        summary = object->name + ": " + object->summary;
       if (summary.empty()) summary = std::string("a ") + luaL_typename(L, -1);
       entries.emplace_back(found.spec ? found.name : prefix + key, summary);
     }
@@ -155,6 +159,64 @@ void print_object(lua_State* L, int index, const ClassSpec& spec, int width) {
       std::printf("%s\n", overview_line(method.name, method.spec->summary, width).c_str());
 }
 
+// help(run) and help("hop.Run"): a run result's or step result's fields.
+void print_result(const std::string& name, const std::vector<Field>& fields, int width) {
+  const std::string what = name == "hop.Run"
+                               ? "the result of a run (m:trajectory, sim:run); hops[i] are "
+                                 "step results (help(\"hop.Step\"))"
+                               : "the result of one step (m:step), and each hop of a run";
+  std::printf("%s", fields_help(name + ": " + what + ". Fields:", fields, width).c_str());
+}
+
+// help("sim:run") with no variable sim: the method run of every class that has one (the help of
+// the one, or the list of several). False when no class has it.
+bool help_by_method_name(const std::string& name, const std::vector<Registered>& functions,
+                         int width) {
+  const std::size_t colon = name.find(':');
+  if (colon == std::string::npos) return false;
+  std::vector<Registered> same;
+  for (const Registered& found : functions) {
+    const std::size_t its_colon = found.name.find(':');
+    if (found.spec && its_colon != std::string::npos &&
+        found.name.substr(its_colon) == name.substr(colon))
+      same.push_back(found);
+  }
+  std::sort(same.begin(), same.end(),
+            [](const Registered& a, const Registered& b) { return a.name < b.name; });
+  if (same.size() == 1)
+    std::printf("%s", function_help(*same[0].spec, same[0].name, width).c_str());
+  if (same.size() > 1) {
+    std::printf("%s: the method %s of:\n", name.c_str(), name.substr(colon + 1).c_str());
+    for (const Registered& found : same)
+      std::printf("%s\n", overview_line(found.name, found.spec->summary, width).c_str());
+  }
+  return !same.empty();
+}
+
+// help("slip:step"), help("hop.Slip"), help("hop.Run"): names that are not variables. Prints the
+// closest name when nothing has that name.
+void help_by_registered_name(lua_State* L, const std::string& name, int width) {
+  const std::vector<Registered> functions = registered_functions(L);
+  std::vector<std::string> names = {"hop.Run", "hop.Step"};
+  for (const Registered& found : functions) {
+    if (found.name == name && found.spec) {
+      std::printf("%s", function_help(*found.spec, found.name, width).c_str());
+      return;
+    }
+    names.push_back(found.name);
+  }
+  if (help_by_method_name(name, functions, width)) return;
+  if (push_class_metatable(L, name)) {
+    print_object(L, lua_gettop(L), *metatable_class(L, lua_gettop(L)), width);
+    lua_pop(L, 1);
+  } else if (const std::vector<Field>* fields = result_fields(name)) {
+    print_result(name, *fields, width);
+  } else {
+    std::printf("help: no such name: %s%s (help() lists everything)\n", name.c_str(),
+                did_you_mean(name, names).c_str());
+  }
+}
+
 int help(lua_State* L) {
   const int width = terminal_width();
   if (lua_gettop(L) == 0) {
@@ -164,7 +226,7 @@ int help(lua_State* L) {
   } else if (lua_type(L, 1) == LUA_TSTRING) {
     const std::string name = lua_tostring(L, 1);
     if (!push_by_name(L, name)) {
-      std::printf("help: no such name: %s (help() lists everything)\n", name.c_str());
+      help_by_registered_name(L, name, width);
       std::fflush(stdout);
       return 0;
     }
@@ -181,6 +243,9 @@ int help(lua_State* L) {
     std::printf("%s", function_help(*found.spec, found.name, width).c_str());
   } else if (const ClassSpec* spec = find_class(L, 1)) {
     print_object(L, 1, *spec, width);
+  } else if (const std::vector<Field>* fields = result_fields(L, 1)) {
+    luaL_getmetafield(L, 1, "__name");
+    print_result(lua_tostring(L, -1), *fields, width);
   } else if (lua_istable(L, 1)) {
     print_table(L, 1, "", width);
   } else {

@@ -5,6 +5,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/core/suggestion.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/interrupt_hook.hpp"
 
@@ -71,6 +72,32 @@ std::string exception_message(bool& interrupted) {
   }
 }
 
+// The __index of a class's methods table: a name that is no method is an error with the closest
+// method ("hop.Slip has no method 'fixed_point'; did you mean 'fixed_points'?"), not a nil that
+// fails later as "attempt to call a nil value". Upvalue 1: the class name; 1: the table, 2: key.
+int no_such_method(lua_State* L) {
+  if (lua_type(L, 2) != LUA_TSTRING) return 0;  // obj[1]: nil, as for any table
+  const std::string key = lua_tostring(L, 2);
+  std::vector<std::string> names;
+  for (lua_pushnil(L); lua_next(L, 1); lua_pop(L, 1))
+    if (lua_type(L, -2) == LUA_TSTRING) names.emplace_back(lua_tostring(L, -2));
+  const std::string hint = did_you_mean(key, names);
+  luaL_where(L, 1);  // the line of the script that named it
+  lua_pushfstring(L, "%s has no method or field '%s'%s", lua_tostring(L, lua_upvalueindex(1)),
+                  key.c_str(), hint.empty() ? " (help(object) lists its methods)" : hint.c_str());
+  lua_concat(L, 2);
+  return lua_error(L);
+}
+
+// Gives the methods table on top of the stack the no_such_method guard.
+void guard_methods(lua_State* L, const std::string& class_name) {
+  lua_createtable(L, 0, 1);
+  lua_pushstring(L, class_name.c_str());
+  lua_pushcclosure(L, no_such_method, 1);
+  lua_setfield(L, -2, "__index");
+  lua_setmetatable(L, -2);
+}
+
 }  // namespace
 
 std::string current_function_name(lua_State* L) {
@@ -133,6 +160,7 @@ void detail::define_class(lua_State* L, const ClassSpec& spec, const char* prefi
     }
   }
   lua_setfield(L, meta, "__methods");
+  guard_methods(L, spec.name);
   lua_setfield(L, meta, "__index");
   lua_pushlightuserdata(L, const_cast<ClassSpec*>(&spec));
   lua_setfield(L, meta, kClassField);
@@ -171,9 +199,43 @@ const ClassSpec* find_class(lua_State* L, int index) {
   return spec;
 }
 
+std::vector<Registered> registered_functions(lua_State* L) {
+  std::vector<Registered> result;
+  push_registry(L);
+  for (lua_pushnil(L); lua_next(L, -2); lua_pop(L, 1)) {
+    result.push_back(find_registered(L, -2));
+    if (result.back().name.empty()) result.pop_back();
+  }
+  lua_pop(L, 1);
+  return result;
+}
+
+bool push_class_metatable(lua_State* L, const std::string& class_name) {
+  if (luaL_getmetatable(L, class_name.c_str()) == LUA_TTABLE) {
+    lua_pushstring(L, kClassField);
+    const bool is_class = lua_rawget(L, -2) == LUA_TLIGHTUSERDATA;
+    lua_pop(L, 1);
+    if (is_class) return true;
+  }
+  lua_pop(L, 1);
+  return false;
+}
+
+const ClassSpec* metatable_class(lua_State* L, int meta) {
+  lua_pushstring(L, kClassField);
+  lua_rawget(L, meta);
+  const auto* spec = static_cast<const ClassSpec*>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  return spec;
+}
+
 std::vector<Registered> class_methods(lua_State* L, int index) {
   std::vector<Registered> result;
-  if (!find_class(L, index) || !lua_getmetatable(L, index)) return result;
+  if (lua_istable(L, index)) {  // a class's metatable (push_class_metatable)
+    lua_pushvalue(L, index);
+  } else if (!find_class(L, index) || !lua_getmetatable(L, index)) {
+    return result;
+  }
   int meta = lua_gettop(L);
   lua_pushstring(L, "__methods");
   lua_rawget(L, meta);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cctype>
 
+#include "hoplab/lua/binding.hpp"
+#include "hoplab/lua/spec.hpp"
+
 namespace hoplab::lua {
 namespace {
 
@@ -65,7 +68,84 @@ void add_methods(lua_State* L, const std::string& stem, const std::string& prefi
   lua_pop(L, 2);
 }
 
+// The callee of the innermost table left open in `before` ("hop.slip{m = 5, " -> "hop.slip",
+// "s:step({y = 1, " -> "s:step"), or "" when the cursor is not inside a call's table. Strings
+// and comments are not parsed: a brace inside a string on the line can mislead it.
+std::string open_call(const std::string& before) {
+  int depth = 0;
+  for (std::size_t i = before.size(); i-- > 0;) {
+    const char c = before[i];
+    if (c == '}' || c == ')') ++depth;
+    if ((c == '{' || c == '(') && depth-- == 0) {
+      if (c != '{') return "";
+      std::size_t end = i;
+      while (end > 0 && before[end - 1] == ' ') --end;
+      if (end > 0 && before[end - 1] == '(') --end;  // f({ ... })
+      std::size_t start = end;
+      while (start > 0 &&
+             (std::isalnum(static_cast<unsigned char>(before[start - 1])) ||
+              before[start - 1] == '_' || before[start - 1] == '.' || before[start - 1] == ':'))
+        --start;
+      return before.substr(start, end - start);
+    }
+  }
+  return "";
+}
+
+// Pushes the function `callee` names ("hop.slip", "s:step": the method of the object s), or
+// nil; raw lookups only.
+void push_callee(lua_State* L, const std::string& callee) {
+  const std::size_t colon = callee.find(':');
+  push_path(L, callee.substr(0, colon));
+  if (colon == std::string::npos) return;
+  if (!lua_getmetatable(L, -1)) {
+    lua_pop(L, 1);
+    lua_pushnil(L);
+    return;
+  }
+  lua_pushstring(L, "__index");
+  lua_rawget(L, -2);
+  if (lua_istable(L, -1)) {
+    lua_pushstring(L, callee.substr(colon + 1).c_str());
+    lua_rawget(L, -2);
+  } else {
+    lua_pushnil(L);
+  }
+  lua_replace(L, -4);
+  lua_pop(L, 2);
+}
+
+// The option keys of the hoplab function whose table is open in `before` that start with `stem`,
+// as "key = ".
+void add_option_keys(lua_State* L, const std::string& before, const std::string& stem,
+                     std::vector<std::string>& out) {
+  const std::string callee = open_call(before);
+  if (callee.empty()) return;
+  push_callee(L, callee);
+  const Registered found = find_registered(L, -1);
+  lua_pop(L, 1);
+  if (!found.spec || found.spec->shape != CallShape::options) return;
+  for (const Param& param : found.spec->params)
+    if (param.name.compare(0, stem.size(), stem) == 0) out.push_back(param.name + " = ");
+}
+
 }  // namespace
+
+std::vector<std::string> completions(lua_State* L, const std::string& word,
+                                     const std::string& before) {
+  if (word.find_first_of(".:") == std::string::npos) {
+    std::vector<std::string> keys;
+    const int top = lua_gettop(L);
+    add_option_keys(L, before, word, keys);
+    lua_settop(L, top);
+    if (!keys.empty()) {  // inside a call's table: its keys first, then the usual names
+      std::vector<std::string> names = completions(L, word);
+      keys.insert(keys.end(), names.begin(), names.end());
+      return keys;
+    }
+  }
+  return completions(L, word);
+}
 
 std::vector<std::string> completions(lua_State* L, const std::string& word) {
   int top = lua_gettop(L);
@@ -97,20 +177,22 @@ namespace {
 
 struct CompletionRequest {
   const std::string* word;
+  const std::string* before;
   std::vector<std::string>* matches;
 };
 
 int complete_request(lua_State* L) {
   auto* request = static_cast<CompletionRequest*>(lua_touserdata(L, 1));
-  *request->matches = completions(L, *request->word);
+  *request->matches = completions(L, *request->word, *request->before);
   return 0;
 }
 
 }  // namespace
 
-std::vector<std::string> protected_completions(lua_State* L, const std::string& word) {
+std::vector<std::string> protected_completions(lua_State* L, const std::string& word,
+                                               const std::string& before) {
   std::vector<std::string> matches;
-  CompletionRequest request{&word, &matches};
+  CompletionRequest request{&word, &before, &matches};
   lua_pushcfunction(L, complete_request);
   lua_pushlightuserdata(L, &request);
   if (lua_pcall(L, 1, 0, 0) != LUA_OK) {

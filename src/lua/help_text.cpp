@@ -47,6 +47,8 @@ std::string param_text(const Param& param) {
   if (!param.unit.empty()) text += " (" + param.unit + ")";
   if (param.required()) {
     text += ", required";
+  } else if (param.fallback == "none") {  // no default: leaving it out means "not used"
+    text += ", optional";
   } else if (!param.fallback.empty()) {
     const bool quoted = param.type == ParamType::choice || param.type == ParamType::string;
     text += ", default " + (quoted ? "\"" + param.fallback + "\"" : param.fallback);
@@ -144,6 +146,13 @@ std::string function_help(const FunctionSpec& spec, const std::string& name, int
     std::istringstream lines(spec.example);
     for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
   }
+  return out.str();
+}
+
+std::string fields_help(const std::string& title, const std::vector<Field>& fields, int width) {
+  std::ostringstream out;
+  out << wrap(title, width, 2, 0) << "\n";
+  append_fields(out, fields, width);
   return out.str();
 }
 

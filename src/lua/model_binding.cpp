@@ -7,6 +7,7 @@
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/column_docs.hpp"
@@ -162,24 +163,52 @@ const std::vector<Field>& apex_map_fields() {
 const FunctionSpec& apex_map_spec() {
   static const FunctionSpec spec{
       "m:apex_map",
-      "the apex return map P(y) at energy level E (paper sec. II.B)",
-      {apex_y(), alpha_param(), energy_param(), k_param(), dE_param(), terrain_option()},
+      "the apex return map P(y) at energy level E (paper sec. II.B); over a list of heights, "
+      "the map as a trace (columns y, y_next, vx_next, ok; NaN where the step fails)",
+      {value("y", "number | list (m)", Param::kRequired,
+             "apex height of the CoG, or a list of them (hop.range(a, b, n))"),
+       alpha_param(), energy_param(), k_param(), dE_param(), terrain_option()},
       CallShape::options,
-      "{ok=true, y=, vx=}, or {ok=false, failure=, reason=} when the step fails",
+      "{ok=true, y=, vx=}, or {ok=false, failure=, reason=} when the step fails; a hop.Trace "
+      "for a list of heights",
       &apex_map_fields(),
       nullptr,
-      "p = hop.slip{}:apex_map{y = 0.5, alpha = hop.deg(24), E = 43.4}"};
+      "p = hop.slip{}:apex_map{y = 0.5, alpha = hop.deg(24), E = 43.4}\n"
+      "map = hop.slip{}:apex_map{y = hop.range(0.3, 0.6, 31), alpha = hop.deg(24), E = 43.4}"};
   return spec;
+}
+
+// The map over a list of heights: one row per height, NaN where the step fails.
+Trace apex_map_trace(StepModel& model, const std::vector<double>& heights, double E,
+                     const StepCommand& command, const Terrain& terrain) {
+  Trace trace({"y", "y_next", "vx_next", "ok"}, {"m", "m", "m/s", ""});
+  for (double y : heights) {
+    poll_interrupt();
+    const ApexMapResult r = apex_map(model, y, E, command, terrain);
+    const double row[] = {y, r.ok ? r.y : NAN, r.ok ? r.vx : NAN, r.ok ? 1.0 : 0.0};
+    trace.push(row, 4);
+  }
+  return trace;
 }
 
 int model_apex_map(lua_State* L) {
   StepModel& model = self(L);
   Options options(L, 2, apex_map_spec());
-  const double y = options.number("y");
+  const bool listed = options.push("y") == LUA_TTABLE;
+  lua_pop(L, 1);
+  const std::vector<double> heights = number_or_list(options, "y");
   StepCommand command = read_command(options);
   const double E = options.number("E");
   auto terrain = read_model_terrain(L, options);
   options.finish();
+  if (listed) {
+    Trace& trace = push_trace(L, apex_map_trace(model, heights, E, command, *terrain));
+    trace.metadata()["call"] = {{"function", current_function_name(L)},
+                                {"inputs", options.inputs()}};
+    trace.metadata()["model"] = model.parameters();
+    return 1;
+  }
+  const double y = heights.front();
   ApexMapResult r = apex_map(model, y, E, command, *terrain);
   lua_createtable(L, 0, 3);
   set_boolean(L, "ok", r.ok);
@@ -382,7 +411,7 @@ int model_periodic_alpha(lua_State* L) {
   auto terrain = read_model_terrain(L, options);
   options.finish();
   auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
-  push_periodic(L, solutions, "alpha", range_text(alpha_min, alpha_max) + " rad");
+  push_periodic(L, solutions, "alpha", format_angle_range(alpha_min, alpha_max));
   return 1;
 }
 

@@ -63,15 +63,15 @@ const FunctionSpec& plot_spec() {
     const std::vector<Param> figure = {
         value("series", "list of {trace=, x=, y=, ...}", "none",
               "more series, each with the options above"),
-        text("out", Param::kRequired, "the image file (.png or .svg)"),
+        text("out", Param::kRequired, "the image file (.png, .svg or .pdf for papers)"),
         text("title", "none", "title"),
         text("xlabel", "the x column and unit", "x axis label"),
         text("ylabel", "the y columns and units", "y axis label"),
         numbers("xrange", "", "automatic", "{low, high} of the x axis", Rule::finite(), 2),
         numbers("yrange", "", "automatic", "{low, high} of the y axis", Rule::finite(), 2),
-        choice("key", "outside",
-               {"outside", "top right", "top left", "bottom right", "bottom left", "below", "off"},
-               "where the legend goes: right of the plot, inside a corner, below, or none"),
+        choice("key", "below",
+               {"below", "outside", "top right", "top left", "bottom right", "bottom left", "off"},
+               "where the legend goes: below the plot, right of it, inside a corner, or none"),
         boolean("degrees", "true", "draw columns in rad in degrees"),
         integer("width", "900", "pixels", Rule::whole(100, 10000)),
         integer("height", "600", "pixels", Rule::whole(100, 10000))};
@@ -273,7 +273,7 @@ int plot(lua_State* L) {
   if (spec.series.empty())
     throw InputError("trace", "a trace (or series = {{trace=, ...}, ...})", "nil");
   std::optional<std::string> out = options.string("out");
-  if (!out || out->empty()) throw InputError("out", "a file name (.png or .svg)", "nil");
+  if (!out || out->empty()) throw InputError("out", "a file name (.png, .svg or .pdf)", "nil");
   spec.title = options.string("title").value_or("");
   spec.xlabel = options.string("xlabel").value_or("");
   spec.ylabel = options.string("ylabel").value_or("");

@@ -2,6 +2,7 @@
 
 #include <editline/readline.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -73,19 +74,22 @@ class PlainReader : public LineReader {
 
 lua_State* completion_state = nullptr;
 
+std::string completion_before;  // the line before the word: option keys inside a call's table
+
 char* completion_generator(const char* text, int state) {
   static std::vector<std::string> matches;
   static std::size_t next = 0;
   if (state == 0) {
-    matches = protected_completions(completion_state, text);
+    matches = protected_completions(completion_state, text, completion_before);
     next = 0;
   }
   if (next >= matches.size()) return nullptr;
   return strdup(matches[next++].c_str());
 }
 
-char** complete(const char* text, int, int) {
+char** complete(const char* text, int start, int) {
   rl_attempted_completion_over = 1;  // never fall back to file names
+  completion_before.assign(rl_line_buffer, static_cast<std::size_t>(std::max(start, 0)));
   return rl_completion_matches(text, completion_generator);
 }
 

@@ -13,6 +13,7 @@ namespace hoplab::lua {
 namespace {
 
 constexpr const char* kRunClass = "hop.Run";
+constexpr const char* kStepClass = "hop.Step";  // a metatable with only __name: for help()
 
 void push_event(lua_State* L, const EventState& e) {
   push_record(L, {{"t", e.t},
@@ -110,6 +111,8 @@ void push_step_result(lua_State* L, const StepResult& r, double mass, double gra
   lua_setfield(L, -2, "touchdown");
   push_event(L, r.liftoff);
   lua_setfield(L, -2, "liftoff");
+  luaL_newmetatable(L, kStepClass);
+  lua_setmetatable(L, -2);
 }
 
 void push_run_result(lua_State* L, const RunOutcome& outcome, std::size_t hop_count,
@@ -168,6 +171,20 @@ const std::vector<Field>& run_result_fields() {
       {"terrain", "", "the ground it ran on (hop.Terrain)"},
   };
   return fields;
+}
+
+const std::vector<Field>* result_fields(const std::string& name) {
+  if (name == kRunClass) return &run_result_fields();
+  if (name == kStepClass) return &step_result_fields();
+  return nullptr;
+}
+
+const std::vector<Field>* result_fields(lua_State* L, int index) {
+  if (!lua_istable(L, index) || luaL_getmetafield(L, index, "__name") != LUA_TSTRING)
+    return nullptr;
+  const std::string name = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  return result_fields(name);
 }
 
 void raise_if_interrupted(lua_State* L, const RunOutcome& outcome) {

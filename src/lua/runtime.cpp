@@ -88,12 +88,34 @@ Runtime::~Runtime() {
   lua_close(L_);
 }
 
+namespace {
+// Pushes one --set item: a Lua number when it reads as one, else the string; returns it as JSON.
+nlohmann::json push_param_item(lua_State* L, const std::string& item) {
+  if (lua_stringtonumber(L, item.c_str()) != 0) return lua_tonumber(L, -1);
+  lua_pushstring(L, item.c_str());
+  return item;
+}
+}  // namespace
+
+// "k=4500" -> params.k = 4500; "alphas=16,18,20" (a comma) -> params.alphas = {16, 18, 20}.
 void Runtime::set_params(const std::map<std::string, std::string>& params) {
   lua_getglobal(L_, "params");
   for (const auto& [name, value] : params) {
-    if (lua_stringtonumber(L_, value.c_str()) == 0) lua_pushstring(L_, value.c_str());
-    context_.params[name] = lua_type(L_, -1) == LUA_TNUMBER ? nlohmann::json(lua_tonumber(L_, -1))
-                                                            : nlohmann::json(value);
+    if (value.find(',') == std::string::npos) {
+      context_.params[name] = push_param_item(L_, value);
+    } else {
+      nlohmann::json list = nlohmann::json::array();
+      lua_newtable(L_);
+      std::size_t start = 0;
+      for (lua_Integer i = 1;; ++i) {
+        const std::size_t comma = value.find(',', start);
+        list.push_back(push_param_item(L_, value.substr(start, comma - start)));
+        lua_rawseti(L_, -2, i);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      context_.params[name] = list;
+    }
     lua_setfield(L_, -2, name.c_str());
   }
   lua_pop(L_, 1);

@@ -176,7 +176,7 @@ namespace {
 // The default as a call would write it ("4000", "\"linear\"", "true"), or "" when the default
 // is not a literal ("the model's", "l0 cos(alpha)").
 std::string literal(const Param& param) {
-  if (param.required() || param.fallback.empty()) return "";
+  if (param.required() || param.fallback.empty() || param.fallback == "none") return "";
   if (param.type == ParamType::choice || param.type == ParamType::string)
     return "\"" + param.fallback + "\"";
   if (param.fallback == "true" || param.fallback == "false") return param.fallback;

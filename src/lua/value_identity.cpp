@@ -68,6 +68,31 @@ nlohmann::json object_parameters(lua_State* L, int index) {
   return nullptr;
 }
 
+}  // namespace
+
+nlohmann::json object_description(lua_State* L, int index) {
+  // A terrain by its profile, or as a Lua function: the function's identity would follow its
+  // upvalues and globals, which may hold this object again.
+  nlohmann::json out;
+  if (const auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index)) {
+    double height = 0;
+    if ((*terrain)->flat(&height) || (*terrain)->profile())
+      out = {{"terrain", terrain_identity(**terrain)}};
+    else
+      out = {{"terrain", "a Lua function h(x)"}};
+  } else {
+    out = object_parameters(L, index);
+  }
+  if (out.is_null()) return out;
+  if (luaL_getmetafield(L, index, "__name") == LUA_TSTRING) {
+    out["object"] = lua_tostring(L, -1);
+    lua_pop(L, 1);
+  }
+  return out;
+}
+
+namespace {
+
 class Identity {
  public:
   explicit Identity(lua_State* L) : L_(L) {}

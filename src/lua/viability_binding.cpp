@@ -81,8 +81,9 @@ const FunctionSpec& viability_spec() {
               "the action grid: {alpha =} | {alpha =, k =} | {alpha =, dE =}"),
         value("terrain_disturbance", "list (m)", "{0}",
               "ground offsets of the next stance (must contain 0): robustness to the terrain"),
-        choice("rule", "next_cell", {"next_cell", "conservative"},
-               "how a next state lands on the grid: the nearest cell, or every bracketing cell"),
+        choice("rule", "next_cell", {"next_cell", "conservative", "vibly"},
+               "how a next state lands on the grid: the nearest cell, every bracketing cell, or "
+               "vibly's (bracketing, a state above the last grid value on that value)"),
         table("target", &target_fields(), "none", "a target apex: N-step capture sets"),
         integer("capture_steps", "5", "N of the largest capture set", Rule::whole(1, 1000)),
         number("x", "m", "0", "apex x of every step (matters on a terrain)"),

@@ -37,7 +37,9 @@ DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& o
     check_alpha("alpha_min", options_.alpha_min);
     check_alpha("alpha_max", options_.alpha_max);
     if (!(options_.alpha_max > options_.alpha_min))
-      throw InputError("alpha_max", "> alpha_min = " + format_number(options_.alpha_min),
+      throw InputError("alpha_max",
+                       "> alpha_min = " + format_number(options_.alpha_min) + " rad (" +
+                           format_number(options_.alpha_min * 180 / M_PI) + " deg)",
                        format_number(options_.alpha_max));
   } else {
     require_positive("k_min", options_.k_min);

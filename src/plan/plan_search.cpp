@@ -245,8 +245,8 @@ Probe PlanSearch::closest(const std::vector<Probe>& scanned) {
 }
 
 std::string PlanSearch::range_text() const {
-  return std::string(by_alpha_ ? "alpha" : "k") + " in [" + format_number(grid_.front()) + ", " +
-         format_number(grid_.back()) + "]";
+  if (by_alpha_) return "alpha in " + format_angle_range(grid_.front(), grid_.back());
+  return "k in [" + format_number(grid_.front()) + ", " + format_number(grid_.back()) + "] N/m";
 }
 
 void PlanSearch::throw_infeasible(const std::vector<Probe>& roots,

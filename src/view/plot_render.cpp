@@ -67,13 +67,20 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
+// Whether `text`, less trailing white space, ends with `tail`.
+bool ends_with_trimmed(const std::string& text, const std::string& tail) {
+  std::size_t end = text.find_last_not_of(" \t\r\n");
+  return end != std::string::npos && end + 1 >= tail.size() &&
+         text.compare(end + 1 - tail.size(), tail.size(), tail) == 0;
+}
+
 // gnuplot exits 0 even when it could not finish the file (a full disk): a PNG is whole when it
-// has the signature and ends with the IEND chunk, an SVG when it ends with its closing tag.
-bool image_complete(const std::string& image, bool svg) {
-  if (svg) {
-    std::size_t end = image.find_last_not_of(" \t\r\n");
-    return end != std::string::npos && end + 1 >= 6 && image.compare(end - 5, 6, "</svg>") == 0;
-  }
+// has the signature and ends with the IEND chunk, an SVG when it ends with its closing tag, a
+// PDF when it starts with %PDF- and ends with %%EOF.
+bool image_complete(const std::string& image, const std::string& path) {
+  if (ends_with(path, ".svg")) return ends_with_trimmed(image, "</svg>");
+  if (ends_with(path, ".pdf"))
+    return image.rfind("%PDF-", 0) == 0 && ends_with_trimmed(image, "%%EOF");
   static const std::string signature("\x89PNG\r\n\x1a\n", 8);
   static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
   return image.size() >= signature.size() + iend.size() &&
@@ -90,11 +97,16 @@ std::string gnuplot_message(const std::string& log) {
   return text.empty() ? "(no message)" : text;
 }
 
+std::string terminal_name(const std::string& path) {
+  if (ends_with(path, ".pdf")) return "pdfcairo";
+  return ends_with(path, ".svg") ? "svg" : "pngcairo";
+}
+
 }  // namespace
 
 void render_plot(const PlotSpec& spec, const std::string& path) {
-  if (!ends_with(path, ".png") && !ends_with(path, ".svg"))
-    throw InputError("out", "a file name ending in .png or .svg", "\"" + path + "\"");
+  if (!ends_with(path, ".png") && !ends_with(path, ".svg") && !ends_with(path, ".pdf"))
+    throw InputError("out", "a file name ending in .png, .svg or .pdf", "\"" + path + "\"");
   // gnuplot gets an absolute path: `set output '|cmd'` would open a pipe to a command.
   std::filesystem::path target = std::filesystem::absolute(path);
   std::filesystem::path folder = target.parent_path();
@@ -112,6 +124,12 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
   const detail::ProgramOutcome outcome =
       detail::run_program({"gnuplot", script.path()},
                           "install the Debian package gnuplot-nox, e.g. with scripts/setup");
+  if (!outcome.succeeded &&
+      outcome.output.find("unknown or ambiguous terminal") != std::string::npos)
+    throw std::runtime_error("this gnuplot has no " + terminal_name(path) + " terminal for " +
+                             path +
+                             " (Debian's gnuplot-nox has it; gnuplot --version and "
+                             "'set terminal' in gnuplot list what this one has)");
   if (!outcome.succeeded)
     throw std::runtime_error(std::string("gnuplot failed on ") + path + ": " +
                              gnuplot_message(outcome.output));
@@ -119,7 +137,7 @@ void render_plot(const PlotSpec& spec, const std::string& path) {
   if (stat(image.path().c_str(), &info) != 0 || info.st_size == 0)
     throw std::runtime_error(std::string("gnuplot wrote no image for ") + path + ": " +
                              gnuplot_message(outcome.output));
-  if (!image_complete(read_text(image.path()), ends_with(path, ".svg")))
+  if (!image_complete(read_text(image.path()), path))
     throw std::runtime_error("gnuplot wrote an incomplete image for " + path +
                              " (the disk may be full): " + gnuplot_message(outcome.output));
   chmod(image.path().c_str(), 0644);  // mkstemp made it private

@@ -109,10 +109,18 @@ class ScriptBuilder {
  private:
   std::string preamble(const std::string& output) const {
     std::ostringstream s;
-    const bool svg = output.size() >= 4 && output.compare(output.size() - 4, 4, ".svg") == 0;
-    s << "set terminal " << (svg ? "svg" : "pngcairo") << " size " << spec_.width << ","
-      << spec_.height << (svg ? " dynamic" : "") << " noenhanced font 'Sans,12'"
-      << (svg ? " background rgb 'white'" : "") << "\n";
+    auto ends = [&](const char* suffix) {
+      const std::size_t n = std::char_traits<char>::length(suffix);
+      return output.size() >= n && output.compare(output.size() - n, n, suffix) == 0;
+    };
+    const bool svg = ends(".svg");
+    if (ends(".pdf"))  // a vector page for papers: 72 pixels an inch, so it looks as the PNG
+      s << "set terminal pdfcairo size " << number_text(spec_.width / 72.0) << "in,"
+        << number_text(spec_.height / 72.0) << "in noenhanced font 'Sans,12'\n";
+    else
+      s << "set terminal " << (svg ? "svg" : "pngcairo") << " size " << spec_.width << ","
+        << spec_.height << (svg ? " dynamic" : "") << " noenhanced font 'Sans,12'"
+        << (svg ? " background rgb 'white'" : "") << "\n";
     s << "set output " << gnuplot_string(output) << "\n";
     s << "set encoding utf8\nset grid\nset border lw 1.2\nset tics out nomirror\n";
     s << key_command() << "\n";
@@ -321,9 +329,10 @@ class ScriptBuilder {
 
   std::string curve_style(const PlotSeries& series, const SeriesColumns& c, std::size_t y,
                           double g) {
-    const std::string key =
-        c.group ? std::to_string(series_index(series)) + ":" + series.group + "=" + number_text(g)
-                : std::to_string(series_index(series)) + ":" + c.ys[y].name;
+    const PlotSeries& owner = colour_series(series);  // a band: its curve's colours
+    const std::string key = std::to_string(series_index(owner)) + ":" +
+                            (c.group ? series.group + "=" + number_text(g)
+                                     : (&owner == &series ? c.ys[y].name : owner.y[0]));
     const std::size_t index = curve_index(key);
     const std::string paint =
         c.color ? "lc palette" : line_color_option(series.line_color, index, "line_color");
@@ -334,9 +343,9 @@ class ScriptBuilder {
       case PlotKind::lines:
         return using_ + " with lines lw 2 " + paint + " " + dash;
       case PlotKind::points:
-        return using_ + " with points pt 7 ps 0.9 " + paint;
+        return using_ + " with points " + marker(index) + " ps 0.9 " + paint;
       case PlotKind::linespoints:
-        return using_ + " with linespoints lw 2 pt 7 ps 0.7 " + paint + " " + dash;
+        return using_ + " with linespoints lw 2 " + marker(index) + " ps 0.7 " + paint + " " + dash;
       case PlotKind::band:
         return "using 1:2:3 with filledcurves fs transparent solid 0.25 noborder " + paint;
       case PlotKind::image:
@@ -373,10 +382,30 @@ class ScriptBuilder {
     return static_cast<std::size_t>(&series - spec_.series.data());
   }
 
+  // The series whose colours a series takes: a band its curve's (the first curve series of the
+  // same trace and group column: a basin shaded in its fixed-point line's colour), any other
+  // series its own.
+  const PlotSeries& colour_series(const PlotSeries& series) const {
+    if (series.kind != PlotKind::band) return series;
+    for (const PlotSeries& other : spec_.series)
+      if (other.kind != PlotKind::band && other.kind != PlotKind::image &&
+          other.trace == series.trace && other.group == series.group && !other.y.empty())
+        return other;
+    return series;
+  }
+
+  // Filled circle, square, triangle, diamond: curves that share a colour or lie on each other
+  // keep apart by their markers.
+  static std::string marker(std::size_t index) {
+    static const int kTypes[] = {7, 5, 9, 13};
+    return "pt " + std::to_string(kTypes[index % 4]);
+  }
+
   std::string key_command() const {
     const std::string& key = spec_.key;
     if (key == "off") return "unset key";
-    if (key == "below" || (colored_ && key == "outside")) return "set key below";
+    // Below: a gap above the rows keeps them clear of the x label.
+    if (key == "below" || (colored_ && key == "outside")) return "set key below height 1.5";
     if (key == "outside") return "set key outside right top";
     for (const char* corner : {"top right", "top left", "bottom right", "bottom left"})
       if (key == corner) return "set key inside " + key + " box opaque";

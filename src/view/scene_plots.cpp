@@ -1,7 +1,9 @@
 // The plots linked to an animation: the energy split against time, and over stance the knee
 // torque against its deflection (articulated leg, paper Fig. 5) or the leg force against the
 // leg length (point mass). Columns in rad are shown in deg.
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "scene_detail.hpp"
 
@@ -79,13 +81,30 @@ ScenePlot stance_plot(const Trace& trace, const StancePlot& spec,
   plot.x_label = x.label;
   plot.y_label = y.label;
   plot.against_time = false;
-  ScenePlot::Curve curve{spec.y, {}};
+  // One curve per stance, so each hop's loop has its own colour ("hop 1", "hop 2", ...).
+  std::size_t stances = 0;
+  bool in_stance = false;
   for (std::size_t row : rows) {
     const bool stance = phase[row] >= 0.5;
-    plot.x.push_back(stance ? x.at(row) : NAN);
-    curve.y.push_back(stance ? y.at(row) : NAN);
+    if (stance && !in_stance) ++stances;
+    in_stance = stance;
   }
-  plot.curves.push_back(std::move(curve));
+  // Past kMaxLoops the colours repeat, so a long run's page stays small.
+  constexpr std::size_t kMaxLoops = 12;
+  const std::size_t loops = std::clamp<std::size_t>(stances, 1, kMaxLoops);
+  for (std::size_t k = 1; k <= loops; ++k)
+    plot.curves.push_back({"hop " + std::to_string(k) + (stances > kMaxLoops ? "+12n" : ""), {}});
+  std::size_t stance_index = 0;
+  in_stance = false;
+  for (std::size_t row : rows) {
+    const bool stance = phase[row] >= 0.5;
+    if (stance && !in_stance) ++stance_index;
+    in_stance = stance;
+    plot.x.push_back(stance ? x.at(row) : NAN);
+    for (std::size_t k = 0; k < loops; ++k)
+      plot.curves[k].y.push_back(stance && (stance_index + loops - 1) % loops == k ? y.at(row)
+                                                                                   : NAN);
+  }
   for (const SceneFrame& f : frames) {
     plot.cursor_x.push_back(f.stance ? x.at(f.row) : NAN);
     plot.cursor_y.push_back(f.stance ? y.at(f.row) : NAN);

@@ -158,7 +158,8 @@
     var pad = (yhi - ylo) * 0.05 || 1;
     this.xr = isFinite(lo) ? [lo, hi > lo ? hi : lo + 1] : [0, 1];
     this.yr = isFinite(ylo) ? [ylo - pad, yhi + pad] : [0, 1];
-    this.box = { l: 56, r: width - 10, t: 22, b: height - 34 };
+    // A legend gets its own band between the title and the plot, off the curves.
+    this.box = { l: 56, r: width - 10, t: spec.curves.length > 1 ? 38 : 22, b: height - 34 };
   }
   Plot.prototype.X = function (v) { return this.box.l + (v - this.xr[0]) / (this.xr[1] - this.xr[0]) * (this.box.r - this.box.l); };
   Plot.prototype.Y = function (v) { return this.box.b - (v - this.yr[0]) / (this.yr[1] - this.yr[0]) * (this.box.b - this.box.t); };
@@ -201,10 +202,14 @@
       if (isFinite(cx) && isFinite(cy)) { ctx.beginPath(); ctx.arc(this.X(cx), this.Y(cy), 4, 0, 2 * Math.PI); ctx.fill(); }
     }
     ctx.restore();
-    if (spec.curves.length > 1) {
+    if (spec.curves.length > 1) {  // above the frame, each name as wide as it is
       ctx.font = '11px sans-serif'; ctx.textAlign = 'left';
+      var at = b.l;
       spec.curves.forEach(function (c, k) {
-        ctx.fillStyle = palette[k % palette.length]; ctx.fillText(c.name, b.l + 6 + 70 * k, b.t + 12);
+        var w = ctx.measureText(c.name).width;
+        if (at + w > b.r) return;  // no room left: the colours say the rest
+        ctx.fillStyle = palette[k % palette.length]; ctx.fillText(c.name, at, b.t - 5);
+        at += w + 12;
       });
     }
   };

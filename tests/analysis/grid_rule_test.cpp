@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "hoplab/core/errors.hpp"
 
 namespace hoplab {
@@ -53,6 +57,47 @@ TEST(GridRule, ConservativeTakesOneValueOnAGridPoint) {
 TEST(GridRule, ConservativeIsOffTheGridBeyondTheEndValues) {
   EXPECT_EQ(bracket(0.99).count, 0);
   EXPECT_EQ(bracket(4.01).count, 0);
+}
+
+// vibly's rule, written here from its definition by brute force over the grid values: the
+// values within 1e-9 of a spacing of the next state, else the two around it, else (above the
+// last) the last; nothing below the first. Pair for pair against axis_cells.
+std::vector<std::size_t> vibly_by_hand(const std::vector<double>& values, double v) {
+  std::vector<std::size_t> on, around;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    double spacing = INFINITY;
+    if (i > 0) spacing = values[i] - values[i - 1];
+    if (i + 1 < values.size()) spacing = std::min(spacing, values[i + 1] - values[i]);
+    if (std::abs(v - values[i]) <= 1e-9 * spacing) on.push_back(i);
+    if (i + 1 < values.size() && values[i] < v && v < values[i + 1]) around = {i, i + 1};
+  }
+  if (!on.empty()) return {on.front()};
+  if (!around.empty()) return around;
+  if (v > values.back()) return {values.size() - 1};
+  return {};
+}
+
+TEST(GridRule, ViblyIsConservativeWithTheTopClippedToTheLastValue) {
+  const std::vector<double> grid = {0.1, 0.25, 0.3, 0.55, 0.6, 0.9};
+  int checked = 0;
+  for (double v = -0.2; v <= 1.4; v += 0.0125, ++checked) {
+    for (double at : {v, grid[checked % grid.size()]}) {  // between values, and on them
+      const AxisCells cells = axis_cells(grid, at, GridRule::vibly);
+      std::vector<std::size_t> got;
+      for (std::uint8_t i = 0; i < cells.count; ++i) got.push_back(cells.first + i);
+      EXPECT_EQ(got, vibly_by_hand(grid, at)) << at;
+      // It differs from conservative above the last value only.
+      const AxisCells conservative = axis_cells(grid, at, GridRule::conservative);
+      if (at <= grid.back())
+        EXPECT_TRUE(conservative.count == cells.count && conservative.first == cells.first) << at;
+      else
+        EXPECT_EQ(conservative.count, 0) << at;
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_EQ(grid_rule_from_name("vibly"), GridRule::vibly);
+  EXPECT_STREQ(grid_rule_name(GridRule::vibly), "vibly");
+  EXPECT_THROW(grid_rule_from_name("vibli"), InputError);
 }
 
 TEST(GridRule, TwoAxesLandOnTheProductOfTheAxisCells) {

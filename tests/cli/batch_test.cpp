@@ -33,6 +33,72 @@ TEST_F(BatchTest, AScriptThatCannotBeReadMakesNoOutFolder) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(BatchTest, AFailedRunRemovesTheOutFolderItMadeWhenNothingWasWrittenThere) {
+  // Issue 24: a run that failed before writing anything left an empty o/ (and o/a/b).
+  auto script = write("fails.lua", "error('no luck')");
+  auto out = dir_ / "o" / "a" / "b";
+  auto result = run_hoplab({"run", script, "--out", out.string()});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_TRUE(Contains(result.err, "no luck")) << result.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o"));
+  // A folder that was there before stays, and so does one the run wrote a file into.
+  fs::create_directories(dir_ / "kept");
+  EXPECT_EQ(run_hoplab({"run", script, "--out", (dir_ / "kept").string()}).exit_code, 1);
+  EXPECT_TRUE(fs::is_directory(dir_ / "kept"));
+  auto half = write("half.lua", "hop.trace{columns = {'t'}}:csv('t.csv') error('after')");
+  EXPECT_EQ(run_hoplab({"run", half, "--out", (dir_ / "w").string()}).exit_code, 1);
+  EXPECT_TRUE(fs::exists(dir_ / "w" / "t.csv"));
+}
+
+TEST_F(BatchTest, SetListsArriveAsListsAndInTheSidecar) {
+  auto script = write("list.lua", R"(
+assert(#params.alphas == 3 and params.alphas[2] == 18 and params.k == 4500, "wrong params")
+local tr = hop.trace{columns = {"t"}}
+tr:push{t = params.alphas[1]}
+tr:csv("a.csv")
+)");
+  auto out = dir_ / "out";
+  auto result = run_hoplab(
+      {"run", script, "--out", out.string(), "--set", "alphas=16,18,20", "--set", "k=4500"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto sidecar = nlohmann::json::parse(read(out / "a.csv.json"));
+  EXPECT_EQ(sidecar["script_params"]["alphas"], nlohmann::json({16.0, 18.0, 20.0}));
+  EXPECT_EQ(sidecar["script_params"]["k"], 4500.0);
+}
+
+// Issue 24: the sidecar recorded the planner as "hop.Deadbeat", its options lost.
+TEST_F(BatchTest, ASidecarDescribesThePlannerWithAllItsOptions) {
+  auto script = write("plan.lua", R"(
+local s = hop.slip{}
+local planner = hop.deadbeat{model = s, alpha_max = hop.deg(40), scan = 48}
+local run = s:trajectory{y = 0.5, vx = 2.5, steps = 1, planner = planner,
+                         commands = {{hop = 1, y = 0.5, vx = 2.5}}}
+assert(run.ok, run.reason)
+run.trace:csv("plan.csv")
+)");
+  auto out = dir_ / "out";
+  auto result = run_hoplab({"run", script, "--out", out.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto planner = nlohmann::json::parse(read(out / "plan.csv.json"))["call"]["inputs"]["planner"];
+  EXPECT_EQ(planner["object"], "hop.Deadbeat") << planner.dump();
+  EXPECT_EQ(planner["planner"]["scan"], 48);
+  EXPECT_DOUBLE_EQ(planner["planner"]["alpha_max"].get<double>(), 40 * M_PI / 180);
+  EXPECT_EQ(planner["planner"]["control"], "alpha");
+  EXPECT_EQ(planner["model"]["model"], "slip");
+  EXPECT_DOUBLE_EQ(planner["model"]["parameters"]["k"].get<double>(), 4000);
+}
+
+TEST_F(BatchTest, ScriptModeGivenOutIsAUsageErrorThatRunsNothing) {
+  // Issue 24: hoplab my.lua --out o4 ran the script, wrote into the current folder, exited 0.
+  auto script = write("my.lua", "print('ran')");
+  auto result = run_hoplab({script, "--out", (dir_ / "o4").string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_TRUE(Contains(result.err, "--out is a batch-mode flag: hoplab run " + script))
+      << result.err;
+  EXPECT_EQ(result.out, "");
+  EXPECT_FALSE(fs::exists(dir_ / "o4"));
+}
+
 TEST_F(BatchTest, WritesCsvUnderOutWithParams) {
   auto script = write("fall.lua", kTraceScript);
   auto out = dir_ / "out";

@@ -23,15 +23,42 @@ std::string usage_error(const Args& args) {
 
 TEST(CommandLine, ChunksThenTheScriptWithEverythingAfterItAsArguments) {
   // Before, -e took "s.lua" as a second chunk.
-  CommandLine line = parsed({"-e", "x=1", "s.lua", "-e", "--out", "--"});
+  CommandLine line = parsed({"-e", "x=1", "s.lua", "-e", "--", "--out"});
   EXPECT_EQ(line.chunks, Args{"x=1"});
   EXPECT_EQ(line.script, "s.lua");
-  EXPECT_EQ(line.script_args, (Args{"-e", "--out", "--"}));
+  EXPECT_EQ(line.script_args, (Args{"-e", "--", "--out"}));
   EXPECT_FALSE(line.batch);
   EXPECT_EQ(parsed({"-e-- a comment", "-i"}).chunks, Args{"-- a comment"});
   EXPECT_TRUE(parsed({"-e-- a comment", "-i"}).interactive);
   EXPECT_EQ(parsed({"-e", "-1"}).chunks, Args{"-1"});
   EXPECT_EQ(parsed({"-", "a"}).script, "-");
+}
+
+// Issue 24: hoplab my.lua --out o4 ran the script, wrote its files into the current folder and
+// exited 0; --out and --set after a script are batch-mode flags given to the wrong mode.
+TEST(CommandLine, BatchFlagsInScriptModeAreUsageErrorsSuggestingRun) {
+  for (const Args& args : {Args{"my.lua", "--out", "o4"}, Args{"my.lua", "a", "--set", "k=1"},
+                           Args{"-i", "my.lua", "--out=o4"}, Args{"my.lua", "--set=k=1"}}) {
+    const std::string error = usage_error(args);
+    EXPECT_NE(error.find("batch-mode flag: hoplab run my.lua --out DIR"), std::string::npos)
+        << error;
+  }
+  // After "--" they are the script's own arguments; other words starting so are too.
+  EXPECT_EQ(parsed({"my.lua", "--", "--out", "o"}).script_args, (Args{"--", "--out", "o"}));
+  EXPECT_EQ(parsed({"my.lua", "--outline"}).script_args, Args{"--outline"});
+}
+
+// --set alphas=16,18,20 is a list (Runtime::set_params splits it); an empty item is a mistake.
+TEST(CommandLine, SetListsWithAnEmptyItemAreUsageErrors) {
+  EXPECT_EQ(parsed({"run", "s.lua", "--out", "o", "--set", "a=16,18,20"}).params.at("a"),
+            "16,18,20");
+  for (const std::string value : {"16,,20", ",16", "16,"}) {
+    const std::string error = usage_error({"run", "s.lua", "--out", "o", "--set", "a=" + value});
+    EXPECT_NE(error.find("--set a: a list (comma-separated) must have no empty item, got '" +
+                         value + "'"),
+              std::string::npos)
+        << error;
+  }
 }
 
 TEST(CommandLine, DoubleDashEndsOptions) {

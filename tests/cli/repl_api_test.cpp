@@ -68,6 +68,27 @@ TEST_F(ReplApiTest, HelpSaysSoForUnknownNamesAndNil) {
   EXPECT_FALSE(Contains(result.out, "spring-mass running experiments"));  // not the overview
 }
 
+// Issue 24: help(run) printed "trace a userdata"; help("hop.Run") and help("sim:run") said no
+// such name; defaults printed as group="none", as if "none" were a value to pass.
+TEST_F(ReplApiTest, HelpCoversRunAndStepResultsClassesAndMethodNames) {
+  auto result = repl(
+      "run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = hop.deg(24.33), steps = 1}\n"
+      "help(run)\nhelp(run.hops[1])\nhelp('hop.Run')\nhelp('sim:run')\nhelp('hop.Trace')\n"
+      "help('hop.slipp')\nhelp(hop.plot)\n");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_TRUE(Contains(result.out, "hop.Run: the result of a run")) << result.out;
+  EXPECT_TRUE(Contains(result.out, "every row recorded (hop.Trace)"));
+  EXPECT_TRUE(Contains(result.out, "hop.Step: the result of one step"));
+  EXPECT_TRUE(Contains(result.out, "stance_time, flight_time"));
+  EXPECT_TRUE(Contains(result.out, "legsim:run{"));  // the one class with a method run
+  EXPECT_TRUE(Contains(result.out, "hop.Trace: "));
+  EXPECT_TRUE(Contains(result.out, "no such name: hop.slipp; did you mean 'hop.slip'?"));
+  EXPECT_TRUE(Contains(result.out, "group=,"));
+  EXPECT_TRUE(Contains(result.out, "string, optional: column: one curve per distinct value"));
+  EXPECT_FALSE(Contains(result.out, "\"none\""));
+  EXPECT_FALSE(Contains(result.out, "a userdata"));
+}
+
 TEST_F(ReplApiTest, HelpOfAValueByNameShowsTheValue) {
   // It looked the value "0.1.0" up as a name: "help: no such name: 0.1.0".
   auto result = repl("help('hop.version')\n");

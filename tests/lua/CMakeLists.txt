@@ -5,5 +5,5 @@ hoplab_gtest(lua_test
           sweep_binding_test.cpp hardening_test.cpp api_contract_test.cpp
           animate_binding_test.cpp fit_binding_test.cpp map_binding_test.cpp
           viability_binding_test.cpp callback_mutation_test.cpp
-          study_identity_test.cpp
+          study_identity_test.cpp mistakes_test.cpp
   DEPS hoplab_lua)

@@ -79,6 +79,21 @@ TEST_F(AnimateBindingTest, AFailedRunIsAnimatedAndMarked) {
   EXPECT_FALSE(run["hops"][0]["ok"].get<bool>());
 }
 
+// Issue 24: a run whose first hop failed had an empty trace, and hop.animate said "at least one
+// row, got 0 rows" instead of drawing the failure.
+TEST_F(AnimateBindingTest, ARunThatFailsInItsFirstHopAnimatesItsFailure) {
+  fs::create_directories(out_);
+  const std::string path = (out_ / "fail.svg").string();
+  EXPECT_EQ(eval("run = hop.slip{}:trajectory{y = 0.2, vx = 2.5, steps = 3,\n"
+                 "  alpha = function() error('no angle for this apex') end}\n"
+                 "local row = run.trace:row(1)\n"
+                 "return tostring(run.ok) .. ' ' .. run.hop .. ' ' .. #run.trace .. ' ' .. "
+                 "row.y .. ' ' .. row.vx .. ' ' .. row.t"),
+            "false 1 1 0.2 2.5 0.0");
+  EXPECT_EQ(eval("return hop.animate{run = run, out = '" + path + "'}"), path);
+  EXPECT_TRUE(fs::file_size(path) > 0);
+}
+
 TEST_F(AnimateBindingTest, BadInputNamesTheFunctionOptionRuleAndValue) {
   EXPECT_EQ(error_of("hop.animate{run = 5, out = 'x.html'}"),
             "test:1: hop.animate: run must be a run (m:trajectory{...} or sim:run{...}), or a "

@@ -61,7 +61,8 @@ TEST_F(OptionsTest, ErrorsNameFunctionParameterRuleAndValue) {
   EXPECT_EQ(error_of("example{spring = 'cubic'}"),
             "test:1: hop.example: spring must be one of \"linear\", \"rectified\", got \"cubic\"");
   EXPECT_EQ(error_of("example{kk = 1}"),
-            "test:1: hop.example: unknown option kk (known: k, spring, n, undeclared_type)");
+            "test:1: hop.example: unknown option kk; did you mean 'k'? (known: k, spring, n, "
+            "undeclared_type)");
   EXPECT_EQ(error_of("example{k = -1}"), "test:1: hop.example: k must be > 0, got -1");
   EXPECT_EQ(error_of("example{n = 2.5}"),
             "test:1: hop.example: n must be a whole number in [1, 10], got 2.5");

@@ -22,5 +22,20 @@ TEST_F(CompletionTest, GlobalsFieldsAndMethods) {
   EXPECT_EQ(lua_gettop(L()), 0);  // the stack is left as it was
 }
 
+// Issue 24: Tab did not complete option keys inside a call's table.
+TEST_F(CompletionTest, OptionKeysInsideACallsTable) {
+  ASSERT_EQ(eval("s = hop.slip{} return 1"), "1");
+  EXPECT_EQ(completions(L(), "k", "hop.slip{").front(), "k = ");
+  const Names slip = completions(L(), "l", "x = hop.slip{m = 5.4, ");
+  EXPECT_EQ(slip.front(), "l0 = ");
+  EXPECT_EQ(completions(L(), "v", "s:step{y = 0.5, ").front(), "vx = ");
+  EXPECT_EQ(completions(L(), "ma", "hop.terrain.random_steps({seed = 1, ").front(),
+            "max_height = ");
+  EXPECT_EQ(completions(L(), "wh", "hop.slip{} "), Names{"while"});  // the table is closed
+  EXPECT_EQ(completions(L(), "wh", "hop.deg("), Names{"while"});     // positional: no keys
+  EXPECT_EQ(completions(L(), "zz", "nosuch{"), Names{});
+  EXPECT_EQ(lua_gettop(L()), 0);
+}
+
 }  // namespace
 }  // namespace hoplab::lua

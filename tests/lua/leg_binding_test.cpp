@@ -59,8 +59,10 @@ TEST_F(LegBindingTest, BadInput) {
             "test:1: hop.leg: thigh.mass must be > 0, got -1");
   EXPECT_EQ(error_of("hop.leg{thigh = 3}"),
             "test:1: hop.leg: thigh must be a table of options, got 3");
-  EXPECT_EQ(error_of("hop.leg{shank = {lenght = 1}}"),
-            "test:1: hop.leg: unknown option shank.lenght (known: mass, length, com, inertia)");
+  EXPECT_EQ(
+      error_of("hop.leg{shank = {lenght = 1}}"),
+      "test:1: hop.leg: unknown option shank.lenght; did you mean 'length'? (known: mass, length, "
+      "com, inertia)");
   EXPECT_EQ(error_of("hop.leg{knee = 'sideways'}"),
             "test:1: hop.leg: knee must be one of \"forward\", \"backward\", got \"sideways\"");
   EXPECT_EQ(error_of("hop.leg{}:cog({1, 2, 3})"),

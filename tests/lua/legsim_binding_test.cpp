@@ -115,8 +115,8 @@ TEST_F(LegSimBindingTest, PhysicalLimitsAreCheckedNamingTheRule) {
             "test:1: hop.legsim: hip_speed_limit must be finite and > 0 (math.huge: no limit), "
             "got -inf");
   EXPECT_EQ(error_of("hop.legsim{reach_margin = 0.2}"),
-            "test:1: hop.legsim: reach_margin must be < 0.05555555555555558 m (the leg's reach "
-            "0.35555555555555557 m less l0), got 0.2");
+            "test:1: hop.legsim: reach_margin must be < 0.0555556 m (the leg's reach "
+            "0.355556 m less l0), got 0.2");
   // A knee that cannot hold the robot's weight standing at l0.
   EXPECT_NE(error_of("hop.legsim{knee_torque_limit = 0.5}").find("knee_torque_limit must be >= "),
             std::string::npos);

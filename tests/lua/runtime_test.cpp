@@ -29,6 +29,17 @@ TEST_F(RuntimeTest, ParamsAndArgs) {
   EXPECT_EQ(eval("return arg[0] .. arg[1] .. arg[2] .. arg[-1]"), "x.luaabhoplab");
 }
 
+// Issue 24: --set alphas=16,18,20 arrived as the string "16,18,20".
+TEST_F(RuntimeTest, ParamsWithCommasAreLists) {
+  runtime_.set_params({{"alphas", "16,18.5,20"}, {"names", "a,b"}, {"one", "7"}});
+  EXPECT_EQ(eval("return #params.alphas .. ' ' .. math.type(params.alphas[1]) .. ' ' .. "
+                 "params.alphas[1] + params.alphas[2] + params.alphas[3]"),
+            "3 integer 54.5");
+  EXPECT_EQ(eval("return params.names[2] .. type(params.one)"), "bnumber");
+  EXPECT_EQ(runtime_.context().params.at("alphas").dump(), "[16.0,18.5,20.0]");
+  EXPECT_EQ(runtime_.context().params.at("names").dump(), "[\"a\",\"b\"]");
+}
+
 // A C++ loop that only stops when Ctrl-C is polled, as long physics loops do.
 int spin_until_interrupted(lua_State*) {
   while (true) {

@@ -145,7 +145,7 @@ TEST_F(SlipBindingTest, PhysicalFailuresAreResults) {
       "return {ok = p.ok, failure = p.failure, reason = p.reason}");
   EXPECT_FALSE(none.flag("ok"));
   EXPECT_EQ(none.str("failure"), "no_solution");
-  EXPECT_EQ(none.str("reason"), "no periodic alpha in [0.01, 0.02] rad");
+  EXPECT_EQ(none.str("reason"), "no periodic alpha in [0.01, 0.02] rad ([0.572958, 1.14592] deg)");
 }
 
 TEST_F(SlipBindingTest, BadInputNamesTheParameter) {
@@ -230,10 +230,31 @@ TEST_F(SlipBindingTest, SidecarsCarryTheCallThatMadeTheTrace) {
   EXPECT_EQ(sidecar["call"]["function"], "slip:trajectory");
   EXPECT_EQ(sidecar["call"]["inputs"]["y"], 0.5);
   EXPECT_EQ(sidecar["call"]["inputs"]["steps"], 2);
-  EXPECT_EQ(sidecar["call"]["inputs"]["terrain"], "hop.Terrain");
+  // The terrain by its profile, not only its class name (issue 24: provenance).
+  const nlohmann::json terrain = sidecar["call"]["inputs"]["terrain"];
+  EXPECT_EQ(terrain["object"], "hop.Terrain");
+  EXPECT_EQ(terrain["terrain"]["polyline"],
+            nlohmann::json::parse("[[0.0, 0.0], [5.0, 0.0], [5.0, 0.01]]"));
   EXPECT_EQ(sidecar["parameters"]["seed"], 7);
   std::filesystem::remove(path);
   std::filesystem::remove(path + ".json");
+}
+
+// Issue 24: apex_map refused a list of heights, so a user looped by hand to plot the map.
+TEST_F(SlipBindingTest, ApexMapOverAListOfHeightsIsATraceOfTheSingleMaps) {
+  EXPECT_EQ(eval(R"(
+local s = hop.slip{}
+local a = hop.deg(24)
+local heights = {0.3, 0.45, 0.6}
+local map = s:apex_map{y = heights, alpha = a, E = 43.4}
+assert(#map == 3 and table.concat(map:columns(), ",") == "y,y_next,vx_next,ok")
+for i, y in ipairs(heights) do
+  local one, row = s:apex_map{y = y, alpha = a, E = 43.4}, map:row(i)
+  assert(row.y == y and row.y_next == one.y and row.vx_next == one.vx and row.ok == 1, i)
+end
+return math.type(map:row(1).ok) == "integer"
+)"),
+            "true");
 }
 
 }  // namespace

@@ -53,8 +53,8 @@ TEST_F(SlipicBindingTest, BadInput) {
   EXPECT_EQ(error_of("hop.slipic{reach_margin = -0.001}"),
             "test:1: hop.slipic: reach_margin must be >= 0, got -0.001");
   EXPECT_EQ(error_of("hop.slipic{reach_margin = 0.1}"),
-            "test:1: hop.slipic: reach_margin must be < 0.05555555555555558 m (the leg's reach "
-            "0.35555555555555557 m less l0), got 0.1");
+            "test:1: hop.slipic: reach_margin must be < 0.0555556 m (the leg's reach "
+            "0.355556 m less l0), got 0.1");
   // A commanded energy whose l0+ comes within the margin of the stretched leg is refused, and
   // a smaller margin lets it through.
   const char* step = ":step{y = 0.5, vx = 2.5, alpha = 0.32, dE = 3}";

@@ -200,8 +200,9 @@ TEST_F(SweepBindingTest, PlotWritesAPngAndRejectsBadOptions) {
   char header[4] = {};
   in.read(header, 4);
   EXPECT_EQ(std::string(header, 4), "\x89PNG");
-  EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', out = 'a.jpg'}"),
-            "test:1: hop.plot: out must be a file name ending in .png or .svg, got \"a.jpg\"");
+  EXPECT_EQ(
+      error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', out = 'a.jpg'}"),
+      "test:1: hop.plot: out must be a file name ending in .png, .svg or .pdf, got \"a.jpg\"");
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}}, y = 'y', kind = 'pie', "
                      "out = 'a.png'}"),
             "test:1: hop.plot: kind must be one of \"lines\", \"points\", \"linespoints\", "

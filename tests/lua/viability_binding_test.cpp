@@ -289,8 +289,9 @@ TEST_F(ViabilityBindingTest, StateAndActionShapesAreChecked) {
                             "dE = {1}}}"),
             "test:1: hop.viability: action must be {alpha =}, {alpha =, k =} or {alpha =, dE =}, "
             "got both k and dE");
-  EXPECT_EQ(error_of(head + "state = {s = {0.5}}, E = 35, action = {alpha = {0.3}, kk = {1}}}"),
-            "test:1: hop.viability: unknown option action.kk (known: alpha, k, dE)");
+  EXPECT_EQ(
+      error_of(head + "state = {s = {0.5}}, E = 35, action = {alpha = {0.3}, kk = {1}}}"),
+      "test:1: hop.viability: unknown option action.kk; did you mean 'k'? (known: alpha, k, dE)");
   EXPECT_EQ(
       error_of(head + "state = {s = {0.5}}, E = 35, action = {alpha = {0.3}}, target = {y = 1}}"),
       "test:1: hop.viability: target.s must be given for these states, got nil");

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -185,6 +186,17 @@ TEST(HtmlViewer, EmbedsTheSameGeometryAndUsesNoNetwork) {
   EXPECT_NEAR(run["hops"][1]["fx"].get<double>(), test::leg_run().hops[1].step.touchdown.foot_x,
               2e-3);
   EXPECT_EQ(run["plots"].size(), 2u);  // energy split, knee torque against deflection
+  // Issue 24: the knee loop drew every hop in one colour; now one curve per stance, each with
+  // values on its own hop's stance only (the x values are shared).
+  const auto& knee = run["plots"][1]["curves"];
+  ASSERT_EQ(knee.size(), 2u);
+  EXPECT_EQ(knee[0]["name"], "hop 1");
+  EXPECT_EQ(knee[1]["name"], "hop 2");
+  for (std::size_t i = 0; i < knee[0]["y"].size(); ++i)
+    EXPECT_FALSE(!knee[0]["y"][i].is_null() && !knee[1]["y"][i].is_null()) << i;
+  for (const auto& curve : knee)
+    EXPECT_TRUE(std::any_of(curve["y"].begin(), curve["y"].end(),
+                            [](const auto& v) { return !v.is_null(); }));
 }
 
 TEST(HtmlViewer, DecimatesForDisplayOnlyAndKeepsEveryRowWhenAsked) {

@@ -104,12 +104,13 @@ TEST(PlotCompare, SeriesSetTheirColourAndDash) {
   EXPECT_THROW(script_of(series), InputError);
 }
 
-TEST(PlotCompare, TheLegendSitsOutsideAndThePlotKeepsHeadroom) {
+// Issue 24: the legend right of the plot took a third of its width; it goes below by default.
+TEST(PlotCompare, TheLegendSitsBelowAndThePlotKeepsHeadroom) {
   Trace trace({"t", "y"});
   trace.push({0, 0.25});
   trace.push({1, 0.5});  // an apex at the top of the data
   const std::string script = script_of(series_of(trace, "t", "y"));
-  EXPECT_TRUE(contains(script, "set key outside right top")) << script;
+  EXPECT_TRUE(contains(script, "set key below")) << script;
   // 5 % of the span above and below: [0.2375, 0.5125].
   const std::string mark = "set yrange [";
   const std::size_t from = script.find(mark);

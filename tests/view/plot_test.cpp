@@ -115,6 +115,94 @@ TEST(PlotScript, BandsAndBadColumnsAreChecked) {
   EXPECT_TRUE(contains(input_error(nothing), "y must be columns with finite values"));
 }
 
+// The "lc rgb '#...'" of the plot line (a "$dN ..." line of the plot command) whose title is
+// `title`, or of its band (filledcurves) when `band`.
+std::string colour_of(const std::string& script, const std::string& title, bool band) {
+  std::size_t at = 0;
+  while ((at = script.find("\n", at)) != std::string::npos) {
+    const std::size_t end = script.find("\n", at + 1);
+    const std::string line = script.substr(at + 1, end - at - 1);
+    at = end;
+    if (contains(line, "title '" + title + "'") && contains(line, "filledcurves") == band) {
+      const std::size_t lc = line.find("lc rgb '");
+      return lc == std::string::npos ? "" : line.substr(lc + 8, 7);
+    }
+  }
+  return "";
+}
+
+// Issue 24: the shaded basins of Fig. 3 did not share the colour of their fixed-point lines.
+TEST(PlotScript, ABandTakesTheColourOfItsGroupsCurve) {
+  Trace trace = sweep_like();
+  PlotSpec spec;
+  spec.series = {series_of(trace, "k", {"basin_lower", "basin_upper"}, PlotKind::band),
+                 series_of(trace, "k", {"y"}, PlotKind::linespoints)};
+  for (PlotSeries& series : spec.series) {
+    series.group = "alpha";
+    series.where = "stable";
+  }
+  spec.series[0].label = "basin";
+  const std::string script = gnuplot_script(spec, "out.png");
+  for (const char* group : {"alpha = 9 deg", "alpha = 11 deg"}) {
+    const std::string line = colour_of(script, group, false);
+    EXPECT_EQ(line.size(), 7u) << script;
+    EXPECT_EQ(colour_of(script, std::string("basin, ") + group, true), line) << script;
+  }
+  EXPECT_NE(colour_of(script, "alpha = 9 deg", false), colour_of(script, "alpha = 11 deg", false));
+}
+
+// Curves that may lie on each other differ in colour and marker (dashes when asked).
+TEST(PlotScript, SeriesGetDistinctColoursAndMarkers) {
+  Trace trace = sweep_like();
+  PlotSpec spec;
+  spec.series = {series_of(trace, "k", {"y"}, PlotKind::linespoints),
+                 series_of(trace, "k", {"basin_lower"}, PlotKind::linespoints)};
+  spec.series[1].dash = "dashed";
+  const std::string script = gnuplot_script(spec, "out.png");
+  EXPECT_NE(colour_of(script, "y", false), colour_of(script, "basin_lower", false)) << script;
+  EXPECT_TRUE(contains(script, "pt 7 ps 0.7")) << script;
+  EXPECT_TRUE(contains(script, "pt 5 ps 0.7")) << script;
+  EXPECT_TRUE(contains(script, "dt 2")) << script;
+}
+
+TEST(PlotRender, WritesACompletePdf) {
+  TemporaryFolder folder;
+  Trace trace = sweep_like();
+  PlotSpec spec;
+  spec.series = {series_of(trace, "k", {"y"})};
+  const std::string pdf = (folder.path() / "plot.pdf").string();
+  render_plot(spec, pdf);
+  std::ifstream in(pdf, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(text.find("%%EOF", text.size() - 8), std::string::npos);
+  EXPECT_TRUE(contains(gnuplot_script(spec, "x.pdf"), "set terminal pdfcairo size 12.5in,8.33"));
+  EXPECT_EQ(folder.files(), std::vector<std::string>{"plot.pdf"});
+}
+
+// A gnuplot without the terminal (a stand-in that answers as gnuplot does) is named as such.
+TEST(PlotRender, AMissingTerminalIsNamed) {
+  TemporaryFolder folder;
+  const fs::path fake = folder.path() / "gnuplot";
+  std::ofstream(fake) << "#!/bin/sh\necho \"line 1: unknown or ambiguous terminal type; type "
+                         "just 'set terminal' for a list\" >&2\nexit 1\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  Trace trace = sweep_like();
+  PlotSpec spec;
+  spec.series = {series_of(trace, "k", {"y"})};
+  std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", (folder.path().string() + ":" + path).c_str(), 1);
+  std::string message;
+  try {
+    render_plot(spec, (folder.path() / "plot.pdf").string());
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  setenv("PATH", path.c_str(), 1);
+  EXPECT_TRUE(contains(message, "this gnuplot has no pdfcairo terminal for ")) << message;
+  EXPECT_EQ(folder.files(), std::vector<std::string>{"gnuplot"});
+}
+
 TEST(PlotRender, WritesPngAndSvg) {
   TemporaryFolder folder;
   Trace trace = sweep_like();
@@ -171,7 +259,7 @@ TEST(PlotRender, FailuresLeaveNoFile) {
     render_plot(spec, (folder.path() / "plot.jpg").string());
     ADD_FAILURE() << "no error for .jpg";
   } catch (const InputError& e) {
-    EXPECT_TRUE(contains(e.what(), "out must be a file name ending in .png or .svg"));
+    EXPECT_TRUE(contains(e.what(), "out must be a file name ending in .png, .svg or .pdf"));
   }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// How a next state, which lies anywhere, lands on the grid of states. Two rules:
+// How a next state, which lies anywhere, lands on the grid of states. Three rules:
 //
 // - next_cell: the cell of the nearest grid value on each axis. Each grid value owns the
 //   interval up to the midpoints with its neighbours (half a spacing beyond each end of the
@@ -8,8 +8,12 @@
 // - conservative: every cell the next state's neighbourhood touches, that is the grid values
 //   that bracket it on each axis (two on each axis, up to four cells; one where it lies on a
 //   grid value, within 1e-9 of the spacing). It is in a set only when all of them are, so it
-//   never credits a state to the set on the strength of a neighbour (vibly's rule). A next
-//   state outside [first, last] on an axis is off the grid.
+//   never credits a state to the set on the strength of a neighbour. A next state outside
+//   [first, last] on an axis is off the grid.
+// - vibly: the rule of the vibly toolbox: as conservative, but a next state above the last grid
+//   value on an axis lands on that value (vibly's digitising clips it there) instead of off the
+//   grid; below the first it is still off. On vibly's own demo grid this is the whole
+//   difference from conservative.
 //
 // A landing is off the grid, or a failed step, when it holds no cell.
 #include <array>
@@ -23,8 +27,8 @@
 
 namespace hoplab {
 
-enum class GridRule { next_cell, conservative };
-// "next_cell" | "conservative"; InputError("rule", ...) otherwise.
+enum class GridRule { next_cell, conservative, vibly };
+// "next_cell" | "conservative" | "vibly"; InputError("rule", ...) otherwise.
 GridRule grid_rule_from_name(const std::string& name);
 const char* grid_rule_name(GridRule rule);
 

@@ -9,8 +9,14 @@
 
 namespace hoplab {
 
-// Shortest decimal text that reads back as the same double ("-5", "0.1", "nan", "inf").
+// A number as messages show it: whole numbers in full ("-5", "4000"), others to at most
+// kMessageDigits significant digits ("0.1", "0.499833", "1e-7"), "nan", "inf". Data (CSV,
+// sidecars) keep full precision; this is for people reading a message.
+constexpr int kMessageDigits = 6;
 std::string format_number(double value);
+// An angle range as messages show it: radians, and degrees beside them
+// ("[0.00872665, 0.785398] rad ([0.5, 45] deg)").
+std::string format_angle_range(double lo, double hi);
 
 class InputError : public std::invalid_argument {
  public:

@@ -103,7 +103,14 @@ Registered find_registered(lua_State* L, int index);
 // The class of the userdata at `index` (nullptr for other values), and its methods in
 // registration order.
 const ClassSpec* find_class(lua_State* L, int index);
+// `index` may also be a class's metatable (push_class_metatable).
 std::vector<Registered> class_methods(lua_State* L, int index);
+// Every registered function (hop.slip, s:step, ...), for help("s:step") and suggestions.
+std::vector<Registered> registered_functions(lua_State* L);
+// Pushes the metatable of the class named `class_name` ("hop.Slip") and returns true, or pushes
+// nothing and returns false; metatable_class gives its ClassSpec.
+bool push_class_metatable(lua_State* L, const std::string& class_name);
+const ClassSpec* metatable_class(lua_State* L, int meta);
 
 // Pushes a new object of class `class_name` (made with define_class), with `user_values` Lua
 // values attached (lua_setiuservalue); Lua owns it from here.

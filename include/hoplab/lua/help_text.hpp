@@ -21,6 +21,9 @@ std::string wrap(const std::string& text, int width, int indent, int first_inden
 // and its example. `name` is the name it was registered under ("slip:step").
 std::string function_help(const FunctionSpec& spec, const std::string& name, int width);
 
+// "TITLE" then one aligned line per field: "    name   (unit) doc".
+std::string fields_help(const std::string& title, const std::vector<Field>& fields, int width);
+
 // One line of an overview: the name and the summary.
 std::string overview_line(const std::string& name, const std::string& summary, int width);
 

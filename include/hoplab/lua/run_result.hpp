@@ -43,5 +43,9 @@ void push_step_result(lua_State* L, const StepResult& result, double mass, doubl
 // The fields of a step result and of a run result, for specs.
 const std::vector<Field>& step_result_fields();
 const std::vector<Field>& run_result_fields();
+// For help(): the fields of "hop.Run" or "hop.Step" (a run result's and a step result's
+// metatable names), or of the result table at `index`; nullptr for anything else.
+const std::vector<Field>* result_fields(const std::string& name);
+const std::vector<Field>* result_fields(lua_State* L, int index);
 
 }  // namespace hoplab::lua

@@ -18,4 +18,9 @@ namespace hoplab::lua {
 
 nlohmann::json value_identity(lua_State* L, int index);
 
+// A hoplab object as the sidecars describe it: {"object": "hop.Deadbeat", "planner": {every
+// option}, "model": {...}} (models, simulations, legs, terrains, traces, planners, with all
+// their parameters); null for any other value.
+nlohmann::json object_description(lua_State* L, int index);
+
 }  // namespace hoplab::lua

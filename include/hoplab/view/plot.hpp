@@ -50,10 +50,10 @@ struct PlotSpec {
   std::string title;
   std::string xlabel, ylabel;  // default: the columns' names with their units
   std::optional<std::array<double, 2>> xrange, yrange;
-  // Legend: "outside" (right of the plot, clear of the data), "top right", "top left",
-  // "bottom right", "bottom left" (inside, boxed), "below" or "off". A colour bar moves the
-  // default legend below.
-  std::string key = "outside";
+  // Legend: "below" (the default: rows under the plot, which keeps its width), "outside" (right
+  // of the plot; below with a colour bar), "top right", "top left", "bottom right",
+  // "bottom left" (inside, boxed) or "off".
+  std::string key = "below";
   bool degrees = true;            // columns in rad are drawn in deg
   int width = 900, height = 600;  // pixels
 };
