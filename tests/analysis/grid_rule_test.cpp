@@ -125,7 +125,8 @@ TEST(GridRule, NamesAreCheckedAndReadBack) {
     grid_rule_from_name("nearest");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "rule must be \"next_cell\" or \"conservative\", got \"nearest\"");
+    EXPECT_STREQ(e.what(),
+                 "rule must be \"next_cell\", \"conservative\" or \"vibly\", got \"nearest\"");
   }
 }
 

@@ -258,6 +258,12 @@ print("written")
         << strsignal(signal_number) << "\n"
         << result.err;
     ASSERT_FALSE(Contains(result.out, "written")) << "the write finished before the signal";
+    // Ctrl-C ends the run as a failure, which removes the --out folder it made and left empty;
+    // a process killed by SIGTERM or SIGHUP leaves the folder, empty.
+    if (signal_number == SIGINT) {
+      EXPECT_FALSE(fs::exists(out));
+      continue;
+    }
     std::vector<std::string> left;
     for (auto& entry : fs::recursive_directory_iterator(out)) left.push_back(entry.path());
     EXPECT_TRUE(left.empty()) << strsignal(signal_number) << " left " << left.front();

@@ -290,7 +290,7 @@ TEST(Deadbeat, BadInput) {
                 .rfind("y_tolerance must be < the target apex's height above the ground, 0.5 m", 0),
             0u);
   EXPECT_EQ(plan_error(with([](PlannerOptions& o) { o.vx_tolerance = 3; }), FlatTerrain(0))
-                .rfind("vx_tolerance must be < the target apex speed 2.4", 0),
+                .rfind("vx_tolerance must be < the target apex speed 2.5 m/s", 0),
             0u);
   class Function final : public Terrain {
    public:
