@@ -7,7 +7,7 @@
 #
 #   sbatch examples/cluster/fig3_legsim.slurm          (from the hoplab checkout)
 #
-# The grid took 2730 s of CPU on a 2.1 GHz AMD EPYC VM before the physical leg (README, "Fig. 3a
+# The grid took 2730 s of CPU on a 2.1 GHz AMD EPYC VM before the physical leg (docs/PAPER.md, "Fig. 3a
 # on the ODE leg"); the continuous map costs up to twice that (a lead-in hop per fresh apex), so
 # 4 nodes of 32 cores finish it in minutes; the time limit leaves room for slower nodes.
 #
