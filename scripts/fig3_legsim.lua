@@ -154,10 +154,17 @@ say(string.format("  stable fixed points %.4f m apart at most, basin edges %.4f 
                   worst_edge))
 if #disagreements > 0 then say("  where they disagree (fixed points found):") end
 for _, line in ipairs(disagreements) do say(line) end
+local alpha_text = {}
+for i, a in ipairs(alpha) do alpha_text[i] = string.format("%g", hop.todeg(a)) end
+local grid = string.format("alpha %s deg, k %s N/m, %d heights", table.concat(alpha_text, ", "),
+                           #k > 1 and string.format("%g-%g", k[1], k[#k]) or
+                           string.format("%g", k[1]), #y)
 say(string.format("headline: | Fig. 3a, ODE leg (%s map) | cells where SLIPic predicts the " ..
-                  "leg's stability | SLIPic predicts the leg | %d of %d |", map, agree, cells))
+                  "leg's stability (%s) | SLIPic predicts the leg | %d of %d | - |", map, grid,
+                  agree, cells))
 say(string.format("headline: | Fig. 3a, ODE leg (%s map) | stable fixed point, SLIPic - ODE " ..
-                  "leg (m) | close | %.4f at most |", map, worst_y))
+                  "leg (m) | close | %.4f at most (basin edges %.4f) | - |", map, worst_y,
+                  worst_edge))
 say(string.format("fig3_legsim: %.1f s CPU on rank 0, %d s wall", os.clock() - start,
                   os.time() - wall))
 -- The claim: SLIPic predicts where the leg is stable (at least 3 cells in 4) and, where both

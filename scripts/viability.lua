@@ -48,9 +48,11 @@ print(string.format("SLIP 80 kg, %d x %d grid: %.3f s, %d viable pairs, kernel %
                     "states, s in [%.3f, %.3f], %d rounds", n_s, n_alpha, v.seconds,
                     v.viable_pairs, v.kernel_size, #v.states, v.kernel_lower, v.kernel_upper,
                     v.iterations))
-print(string.format("headline: | Viability | SLIP 80 kg, %d x %d map: time (s), viable pairs, " ..
-                    "kernel in s | - | %.2f, %d, [%.3f, %.3f] |", n_s, n_alpha, v.seconds,
-                    v.viable_pairs, v.kernel_lower, v.kernel_upper))
+-- The headline rows hold what the run computes (the time is on the line above), with the
+-- residual column of the others, so docs/PAPER.md's table can equal a run's (scripts/reproduce).
+print(string.format("headline: | Viability | SLIP 80 kg, %d x %d map: viable pairs, kernel in " ..
+                    "s | - | %d, [%.3f, %.3f] | - |", n_s, n_alpha, v.viable_pairs,
+                    v.kernel_lower, v.kernel_upper))
 
 -- (2) The Fig. 2 robot at 35 J: SLIP, SLIPic forward, SLIPic backward --------------------------
 -- Apex heights from l0 cos(60 deg) = 0.15 m, the lowest at which the leg can be placed at the
@@ -114,11 +116,11 @@ hop.plot{series = series, out = "robot_robust_margin.png",
 
 local slip, forward, backward = rows[1], rows[2], rows[3]
 print(string.format("headline: | Viability | robot at 35 J: kernel states SLIP / SLIPic fwd / " ..
-                    "bwd | - | %d / %d / %d |", slip.result.kernel_size,
+                    "bwd | - | %d / %d / %d | - |", slip.result.kernel_size,
                     forward.result.kernel_size, backward.result.kernel_size))
 for i, range in ipairs(ranges) do
   print(string.format("headline: | Viability | robot at 35 J: states robust to +-%d cm, SLIP / " ..
-                      "SLIPic fwd / bwd | SLIPic much more robust | %d / %d / %d |",
+                      "SLIPic fwd / bwd | SLIPic much more robust | %d / %d / %d | - |",
                       math.floor(range * 100 + 0.5), slip.states[i], forward.states[i],
                       backward.states[i]))
 end
