@@ -14,12 +14,12 @@
 -- n_y (heights), basin_tolerance (m, the precision of basin edges), max_iterations,
 -- checkpoint (a journal under --out for the ODE sweep), map ("continuous", the leg that runs,
 -- the default; "reset", the paper's idealisation: every hop from the touchdown posture at rest).
-local function list(text)
+local function degrees(values)  -- --set alphas=15 is a number, alphas=13,15 a list
   local out = {}
-  for item in tostring(text):gmatch("[^,]+") do out[#out + 1] = hop.deg(tonumber(item)) end
+  for i, value in ipairs(type(values) == "table" and values or {values}) do out[i] = hop.deg(value) end
   return out
 end
-local alpha = list(params.alphas or "15")
+local alpha = degrees(params.alphas or 15)
 local k = params.n_k and hop.range(1000, 8000, params.n_k) or {params.k or 4000}
 local y = hop.range(0.25, 0.65, params.n_y or 8)
 local E = 35
@@ -121,14 +121,15 @@ local function plot_models(out, a, title)
                          {ode, measured, "ODE leg", "points"}} do
     if has_stable(model[2], a) then
       series[#series + 1] = {trace = model[1], x = x, y = {"basin_lower", "basin_upper"},
-                             kind = "band", where = where, group = group, legend = false}
+                             kind = "band", where = where, group = group,
+                             label = model[3] .. " basin"}  -- in its fixed points' colour
       series[#series + 1] = {trace = model[1], x = x, y = "y", kind = model[4], where = where,
                              group = group, label = model[3]}
     end
   end
   if #series == 0 then return false end
   hop.plot{series = series, out = out, title = title,
-           yrange = {0.25, 0.65}, ylabel = "apex height y (m)", key = "top left"}
+           yrange = {0.25, 0.65}, ylabel = "apex height y (m)"}
   return true
 end
 
@@ -153,10 +154,17 @@ say(string.format("  stable fixed points %.4f m apart at most, basin edges %.4f 
                   worst_edge))
 if #disagreements > 0 then say("  where they disagree (fixed points found):") end
 for _, line in ipairs(disagreements) do say(line) end
+local alpha_text = {}
+for i, a in ipairs(alpha) do alpha_text[i] = string.format("%g", hop.todeg(a)) end
+local grid = string.format("alpha %s deg, k %s N/m, %d heights", table.concat(alpha_text, ", "),
+                           #k > 1 and string.format("%g-%g", k[1], k[#k]) or
+                           string.format("%g", k[1]), #y)
 say(string.format("headline: | Fig. 3a, ODE leg (%s map) | cells where SLIPic predicts the " ..
-                  "leg's stability | SLIPic predicts the leg | %d of %d |", map, agree, cells))
+                  "leg's stability (%s) | SLIPic predicts the leg | %d of %d | - |", map, grid,
+                  agree, cells))
 say(string.format("headline: | Fig. 3a, ODE leg (%s map) | stable fixed point, SLIPic - ODE " ..
-                  "leg (m) | close | %.4f at most |", map, worst_y))
+                  "leg (m) | close | %.4f at most (basin edges %.4f) | - |", map, worst_y,
+                  worst_edge))
 say(string.format("fig3_legsim: %.1f s CPU on rank 0, %d s wall", os.clock() - start,
                   os.time() - wall))
 -- The claim: SLIPic predicts where the leg is stable (at least 3 cells in 4) and, where both

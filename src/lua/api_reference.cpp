@@ -22,7 +22,7 @@ std::vector<Entry> group_by_spec(const std::vector<Registered>& functions, bool 
   std::vector<Entry> entries;
   std::map<const FunctionSpec*, std::size_t> index;
   for (const Registered& f : functions) {
-    if ((f.name.find(':') != std::string::npos) != methods) continue;
+    if (!f.spec || (f.name.find(':') != std::string::npos) != methods) continue;
     auto [at, added] = index.emplace(f.spec, entries.size());
     if (added) entries.push_back({{}, f.spec});
     entries[at->second].names.push_back(f.name);

@@ -14,6 +14,7 @@ namespace hoplab::lua {
 namespace {
 
 constexpr const char* kRunClass = "hop.Run";
+constexpr const char* kStepClass = kStepResultClass;  // help("hop.Step"), help(step)
 
 // t[key] (or t[key][sub]) as a number, NaN when absent; raw, so printing runs no user code.
 double number_field(lua_State* L, int table, const char* key, const char* sub = nullptr) {
@@ -157,6 +158,20 @@ const std::vector<Field>& run_result_fields() {
       {"terrain", "", "the ground it ran on (hop.Terrain)"},
   };
   return fields;
+}
+
+const std::vector<Field>* result_fields(const std::string& name) {
+  if (name == kRunClass) return &run_result_fields();
+  if (name == kStepClass) return &step_result_fields();
+  return nullptr;
+}
+
+const std::vector<Field>* result_fields(lua_State* L, int index) {
+  if (!lua_istable(L, index) || luaL_getmetafield(L, index, "__name") != LUA_TSTRING)
+    return nullptr;
+  const std::string name = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  return result_fields(name);
 }
 
 void raise_if_interrupted(lua_State* L, const RunOutcome& outcome) {

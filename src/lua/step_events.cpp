@@ -8,7 +8,6 @@ namespace hoplab::lua {
 namespace {
 
 constexpr const char* kStoreKey = "hoplab.step_events";  // registry: result -> StepEvents
-constexpr const char* kMetaKey = "hoplab.StepResult";    // registry: the results' metatable
 
 struct StepEvents {
   EventState touchdown, liftoff;
@@ -94,13 +93,9 @@ int result_pairs(lua_State* L) {
   return 3;
 }
 
-// The results' metatable (no __name: a result prints as the table it is).
+// The results' metatable, registered as kStepResultClass (its __name).
 void push_metatable(lua_State* L) {
-  if (lua_getfield(L, LUA_REGISTRYINDEX, kMetaKey) == LUA_TTABLE) return;
-  lua_pop(L, 1);
-  lua_createtable(L, 0, 2);
-  lua_pushvalue(L, -1);
-  lua_setfield(L, LUA_REGISTRYINDEX, kMetaKey);
+  if (luaL_newmetatable(L, kStepResultClass) == 0) return;
   lua_pushcfunction(L, result_index);
   lua_setfield(L, -2, "__index");
   lua_pushcfunction(L, result_pairs);
@@ -124,7 +119,7 @@ void attach_step_events(lua_State* L, const EventState& touchdown, const EventSt
 
 void complete_step_events(lua_State* L, int index) {
   if (!lua_istable(L, index) || !lua_getmetatable(L, index)) return;
-  luaL_getmetatable(L, kMetaKey);
+  luaL_getmetatable(L, kStepResultClass);
   const bool is_result = lua_rawequal(L, -1, -2);
   lua_pop(L, 2);
   if (is_result) build_fields(L, index);

@@ -51,7 +51,7 @@ TEST_F(InputEdgesTest, AnImageNameThatIsOnlyAnExtensionIsRefused) {
   // Issue 27: out = ".svg" (a hidden file without an extension) said "the disk may be full".
   EXPECT_EQ(error_of("hop.plot{trace = hop.trace{columns = {'t', 'y'}, data = {t = {0, 1}, "
                      "y = {1, 2}}}, y = 'y', out = '.svg'}"),
-            "test:1: hop.plot: out must be a file name ending in .png or .svg, got " +
+            "test:1: hop.plot: out must be a file name ending in .png, .svg or .pdf, got " +
                 ("\"" + (out_ / ".svg").string() + "\"").substr(0, 57) + "...");
 }
 

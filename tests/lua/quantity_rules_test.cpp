@@ -41,7 +41,7 @@ TEST_F(QuantityRulesTest, EveryAngleOfAttackHasTheSameRule) {
   for (const char* call : calls) {
     char chunk[256];
     std::snprintf(chunk, sizeof chunk, call, "math.pi / 2");
-    EXPECT_NE(error_of(chunk).find("must be in (-pi/2, pi/2), got 1.5707963267948966"),
+    EXPECT_NE(error_of(chunk).find("must be in (-pi/2, pi/2), got 1.5708"),
               std::string::npos)
         << chunk << ": " << error_of(chunk);
   }

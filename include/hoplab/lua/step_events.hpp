@@ -12,6 +12,9 @@
 
 namespace hoplab::lua {
 
+// The __name of a step result's metatable, by which help(r) knows it.
+inline constexpr const char* kStepResultClass = "hop.Step";
+
 // Gives the table on top of the stack the lazy fields touchdown and liftoff.
 void attach_step_events(lua_State* L, const EventState& touchdown, const EventState& liftoff);
 
