@@ -31,6 +31,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # libode, liblua5.4, libsundials, libedi
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "gnuplot-nox")  # hop.plot runs it
 # What a program built against the installed package needs (find_package(hoplab)).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
-    "libeigen3-dev, libsundials-dev, libode-dev, liblua5.4-dev, nlohmann-json3-dev, libboost-dev, libedit-dev, pkg-config")
+    "libeigen3-dev, libsundials-dev, libode-dev, liblua5.4-dev, nlohmann-json3-dev, libboost-dev, pkg-config")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

@@ -13,8 +13,8 @@
 #include "hoplab/cli/command_line.hpp"
 #include "hoplab/core/mpi.hpp"
 #include "hoplab/core/version.hpp"
-#include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
+#include "repl.hpp"
 
 namespace {
 

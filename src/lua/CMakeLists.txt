@@ -1,6 +1,6 @@
 hoplab_layer(lua
   SOURCES spec.cpp args.cpp binding.cpp help_text.cpp callback.cpp context.cpp runtime.cpp
-          safe_loading.cpp interrupt_hook.cpp pretty.cpp completion.cpp repl.cpp values.cpp
+          safe_loading.cpp interrupt_hook.cpp values.cpp
           column_docs.cpp run_result.cpp spring_options.cpp basics_binding.cpp
           trace_binding.cpp leg_binding.cpp terrain_arg.cpp model_binding.cpp slip_binding.cpp
           slipic_binding.cpp terrain_binding.cpp deadbeat_binding.cpp run_commands.cpp
@@ -9,4 +9,4 @@ hoplab_layer(lua
           map_binding.cpp periodic_scan_binding.cpp viability_binding.cpp plot_binding.cpp
           animate_binding.cpp fit_binding.cpp stable_speed_binding.cpp trace_lock.cpp
   DEPS hoplab_core hoplab_model hoplab_leg hoplab_slip hoplab_slipic hoplab_plan hoplab_sim
-       hoplab_analysis hoplab_view PkgConfig::LUA PkgConfig::EDIT)
+       hoplab_analysis hoplab_view PkgConfig::LUA)

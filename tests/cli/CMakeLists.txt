@@ -5,6 +5,10 @@ hoplab_gtest(cli_test
 target_compile_definitions(cli_test PRIVATE HOPLAB_EXE="$<TARGET_FILE:hoplab>"
                                             HOPLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test hoplab)
+# The REPL's parts in-process: tab completion and the printed form of values.
+hoplab_gtest(repl_parts_test
+  SOURCES completion_test.cpp pretty_test.cpp
+  DEPS hoplab_cli_repl)
 if(HOPLAB_MPI AND MPIEXEC_EXECUTABLE)  # the MPI tests run hoplab under mpirun
   target_compile_definitions(cli_test PRIVATE HOPLAB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

@@ -1,7 +1,6 @@
 hoplab_gtest(lua_test
-  SOURCES runtime_test.cpp binding_test.cpp pretty_test.cpp completion_test.cpp
-          leg_binding_test.cpp slip_binding_test.cpp slipic_binding_test.cpp
-          planner_binding_test.cpp legsim_binding_test.cpp
+  SOURCES runtime_test.cpp binding_test.cpp leg_binding_test.cpp slip_binding_test.cpp
+          slipic_binding_test.cpp planner_binding_test.cpp legsim_binding_test.cpp
           sweep_binding_test.cpp hardening_test.cpp api_contract_test.cpp
           animate_binding_test.cpp fit_binding_test.cpp map_binding_test.cpp
           viability_binding_test.cpp callback_mutation_test.cpp

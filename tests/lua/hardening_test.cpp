@@ -3,7 +3,6 @@
 // Ctrl-C request after a caught interrupt. Each case crashed, read freed memory or misbehaved
 // before its fix (ASan and UBSan run this suite too).
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/lua/completion.hpp"
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {
@@ -166,15 +165,6 @@ TEST_F(HardeningTest, TraceOptionsAndRowsTakeOnlyWhatTheyName) {
   EXPECT_EQ(error_of("local tr = hop.trace{columns = {'t', 'y'}} tr:push{1, 2, t = 5}"),
             "test:1: trace:push: row must be a list of values or a table of named values, not "
             "both, got a mixed table");
-}
-
-TEST_F(HardeningTest, CompletionSurvivesAnIndexThatRaises) {
-  ASSERT_EQ(eval("trap = setmetatable({}, {__index = function() error('trap') end}) "
-                 "debug.setmetatable(trap, setmetatable({}, {__index = function() "
-                 "error('deeper') end})) return 1"),
-            "1");
-  EXPECT_TRUE(protected_completions(L(), "trap:x").empty());
-  EXPECT_EQ(protected_completions(L(), "hop.tra"), std::vector<std::string>{"hop.trace"});
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "hoplab/lua/repl.hpp"
+#include "repl.hpp"
 
 #include <editline/readline.h>
 
@@ -12,9 +12,9 @@
 #include <optional>
 #include <vector>
 
+#include "completion.hpp"
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/lua/completion.hpp"
-#include "hoplab/lua/pretty.hpp"
+#include "pretty.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,6 +1,6 @@
-#include "hoplab/lua/completion.hpp"
+#include "completion.hpp"
 
-#include "lua_fixture.hpp"
+#include "lua/lua_fixture.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -20,6 +20,15 @@ TEST_F(CompletionTest, GlobalsFieldsAndMethods) {
   EXPECT_TRUE(completions(L(), "nosuch.x").empty());
   EXPECT_TRUE(completions(L(), "hop.deg.x").empty());
   EXPECT_EQ(lua_gettop(L()), 0);  // the stack is left as it was
+}
+
+TEST_F(CompletionTest, SurvivesAnIndexThatRaises) {
+  ASSERT_EQ(eval("trap = setmetatable({}, {__index = function() error('trap') end}) "
+                 "debug.setmetatable(trap, setmetatable({}, {__index = function() "
+                 "error('deeper') end})) return 1"),
+            "1");
+  EXPECT_TRUE(protected_completions(L(), "trap:x").empty());
+  EXPECT_EQ(protected_completions(L(), "hop.tra"), std::vector<std::string>{"hop.trace"});
 }
 
 }  // namespace

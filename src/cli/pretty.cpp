@@ -1,4 +1,4 @@
-#include "hoplab/lua/pretty.hpp"
+#include "pretty.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "hoplab/lua/completion.hpp"
+#include "completion.hpp"
 
 #include <algorithm>
 #include <cctype>

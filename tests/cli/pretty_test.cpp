@@ -1,6 +1,6 @@
-#include "hoplab/lua/pretty.hpp"
+#include "pretty.hpp"
 
-#include "lua_fixture.hpp"
+#include "lua/lua_fixture.hpp"
 
 namespace hoplab::lua {
 namespace {
