@@ -6,18 +6,18 @@
 #include <deque>
 #include <stdexcept>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
-#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/view/animation.hpp"
 #include "hoplab/view/map_viewer.hpp"
 #include "hoplab/view/terrain_profile.hpp"
+#include "model_binding.hpp"
+#include "terrain_arg.hpp"
+#include "trace_lock.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -6,11 +6,11 @@
 #include <utility>
 #include <vector>
 
+#include "bindings.hpp"
+#include "help_text.hpp"
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/help_text.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -6,7 +6,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/args.hpp"
-#include "hoplab/lua/interrupt_hook.hpp"
+#include "interrupt_hook.hpp"
 
 namespace hoplab::lua {
 namespace {

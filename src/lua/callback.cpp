@@ -1,12 +1,12 @@
-#include "hoplab/lua/callback.hpp"
+#include "callback.hpp"
 
 #include <stdexcept>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/interrupt_hook.hpp"
-#include "hoplab/lua/value_identity.hpp"
+#include "interrupt_hook.hpp"
+#include "value_identity.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,4 +1,4 @@
-#include "hoplab/lua/column_docs.hpp"
+#include "column_docs.hpp"
 
 namespace hoplab::lua {
 

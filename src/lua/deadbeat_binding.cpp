@@ -1,14 +1,14 @@
 // hop.deadbeat: the dead-beat planner (src/plan) and its arguments for planned runs.
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/planner_arg.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
+#include "model_binding.hpp"
+#include "planner_arg.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -3,16 +3,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bindings.hpp"
 #include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/study_call.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/view/progress_bar.hpp"
+#include "study_call.hpp"
 
 namespace hoplab::lua {
 namespace {

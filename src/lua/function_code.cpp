@@ -1,4 +1,4 @@
-#include "hoplab/lua/function_code.hpp"
+#include "function_code.hpp"
 
 #include <algorithm>
 #include <cstdio>

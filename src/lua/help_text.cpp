@@ -1,4 +1,4 @@
-#include "hoplab/lua/help_text.hpp"
+#include "help_text.hpp"
 
 #include <sys/ioctl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "hoplab/lua/interrupt_hook.hpp"
+#include "interrupt_hook.hpp"
 
 #include <csignal>
 

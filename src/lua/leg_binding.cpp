@@ -1,6 +1,7 @@
 // hop.leg and the Leg class: the analytic articulated leg (src/leg) for scripts.
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/leg/dynamics.hpp"
 #include "hoplab/leg/impact.hpp"
@@ -10,7 +11,6 @@
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/values.hpp"
 
 namespace hoplab::lua {

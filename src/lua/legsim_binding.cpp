@@ -2,20 +2,20 @@
 // hop.knee_torque, the torque-deflection analysis of one stance (Fig. 5).
 #include <cmath>
 
+#include "bindings.hpp"
+#include "column_docs.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/column_docs.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/run_commands.hpp"
-#include "hoplab/lua/run_result.hpp"
-#include "hoplab/lua/spring_options.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/sim/knee_torque.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 #include "hoplab/sim/legsim_step_model.hpp"
+#include "model_binding.hpp"
+#include "run_commands.hpp"
+#include "run_result.hpp"
+#include "spring_options.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

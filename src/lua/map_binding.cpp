@@ -6,16 +6,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bindings.hpp"
 #include "hoplab/analysis/cell_engine.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/mpi.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/interrupt_hook.hpp"
-#include "hoplab/lua/study_call.hpp"
-#include "hoplab/lua/value_identity.hpp"
 #include "hoplab/lua/values.hpp"
+#include "interrupt_hook.hpp"
+#include "study_call.hpp"
+#include "value_identity.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,21 +1,21 @@
-#include "hoplab/lua/model_binding.hpp"
+#include "model_binding.hpp"
 
 #include <cmath>
 #include <memory>
 #include <optional>
 
+#include "bindings.hpp"
+#include "column_docs.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/column_docs.hpp"
-#include "hoplab/lua/run_commands.hpp"
-#include "hoplab/lua/run_result.hpp"
-#include "hoplab/lua/study_call.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/model/trajectory.hpp"
+#include "run_commands.hpp"
+#include "run_result.hpp"
+#include "study_call.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

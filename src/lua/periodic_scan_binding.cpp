@@ -2,14 +2,14 @@
 // a study of the cell engine (analysis/periodic_scan.hpp).
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/analysis/periodic_scan.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/study_call.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
+#include "model_binding.hpp"
+#include "study_call.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,13 +1,13 @@
 // hop.plot: Traces drawn by gnuplot into PNG or SVG files (core/plot.hpp).
 #include <algorithm>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/view/plot.hpp"
+#include "trace_lock.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,9 +1,9 @@
 // hop.range(a, b, n): n evenly spaced numbers from a to b, both ends included.
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 
 namespace hoplab::lua {
 namespace {

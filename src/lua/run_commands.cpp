@@ -1,13 +1,13 @@
-#include "hoplab/lua/run_commands.hpp"
+#include "run_commands.hpp"
 
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
+#include "callback.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/lua/callback.hpp"
-#include "hoplab/lua/planner_arg.hpp"
 #include "hoplab/lua/values.hpp"
+#include "planner_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,13 +1,13 @@
-#include "hoplab/lua/run_result.hpp"
+#include "run_result.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "bindings.hpp"
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/interrupt_hook.hpp"
-#include "hoplab/lua/safe_loading.hpp"
+#include "interrupt_hook.hpp"
+#include "safe_loading.hpp"
 
 namespace hoplab::lua {
 namespace {

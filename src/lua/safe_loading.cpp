@@ -1,4 +1,4 @@
-#include "hoplab/lua/safe_loading.hpp"
+#include "safe_loading.hpp"
 
 #include <cstring>
 

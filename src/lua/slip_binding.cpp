@@ -1,11 +1,11 @@
 // hop.slip: the SLIP model (src/slip) with the shared model methods (model_binding.hpp).
+#include "bindings.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/spring_options.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slip/slip_model.hpp"
+#include "model_binding.hpp"
+#include "spring_options.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,11 +1,11 @@
 // hop.slipic: SLIP with impact compensation (src/slipic) with the shared model methods.
+#include "bindings.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/spring_options.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "model_binding.hpp"
+#include "spring_options.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,4 +1,4 @@
-#include "hoplab/lua/spring_options.hpp"
+#include "spring_options.hpp"
 
 namespace hoplab::lua {
 

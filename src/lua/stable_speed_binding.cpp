@@ -2,13 +2,13 @@
 // range (analysis/stable_speed.hpp, paper Fig. 3c), as a Trace.
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/analysis/stable_speed.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
+#include "model_binding.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,14 +1,14 @@
-#include "hoplab/lua/study_call.hpp"
+#include "study_call.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/mpi.hpp"
 #include "hoplab/core/units.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
 #include "hoplab/lua/values.hpp"
 

@@ -4,17 +4,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bindings.hpp"
+#include "column_docs.hpp"
 #include "hoplab/analysis/sweep.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/column_docs.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/study_call.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "model_binding.hpp"
+#include "study_call.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -1,11 +1,11 @@
-#include "hoplab/lua/terrain_arg.hpp"
+#include "terrain_arg.hpp"
 
 #include <cmath>
 #include <string>
 
+#include "callback.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/callback.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/plan/polyline_terrain.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -2,15 +2,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/core/csv.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/units.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/trace_lock.hpp"
 #include "hoplab/lua/values.hpp"
+#include "trace_lock.hpp"
 
 namespace hoplab::lua {
 namespace {

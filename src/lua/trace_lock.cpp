@@ -1,4 +1,4 @@
-#include "hoplab/lua/trace_lock.hpp"
+#include "trace_lock.hpp"
 
 #include <iterator>
 #include <map>

@@ -1,4 +1,4 @@
-#include "hoplab/lua/value_identity.hpp"
+#include "value_identity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,12 +8,12 @@
 #include <set>
 #include <string>
 
+#include "bindings.hpp"
+#include "function_code.hpp"
 #include "hoplab/analysis/study_identity.hpp"
 #include "hoplab/leg/params.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/function_code.hpp"
 #include "hoplab/plan/deadbeat.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 

@@ -4,18 +4,18 @@
 #include <chrono>
 #include <cmath>
 
+#include "bindings.hpp"
+#include "column_docs.hpp"
 #include "hoplab/analysis/viability.hpp"
 #include "hoplab/analysis/viability_study.hpp"
 #include "hoplab/analysis/viability_trace.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/column_docs.hpp"
-#include "hoplab/lua/model_binding.hpp"
-#include "hoplab/lua/study_call.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/lua/values.hpp"
+#include "model_binding.hpp"
+#include "study_call.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 namespace {

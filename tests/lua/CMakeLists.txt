@@ -6,3 +6,5 @@ hoplab_gtest(lua_test
           viability_binding_test.cpp callback_mutation_test.cpp
           study_identity_test.cpp
   DEPS hoplab_lua)
+# White-box tests of the binding layer read its private headers (help_text.hpp).
+target_include_directories(lua_test PRIVATE ${PROJECT_SOURCE_DIR}/src/lua)

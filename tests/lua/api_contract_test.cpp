@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include "help_text.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/help_text.hpp"
 #include "lua_fixture.hpp"
 
 namespace hoplab::lua {

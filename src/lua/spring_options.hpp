@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "hoplab/lua/args.hpp"
-#include "hoplab/lua/terrain_arg.hpp"
 #include "hoplab/slip/slip_params.hpp"
+#include "terrain_arg.hpp"
 
 namespace hoplab::lua {
 
