@@ -110,9 +110,13 @@ if(HOPLAB_BUILD_TESTS AND NOT HOPLAB_FUZZ)
     add_subdirectory(tests/${layer})
   endforeach()
   add_subdirectory(tests/package)
-  # A lower layer never includes a higher one (the order above).
+  # A lower layer never includes nor links a higher one (the order above); and the check
+  # catches an upward include and an upward link made on a scratch copy.
   add_test(NAME layers.include_graph
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_layers ${HOPLAB_LAYERS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME layers.check_catches
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_check_layers ${HOPLAB_LAYERS}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
 if(HOPLAB_BUILD_BENCHMARKS AND NOT HOPLAB_FUZZ)
