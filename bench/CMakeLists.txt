@@ -1,7 +1,7 @@
 hoplab_bench(slip_bench slip_bench.cpp)
 target_link_libraries(slip_bench PRIVATE hoplab_slip)
 hoplab_bench(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE hoplab_sim hoplab_plan)
+target_link_libraries(sim_bench PRIVATE hoplab_sim)
 hoplab_bench(plan_bench plan_bench.cpp)
 target_link_libraries(plan_bench PRIVATE hoplab_plan hoplab_slipic)
 hoplab_bench(view_bench view_bench.cpp)

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/plan/deadbeat.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 

@@ -4,7 +4,7 @@
 # fixed crashes through them (fuzz.*.replay).
 set(HOPLAB_FUZZ_TARGETS lua terrain_csv cli)
 set(fuzz_lua_DEPS hoplab_lua)
-set(fuzz_terrain_csv_DEPS hoplab_plan)
+set(fuzz_terrain_csv_DEPS hoplab_core)
 set(fuzz_cli_DEPS hoplab_cli_args)
 
 foreach(target ${HOPLAB_FUZZ_TARGETS})

@@ -4,7 +4,7 @@
 #include <string_view>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/plan/terrain_csv.hpp"
+#include "hoplab/core/terrain_csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

@@ -5,10 +5,10 @@
 
 #include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/values.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "terrain_arg.hpp"
 
 namespace hoplab::lua {
@@ -181,10 +181,9 @@ int terrain_tostring(lua_State* L) {
   double h;
   if (terrain.flat(&h))
     lua_pushstring(L, ("hop.Terrain(flat at " + display_number(h) + " m)").c_str());
-  else if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain))
+  else if (const auto* profile = terrain.profile())
     lua_pushstring(
-        L, ("hop.Terrain(profile of " + std::to_string(polyline->vertices().size()) + " points)")
-               .c_str());
+        L, ("hop.Terrain(profile of " + std::to_string(profile->size()) + " points)").c_str());
   else
     lua_pushstring(L, "hop.Terrain");
   return 1;

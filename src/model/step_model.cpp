@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/units.hpp"
 
 namespace hoplab {
 namespace {

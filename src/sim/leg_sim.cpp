@@ -5,6 +5,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/core/units.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/kinematics.hpp"
 #include "hoplab/model/foothold.hpp"

@@ -12,5 +12,5 @@ hoplab_layer(view
           run_scene.cpp scene_ground.cpp scene_plots.cpp scene_layout.cpp terrain_profile.cpp
           svg_animation.cpp scene_json.cpp html_viewer.cpp gif_animation.cpp subprocess.cpp
           animation_file.cpp map_viewer.cpp ${viewer_assets}
-  DEPS hoplab_core hoplab_leg hoplab_plan)
+  DEPS hoplab_core hoplab_leg)
 target_include_directories(hoplab_view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 
 namespace hoplab {
 
@@ -14,8 +13,10 @@ std::vector<ViewPoint> terrain_profile(const Terrain& terrain, double x_min, dou
     throw InputError("terrain", "a profile over an x range with x_max > x_min",
                      "[" + format_number(x_min) + ", " + format_number(x_max) + "]");
   std::vector<ViewPoint> points{{x_min, terrain.height(x_min)}};
-  if (const auto* polyline = dynamic_cast<const PolylineTerrain*>(&terrain)) {
-    for (const TerrainVertex& v : polyline->vertices())
+  // A profile that bends (more than flat ground's one vertex) is drawn through its vertices.
+  const std::vector<TerrainVertex>* profile = terrain.profile();
+  if (profile && profile->size() > 1) {
+    for (const TerrainVertex& v : *profile)
       if (v.x > x_min && v.x < x_max) points.push_back({v.x, v.h});
   } else if (!terrain.flat(nullptr)) {
     spacing = std::max(spacing, (x_max - x_min) / 1e5);

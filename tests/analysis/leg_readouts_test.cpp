@@ -12,14 +12,14 @@
 #include "hoplab/analysis/leg_targets.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/model/trajectory.hpp"
-#include "hoplab/slipic/slipic_params.hpp"
 #include "hoplab/plan/deadbeat.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "hoplab/slipic/slipic_params.hpp"
 
 namespace hoplab {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "hoplab/analysis/viability.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 #include "support/reference_slip.hpp"

@@ -6,7 +6,7 @@
 
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 

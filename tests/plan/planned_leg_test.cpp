@@ -1,8 +1,8 @@
 // The ODE leg planned hop by hop with SLIPic (paper sec. III.C) over long and uneven ground.
 #include <gtest/gtest.h>
 
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/plan/deadbeat.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 

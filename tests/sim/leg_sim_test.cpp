@@ -12,9 +12,9 @@
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/interrupt.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/model/trajectory.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {

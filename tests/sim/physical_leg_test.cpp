@@ -8,9 +8,9 @@
 #include <cmath>
 #include <random>
 
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/leg/presets.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 #include "hoplab/sim/legsim_step_model.hpp"
 

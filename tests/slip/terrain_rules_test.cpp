@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 namespace hoplab {

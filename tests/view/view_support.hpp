@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/core/trace.hpp"
 #include "hoplab/model/trajectory.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
 #include "hoplab/sim/leg_sim.hpp"
 #include "hoplab/view/run_scene.hpp"
 

@@ -1,10 +1,11 @@
 #pragma once
 // Ground profile y = height(x). Models ask it for the height under the foot and for the first
 // contact of a point on a ballistic path (the foot in flight). FlatTerrain answers in closed
-// form; other profiles (plan/ adds steps, CSV profiles, random steps; lua/ wraps Lua functions)
-// refine first_contact or rely on the sampled default. A piecewise-linear terrain also gives its
-// exact profile (profile()), from which the simulation builds its contact geometry and the
-// models find step edges.
+// form; other profiles (polyline_terrain.hpp: steps, CSV profiles, random steps; lua/ wraps Lua
+// functions) refine first_contact or rely on the sampled default. A piecewise-linear terrain
+// also gives its exact profile (profile()), from which the simulation builds its contact
+// geometry, the models find step edges and the views draw it: code asks a terrain what it is
+// through this interface (flat, profile, identity), never through its class.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>

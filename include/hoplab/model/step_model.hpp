@@ -21,10 +21,8 @@ struct Apex {
   double vx = 0.0;
 };
 
-// The largest |x| (m) of an apex: the models compute in absolute coordinates, and up to 1e6 m
-// the rounding of x (1.2e-10 m) stays far below every tolerance of their results.
-inline constexpr double kMaxPosition = 1e6;
-// x within +-kMaxPosition, y finite, vx >= 0 and finite; throws InputError("x" | "y" | "vx").
+// x within +-kMaxPosition (core/units.hpp), y finite, vx >= 0 and finite; throws
+// InputError("x" | "y" | "vx").
 void check_apex(const Apex& apex);
 
 // Physical outcomes of a step that did not reach the next apex. Never errors.

@@ -1,6 +1,6 @@
 #pragma once
-// The ground of a drawing as vertices: a polyline terrain's own vertices (its risers exact),
-// flat ground's two ends, or any other profile sampled evenly.
+// The ground of a drawing as vertices: a terrain's exact profile (its vertices, its risers
+// exact), flat ground's two ends, or any other ground sampled evenly.
 #include <vector>
 
 #include "hoplab/core/terrain.hpp"

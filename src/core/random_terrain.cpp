@@ -1,8 +1,8 @@
 #include <random>
 
 #include "hoplab/core/errors.hpp"
-#include "hoplab/model/step_model.hpp"
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/core/units.hpp"
 
 namespace hoplab {
 

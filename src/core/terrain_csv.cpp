@@ -1,4 +1,4 @@
-#include "hoplab/plan/terrain_csv.hpp"
+#include "hoplab/core/terrain_csv.hpp"
 
 #include <sys/stat.h>
 

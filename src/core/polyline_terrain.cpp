@@ -1,4 +1,4 @@
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 
 #include <algorithm>
 #include <cmath>

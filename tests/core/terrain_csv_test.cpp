@@ -1,6 +1,6 @@
 // hop.terrain.from_csv's parser: RFC 4180 quoting as the Trace writer produces it, a duplicate
 // column refused, and files that never end (FIFOs, devices) refused before they are read.
-#include "hoplab/plan/terrain_csv.hpp"
+#include "hoplab/core/terrain_csv.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "hoplab/plan/polyline_terrain.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 
 namespace hoplab {
 
