@@ -100,7 +100,7 @@ function(hoplab_bench name)
 endfunction()
 
 # Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
-set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis view lua cli)
+set(HOPLAB_LAYERS core model slip leg slipic sim plan analysis fit view lua cli)
 foreach(layer ${HOPLAB_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

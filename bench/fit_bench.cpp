@@ -1,10 +1,10 @@
-// Cost of one leg-fit evaluation (analysis/leg_readouts.hpp): every target of the paper for the
+// Cost of one leg-fit evaluation (fit/leg_readouts.hpp): every target of the paper for the
 // paper leg, and each figure's computation alone, so the fit's run time (evaluations x this)
 // can be predicted and the slowest read-out found.
 #include <benchmark/benchmark.h>
 
-#include "hoplab/analysis/leg_readouts.hpp"
-#include "hoplab/analysis/leg_targets.hpp"
+#include "hoplab/fit/leg_readouts.hpp"
+#include "hoplab/fit/leg_targets.hpp"
 #include "hoplab/leg/presets.hpp"
 
 namespace {

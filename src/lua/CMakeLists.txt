@@ -9,4 +9,4 @@ hoplab_layer(lua
           map_binding.cpp periodic_scan_binding.cpp viability_binding.cpp plot_binding.cpp
           animate_binding.cpp fit_binding.cpp stable_speed_binding.cpp trace_lock.cpp
   DEPS hoplab_core hoplab_model hoplab_leg hoplab_slip hoplab_slipic hoplab_plan hoplab_sim
-       hoplab_analysis hoplab_view PkgConfig::LUA)
+       hoplab_analysis hoplab_fit hoplab_view PkgConfig::LUA)

@@ -1,11 +1,11 @@
 // hop.fit_leg, hop.leg_readouts, hop.leg_targets and hop.target_residual: the leg fitted to the
-// paper's read-outs (analysis/leg_fit.hpp) for scripts.
+// paper's read-outs (fit/leg_fit.hpp) for scripts.
 #include <cmath>
 #include <cstdio>
 
 #include "bindings.hpp"
-#include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Named legs. "fig2" (also "default") is LegParams{}: 3.6/1.2/0.6 kg on 0.2 m segments, the
 // forward-knee leg chosen for Fig. 2 alone. "paper" is the one leg fitted to all of the paper's
-// read-outs at once (scripts/fit_leg.lua, analysis/leg_fit.hpp), with the knee the fit chose
+// read-outs at once (scripts/fit_leg.lua, fit/leg_fit.hpp), with the knee the fit chose
 // for the figures that do not name one; every figure script uses it.
 #include <string>
 #include <vector>

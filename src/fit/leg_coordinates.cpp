@@ -2,8 +2,8 @@
 // in which the physical bounds of a segment are a box.
 #include <cmath>
 
-#include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 
 namespace hoplab {
 namespace {

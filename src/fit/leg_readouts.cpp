@@ -1,6 +1,6 @@
 // The paper's read-outs computed for a leg (leg_readouts.hpp): one computation per figure, run
 // only when one of its targets is asked for.
-#include "hoplab/analysis/leg_readouts.hpp"
+#include "hoplab/fit/leg_readouts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,11 @@
 #include <map>
 #include <optional>
 
-#include "hoplab/analysis/leg_targets.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/analysis/stable_speed.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/fit/leg_targets.hpp"
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/model/trajectory.hpp"

@@ -1,8 +1,8 @@
-// The leg fit (analysis/leg_fit.hpp): from a perturbed start it returns to the leg whose own
+// The leg fit (fit/leg_fit.hpp): from a perturbed start it returns to the leg whose own
 // read-outs are the targets; a target no leg in the bounds can reach is reported as not met
 // with its residual; the coordinates keep the total mass and the physical bounds; bad input
 // names the parameter. The targets are the Fig. 2 ones, which take milliseconds a leg.
-#include "hoplab/analysis/leg_fit.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,18 +1,18 @@
-// The paper's read-outs for a leg (analysis/leg_readouts.hpp) against computations made here:
+// The paper's read-outs for a leg (fit/leg_readouts.hpp) against computations made here:
 // ballistic flight, the massless-segment limit (SLIPic equals SLIP, and the knee torque is the
 // leg force times the knee's distance from the hip-foot line), the leg's geometry, and the
 // Fig. 4 energy step bracketed by dead-beat runs.
-#include "hoplab/analysis/leg_readouts.hpp"
+#include "hoplab/fit/leg_readouts.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "hoplab/analysis/leg_fit.hpp"
-#include "hoplab/analysis/leg_targets.hpp"
 #include "hoplab/analysis/return_map.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/fit/leg_fit.hpp"
+#include "hoplab/fit/leg_targets.hpp"
 #include "hoplab/leg/inverse_kinematics.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/model/trajectory.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The paper's read-outs as targets for the leg (Hutter et al. 2010, Fig. 2-5 and sec. II.G):
-// each one a quantity hoplab computes for a leg (analysis/leg_readouts.hpp), the value read off
+// each one a quantity hoplab computes for a leg (fit/leg_readouts.hpp), the value read off
 // the paper, a tolerance (the read-off accuracy, or the paper's own spread) and whether the
 // paper gives it as a value or as a bound. Values are SI (angles in rad).
 #include <string>

@@ -1,5 +1,5 @@
 // Bounded derivative-free least squares on NLopt (least_squares.hpp).
-#include "hoplab/analysis/least_squares.hpp"
+#include "hoplab/fit/least_squares.hpp"
 
 #include <cmath>
 #include <exception>

@@ -2,10 +2,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "hoplab/analysis/leg_fit.hpp"
 #include "hoplab/core/atomic_file.hpp"
 #include "hoplab/core/csv_format.hpp"
 #include "hoplab/core/version.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 
 namespace hoplab {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 // Fitting the leg to the paper's read-outs at once: the leg's mass distribution and segment
 // lengths (within physical bounds, total mass fixed) that minimise the sum of squared residuals
-// of a table of targets (analysis/leg_targets.hpp), each computed for the leg by the figure's
-// own computation (analysis/leg_readouts.hpp), with NLopt's bounded derivative-free least
-// squares (analysis/least_squares.hpp).
+// of a table of targets (fit/leg_targets.hpp), each computed for the leg by the figure's
+// own computation (fit/leg_readouts.hpp), with NLopt's bounded derivative-free least
+// squares (fit/least_squares.hpp).
 //
 // The free parameters are coordinates of the leg in which the physical bounds are a box:
 //   thigh.mass, shank.mass         kg; the main body takes the rest of the total mass
@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "hoplab/analysis/least_squares.hpp"
-#include "hoplab/analysis/leg_readouts.hpp"
-#include "hoplab/analysis/leg_targets.hpp"
 #include "hoplab/core/csv.hpp"
+#include "hoplab/fit/least_squares.hpp"
+#include "hoplab/fit/leg_readouts.hpp"
+#include "hoplab/fit/leg_targets.hpp"
 #include "hoplab/leg/params.hpp"
 
 namespace hoplab {

@@ -1,6 +1,6 @@
 // The leg fit (leg_fit.hpp): the targets' residuals as a function of the free coordinates,
 // minimised by least_squares.
-#include "hoplab/analysis/leg_fit.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The paper's read-outs with their tolerances (leg_targets.hpp). The values are those of the
 // paper's text and figures (read off the plots to about 2 % of a value and 0.01 m of a
 // position); angles from the vertical.
-#include "hoplab/analysis/leg_targets.hpp"
+#include "hoplab/fit/leg_targets.hpp"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's read-outs computed for a leg (the targets of analysis/leg_targets.hpp), each by
+// The paper's read-outs computed for a leg (the targets of fit/leg_targets.hpp), each by
 // the computation that makes the figure, at the paper's conditions (k = 4000 N/m, l0- = 0.30 m,
 // g = 9.81 m/s^2, level ground unless the figure has steps):
 //   Fig. 2    SLIPic's periodic alpha from the apex 0.5 m at 2.5 m/s (the lowest of 1..60 deg)

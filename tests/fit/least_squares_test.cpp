@@ -1,8 +1,8 @@
-// Bounded derivative-free least squares (analysis/least_squares.hpp): known parameters of
+// Bounded derivative-free least squares (fit/least_squares.hpp): known parameters of
 // synthetic data come back from a distant start with every method, an active bound gives the
 // analytic constrained optimum, noise and failed evaluations are tolerated, exceptions and
 // Ctrl-C pass through, and bad input names the parameter.
-#include "hoplab/analysis/least_squares.hpp"
+#include "hoplab/fit/least_squares.hpp"
 
 #include <gtest/gtest.h>
 
