@@ -118,14 +118,16 @@ struct LegSim::Run {
   void lift_off(const Observation& o);
   Vec2 torque(const Observation& o);
   void record(const Observation& o, const Vec2& tau, const StanceForces& forces);
-  void advance(const Vec2& tau);
-  // One ODE step of h (s) with the ground's contact where the foot touches it.
-  StepWork step_world(const Vec2& tau, double h);
+  // `rates`: the joint rates as observed before the step (the world's state until it steps).
+  void advance(const Vec2& tau, const Vec2& rates);
+  // One ODE step of h (s) with the ground's contact where the foot touches it, from joint rates
+  // `rates0`.
+  StepWork step_world(const Vec2& tau, double h, const Vec2& rates0);
   void book(const StepWork& work);
   // The descending foot met the ground in the step just taken (its work `work`): the touchdown,
   // the step repeated up to the moment of contact when the foot went inside.
-  void meet_ground(const Vec2& tau, const BodySnapshot& before, const Vec2& foot_before,
-                   StepWork work);
+  void meet_ground(const Vec2& tau, const Vec2& rates, const BodySnapshot& before,
+                   const Vec2& foot_before, StepWork work);
   void touch_down(const FootContact& contact);
   // Ends the run with a failure in the current hop (fail: and stops it, throwing RunEnded).
   void end(Failure failure, const std::string& detail);
@@ -159,7 +161,8 @@ struct LegSim::Run {
   double peak_normal_force_ = 0;    // N, of this stance so far (after the impact step)
   double shortest_leg_ = INFINITY;  // m, of this stance so far
   Vec2 normal_ = Vec2(0, 1), foot_ = Vec2::Zero();
-  long next_row_ = 0;  // the next row is due at next_row_ * trace_dt
+  std::vector<GroundContact> touching_;  // the ground's contacts of the step (kept: no allocation)
+  long next_row_ = 0;                    // the next row is due at next_row_ * trace_dt
   // The next hop's command failed at lift-off: the run ends at the apex, with this hop intact.
   std::optional<std::pair<Failure, std::string>> next_failure_;
 };
@@ -296,7 +299,7 @@ void LegSim::Run::simulate(const Apex& start, const LegRunState* from) {
       fail(next_failure_->first, next_failure_->second);
     }
     if (last_apex) return;
-    advance(tau);
+    advance(tau, o.s.qd.tail<2>());
   }
 }
 
@@ -484,15 +487,15 @@ void LegSim::Run::record(const Observation& o, const Vec2& tau, const StanceForc
   if (p_.trace_dt > 0) next_row_ = static_cast<long>(std::floor(t_ / p_.trace_dt + 1e-6)) + 1;
 }
 
-StepWork LegSim::Run::step_world(const Vec2& tau, double h) {
-  const Vec2 rates0 = world_.state().qd.tail<2>(), foot_v0 = world_.foot_velocity();
+StepWork LegSim::Run::step_world(const Vec2& tau, double h, const Vec2& rates0) {
+  const Vec2 foot_v0 = world_.foot_velocity();
   const bool pressed = phase_ == Phase::stance || !foot_clear_;
   const double margin = pressed ? kStanceContactLayer : kContactMargin;
-  std::vector<GroundContact> ground;
+  touching_.clear();
   for (const FootContact& c : ground_.contacts(world_.foot_position(), margin))
-    ground.push_back({c.normal, -c.clearance, p_.mu});
-  if (!ground.empty()) normal_ = ground.front().normal;  // the deepest
-  world_.step(h, tau, ground);
+    touching_.push_back({c.normal, -c.clearance, p_.mu});
+  if (!touching_.empty()) normal_ = touching_.front().normal;  // the deepest
+  world_.step(h, tau, touching_);
   sliding_ = world_.foot_sliding();
   const Vec2 rates1 = world_.state().qd.tail<2>(), foot_v1 = world_.foot_velocity();
   return {h * tau.dot(0.5 * (rates0 + rates1)),
@@ -504,16 +507,17 @@ void LegSim::Run::book(const StepWork& work) {
   hop_.contact_work += work.contact;
 }
 
-void LegSim::Run::advance(const Vec2& tau) {
-  const BodySnapshot before = world_.snapshot();
-  const Vec2 foot_before = world_.foot_position();
-  const StepWork work = step_world(tau, dt_);
-  t_ += dt_;
-  if (phase_ == Phase::stance) {
-    book(work);
+void LegSim::Run::advance(const Vec2& tau, const Vec2& rates) {
+  if (phase_ == Phase::stance) {  // no touchdown to meet: nothing to repeat or compare
+    book(step_world(tau, dt_, rates));
+    t_ += dt_;
     ++stance_steps_;
     return;
   }
+  const BodySnapshot before = world_.snapshot();
+  const Vec2 foot_before = world_.foot_position();
+  const StepWork work = step_world(tau, dt_, rates);
+  t_ += dt_;
   // One look for both: the ground within the stance's contact layer, and whether it touches.
   const std::optional<FootContact> near =
       ground_.contact(world_.foot_position(), kStanceContactLayer);
@@ -529,11 +533,11 @@ void LegSim::Run::advance(const Vec2& tau) {
     foot_clear_ = false;
     return;
   }
-  meet_ground(tau, before, foot_before, work);
+  meet_ground(tau, rates, before, foot_before, work);
 }
 
-void LegSim::Run::meet_ground(const Vec2& tau, const BodySnapshot& before, const Vec2& foot_before,
-                              StepWork work) {
+void LegSim::Run::meet_ground(const Vec2& tau, const Vec2& rates, const BodySnapshot& before,
+                              const Vec2& foot_before, StepWork work) {
   // Touchdown inside the step: repeat it up to the moment the foot meets the terrain (linear in
   // the clearance), so the stance starts on the surface, not inside it.
   const Vec2 foot_after = world_.foot_position();
@@ -542,8 +546,8 @@ void LegSim::Run::meet_ground(const Vec2& tau, const BodySnapshot& before, const
   FootContact contact = ground_.nearest(foot_after, reach);
   if (clearance_before > 0 && contact.clearance < 0) {
     const double fraction = clearance_before / (clearance_before - contact.clearance);
-    world_.restore(before);
-    work = step_world(tau, fraction * dt_);
+    world_.restore(before);  // the rates as observed again
+    work = step_world(tau, fraction * dt_, rates);
     t_ += (fraction - 1) * dt_;
     contact = ground_.nearest(world_.foot_position(), reach);
   }
