@@ -7,7 +7,7 @@ set(fuzz_lua_DEPS hoplab_lua)
 set(fuzz_lua_SOURCES lua_sandbox.cpp)
 set(fuzz_callbacks_DEPS hoplab_lua)
 set(fuzz_callbacks_SOURCES lua_sandbox.cpp)
-set(fuzz_terrain_csv_DEPS hoplab_plan)
+set(fuzz_terrain_csv_DEPS hoplab_core)
 set(fuzz_cli_DEPS hoplab_cli_args)
 set(fuzz_journal_DEPS hoplab_engine)
 

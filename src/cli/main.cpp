@@ -15,9 +15,9 @@
 #include "hoplab/core/version.hpp"
 #include "hoplab/engine/mpi.hpp"
 #include "hoplab/lua/api_reference.hpp"
-#include "hoplab/lua/repl.hpp"
 #include "hoplab/lua/runtime.hpp"
 #include "hoplab/lua/sandbox.hpp"
+#include "repl.hpp"
 
 namespace {
 

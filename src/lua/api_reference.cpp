@@ -4,8 +4,8 @@
 #include <sstream>
 #include <vector>
 
+#include "help_text.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/help_text.hpp"
 
 namespace hoplab::lua {
 namespace {

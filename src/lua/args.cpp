@@ -6,7 +6,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/suggestion.hpp"
-#include "hoplab/lua/value_identity.hpp"
+#include "value_identity.hpp"
 
 namespace hoplab::lua {
 namespace {

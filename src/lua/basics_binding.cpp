@@ -6,13 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "bindings.hpp"
+#include "help_text.hpp"
 #include "hoplab/core/suggestion.hpp"
 #include "hoplab/core/version.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/help_text.hpp"
-#include "hoplab/lua/run_result.hpp"
+#include "run_result.hpp"
 
 namespace hoplab::lua {
 namespace {

@@ -8,7 +8,7 @@
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/core/suggestion.hpp"
 #include "hoplab/lua/args.hpp"
-#include "hoplab/lua/interrupt_hook.hpp"
+#include "interrupt_hook.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -251,7 +251,6 @@ const ClassSpec* metatable_class(lua_State* L, int meta) {
   lua_pop(L, 1);
   return spec;
 }
-
 
 std::vector<RegisteredClass> registered_classes(lua_State* L) {
   std::vector<RegisteredClass> classes;

@@ -1,19 +1,19 @@
 // hop.fit_leg, hop.leg_readouts, hop.leg_targets and hop.target_residual: the leg fitted to the
-// paper's read-outs (analysis/leg_fit.hpp) for scripts.
+// paper's read-outs (fit/leg_fit.hpp) for scripts.
 #include <cmath>
 #include <cstdio>
 
-#include "hoplab/analysis/leg_fit.hpp"
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
+#include "hoplab/fit/leg_fit.hpp"
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
 #include "hoplab/lua/context.hpp"
-#include "hoplab/lua/study_call.hpp"
 #include "hoplab/lua/values.hpp"
 #include "hoplab/view/progress_bar.hpp"
+#include "study_call.hpp"
 
 namespace hoplab::lua {
 namespace {

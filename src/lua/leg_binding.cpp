@@ -1,6 +1,7 @@
 // hop.leg and the Leg class: the analytic articulated leg (src/leg) for scripts.
 #include <cmath>
 
+#include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
 #include "hoplab/leg/dynamics.hpp"
@@ -11,9 +12,8 @@
 #include "hoplab/leg/presets.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
-#include "hoplab/lua/bindings.hpp"
-#include "hoplab/lua/parameter_options.hpp"
 #include "hoplab/lua/values.hpp"
+#include "parameter_options.hpp"
 
 namespace hoplab::lua {
 namespace {

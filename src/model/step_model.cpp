@@ -4,6 +4,7 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
+#include "hoplab/core/units.hpp"
 
 namespace hoplab {
 namespace {

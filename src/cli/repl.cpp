@@ -1,4 +1,4 @@
-#include "hoplab/lua/repl.hpp"
+#include "repl.hpp"
 
 #include <editline/readline.h>
 
@@ -13,10 +13,10 @@
 #include <optional>
 #include <vector>
 
+#include "completion.hpp"
 #include "hoplab/core/interrupt.hpp"
-#include "hoplab/lua/completion.hpp"
-#include "hoplab/lua/pretty.hpp"
 #include "hoplab/lua/safe_loading.hpp"
+#include "pretty.hpp"
 
 namespace hoplab::lua {
 namespace {
