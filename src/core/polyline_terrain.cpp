@@ -127,6 +127,11 @@ bool PolylineTerrain::flat(double* height_out) const {
   return true;
 }
 
+PolylineTerrain PolylineTerrain::made_by(nlohmann::json origin) && {
+  origin_ = std::move(origin);
+  return std::move(*this);
+}
+
 PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps) {
   if (steps.empty()) throw InputError("steps", "a non-empty list of {x=, h=}", "{}");
   std::vector<TerrainVertex> vertices{{steps[0].x, steps[0].h}};
@@ -138,7 +143,7 @@ PolylineTerrain step_terrain(const std::vector<TerrainStep>& steps) {
     vertices.push_back({steps[i].x, steps[i - 1].h});
     vertices.push_back({steps[i].x, steps[i].h});
   }
-  return PolylineTerrain(std::move(vertices));
+  return PolylineTerrain(std::move(vertices)).made_by({{"kind", "steps"}, {"steps", steps.size()}});
 }
 
 }  // namespace hoplab

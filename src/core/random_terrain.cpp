@@ -25,7 +25,11 @@ PolylineTerrain random_step_terrain(std::uint64_t seed, double length, double wi
     double unit = static_cast<double>(generator() >> 11) * 0x1.0p-53 * 2 - 1;
     steps.push_back({x, unit * max_height});
   }
-  return step_terrain(steps);
+  return step_terrain(steps).made_by({{"kind", "random_steps"},
+                                      {"seed", seed},
+                                      {"length", length},
+                                      {"width", width},
+                                      {"max_height", max_height}});
 }
 
 }  // namespace hoplab

@@ -2,7 +2,9 @@
 
 #include <sys/stat.h>
 
+#include <boost/crc.hpp>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -88,7 +90,13 @@ PolylineTerrain parse_terrain_csv(std::string_view text, const std::string& sour
 }
 
 PolylineTerrain read_terrain_csv(const std::string& path) {
-  return parse_terrain_csv(read_file(path), path);
+  const std::string text = read_file(path);
+  boost::crc_32_type crc;
+  crc.process_bytes(text.data(), text.size());
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(crc.checksum()));
+  return parse_terrain_csv(text, path)
+      .made_by({{"kind", "csv"}, {"file", path}, {"bytes", text.size()}, {"crc32", hex}});
 }
 
 }  // namespace hoplab

@@ -84,6 +84,8 @@ nlohmann::json object_description(lua_State* L, int index) {
     out = object_parameters(L, index);
   }
   if (out.is_null()) return out;
+  if (const auto* terrain = test_object<std::shared_ptr<const Terrain>>(L, index))
+    if (nlohmann::json origin = (*terrain)->origin(); !origin.is_null()) out["origin"] = origin;
   if (luaL_getmetafield(L, index, "__name") == LUA_TSTRING) {
     out["object"] = lua_tostring(L, -1);
     lua_pop(L, 1);

@@ -265,6 +265,57 @@ TEST_F(SlipBindingTest, SidecarsCarryTheCallThatMadeTheTrace) {
   std::filesystem::remove(path + ".json");
 }
 
+// CRC-32 (IEEE 802.3, reflected 0xEDB88320), bit by bit: the check of the CSV file's hash.
+std::uint32_t bitwise_crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char byte : bytes) {
+    crc ^= byte;
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+// Issue 24: a sidecar recorded a terrain by its vertices only, not by how it was made (the
+// kind and the parameters that make it again: seed, length, width, max_height; a CSV's file
+// and its hash).
+TEST_F(SlipBindingTest, SidecarsSayHowTheTerrainWasMade) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hoplab-origin-test";
+  std::filesystem::create_directories(dir);
+  const std::string ground = (dir / "ground.csv").string();
+  const std::string text = "x,h\n0,0\n1.5,0\n1.5,0.02\n";
+  std::ofstream(ground) << text;
+  const std::string out = (dir / "run.csv").string();
+  ASSERT_EQ(eval("local s = hop.slip{} "
+                 "local r = s:trajectory{y = 0.5, vx = 2.5, alpha = 0.42, steps = 1, terrain = "
+                 "hop.terrain.random_steps{seed = 7, length = 3, width = 0.5, max_height = 0.02}} "
+                 "r.trace:csv('" +
+                 out +
+                 "') "
+                 "r = s:trajectory{y = 0.5, vx = 2.5, alpha = 0.42, steps = 1, terrain = "
+                 "hop.terrain.from_csv('" +
+                 ground +
+                 "')} "
+                 "return r.trace:csv('" +
+                 out + "2')"),
+            out + "2");
+  nlohmann::json random = nlohmann::json::parse(std::ifstream(out + ".json"));
+  const nlohmann::json origin = random["call"]["inputs"]["terrain"]["origin"];
+  EXPECT_EQ(origin["kind"], "random_steps");
+  EXPECT_EQ(origin["seed"], 7);
+  EXPECT_EQ(origin["length"], 3);
+  EXPECT_EQ(origin["width"], 0.5);
+  EXPECT_EQ(origin["max_height"], 0.02);
+  nlohmann::json csv = nlohmann::json::parse(std::ifstream(out + "2.json"));
+  const nlohmann::json file = csv["call"]["inputs"]["terrain"]["origin"];
+  EXPECT_EQ(file["kind"], "csv");
+  EXPECT_EQ(file["file"], ground);
+  EXPECT_EQ(file["bytes"], text.size());
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(bitwise_crc32(text)));
+  EXPECT_EQ(file["crc32"], hex);
+  std::filesystem::remove_all(dir);
+}
+
 // Issue 24: apex_map refused a list of heights, so a user looped by hand to plot the map.
 TEST_F(SlipBindingTest, ApexMapOverAListOfHeightsIsATraceOfTheSingleMaps) {
   EXPECT_EQ(eval(R"(

@@ -29,11 +29,15 @@ class PolylineTerrain final : public Terrain {
                                       double t_end) const override;
   bool flat(double* height_out) const override;
   const std::vector<TerrainVertex>* profile() const override { return &vertices_; }
+  nlohmann::json origin() const override { return origin_; }
 
   const std::vector<TerrainVertex>& vertices() const { return vertices_; }
+  // The same profile, recorded as made by `origin` (origin()).
+  PolylineTerrain made_by(nlohmann::json origin) &&;
 
  private:
   std::vector<TerrainVertex> vertices_;
+  nlohmann::json origin_;
 };
 
 // Piecewise constant: h = steps[i].h for steps[i].x <= x < steps[i+1].x, and steps[0].h

@@ -45,6 +45,10 @@ class Terrain {
   // What the heights of a terrain without a profile depend on, for a study's checkpoint (a Lua
   // function's code and the values it reads); null when the terrain cannot tell.
   virtual nlohmann::json identity() const { return nullptr; }
+  // How the terrain was made, for the sidecars of the files it helps compute: its kind and the
+  // parameters that make it again ({"kind": "random_steps", "seed": 7, "length": 10, ...}, a CSV
+  // file's name and CRC-32); null when it does not know.
+  virtual nlohmann::json origin() const { return nullptr; }
   static constexpr double sample_spacing = 1e-3;  // m
 };
 
@@ -56,6 +60,7 @@ class FlatTerrain final : public Terrain {
                                       double t_end) const override;
   bool flat(double* height_out) const override;
   const std::vector<TerrainVertex>* profile() const override { return &profile_; }
+  nlohmann::json origin() const override { return {{"kind", "flat"}, {"height", height_}}; }
 
  private:
   double height_;
