@@ -91,7 +91,8 @@ function(hoplab_gtest name)
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HOPLAB_VERSION="${PROJECT_VERSION}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "HOPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "HOPLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                                  LABELS unit)
 endfunction()
 function(hoplab_bench name)
   add_executable(${name} ${ARGN})

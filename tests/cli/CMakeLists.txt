@@ -26,6 +26,15 @@ foreach(script ${example_scripts})
   add_test(NAME ${folder}.${name}
            COMMAND hoplab run ${script} --out ${PROJECT_BINARY_DIR}/example-out/${name}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The figure scripts assert the paper's claims on legs fitted to the paper's read-outs
+  # (scripts/fit_leg.lua): regression checks that the fit still reproduces them, not an
+  # independent validation (the unit tests compare with analytic limits, conservation laws,
+  # finite differences and a second integrator).
+  if(name MATCHES "^(fig[0-9]|fit_leg|rough_terrain|viability|legsim_numerics)")
+    set_tests_properties(${folder}.${name} PROPERTIES LABELS "paper-regression")
+  else()
+    set_tests_properties(${folder}.${name} PROPERTIES LABELS "example")
+  endif()
 endforeach()
 
 # Fig. 3a on the ODE leg off its default cell: a k sweep over two alphas writes one panel per
