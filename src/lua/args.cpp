@@ -333,11 +333,9 @@ namespace {
 // The literal default of `param` as a number, or a logic_error.
 double literal_default(const Param& param, const std::string& name) {
   if (param.required()) missing(param, name);
-  char* end = nullptr;
-  double value = std::strtod(param.fallback.c_str(), &end);
-  if (param.fallback.empty() || *end != '\0')
+  if (!param.number_default)
     throw std::logic_error("hoplab: option " + name + " has no numeric default");
-  return value;
+  return *param.number_default;
 }
 }  // namespace
 

@@ -89,9 +89,7 @@ std::string literal(const Param& param) {
   if (param.type == ParamType::choice || param.type == ParamType::string)
     return "\"" + param.fallback + "\"";
   if (param.fallback == "true" || param.fallback == "false") return param.fallback;
-  char* end = nullptr;
-  std::strtod(param.fallback.c_str(), &end);
-  return *end == '\0' ? param.fallback : "";
+  return param.number_default ? param.fallback : "";
 }
 }  // namespace
 
