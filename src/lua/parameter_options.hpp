@@ -60,9 +60,8 @@ void read_fields(Options& options, const ParameterTable<S>& table, S& params) {
     const char* key = field.name.c_str();
     if (field.kind == FieldKind::choice) {
       if (!options.has(key)) continue;
-      const std::string name = options.choice(key);
-      for (std::size_t i = 0; i < field.choices.size(); ++i)
-        if (field.choices[i] == name) field.set(params, static_cast<double>(i));
+      // Options::choice has checked the name against the spec's choices, the table's.
+      field.set(params, static_cast<double>(*field.choice_index(options.choice(key))));
     } else if (field.kind == FieldKind::integer) {
       if (field.required)
         field.set(params, options.integer(key));

@@ -42,6 +42,13 @@ struct ParameterField {
   std::function<bool(const S&)> is_set;
   std::function<void(S&, double)> set;
   std::function<void(S&)> unset;
+
+  // The index of the choice called `name`, or nullopt when no choice has that name.
+  std::optional<std::size_t> choice_index(const std::string& name) const {
+    for (std::size_t i = 0; i < choices.size(); ++i)
+      if (choices[i] == name) return i;
+    return std::nullopt;
+  }
 };
 
 template <class S>
@@ -198,11 +205,10 @@ void read_fields_from_json(const ParameterTable<S>& table, const nlohmann::json&
       continue;
     }
     const std::string name = value.get<std::string>();
-    std::size_t i = 0;
-    while (i < field.choices.size() && field.choices[i] != name) ++i;
-    if (i == field.choices.size())
+    const std::optional<std::size_t> index = field.choice_index(name);
+    if (!index)
       throw InputError(field.name, "one of the names of " + field.name, "\"" + name + "\"");
-    field.set(params, static_cast<double>(i));
+    field.set(params, static_cast<double>(*index));
   }
 }
 
