@@ -1,6 +1,7 @@
 #include "callback.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/lua/args.hpp"
@@ -16,6 +17,20 @@ lua_State* main_thread(lua_State* L) {
   lua_State* main = lua_tothread(L, -1);
   lua_pop(L, 1);
   return main;
+}
+
+// A callback that calls hoplab, whose callback calls hoplab again, ... nests one prefix per level
+// ("f: terrain function failed at x = ...: " 200 times before Lua's C stack overflows). The inner
+// message is cut in its middle beyond kMaxInnerMessage characters, so the outermost call and the
+// innermost cause both stay readable.
+constexpr std::size_t kMaxInnerMessage = 1200;
+constexpr std::size_t kKeptEnd = 500;
+
+std::string bounded(const std::string& message) {
+  if (message.size() <= kMaxInnerMessage) return message;
+  const std::size_t omitted = message.size() - 2 * kKeptEnd;
+  return message.substr(0, kKeptEnd) + " [... " + std::to_string(omitted) +
+         " characters of nested errors ...] " + message.substr(message.size() - kKeptEnd);
 }
 
 }  // namespace
@@ -55,7 +70,7 @@ double LuaCallback::finish(lua_State* L, int nargs, const std::string& parameter
     std::string message =
         lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : describe_value(L, -1);
     lua_pop(L, 1);
-    throw std::runtime_error(parameter + " function failed " + where + ": " + message);
+    throw std::runtime_error(parameter + " function failed " + where + ": " + bounded(message));
   }
   if (lua_type(L, -1) != LUA_TNUMBER) {
     std::string got = describe_value(L, -1);

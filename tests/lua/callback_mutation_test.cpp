@@ -258,5 +258,18 @@ TEST_F(CallbackMutationTest, ACsvInsideAPlotCallbackIsRefusedToo) {
   EXPECT_FALSE(fs::exists(out_ / "w.csv"));
 }
 
+// Regression: a terrain function that steps the model it is the terrain of nests one error prefix
+// per level until Lua's C stack overflows; the message was 14 kB of repeated prefixes.
+TEST_F(CallbackMutationTest, ANestedCallbackErrorKeepsTheOuterCallAndTheInnermostCause) {
+  const std::string error = caught(R"(
+    local s = hop.slip{}
+    local function h(x) return s:step{y = 1, vx = 5, alpha = 0.3, terrain = h}.ok and 0 or 0 end
+    s:step{y = 1, vx = 5, alpha = 0.3, terrain = h})");
+  EXPECT_LT(error.size(), 2000u) << error.size();
+  EXPECT_NE(error.find("slip:step: terrain function failed at x = "), std::string::npos) << error;
+  EXPECT_NE(error.find("characters of nested errors"), std::string::npos) << error;
+  EXPECT_NE(error.find("stack overflow"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace hoplab::lua
