@@ -29,6 +29,20 @@ std::optional<double> Terrain::first_contact(const BallisticPath& path, double t
   return std::nullopt;
 }
 
+const GapInterval* gap_at(const Terrain& terrain, double x) {
+  const std::vector<GapInterval>* gaps = terrain.gaps();
+  if (!gaps) return nullptr;
+  auto after = std::upper_bound(gaps->begin(), gaps->end(), x,
+                                [](double value, const GapInterval& g) { return value < g.begin; });
+  if (after == gaps->begin() || !(x <= (after - 1)->end)) return nullptr;
+  return &*(after - 1);
+}
+
+double gap_rim(const Terrain& terrain, const GapInterval& gap) {
+  // Heights are right-continuous: the ground before begin, and at end (after the riser up).
+  return std::min(terrain.height(std::nextafter(gap.begin, -INFINITY)), terrain.height(gap.end));
+}
+
 bool Terrain::flat(double*) const {
   return false;
 }

@@ -1,11 +1,15 @@
-// hop.terrain: flat, steps, from_csv, random_steps, and the Terrain class (t:height(x),
-// t:profile()). Any model or simulation takes these, a number or a Lua function as terrain.
+// hop.terrain: flat, steps, from_csv, random_steps, polyline, slope, stairs, gaps, mixed, and
+// the Terrain class (t:height(x), t:profile(), t:gaps()). Any model or simulation takes these, a
+// number or a Lua function as terrain.
 #include <cmath>
 #include <cstdint>
 
 #include "bindings.hpp"
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/gapped_terrain.hpp"
+#include "hoplab/core/mixed_terrain.hpp"
 #include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/core/shaped_terrain.hpp"
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/values.hpp"
@@ -16,6 +20,51 @@ namespace {
 
 const Terrain& check_terrain(lua_State* L, int index) {
   return *check_object<std::shared_ptr<const Terrain>>(L, index, kTerrainClass, "self");
+}
+
+// A list option of pairs {a, b} of numbers (gaps {begin, end}, points {x, h}); absent: empty.
+std::vector<std::pair<double, double>> read_pairs(Options& options, const char* key,
+                                                  const char* pair_text) {
+  lua_State* L = options.state();
+  std::vector<std::pair<double, double>> pairs;
+  const std::string name = options.prefix() + key;
+  const int type = options.push(key);
+  if (type == LUA_TNIL) {
+    lua_pop(L, 1);
+    return pairs;
+  }
+  if (type != LUA_TTABLE)
+    throw InputError(name, std::string("a list of ") + pair_text, describe_value(L, -1));
+  const lua_Integer count = static_cast<lua_Integer>(lua_rawlen(L, -1));
+  for (lua_Integer i = 1; i <= count; ++i) {
+    const std::string at = name + "[" + std::to_string(i) + "]";
+    lua_rawgeti(L, -1, i);
+    if (!lua_istable(L, -1) || lua_rawlen(L, -1) != 2)
+      throw InputError(at, std::string(pair_text) + " (two numbers)", describe_value(L, -1));
+    lua_rawgeti(L, -1, 1);
+    lua_rawgeti(L, -2, 2);
+    if (!lua_isnumber(L, -2) || !lua_isnumber(L, -1))
+      throw InputError(at, std::string(pair_text) + " (two numbers)", describe_value(L, -3));
+    pairs.emplace_back(lua_tonumber(L, -2), lua_tonumber(L, -1));
+    lua_pop(L, 3);
+  }
+  lua_pop(L, 1);
+  return pairs;
+}
+
+Param gaps_param() {
+  return value("gaps", "list of {begin, end}", "{}",
+               "holes [begin, end] (m) where no foothold is allowed; the ground inside is a floor "
+               "2 m below the lower edge, a touchdown there the failure in_gap");
+}
+
+// `terrain` with the holes of the call's `gaps` option (itself when there are none).
+std::shared_ptr<const Terrain> with_gaps(Options& options, std::shared_ptr<const Terrain> terrain) {
+  std::vector<GapInterval> gaps;
+  for (auto [begin, end] : read_pairs(options, "gaps", "{begin, end}"))
+    gaps.push_back({begin, end});
+  if (gaps.empty()) return terrain;
+  return std::make_shared<GappedTerrain>(std::move(terrain), std::move(gaps));
 }
 
 const FunctionSpec& flat_spec() {
@@ -98,7 +147,8 @@ const FunctionSpec& random_steps_spec() {
        number("length", "m", Param::kRequired, "length of the stepped part",
               Rule::open_closed(0, 1e6)),
        number("width", "m", Param::kRequired, "width of each step", Rule::positive()),
-       number("max_height", "m", Param::kRequired, "largest step height", Rule::closed(0, 10))},
+       number("max_height", "m", Param::kRequired, "largest step height", Rule::closed(0, 10)),
+       gaps_param()},
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -113,9 +163,200 @@ int terrain_random_steps(lua_State* L) {
   const double length = options.number("length");
   const double width = options.number("width");
   const double max_height = options.number("max_height");
+  auto terrain = with_gaps(options, std::make_shared<PolylineTerrain>(
+                                        random_step_terrain(seed, length, width, max_height)));
   options.finish();
-  push_terrain(
-      L, std::make_shared<PolylineTerrain>(random_step_terrain(seed, length, width, max_height)));
+  push_terrain(L, std::move(terrain));
+  return 1;
+}
+
+const FunctionSpec& polyline_spec() {
+  static const FunctionSpec spec{
+      "hop.terrain.polyline",
+      "a ground profile through the given points, linear between them (slopes), level beyond the "
+      "first and the last; two points at one x make a vertical riser",
+      {value("points", "list of {x, h}", Param::kRequired,
+             "the corners (m) in non-decreasing x, at most two at one x"),
+       gaps_param()},
+      CallShape::options,
+      "a hop.Terrain",
+      nullptr,
+      nullptr,
+      "ground = hop.terrain.polyline{points = {{0, 0}, {1, 0}, {2, 0.1}, {2, 0.05}, {3, 0.05}}}"};
+  return spec;
+}
+
+int terrain_polyline(lua_State* L) {
+  Options options(L, 1, polyline_spec());
+  std::vector<TerrainVertex> vertices;
+  for (auto [x, h] : read_pairs(options, "points", "{x, h}")) vertices.push_back({x, h});
+  if (vertices.empty()) throw InputError("points", "a non-empty list of {x, h}", "{}");
+  const std::size_t count = vertices.size();
+  auto ground = std::make_shared<PolylineTerrain>(
+      PolylineTerrain(std::move(vertices)).made_by({{"kind", "polyline"}, {"points", count}}));
+  auto terrain = with_gaps(options, std::move(ground));
+  options.finish();
+  push_terrain(L, std::move(terrain));
+  return 1;
+}
+
+const FunctionSpec& slope_spec() {
+  static const FunctionSpec spec{
+      "hop.terrain.slope",
+      "level ground at h, then a slope at angle over the horizontal length, then level again at "
+      "h + length tan(angle); the contact normal on the slope is perpendicular to it",
+      {number("angle", "rad", Param::kRequired, "inclination, + uphill in +x",
+              Rule::open(-std::acos(0.0), std::acos(0.0), "-pi/2", "pi/2")),
+       number("length", "m", Param::kRequired, "horizontal length of the slope",
+              Rule::open_closed(0, 1e6)),
+       number("start", "m", "0", "where the slope starts", Rule::closed(-1e6, 1e6)),
+       number("h", "m", "0", "ground height before the slope", Rule::closed(-1e6, 1e6)),
+       gaps_param()},
+      CallShape::options,
+      "a hop.Terrain",
+      nullptr,
+      nullptr,
+      "ground = hop.terrain.slope{angle = hop.deg(5), start = 1, length = 3}"};
+  return spec;
+}
+
+int terrain_slope(lua_State* L) {
+  Options options(L, 1, slope_spec());
+  const double angle = options.number("angle"), length = options.number("length");
+  const double start = options.number("start"), h = options.number("h");
+  auto terrain =
+      with_gaps(options, std::make_shared<PolylineTerrain>(slope_terrain(angle, start, length, h)));
+  options.finish();
+  push_terrain(L, std::move(terrain));
+  return 1;
+}
+
+const FunctionSpec& stairs_spec() {
+  static const FunctionSpec spec{
+      "hop.terrain.stairs",
+      "a flight of count stairs from start: up, down, or up and then down after a landing; each "
+      "riser is a vertical step edge",
+      {number("rise", "m", Param::kRequired, "height of each stair", Rule::open_closed(0, 10)),
+       number("run", "m", Param::kRequired, "length of each tread", Rule::positive()),
+       integer("count", Param::kRequired, "stairs of each flight", Rule::whole(1, 1e5)),
+       number("start", "m", "0", "x of the first riser", Rule::closed(-1e6, 1e6)),
+       number("h", "m", "0", "ground height before the stairs", Rule::closed(-1e6, 1e6)),
+       choice("direction", "up", {"up", "down", "up_down"}, "up, down, or up then down back to h"),
+       number("landing", "m", "run", "length of the top between the flights of up_down",
+              Rule::positive()),
+       gaps_param()},
+      CallShape::options,
+      "a hop.Terrain",
+      nullptr,
+      nullptr,
+      "ground = hop.terrain.stairs{rise = 0.04, run = 0.4, count = 4, start = 1, "
+      "direction = \"up_down\"}"};
+  return spec;
+}
+
+int terrain_stairs(lua_State* L) {
+  Options options(L, 1, stairs_spec());
+  StairsShape shape;
+  shape.rise = options.number("rise");
+  shape.run = options.number("run");
+  shape.count = options.integer("count");
+  shape.start = options.number("start");
+  shape.h = options.number("h");
+  const std::string direction = options.choice("direction");
+  shape.direction = direction == "down"      ? StairsDirection::down
+                    : direction == "up_down" ? StairsDirection::up_down
+                                             : StairsDirection::up;
+  shape.landing = options.optional_number("landing").value_or(shape.run);
+  auto terrain = with_gaps(options, std::make_shared<PolylineTerrain>(stairs_terrain(shape)));
+  options.finish();
+  push_terrain(L, std::move(terrain));
+  return 1;
+}
+
+const FunctionSpec& gaps_spec() {
+  static const FunctionSpec spec{
+      "hop.terrain.gaps",
+      "a terrain with holes where no foothold is allowed: the floor inside a gap lies 2 m below "
+      "its lower edge, its edges are step edges to the planner, a touchdown inside is the "
+      "failure in_gap",
+      {value("gaps", "list of {begin, end}", Param::kRequired,
+             "the holes [begin, end] (m), begin < end, apart from each other, each narrower than "
+             "the terrain (its profile's span, or length)"),
+       terrain_param("0", "the ground to cut the holes in"),
+       number("length", "m", "none",
+              "the extent [0, length] of the ground; when given, every gap must lie inside it",
+              Rule::open_closed(0, 1e6))},
+      CallShape::options,
+      "a hop.Terrain",
+      nullptr,
+      nullptr,
+      "ground = hop.terrain.gaps{gaps = {{1.0, 1.2}, {2.5, 2.8}}, length = 4}"};
+  return spec;
+}
+
+int terrain_gaps(lua_State* L) {
+  Options options(L, 1, gaps_spec());
+  std::vector<GapInterval> gaps;
+  for (auto [begin, end] : read_pairs(options, "gaps", "{begin, end}"))
+    gaps.push_back({begin, end});
+  if (gaps.empty()) throw InputError("gaps", "a non-empty list of {begin, end}", "{}");
+  if (const std::optional<double> length = options.optional_number("length"))
+    for (std::size_t i = 0; i < gaps.size(); ++i)
+      if (!(gaps[i].begin >= 0 && gaps[i].end <= *length))
+        throw InputError(
+            "gaps[" + std::to_string(i + 1) + "]",
+            "inside the terrain [0, length = " + format_number(*length) + "] m",
+            "{" + format_number(gaps[i].begin) + ", " + format_number(gaps[i].end) + "}");
+  auto base = read_terrain_option(options);
+  options.finish();
+  push_terrain(L, std::make_shared<GappedTerrain>(std::move(base), std::move(gaps)));
+  return 1;
+}
+
+const FunctionSpec& mixed_spec() {
+  static const FunctionSpec spec{
+      "hop.terrain.mixed",
+      "a random terrain of segments, each level, a step, a slope, a gap or a flight of stairs, "
+      "after a level run-up segment; a kind of size 0 is left out; the same seed gives the same "
+      "terrain",
+      {number("seed", "", "1", "random seed (64-bit Mersenne Twister)",
+              Rule::whole(0, 9007199254740992.0)),
+       number("length", "m", Param::kRequired, "length of the mixed part, from x = 0",
+              Rule::open_closed(0, 1e6)),
+       number("segment", "m", "1", "length of each segment", Rule::positive()),
+       number("max_height", "m", "0.05", "a step's height: uniform in [-max_height, max_height]",
+              Rule::closed(0, 10)),
+       number("max_slope", "rad", "0.15",
+              "a slope's angle: uniform in [-max_slope, max_slope], below pi/2",
+              Rule::nonnegative()),
+       number("max_gap", "m", "0.2",
+              "a gap's width: uniform in [max_gap / 2, max_gap], centred in its segment; at most "
+              "segment / 2",
+              Rule::nonnegative()),
+       number("stair_rise", "m", "0.04", "each stair's rise (a flight goes up or down)",
+              Rule::closed(0, 10)),
+       number("stair_run", "m", "0.25", "each stair's tread, at most segment", Rule::positive())},
+      CallShape::options,
+      "a hop.Terrain",
+      nullptr,
+      nullptr,
+      "ground = hop.terrain.mixed{seed = 3, length = 12, max_gap = 0.15}"};
+  return spec;
+}
+
+int terrain_mixed(lua_State* L) {
+  Options options(L, 1, mixed_spec());
+  MixedTerrainShape shape;
+  shape.seed = static_cast<std::uint64_t>(options.number("seed"));  // whole, in [0, 2^53]
+  shape.length = options.number("length");
+  shape.segment = options.number("segment");
+  shape.max_height = options.number("max_height");
+  shape.max_slope = options.number("max_slope");
+  shape.max_gap = options.number("max_gap");
+  shape.stair_rise = options.number("stair_rise");
+  shape.stair_run = options.number("stair_run");
+  options.finish();
+  push_terrain(L, std::make_shared<GappedTerrain>(mixed_terrain(shape)));
   return 1;
 }
 
@@ -176,14 +417,49 @@ int terrain_profile(lua_State* L) {
   return 1;
 }
 
+const FunctionSpec& gaps_list_spec() {
+  static const FunctionSpec spec{"terrain:gaps",
+                                 "the terrain's gaps, in increasing x",
+                                 {},
+                                 CallShape::positional,
+                                 "a list of {begin, end} (m), empty when it has none"};
+  return spec;
+}
+
+int terrain_gap_list(lua_State* L) {
+  const Terrain& terrain = check_terrain(L, 1);
+  Arguments(L, gaps_list_spec(), 2);
+  lua_newtable(L);
+  if (const std::vector<GapInterval>* gaps = terrain.gaps())
+    for (std::size_t i = 0; i < gaps->size(); ++i) {
+      lua_createtable(L, 2, 0);
+      lua_pushnumber(L, (*gaps)[i].begin);
+      lua_rawseti(L, -2, 1);
+      lua_pushnumber(L, (*gaps)[i].end);
+      lua_rawseti(L, -2, 2);
+      lua_rawseti(L, -2, static_cast<lua_Integer>(i + 1));
+    }
+  return 1;
+}
+
+// ", 2 gaps" (or "" without gaps).
+std::string gap_count(const Terrain& terrain) {
+  const std::vector<GapInterval>* gaps = terrain.gaps();
+  if (!gaps || gaps->empty()) return "";
+  return ", " + std::to_string(gaps->size()) + (gaps->size() == 1 ? " gap" : " gaps");
+}
+
 int terrain_tostring(lua_State* L) {
   const Terrain& terrain = check_terrain(L, 1);
   double h;
   if (terrain.flat(&h))
     lua_pushstring(L, ("hop.Terrain(flat at " + display_number(h) + " m)").c_str());
   else if (const auto* profile = terrain.profile())
-    lua_pushstring(
-        L, ("hop.Terrain(profile of " + std::to_string(profile->size()) + " points)").c_str());
+    lua_pushstring(L, ("hop.Terrain(profile of " + std::to_string(profile->size()) + " points" +
+                       gap_count(terrain) + ")")
+                          .c_str());
+  else if (const std::string gaps = gap_count(terrain); !gaps.empty())
+    lua_pushstring(L, ("hop.Terrain(" + gaps.substr(2) + ")").c_str());
   else
     lua_pushstring(L, "hop.Terrain");
   return 1;
@@ -197,7 +473,8 @@ void open_terrain(lua_State* L, int hop) {
   define_class<std::shared_ptr<const Terrain>>(
       L, terrain_class, "terrain",
       {{"height", protected_function<terrain_height>, &height_spec()},
-       {"profile", protected_function<terrain_profile>, &profile_spec()}},
+       {"profile", protected_function<terrain_profile>, &profile_spec()},
+       {"gaps", protected_function<terrain_gap_list>, &gaps_list_spec()}},
       protected_function<terrain_tostring>);
   lua_newtable(L);
   int terrain = lua_gettop(L);
@@ -206,6 +483,11 @@ void open_terrain(lua_State* L, int hop) {
   set_function(L, terrain, "from_csv", protected_function<terrain_from_csv>, from_csv_spec());
   set_function(L, terrain, "random_steps", protected_function<terrain_random_steps>,
                random_steps_spec());
+  set_function(L, terrain, "polyline", protected_function<terrain_polyline>, polyline_spec());
+  set_function(L, terrain, "slope", protected_function<terrain_slope>, slope_spec());
+  set_function(L, terrain, "stairs", protected_function<terrain_stairs>, stairs_spec());
+  set_function(L, terrain, "gaps", protected_function<terrain_gaps>, gaps_spec());
+  set_function(L, terrain, "mixed", protected_function<terrain_mixed>, mixed_spec());
   lua_setfield(L, hop, "terrain");
 }
 

@@ -6,15 +6,32 @@
 
 namespace hoplab {
 
+namespace {
+
+// The distance from x to the nearest edge of a gap, 0 inside one; +infinity without gaps.
+double gap_distance(const Terrain& terrain, double x) {
+  double nearest = std::numeric_limits<double>::infinity();
+  if (const std::vector<GapInterval>* gaps = terrain.gaps())
+    for (const GapInterval& g : *gaps) {
+      if (g.begin <= x && x <= g.end) return 0.0;
+      nearest = std::min(nearest, std::min(std::abs(x - g.begin), std::abs(x - g.end)));
+    }
+  return nearest;
+}
+
+}  // namespace
+
 double riser_distance(const Terrain& terrain, double x, double limit) {
   const double none = std::numeric_limits<double>::infinity();
+  if (!(limit > 0)) return none;
+  const double gap = gap_distance(terrain, x);
   const std::vector<TerrainVertex>* profile = terrain.profile();
-  if (!profile || !(limit > 0)) return none;
+  if (!profile) return gap < limit ? gap : none;
   const std::vector<TerrainVertex>& v = *profile;
   auto by_x = [](const TerrainVertex& a, double value) { return a.x < value; };
   // The vertices with x in [x - limit, x + limit]; a riser is a pair of them at one x.
   auto first = std::lower_bound(v.begin(), v.end(), x - limit, by_x);
-  double nearest = none;
+  double nearest = gap;
   for (auto it = first; it != v.end() && it->x <= x + limit; ++it)
     if (it + 1 != v.end() && (it + 1)->x == it->x && (it + 1)->h != it->h)
       nearest = std::min(nearest, std::abs(it->x - x));
@@ -23,17 +40,27 @@ double riser_distance(const Terrain& terrain, double x, double limit) {
 
 double edge_clearance(const Terrain& terrain, const BallisticPath& path, double t_end) {
   double nearest = std::numeric_limits<double>::infinity();
-  const std::vector<TerrainVertex>* profile = terrain.profile();
-  if (!profile || path.vx == 0) return nearest;
-  const std::vector<TerrainVertex>& v = *profile;
+  if (path.vx == 0) return nearest;
   const double x_lo = std::min(path.x(0), path.x(t_end)), x_hi = std::max(path.x(0), path.x(t_end));
+  // The distance from the path of a corner at (x, h), the path taken as straight near it.
+  auto pass = [&](double x, double h) {
+    const double t = (x - path.x0) / path.vx, vy = path.vy - path.g * t;
+    nearest = std::min(nearest, (path.y(t) - h) * std::abs(path.vx) / std::hypot(path.vx, vy));
+  };
+  // A gap's edges are corners too (a terrain without a profile has no risers to show them).
+  if (const std::vector<GapInterval>* gaps = terrain.gaps())
+    for (const GapInterval& g : *gaps)
+      for (double x : {g.begin, g.end})
+        if (x >= x_lo && x <= x_hi)
+          pass(x, terrain.height(x == g.begin ? std::nextafter(x, -INFINITY) : x));
+  const std::vector<TerrainVertex>* profile = terrain.profile();
+  if (!profile) return nearest;
+  const std::vector<TerrainVertex>& v = *profile;
   auto by_x = [](const TerrainVertex& a, double value) { return a.x < value; };
   for (auto it = std::lower_bound(v.begin(), v.end(), x_lo, by_x);
        it != v.end() && it + 1 != v.end() && it->x <= x_hi; ++it) {
     if ((it + 1)->x != it->x || (it + 1)->h == it->h) continue;
-    const double t = (it->x - path.x0) / path.vx, vy = path.vy - path.g * t;
-    const double above = path.y(t) - std::max(it->h, (it + 1)->h);
-    nearest = std::min(nearest, above * std::abs(path.vx) / std::hypot(path.vx, vy));
+    pass(it->x, std::max(it->h, (it + 1)->h));
   }
   return nearest;
 }

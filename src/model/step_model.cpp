@@ -30,6 +30,7 @@ constexpr FailureEntry kFailures[] = {
     {Failure::diverged, "diverged", "the stance integration diverged"},
     {Failure::edge_contact, "edge_contact",
      "the foot touched down on a riser's face or within the foot radius of a step edge"},
+    {Failure::in_gap, "in_gap", "the foot touched down inside a gap of the terrain"},
     {Failure::beyond_reach, "beyond_reach",
      "the stance rest length l0+ lies beyond the leg's reach"},
     {Failure::no_rest_length, "no_rest_length",

@@ -565,6 +565,12 @@ void LegSim::Run::touch_down(const FootContact& contact) {
   hop_.step.flight_time = t_ - hop_start_;
   hop_.edge_contact =
       std::isfinite(riser_distance(terrain_, foot_.x(), kEdgeReach * p_.foot_radius));
+  if (const GapInterval* gap = gap_at(terrain_, foot_.x());
+      gap && foot_.y() < gap_rim(terrain_, *gap))
+    fail(Failure::in_gap, "the foot touched down at x = " + format_number(foot_.x()) +
+                              " m, y = " + format_number(foot_.y()) + " m, inside the gap [" +
+                              format_number(gap->begin) + ", " + format_number(gap->end) +
+                              "] m of the terrain");
   if (std::isnan(pc.rest))
     fail(Failure::no_rest_length, "no stance rest length stores the impact loss " +
                                       format_number(pc.loss) +

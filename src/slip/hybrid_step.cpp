@@ -88,9 +88,11 @@ class HybridStep {
         flight_to_touchdown(start_, command_.alpha, system_.l0, g, terrain_, flight_horizon);
     if (td.failure == Failure::none) {
       const EventState& s = td.state;
-      if (!system_.edge.allow_edge_contact &&
-          !foothold_clear(terrain_, start_, s, g, system_.edge.foot_radius,
-                          system_.edge.foot_radius))
+      if (gap_at(terrain_, s.foot_x))
+        td.failure = Failure::in_gap;
+      else if (!system_.edge.allow_edge_contact &&
+               !foothold_clear(terrain_, start_, s, g, system_.edge.foot_radius,
+                               system_.edge.foot_radius))
         td.failure = Failure::edge_contact;
       else if (auto t = terrain_.first_contact({start_.x, start_.y, start_.vx, 0.0, g}, 0.0, s.t)) {
         early_row();
@@ -102,12 +104,10 @@ class HybridStep {
     if (rows_.active() && recorder_->include_start)
       rows_.flight(0.0, start_.x, start_.y, start_.vx, 0.0);
     if (rows_.active()) rows_.skip_to(0.0);
-    if (td.failure == Failure::edge_contact) {
+    if (td.failure == Failure::edge_contact || td.failure == Failure::in_gap) {
       result_.touchdown = td.state;
       if (rows_.active()) rows_.ballistic(0.0, start_.x, start_.y, start_.vx, 0.0, td.state.t);
-      return fail(td.failure, "the foot touched down at x = " + format_number(td.state.foot_x) +
-                                  " m, on a riser's face or within the foot radius " +
-                                  format_number(system_.edge.foot_radius) + " m of a step edge");
+      return fail(td.failure, foothold_failure(td.failure, td.state));
     }
     if (td.failure != Failure::none) return fail(td.failure);
     result_.touchdown = td.state;
@@ -125,6 +125,18 @@ class HybridStep {
       rows_.skip_to(s0.t);
     }
     return true;
+  }
+
+  // Why the touchdown at `s` is no foothold: inside a gap, or at a step edge.
+  std::string foothold_failure(Failure failure, const EventState& s) const {
+    const std::string at = "the foot touched down at x = " + format_number(s.foot_x) + " m";
+    if (failure == Failure::in_gap) {
+      const GapInterval& gap = *gap_at(terrain_, s.foot_x);
+      return at + ", inside the gap [" + format_number(gap.begin) + ", " + format_number(gap.end) +
+             "] m of the terrain";
+    }
+    return at + ", on a riser's face or within the foot radius " +
+           format_number(system_.edge.foot_radius) + " m of a step edge";
   }
 
   // The start row of a step that fails before its touchdown.

@@ -167,6 +167,8 @@ std::vector<SceneFrame> select_frames(const std::vector<SceneFrame>& points, dou
   return frames;
 }
 
+constexpr double kHoleDepth = 0.5;  // m
+
 void fit_box(RunScene& scene, const std::vector<SceneFrame>& points) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   auto cover = [&](const ViewPoint& p) {
@@ -177,11 +179,14 @@ void fit_box(RunScene& scene, const std::vector<SceneFrame>& points) {
     for (const ViewPoint& p : {f.cog, f.foot, f.hip, f.knee}) cover(p);
     if (f.reference) cover(*f.reference);
   }
+  // The ground in view, down to kHoleDepth below the lowest point of the run: a deeper floor
+  // (a gap's, 2 m down) runs out of the frame, so the gap shows as a hole.
+  const double lowest = y0 - kHoleDepth;
   const double ground_lo = detail::ground_height(scene.terrain, x0);
   const double ground_hi = detail::ground_height(scene.terrain, x1);
-  y0 = std::min({y0, ground_lo, ground_hi});
+  y0 = std::min(y0, std::max(lowest, std::min(ground_lo, ground_hi)));
   for (const ViewPoint& v : scene.terrain)
-    if (v.x >= x0 && v.x <= x1) y0 = std::min(y0, v.y);
+    if (v.x >= x0 && v.x <= x1 && v.y >= lowest) y0 = std::min(y0, v.y);
   scene.x_min = x0 - 0.15;
   scene.x_max = x1 + 0.15;
   scene.y_min = y0 - 0.05;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/gapped_terrain.hpp"
 #include "hoplab/view/run_scene.hpp"
 #include "hoplab/view/terrain_profile.hpp"
 #include "view_support.hpp"
@@ -45,6 +46,24 @@ TEST(RunScene, LegHopsFollowTheTraceHopColumn) {
       EXPECT_GE(p.y, scene.y_min);
       EXPECT_LE(p.y, scene.y_max);
     }
+  EXPECT_LE(scene.y_min, -0.04);
+}
+
+TEST(RunScene, AGapIsDrawnAsAHoleThatRunsOutOfTheFrame) {
+  // The SLIP run over the step down, with a gap between its two footholds: the drawn ground goes
+  // down the gap's walls to its floor, 2 m down, and the frame stays around the run.
+  const TrajectoryResult& run = test::slip_run();
+  const double f0 = run.steps[0].touchdown.foot_x, f1 = run.steps[1].touchdown.foot_x;
+  const double begin = f0 + 0.4 * (f1 - f0), end = f0 + 0.6 * (f1 - f0);
+  const GappedTerrain ground(std::make_shared<PolylineTerrain>(test::step_down()), {{begin, end}});
+  RunInput input = test::slip_input();
+  input.terrain = terrain_profile(ground, -2.0, 4.0);
+  const RunScene scene = build_run_scene(input);
+  bool hole = false;
+  for (const ViewPoint& v : scene.terrain)
+    hole = hole || (v.x >= begin && v.x <= end && v.y < ground.height(begin - 1e-9) - 1.9);
+  EXPECT_TRUE(hole);
+  EXPECT_GT(scene.y_min, -0.6);
   EXPECT_LE(scene.y_min, -0.04);
 }
 

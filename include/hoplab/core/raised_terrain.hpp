@@ -24,6 +24,7 @@ class RaisedTerrain final : public Terrain {
   const std::vector<TerrainVertex>* profile() const override {
     return has_profile_ ? &profile_ : nullptr;
   }
+  const std::vector<GapInterval>* gaps() const override { return base_->gaps(); }
 
  private:
   std::shared_ptr<const Terrain> base_;

@@ -24,6 +24,11 @@ struct TerrainVertex {
   double x, h;
 };
 
+// A hole in the ground, [begin, end] (m), where no foothold is allowed (gapped_terrain.hpp).
+struct GapInterval {
+  double begin, end;
+};
+
 class Terrain {
  public:
   virtual ~Terrain() = default;
@@ -41,6 +46,10 @@ class Terrain {
   // between them and constant beyond the first and the last, two vertices at one x a vertical
   // riser (a step edge). nullptr when the terrain has no such profile (a Lua function h(x)).
   virtual const std::vector<TerrainVertex>* profile() const { return nullptr; }
+  // The terrain's gaps in increasing x, disjoint: where no foothold is allowed (a touchdown there
+  // is the failure in_gap, the planner keeps its footholds clear of their edges); the height
+  // inside one is a deep floor (kGapDepth). nullptr when the terrain has none.
+  virtual const std::vector<GapInterval>* gaps() const { return nullptr; }
 
   // What the heights of a terrain without a profile depend on, for a study's checkpoint (a Lua
   // function's code and the values it reads); null when the terrain cannot tell.
@@ -51,6 +60,11 @@ class Terrain {
   virtual nlohmann::json origin() const { return nullptr; }
   static constexpr double sample_spacing = 1e-3;  // m
 };
+
+// The gap of `terrain` that holds x (begin <= x <= end), or nullptr.
+const GapInterval* gap_at(const Terrain& terrain, double x);
+// The height of a gap's lower edge: a point below it between begin and end is in the hole.
+double gap_rim(const Terrain& terrain, const GapInterval& gap);
 
 class FlatTerrain final : public Terrain {
  public:

@@ -1,21 +1,23 @@
 #pragma once
 // Where a foothold lies relative to the terrain's step edges. A step edge is a riser of the
-// terrain's profile (two vertices at one x, Terrain::profile()); the models report a touchdown
-// on a riser face or within the foot radius of one as edge_contact, the simulated leg flags it,
-// and the planner keeps its footholds a margin away from every riser.
+// terrain's profile (two vertices at one x, Terrain::profile()) or the edge of a gap
+// (Terrain::gaps()); the models report a touchdown on a riser face or within the foot radius of
+// one as edge_contact (inside a gap as in_gap), the simulated leg flags it, and the planner keeps
+// its footholds a margin away from every riser and every gap.
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/model/step_model.hpp"
 
 namespace hoplab {
 
-// The horizontal distance (m) from x to the nearest riser of the terrain's profile, when it is
-// below `limit`; +infinity when no riser lies that close (or the terrain has no profile). A foot
-// on a riser face is at distance 0.
+// The horizontal distance (m) from x to the nearest riser of the terrain's profile or edge of a
+// gap, when it is below `limit`; +infinity when none lies that close. A foot on a riser face or
+// inside a gap is at distance 0.
 double riser_distance(const Terrain& terrain, double x, double limit);
 
-// How far a foot on the ballistic `path` passes the top corners of the risers it flies over up
-// to time t_end: the smallest of (height above the corner) times |vx| / |v| (its distance from
-// the path, the path taken as straight near the corner); +infinity when it passes none.
+// How far a foot on the ballistic `path` passes the top corners of the risers (and the edges of
+// the gaps) it flies over up to time t_end: the smallest of (height above the corner) times |vx| /
+// |v| (its distance from the path, the path taken as straight near the corner); +infinity when it
+// passes none.
 double edge_clearance(const Terrain& terrain, const BallisticPath& path, double t_end);
 
 // The foot's flight from the apex to the touchdown of a step (the leg held at its touchdown

@@ -37,6 +37,7 @@ enum class Failure {
   no_apex,               // lift-off with downward velocity: there is no next apex
   diverged,              // a simulation went numerically unstable
   edge_contact,          // touchdown on a riser's face or within the foot radius of a step edge
+  in_gap,                // touchdown inside a gap of the terrain, where no foothold is allowed
   beyond_reach,          // the stance rest length l0+ lies beyond the leg's reach (simulation)
   no_rest_length,        // no stance rest length stores loss + dE (rectified spring, simulation)
   torque_saturated,      // a joint torque demand beyond its motor (simulation, on_saturation fail)

@@ -1,0 +1,37 @@
+#pragma once
+// Ground shapes made of polylines (polyline_terrain.hpp): a slope between two levels and
+// flights of stairs, up, down, or up and then down. Risers are vertical profile risers, so the
+// edge rules see every stair's nose; an inclined segment is a slope to the contact (its normal
+// is perpendicular to the segment) and to the models' closed-form touchdown.
+#include <string>
+
+#include "hoplab/core/polyline_terrain.hpp"
+
+namespace hoplab {
+
+// Flat at h up to `start`, inclined at `angle` (rad, + uphill in +x) over the horizontal
+// `length`, flat at h + length tan(angle) after (hop.terrain.slope). |angle| < pi/2 (a slope no
+// steeper than vertical), length > 0, start and h finite, the rise within 1e6 m; throws
+// InputError("angle" | "length" | "start" | "h").
+PolylineTerrain slope_terrain(double angle, double start, double length, double h);
+
+enum class StairsDirection { up, down, up_down };
+
+struct StairsShape {
+  double rise = 0.05;  // m, height of each step
+  double run = 0.3;    // m, length of each tread
+  int count = 5;       // steps of each flight
+  double start = 0.0;  // m, x of the first riser
+  double h = 0.0;      // m, the ground before the stairs
+  StairsDirection direction = StairsDirection::up;
+  double landing = 0.3;  // m, the top's length between the flights of up_down
+};
+
+// `count` risers of `rise` every `run` from `start` (hop.terrain.stairs): up, down, or up and
+// then down after a landing, back to h. rise > 0, run > 0, count in [1, 1e5], landing > 0,
+// start and h finite; throws InputError naming the field.
+PolylineTerrain stairs_terrain(const StairsShape& shape);
+// "up" | "down" | "up_down"
+const char* stairs_direction_name(StairsDirection direction);
+
+}  // namespace hoplab
