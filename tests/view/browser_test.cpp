@@ -13,8 +13,10 @@
 #include <thread>
 
 #include "headless_chromium.hpp"
+#include "hoplab/core/gapped_terrain.hpp"
 #include "hoplab/view/animation.hpp"
 #include "hoplab/view/map_viewer.hpp"
+#include "hoplab/view/terrain_profile.hpp"
 #include "view_support.hpp"
 
 namespace hoplab {
@@ -136,6 +138,42 @@ TEST_F(BrowserTest, TheRunViewerDrawsTheLegWhereTheTraceSays) {
   EXPECT_GT(played, 0.05);
   const nlohmann::json next = browser_->evaluate("hoplab.seek(0), hoplab.nextHop()");
   EXPECT_EQ(next["hop"], 2);
+  expect_clean_page(page);
+}
+
+TEST_F(BrowserTest, AGapIsAHoleInTheGround) {
+  // The SLIP run over the step down with a 20 cm gap between its footholds, seen when the CoG
+  // flies over it: below the rim, inside the gap is sky; beside it, ground.
+  const TrajectoryResult& run = test::slip_run();
+  const double f0 = run.steps[0].touchdown.foot_x, f1 = run.steps[1].touchdown.foot_x;
+  const double middle = 0.5 * (f0 + f1);
+  const GappedTerrain ground(std::make_shared<PolylineTerrain>(test::step_down()),
+                             {{middle - 0.1, middle + 0.1}});
+  RunInput input = test::slip_input();
+  input.terrain = terrain_profile(ground, -2.0, 4.0);
+  const fs::path page = artefacts() / "gap_run.html";
+  write_animation(input, {}, page.string());
+  open(page, 1000, 760);
+  const Trace& trace = run.trace;
+  std::size_t row = 0;
+  while (trace.column("x")[row] < middle) ++row;
+  const nlohmann::json state =
+      browser_->evaluate("hoplab.seek(" + std::to_string(trace.column("t")[row]) + ")");
+  ASSERT_TRUE(state.is_object()) << state;
+  const test::RgbaImage image = screenshot("gap_run.png");
+  // Page pixels of a point (x, y) from the CoG's, at the scene's scale (y up).
+  const ViewPoint cog = page_pixel(state, "cog");
+  const double scale = state["scale"].get<double>();
+  auto pixel = [&](double x, double y) {
+    return ViewPoint{cog.x + (x - state["cog"]["x"].get<double>()) * scale,
+                     cog.y - (y - state["cog"]["y"].get<double>()) * scale};
+  };
+  const double below_rim = ground.height(middle - 0.2) - 0.03;
+  const ViewPoint hole = pixel(middle, below_rim), beside = pixel(middle - 0.2, below_rim);
+  EXPECT_TRUE(
+      test::near_color(image.at(hole.x, hole.y), test::hex_color(state["colors"]["sky"]), 10));
+  EXPECT_TRUE(test::near_color(image.at(beside.x, beside.y),
+                               test::hex_color(state["colors"]["ground_fill"]), 10));
   expect_clean_page(page);
 }
 
