@@ -87,6 +87,27 @@ TEST_F(TerrainKindsTest, ATouchdownInAGapIsAFailureOfTheOdeLegToo) {
   EXPECT_EQ(r.str("failure"), "in_gap");
 }
 
+TEST_F(TerrainKindsTest, TheOdeLegsFootLandsOnTheSlopesSurface) {
+  // The foot is a sphere of radius r on the profile lowered by r: on a slope of angle a its
+  // centre, the foot point, touches at r (1 / cos a - 1) above the slope's height under it.
+  Results r = results(R"(
+    local a = hop.deg(4)
+    local t = hop.terrain.slope{angle = a, start = 0.3, length = 5}
+    local run = hop.legsim{terrain = t}:run{y = 0.5, vx = 2.5, steps = 2,
+                                            planner = hop.deadbeat{model = hop.slipic{}}}
+    local out = {ok = run.ok, expected = 1e-3 * (1 / math.cos(a) - 1)}
+    for i, h in ipairs(run.hops) do
+      out["above" .. i] = h.touchdown.foot_y - t:height(h.touchdown.foot_x)
+      out["on_slope" .. i] = h.touchdown.foot_x > 0.3
+    end
+    return out)");
+  EXPECT_TRUE(r.flag("ok"));
+  for (const char* i : {"1", "2"}) {
+    EXPECT_TRUE(r.flag(std::string("on_slope") + i));
+    EXPECT_NEAR(r.num(std::string("above") + i), r.num("expected"), 1e-7) << "hop " << i;
+  }
+}
+
 TEST_F(TerrainKindsTest, BadInputNamesTheFunctionOptionRuleAndValue) {
   auto has = [&](const std::string& chunk, const std::string& part) {
     const std::string e = error_of(chunk);
