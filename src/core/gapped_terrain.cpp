@@ -33,7 +33,9 @@ double height_from(const std::vector<TerrainVertex>& v, double x) {
 }
 
 // Checks each gap and sorts them by begin; errors name a gap by its place in the given list.
-void check_gaps(std::vector<GapInterval>& gaps, const std::vector<TerrainVertex>* profile) {
+void check_gaps(std::vector<GapInterval>& gaps, const Terrain& base) {
+  const std::vector<TerrainVertex>* profile = base.profile();
+  const std::vector<GapInterval>* own = base.gaps();
   std::vector<std::size_t> given(gaps.size());
   for (std::size_t i = 0; i < gaps.size(); ++i) given[i] = i;
   auto name = [](std::size_t i) { return "gaps[" + std::to_string(i + 1) + "]"; };
@@ -49,6 +51,14 @@ void check_gaps(std::vector<GapInterval>& gaps, const std::vector<TerrainVertex>
     if (span > 0 && !(g.end - g.begin < span))
       throw InputError(
           name(i), "narrower than the terrain (its profile spans " + format_number(span) + " m)",
+          text(g));
+    // The base's own gaps (a mixed terrain's) stay; a new one must keep apart from them.
+    if (!own) continue;
+    auto near = std::lower_bound(own->begin(), own->end(), g.begin,
+                                 [](const GapInterval& a, double value) { return a.end < value; });
+    if (near != own->end() && near->begin <= g.end)
+      throw InputError(
+          name(i), "apart from the terrain's own gaps (" + text(*near) + " overlaps or touches it)",
           text(g));
   }
   std::sort(given.begin(), given.end(),
@@ -69,17 +79,23 @@ void check_gaps(std::vector<GapInterval>& gaps, const std::vector<TerrainVertex>
 }  // namespace
 
 GappedTerrain::GappedTerrain(std::shared_ptr<const Terrain> base, std::vector<GapInterval> gaps)
-    : base_(std::move(base)), gaps_(std::move(gaps)) {
+    : base_(std::move(base)), cut_(std::move(gaps)) {
   if (!base_) throw InputError("terrain", "a terrain", "none");
+  check_gaps(cut_, *base_);
+  for (const GapInterval& g : cut_) floors_.push_back(floor_of(g));
+  gaps_ = cut_;
+  if (const std::vector<GapInterval>* own = base_->gaps()) {
+    gaps_.insert(gaps_.end(), own->begin(), own->end());
+    std::sort(gaps_.begin(), gaps_.end(),
+              [](const GapInterval& a, const GapInterval& b) { return a.begin < b.begin; });
+  }
   const std::vector<TerrainVertex>* profile = base_->profile();
-  check_gaps(gaps_, profile);
-  for (const GapInterval& g : gaps_) floors_.push_back(floor_of(g));
   if (!profile) return;
   // The base's vertices outside the gaps, and each gap's corners: down at begin, up at end.
   std::vector<TerrainVertex> vertices;
   auto next = profile->begin();
-  for (std::size_t i = 0; i < gaps_.size(); ++i) {
-    const GapInterval& g = gaps_[i];
+  for (std::size_t i = 0; i < cut_.size(); ++i) {
+    const GapInterval& g = cut_[i];
     for (; next != profile->end() && next->x < g.begin; ++next) vertices.push_back(*next);
     vertices.push_back({g.begin, height_before(*profile, g.begin)});
     vertices.push_back({g.begin, floors_[i]});
@@ -100,10 +116,10 @@ double GappedTerrain::floor_of(const GapInterval& gap) const {
 double GappedTerrain::height(double x) const {
   if (polyline_) return polyline_->height(x);
   // Right-continuous like a profile: the floor from begin on, the ground again at end.
-  auto after = std::upper_bound(gaps_.begin(), gaps_.end(), x,
+  auto after = std::upper_bound(cut_.begin(), cut_.end(), x,
                                 [](double value, const GapInterval& g) { return value < g.begin; });
-  if (after != gaps_.begin() && x < (after - 1)->end)
-    return floors_[static_cast<std::size_t>(after - 1 - gaps_.begin())];
+  if (after != cut_.begin() && x < (after - 1)->end)
+    return floors_[static_cast<std::size_t>(after - 1 - cut_.begin())];
   return base_->height(x);
 }
 
@@ -114,7 +130,7 @@ std::optional<double> GappedTerrain::first_contact(const BallisticPath& path, do
 }
 
 bool GappedTerrain::flat(double* height_out) const {
-  return gaps_.empty() && base_->flat(height_out);
+  return cut_.empty() && base_->flat(height_out);
 }
 
 namespace {
@@ -128,12 +144,12 @@ nlohmann::json gap_list(const std::vector<GapInterval>& gaps) {
 nlohmann::json GappedTerrain::identity() const {
   nlohmann::json base = base_->identity();
   if (base.is_null()) return nullptr;
-  return {{"gaps", gap_list(gaps_)}, {"base", std::move(base)}};
+  return {{"gaps", gap_list(cut_)}, {"base", std::move(base)}};
 }
 
 nlohmann::json GappedTerrain::origin() const {
   if (!origin_.is_null()) return origin_;
-  return {{"kind", "with_gaps"}, {"gaps", gap_list(gaps_)}, {"base", base_->origin()}};
+  return {{"kind", "with_gaps"}, {"gaps", gap_list(cut_)}, {"base", base_->origin()}};
 }
 
 GappedTerrain GappedTerrain::made_by(nlohmann::json origin) && {

@@ -8,14 +8,24 @@ namespace hoplab {
 
 namespace {
 
+// The gap whose end is the first at or after x (gaps are sorted and disjoint): the one that
+// holds x or the next one; the one before it is the nearest on the left.
+std::vector<GapInterval>::const_iterator gap_from(const std::vector<GapInterval>& gaps, double x) {
+  return std::lower_bound(gaps.begin(), gaps.end(), x,
+                          [](const GapInterval& g, double value) { return g.end < value; });
+}
+
 // The distance from x to the nearest edge of a gap, 0 inside one; +infinity without gaps.
 double gap_distance(const Terrain& terrain, double x) {
   double nearest = std::numeric_limits<double>::infinity();
-  if (const std::vector<GapInterval>* gaps = terrain.gaps())
-    for (const GapInterval& g : *gaps) {
-      if (g.begin <= x && x <= g.end) return 0.0;
-      nearest = std::min(nearest, std::min(std::abs(x - g.begin), std::abs(x - g.end)));
-    }
+  const std::vector<GapInterval>* gaps = terrain.gaps();
+  if (!gaps) return nearest;
+  const auto next = gap_from(*gaps, x);
+  if (next != gaps->end()) {
+    if (next->begin <= x) return 0.0;
+    nearest = next->begin - x;
+  }
+  if (next != gaps->begin()) nearest = std::min(nearest, x - (next - 1)->end);
   return nearest;
 }
 
@@ -49,10 +59,10 @@ double edge_clearance(const Terrain& terrain, const BallisticPath& path, double 
   };
   // A gap's edges are corners too (a terrain without a profile has no risers to show them).
   if (const std::vector<GapInterval>* gaps = terrain.gaps())
-    for (const GapInterval& g : *gaps)
-      for (double x : {g.begin, g.end})
-        if (x >= x_lo && x <= x_hi)
-          pass(x, terrain.height(x == g.begin ? std::nextafter(x, -INFINITY) : x));
+    for (auto g = gap_from(*gaps, x_lo); g != gaps->end() && g->begin <= x_hi; ++g) {
+      if (g->begin >= x_lo) pass(g->begin, terrain.height(std::nextafter(g->begin, -INFINITY)));
+      if (g->end <= x_hi) pass(g->end, terrain.height(g->end));
+    }
   const std::vector<TerrainVertex>* profile = terrain.profile();
   if (!profile) return nearest;
   const std::vector<TerrainVertex>& v = *profile;

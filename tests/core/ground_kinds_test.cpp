@@ -176,6 +176,27 @@ TEST(MixedTerrain, TheSameSeedGivesTheSameGroundAndOthersDiffer) {
   }
 }
 
+TEST(GappedTerrain, HolesCutInAGappedTerrainKeepItsOwn) {
+  MixedTerrainShape shape;
+  shape.length = 30;
+  auto mixed = std::make_shared<GappedTerrain>(mixed_terrain(shape));
+  ASSERT_FALSE(mixed->gaps()->empty());
+  const GapInterval first = mixed->gaps()->front();
+  // A new gap in the level run-up (the first metre): both are gaps of the result, sorted.
+  const GappedTerrain more(mixed, {{0.2, 0.4}});
+  ASSERT_EQ(more.gaps()->size(), mixed->gaps()->size() + 1);
+  EXPECT_EQ(more.gaps()->front().begin, 0.2);
+  EXPECT_EQ((*more.gaps())[1].begin, first.begin);
+  EXPECT_EQ(gap_at(more, 0.5 * (first.begin + first.end)), &(*more.gaps())[1]);
+  EXPECT_DOUBLE_EQ(more.height(0.3), -kGapDepth);
+  EXPECT_DOUBLE_EQ(more.height(0.5 * (first.begin + first.end)),
+                   mixed->height(0.5 * (first.begin + first.end)));
+  EXPECT_NE(error_of([&] {
+              GappedTerrain(mixed, {{first.end, first.end + 0.1}});
+            }).find("gaps[1] must be apart from the terrain's own gaps"),
+            std::string::npos);
+}
+
 TEST(MixedTerrain, RefusesBadShapes) {
   auto with = [](auto change) {
     MixedTerrainShape s;

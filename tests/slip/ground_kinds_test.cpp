@@ -77,5 +77,20 @@ TEST(SlipInGap, ATouchdownInsideAGapIsTheFailureInGap) {
   EXPECT_EQ(riser_distance(gap, x, 0.01), 0.0);  // inside a gap
 }
 
+TEST(GapEdges, TheNearestGapEdgeOnEitherSideIsTheDistanceAndInsideIsZero) {
+  const GappedTerrain t(std::make_shared<FlatTerrain>(0.0), {{3, 4}, {1, 1.5}, {6, 6.2}});
+  EXPECT_NEAR(riser_distance(t, 0.9, 1), 0.1, 1e-15);
+  EXPECT_NEAR(riser_distance(t, 2.0, 1), 0.5, 1e-15);  // 1.5 on the left, 3 on the right
+  EXPECT_NEAR(riser_distance(t, 2.6, 1), 0.4, 1e-15);
+  EXPECT_EQ(riser_distance(t, 3.5, 1), 0.0);
+  EXPECT_EQ(riser_distance(t, 6.2, 1), 0.0);  // on the edge
+  EXPECT_NEAR(riser_distance(t, 6.5, 1), 0.3, 1e-15);
+  EXPECT_TRUE(std::isinf(riser_distance(t, 8, 1)));  // beyond the limit
+  // A foot flying over a gap passes its edges: the closest of them, as for a riser's corner.
+  const BallisticPath level{2.5, 0.1, 2.0, 0.0, 0.0};  // 10 cm above level ground, no gravity
+  EXPECT_NEAR(edge_clearance(t, level, 1.0), 0.1, 1e-12);
+  EXPECT_TRUE(std::isinf(edge_clearance(t, level, 0.2)));  // up to x = 2.9: no edge passed
+}
+
 }  // namespace
 }  // namespace hoplab

@@ -20,8 +20,9 @@ inline constexpr double kGapDepth = 2.0;
 class GappedTerrain final : public Terrain {
  public:
   // `gaps` in any order. Each finite within +-1e6 m, begin < end, narrower than the base's
-  // profile where that spans a length, and apart from the others (no overlap, no shared edge);
-  // throws InputError("gaps[i]" ...) naming the gap as given.
+  // profile where that spans a length, and apart from the others and from the base's own gaps
+  // (no overlap, no shared edge), which stay; throws InputError("gaps[i]" ...) naming the gap
+  // as given.
   GappedTerrain(std::shared_ptr<const Terrain> base, std::vector<GapInterval> gaps);
 
   double height(double x) const override;
@@ -44,8 +45,9 @@ class GappedTerrain final : public Terrain {
   double floor_of(const GapInterval& gap) const;
 
   std::shared_ptr<const Terrain> base_;
-  std::vector<GapInterval> gaps_;
-  std::vector<double> floors_;               // the floor height of each gap
+  std::vector<GapInterval> cut_;             // the gaps cut here, sorted
+  std::vector<double> floors_;               // the floor height of each of them
+  std::vector<GapInterval> gaps_;            // those and the base's own (gaps())
   std::optional<PolylineTerrain> polyline_;  // the profile with the holes, when the base has one
   nlohmann::json origin_;
 };
