@@ -24,10 +24,10 @@ TEST_F(MistakesTest, UnknownKeysAreReportedBeforeMissingOnes) {
   // Before: "width must be given", then "max_height must be given"; step_width never named.
   EXPECT_EQ(error_of("hop.terrain.random_steps{step_width = 0.6, height = 0.06, length = 5}"),
             "test:1: hop.terrain.random_steps: unknown options height, step_width (known: seed, "
-            "length, width, max_height)");
+            "length, width, max_height, gaps)");
   EXPECT_EQ(error_of("hop.terrain.random_steps{widht = 0.6, length = 5}"),
             "test:1: hop.terrain.random_steps: unknown option widht; did you mean 'width'? "
-            "(known: seed, length, width, max_height)");
+            "(known: seed, length, width, max_height, gaps)");
   // A key that is no string is named too.
   EXPECT_EQ(error_of("hop.terrain.random_steps{0.6, length = 5}")
                 .find("test:1: hop.terrain.random_steps: unknown option [1]"),
