@@ -1,6 +1,9 @@
 // hop.terrain.polyline, slope, stairs, gaps and mixed from Lua: heights worked out by hand, the
 // foothold-aware planner never stepping in or near a gap, a touchdown in a gap as the failure
 // in_gap (SLIP and the ODE leg), and every new option's bad input named.
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "lua_fixture.hpp"
@@ -106,6 +109,25 @@ TEST_F(TerrainKindsTest, TheOdeLegsFootLandsOnTheSlopesSurface) {
     EXPECT_TRUE(r.flag(std::string("on_slope") + i));
     EXPECT_NEAR(r.num(std::string("above") + i), r.num("expected"), 1e-7) << "hop " << i;
   }
+}
+
+TEST_F(TerrainKindsTest, ASidecarSaysHowTheMixedTerrainWasMade) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "hoplab-mixed-origin-test";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "run.csv").string();
+  ASSERT_EQ(eval("return hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = 0.42, steps = 1, "
+                 "terrain = hop.terrain.mixed{seed = 9, length = 6, max_gap = 0.1}}.trace:csv('" +
+                 out + "')"),
+            out);
+  const nlohmann::json sidecar = nlohmann::json::parse(std::ifstream(out + ".json"));
+  const nlohmann::json origin = sidecar["call"]["inputs"]["terrain"]["origin"];
+  EXPECT_EQ(origin["kind"], "mixed");
+  EXPECT_EQ(origin["seed"], 9);
+  EXPECT_EQ(origin["length"], 6);
+  EXPECT_EQ(origin["max_gap"], 0.1);
+  EXPECT_EQ(origin["segment"], 1);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(TerrainKindsTest, BadInputNamesTheFunctionOptionRuleAndValue) {
