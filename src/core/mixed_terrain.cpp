@@ -35,6 +35,9 @@ void check_shape(const MixedTerrainShape& s) {
   if (!(s.stair_run > 0 && s.stair_run <= s.segment))
     throw InputError("stair_run", "in (0, segment = " + format_number(s.segment) + "] m",
                      format_number(s.stair_run));
+  if (s.stair_rise > 0 && !(s.length / s.stair_run <= 1e6))  // at most 1e6 stairs in all
+    throw InputError("stair_run", "at least length / 1e6 = " + format_number(s.length / 1e6) + " m",
+                     format_number(s.stair_run));
 }
 
 // Draws from the generator the same way on every standard library.

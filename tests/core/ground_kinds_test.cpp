@@ -208,6 +208,11 @@ TEST(MixedTerrain, RefusesBadShapes) {
   EXPECT_NE(with([](auto& s) { s.max_slope = M_PI / 2; }).find("max_slope"), std::string::npos);
   EXPECT_NE(with([](auto& s) { s.max_gap = 0.6; }).find("max_gap"), std::string::npos);
   EXPECT_NE(with([](auto& s) { s.stair_run = 2; }).find("stair_run"), std::string::npos);
+  EXPECT_NE(with([](auto& s) {
+              s.length = 1e5;
+              s.stair_run = 1e-3;
+            }).find("stair_run must be at least length / 1e6"),
+            std::string::npos);
   EXPECT_NE(with([](auto& s) { s.max_height = -1; }).find("max_height"), std::string::npos);
   EXPECT_NE(with([](auto& s) { s.stair_rise = INFINITY; }).find("stair_rise"), std::string::npos);
 }

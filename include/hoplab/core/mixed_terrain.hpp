@@ -22,7 +22,8 @@ struct MixedTerrainShape {
 
 // length in (0, 1e6], segment > 0 with at most 1e5 segments, max_height in [0, 10],
 // max_slope in [0, pi/2), max_gap in [0, segment / 2], stair_rise in [0, 10],
-// stair_run in (0, segment]; throws InputError naming the field. origin() records the shape.
+// stair_run in (0, segment] and at least length / 1e6 (with stairs); throws InputError naming the
+// field. origin() records the shape.
 GappedTerrain mixed_terrain(const MixedTerrainShape& shape);
 
 }  // namespace hoplab
