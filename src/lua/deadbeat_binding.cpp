@@ -43,6 +43,10 @@ const FunctionSpec& deadbeat_spec() {
        integer("lookahead", "0",
                "hops ahead whose plans must exist too (a quarter of each tolerance held back)",
                Rule::whole(0, 2)),
+       integer("horizon", "1",
+               "hops planned jointly, re-planned at every hop: the first hop of the least-cost "
+               "controls over that many hops (docs/PLANNING.md); 1: each hop alone",
+               Rule::whole(1, kMaxHorizon)),
        boolean("continuity", "true",
                "in a run, of several plans the one nearest the previous hop's control; false: "
                "the smallest")},
@@ -82,6 +86,7 @@ int deadbeat_new(lua_State* L) {
   planner.y_tolerance = options.number("y_tolerance");
   planner.vx_tolerance = options.number("vx_tolerance");
   planner.lookahead = options.integer("lookahead");
+  planner.horizon = options.integer("horizon");
   planner.continuity = options.boolean("continuity");
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);
@@ -116,6 +121,8 @@ const std::vector<Field>& plan_fields() {
       {"adjusted", "", "true when apex height or speed was traded for a foothold"},
       {"foothold_x", "m", "where the foot touches down"},
       {"edge_distance", "m", "horizontal distance of the foothold from the nearest riser"},
+      {"horizon_cost", "", "with horizon > 1: the cost of the horizon's plan (docs/PLANNING.md)"},
+      {"horizon_hops", "", "with horizon > 1: how many hops of the horizon have plans"},
   };
   return fields;
 }
@@ -215,11 +222,36 @@ void push_plan(lua_State* L, const Plan& plan, double default_k) {
                   {"dE", plan.command.dE},
                   {"miss", plan.miss},
                   {"foothold_x", plan.foothold_x},
-                  {"edge_distance", plan.edge_distance}});
+                  {"edge_distance", plan.edge_distance},
+                  {"horizon_cost", plan.horizon_cost}});
+  set_integer(L, "horizon_hops", plan.horizon_hops);
   set_boolean(L, "feasible", plan.feasible);
   set_boolean(L, "adjusted", plan.adjusted);
   push_record(L, {{"x", plan.predicted.x}, {"y", plan.predicted.y}, {"vx", plan.predicted.vx}});
   lua_setfield(L, -2, "predicted");
+}
+
+void push_infeasibility(lua_State* L, const Infeasibility& infeasibility) {
+  lua_createtable(L, 0, 11);
+  set_string(L, "constraint", infeasibility.constraint);
+  set_string(L, "message", infeasibility.message);
+  const std::pair<const char*, double> numbers[] = {
+      {"apex_min", infeasibility.apex_min},
+      {"apex_max", infeasibility.apex_max},
+      {"foothold_min", infeasibility.foothold_min},
+      {"foothold_max", infeasibility.foothold_max},
+      {"y_tolerance_needed", infeasibility.y_tolerance_needed},
+      {"vx_tolerance_needed", infeasibility.vx_tolerance_needed},
+      {"friction_ratio", infeasibility.friction_ratio}};
+  for (const auto& [name, value] : numbers)
+    if (std::isfinite(value)) set_number(L, name, value);
+  lua_createtable(L, static_cast<int>(infeasibility.blocked.size()), 0);
+  for (std::size_t i = 0; i < infeasibility.blocked.size(); ++i) {
+    push_record(L,
+                {{"lo", infeasibility.blocked[i].first}, {"hi", infeasibility.blocked[i].second}});
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setfield(L, -2, "blocked");
 }
 
 void open_deadbeat(lua_State* L, int hop) {

@@ -16,5 +16,8 @@ CommandSequence read_commands(lua_State* L, int index, const Apex& start);
 // {alpha=, k=, dE=, predicted={y=, vx=, x=}, feasible=, miss=}; k is `default_k` (the model's)
 // when the plan leaves it to the model.
 void push_plan(lua_State* L, const Plan& plan, double default_k);
+// {constraint=, message=, apex_min=, apex_max=, foothold_min=, foothold_max=, blocked={{lo, hi},
+// ...}, y_tolerance_needed=, vx_tolerance_needed=, friction_ratio=}; unknown numbers left out.
+void push_infeasibility(lua_State* L, const Infeasibility& infeasibility);
 
 }  // namespace hoplab::lua

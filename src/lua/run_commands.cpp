@@ -78,7 +78,7 @@ RunCommands::RunCommands(Options& options, const Apex& start, const Terrain& ter
     commands_.emplace(read_commands(L, -1, start));
     lua_pop(L, 1);
     default_k_ = planner->model().stiffness();
-    law_ = planned_command_law(*planner, *commands_, terrain, &plans_, hops);
+    law_ = planned_command_law(*planner, *commands_, terrain, &plans_, hops, &explained_);
   } else {
     if (options.has("commands"))
       throw InputError("commands", "given with a planner (planner=)", "no planner");
@@ -103,6 +103,9 @@ void RunCommands::set_hop_fields(lua_State* L, std::size_t index) const {
   if (index < plans_.size()) {
     push_plan(L, plans_[index], default_k_);
     lua_setfield(L, -2, "plan");
+  } else if (index == plans_.size() && !explained_.constraint.empty()) {
+    push_infeasibility(L, explained_);
+    lua_setfield(L, -2, "infeasible");
   }
 }
 

@@ -25,12 +25,14 @@ class RunCommands {
   RunCommands& operator=(const RunCommands&) = delete;
 
   const CommandLaw& law() const { return recorded_; }
-  // Sets alpha, dE, k (and plan) of hop `index` (0-based) on the table on top of the stack.
+  // Sets alpha, dE, k (and plan, or infeasible: the explanation of a hop without a plan) of hop
+  // `index` (0-based) on the table on top of the stack.
   void set_hop_fields(lua_State* L, std::size_t index) const;
 
  private:
   std::optional<CommandSequence> commands_;
   std::vector<Plan> plans_;
+  Infeasibility explained_;  // why the planner found no plan for the last hop (if it did not)
   std::vector<StepCommand> used_;
   CommandLaw law_;
   CommandLaw recorded_;   // law_, recording each command in used_

@@ -5,17 +5,11 @@
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
+#include "plan_horizon.hpp"
 #include "plan_search.hpp"
 
 namespace hoplab {
 namespace {
-
-std::string apex_text(const Apex& apex) {
-  return "(y = " + format_number(apex.y) + ", vx = " + format_number(apex.vx) + ")";
-}
-
-// The share of each tolerance (and the inverse of the margin's) that a hop ahead may use.
-constexpr double kLookaheadShare = 0.75;
 
 void check_alpha(const char* name, double value) {
   rules::angle_of_attack().check(name, value);
@@ -54,57 +48,30 @@ DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& o
   check_tolerance("vx_tolerance", options_.vx_tolerance, 10.0, "m/s");
   if (!(options_.lookahead >= 0 && options_.lookahead <= 2))
     throw InputError("lookahead", "0, 1 or 2 (hops)", std::to_string(options_.lookahead));
+  if (!(options_.horizon >= 1 && options_.horizon <= kMaxHorizon))
+    throw InputError("horizon",
+                     "a whole number from 1 to " + std::to_string(kMaxHorizon) + " (hops)",
+                     std::to_string(options_.horizon));
+  if (options_.horizon > 1 && options_.lookahead > 0)
+    throw InputError("lookahead", "0 with horizon > 1 (the horizon plans the hops ahead itself)",
+                     std::to_string(options_.lookahead));
 }
 
-double DeadbeatPlanner::checked_speed(const Apex& apex, const HopTarget& target,
-                                      const Terrain& terrain) const {
-  check_apex(apex);
-  require_finite("target.y", target.y);
-  require_finite("target.dE", target.dE);
-  const double m = model_->mass(), g = model_->gravity();
-  const double E_next = m * g * apex.y + 0.5 * m * apex.vx * apex.vx + target.dE;
-  if (m * g * target.y > E_next)
-    throw InputError("target.y",
-                     "<= (E + dE) / (m g) = " + format_number(E_next / (m * g)) +
-                         " m (energy level too low for the height)",
-                     format_number(target.y));
-  const double clearance = target.y - terrain.height(apex.x);
-  if (options_.y_tolerance > 0 && !(options_.y_tolerance < clearance))
-    throw InputError(
-        "y_tolerance",
-        "< the target apex's height above the ground, " + format_number(clearance) + " m",
-        format_number(options_.y_tolerance));
-  const double vx_target = std::sqrt(std::max(0.0, 2 * (E_next / m - g * target.y)));
-  if (options_.vx_tolerance > 0 && !(options_.vx_tolerance < vx_target))
-    throw InputError("vx_tolerance", "< the target apex speed " + format_number(vx_target) + " m/s",
-                     format_number(options_.vx_tolerance));
-  if (options_.foothold_margin > 0 && !terrain.profile())
-    throw InputError("foothold_margin",
-                     "0 on a terrain without a profile (a function h(x) has no known step edges)",
-                     format_number(options_.foothold_margin));
-  return vx_target;
-}
-
-int DeadbeatPlanner::horizon(const Apex& apex, int ahead, int depth, const Terrain& terrain,
-                             const NextTarget& next_target) {
+int DeadbeatPlanner::reach_ahead(const Apex& apex, int ahead, int depth, const Terrain& terrain,
+                                 const NextTarget& next_target) {
   try {
     const std::optional<HopTarget> next = next_target(ahead, apex);
     if (!next) return depth;  // the run ends before that hop
     const HopTarget& target = *next;
-    // The hops ahead start from predicted apexes that the leg misses by a little: they are
-    // checked with part of each tolerance held back, and a wider margin.
-    PlannerOptions cautious = options_;
-    cautious.y_tolerance *= kLookaheadShare;
-    cautious.vx_tolerance *= kLookaheadShare;
-    cautious.foothold_margin /= kLookaheadShare;
+    const PlannerOptions cautious = cautious_options(options_);
     PlanSearch search(*model_, cautious, apex, terrain, target,
-                      checked_speed(apex, target, terrain));
+                      target_speed(*model_, options_, apex, target, terrain));
     std::vector<Probe> scanned;
     const std::vector<Probe> roots = search.roots(target.dE, &scanned);
     int best = 0;
     auto reach = [&](const Probe& p) {
       const int h =
-          depth == 1 ? 1 : 1 + horizon(p.next, ahead + 1, depth - 1, terrain, next_target);
+          depth == 1 ? 1 : 1 + reach_ahead(p.next, ahead + 1, depth - 1, terrain, next_target);
       best = std::max(best, h);
       return h == depth;
     };
@@ -119,12 +86,45 @@ int DeadbeatPlanner::horizon(const Apex& apex, int ahead, int depth, const Terra
 
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                            std::optional<double> near, const NextTarget& next_target) {
-  PlanSearch search(*model_, options_, apex, terrain, target, checked_speed(apex, target, terrain));
+  if (options_.horizon > 1) {
+    std::optional<Plan> plan = plan_horizon(apex, target, terrain, near, next_target);
+    if (plan) return *plan;
+    // The first hop has no candidate: the one-hop planner, which has none either, says why (or
+    // gives the closest plan).
+  }
+  return plan_one_hop(apex, target, terrain, near, next_target);
+}
+
+std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTarget& target,
+                                                  const Terrain& terrain,
+                                                  std::optional<double> near,
+                                                  const NextTarget& next_target) {
+  const double vx_target = target_speed(*model_, options_, apex, target, terrain);
+  const double m = model_->mass(), g = model_->gravity();
+  // A single plan (no run): the hops ahead hold the target's apex.
+  const double E_goal = m * g * target.y + 0.5 * m * vx_target * vx_target;
+  const NextTarget hold = [&](int, const Apex& a) -> std::optional<HopTarget> {
+    return HopTarget{target.y, E_goal - (m * g * a.y + 0.5 * m * a.vx * a.vx)};
+  };
+  const PlannerOptions cautious = cautious_options(options_);
+  HorizonSearch search(*model_, options_, cautious, terrain, next_target ? next_target : hold);
+  const HorizonChoice choice = search.first_hop(apex, target, near);
+  if (!choice.first) return std::nullopt;
+  Plan plan = PlanSearch(*model_, options_, apex, terrain, target, vx_target)
+                  .plan_of(*choice.first, choice.traded, true);
+  plan.horizon_cost = choice.cost;
+  plan.horizon_hops = choice.hops;
+  return plan;
+}
+
+Plan DeadbeatPlanner::plan_one_hop(const Apex& apex, const HopTarget& target,
+                                   const Terrain& terrain, std::optional<double> near,
+                                   const NextTarget& next_target) {
+  PlanSearch search(*model_, options_, apex, terrain, target,
+                    target_speed(*model_, options_, apex, target, terrain));
   std::vector<Probe> scanned;
   const std::vector<Probe> roots = search.roots(target.dE, &scanned);
-  if (!search.any_completed(scanned))
-    throw InputError("no " + search.range_text() + " completes the hop from apex " +
-                     apex_text(apex) + ": " + search.last_failure());
+  if (!search.any_completed(scanned)) search.throw_infeasible(roots, scanned);
   // The exact plans with a safe foothold, the preferred one (nearest `near`) first, then the
   // trades, least given up first.
   std::vector<Probe> exact;
@@ -139,7 +139,7 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
   bool best_traded = false;
   int best_reach = -1;
   auto consider = [&](const Probe& p, bool traded) {
-    const int reach = depth == 0 ? 0 : horizon(p.next, 1, depth, terrain, next_target);
+    const int reach = depth == 0 ? 0 : reach_ahead(p.next, 1, depth, terrain, next_target);
     if (reach > best_reach) best = p, best_traded = traded, best_reach = reach;
     return reach == depth;
   };
@@ -154,9 +154,11 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
 }
 
 CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& commands,
-                               const Terrain& terrain, std::vector<Plan>* plans, int hops) {
+                               const Terrain& terrain, std::vector<Plan>* plans, int hops,
+                               Infeasibility* infeasible) {
   auto previous = std::make_shared<std::optional<double>>();  // the run's last control
-  return [&planner, &commands, &terrain, plans, previous, hops](int hop, const Apex& apex) {
+  return [&planner, &commands, &terrain, plans, previous, hops, infeasible](int hop,
+                                                                            const Apex& apex) {
     const double m = planner.model().mass(), g = planner.model().gravity();
     const double E = m * g * apex.y + 0.5 * m * apex.vx * apex.vx;
     try {
@@ -171,6 +173,9 @@ CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& 
           planner.options().control == PlannerControl::alpha ? plan.command.alpha : *plan.command.k;
       if (plans) plans->push_back(plan);
       return plan.command;
+    } catch (const InfeasibleHop& e) {
+      if (infeasible) *infeasible = e.infeasibility();
+      throw CommandFailure(Failure::infeasible, std::string("planner: ") + e.what());
     } catch (const InputError& e) {
       throw CommandFailure(Failure::infeasible, std::string("planner: ") + e.what());
     }
@@ -190,6 +195,7 @@ nlohmann::json to_json(const PlannerOptions& options) {
           {"y_tolerance", options.y_tolerance},
           {"vx_tolerance", options.vx_tolerance},
           {"lookahead", options.lookahead},
+          {"horizon", options.horizon},
           {"continuity", options.continuity}};
 }
 

@@ -8,6 +8,7 @@
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/grid_roots.hpp"
 #include "hoplab/model/foothold.hpp"
+#include "infeasibility_report.hpp"
 
 namespace hoplab {
 namespace {
@@ -22,7 +23,6 @@ constexpr int kGapSubdivision = 8;
 // a foot that grazes an edge in the model clips it in the simulation (its sphere, and the
 // model's small error on the path).
 constexpr double kPathShare = 0.5;
-constexpr int kSpeedLevels = 8;  // energy changes tried on each side of the target
 // A speed trade keeps this part of the impact loss as pre-compression: the simulated leg's
 // measured loss differs a little from SLIPic's, and it refuses a dE below -loss.
 constexpr double kLossHeadroom = 0.05;
@@ -35,6 +35,43 @@ const Probe& choose(const std::vector<Probe>& candidates, std::optional<double> 
     for (const Probe& p : candidates)
       if (std::abs(p.u - *near) < std::abs(best->u - *near)) best = &p;
   return *best;
+}
+
+double target_speed(const StepModel& model, const PlannerOptions& options, const Apex& apex,
+                    const HopTarget& target, const Terrain& terrain) {
+  check_apex(apex);
+  require_finite("target.y", target.y);
+  require_finite("target.dE", target.dE);
+  const double m = model.mass(), g = model.gravity();
+  const double E_next = m * g * apex.y + 0.5 * m * apex.vx * apex.vx + target.dE;
+  if (m * g * target.y > E_next)
+    throw InputError("target.y",
+                     "<= (E + dE) / (m g) = " + format_number(E_next / (m * g)) +
+                         " m (energy level too low for the height)",
+                     format_number(target.y));
+  const double clearance = target.y - terrain.height(apex.x);
+  if (options.y_tolerance > 0 && !(options.y_tolerance < clearance))
+    throw InputError(
+        "y_tolerance",
+        "< the target apex's height above the ground, " + format_number(clearance) + " m",
+        format_number(options.y_tolerance));
+  const double vx_target = std::sqrt(std::max(0.0, 2 * (E_next / m - g * target.y)));
+  if (options.vx_tolerance > 0 && !(options.vx_tolerance < vx_target))
+    throw InputError("vx_tolerance", "< the target apex speed " + format_number(vx_target) + " m/s",
+                     format_number(options.vx_tolerance));
+  if (options.foothold_margin > 0 && !terrain.profile())
+    throw InputError("foothold_margin",
+                     "0 on a terrain without a profile (a function h(x) has no known step edges)",
+                     format_number(options.foothold_margin));
+  return vx_target;
+}
+
+PlannerOptions cautious_options(const PlannerOptions& options) {
+  PlannerOptions cautious = options;
+  cautious.y_tolerance *= kLookaheadShare;
+  cautious.vx_tolerance *= kLookaheadShare;
+  cautious.foothold_margin /= kLookaheadShare;
+  return cautious;
 }
 
 PlanSearch::PlanSearch(StepModel& model, const PlannerOptions& options, const Apex& apex,
@@ -250,29 +287,8 @@ std::string PlanSearch::range_text() const {
 }
 
 void PlanSearch::throw_infeasible(const std::vector<Probe>& roots,
-                                  const std::vector<Probe>& scanned) const {
-  if (!roots.empty()) {
-    std::string footholds;
-    for (const Probe& p : roots)
-      footholds += (footholds.empty() ? "" : ", ") + format_number(p.foothold_x) + " m";
-    throw InputError(
-        "target.y",
-        "reachable from apex (y = " + format_number(apex_.y) + ", vx = " + format_number(apex_.vx) +
-            ") with a foothold at least foothold_margin = " +
-            format_number(options_.foothold_margin) +
-            " m from every step edge (y_tolerance = " + format_number(options_.y_tolerance) +
-            " m, vx_tolerance = " + format_number(options_.vx_tolerance) +
-            " m/s; the footholds that reach it: x = " + footholds + ")",
-        format_number(target_.y));
-  }
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Probe& p : scanned)
-    if (p.ok) lo = std::min(lo, p.next.y), hi = std::max(hi, p.next.y);
-  throw InputError("target.y",
-                   "reachable from apex (y = " + format_number(apex_.y) +
-                       ", vx = " + format_number(apex_.vx) + ") with " + range_text() +
-                       " (reachable: " + format_number(lo) + " to " + format_number(hi) + " m)",
-                   format_number(target_.y));
+                                  const std::vector<Probe>& scanned) {
+  throw InfeasibleHop(explain_infeasible(*this, roots, scanned));
 }
 
 Plan PlanSearch::plan_of(const Probe& p, bool adjusted, bool feasible) const {

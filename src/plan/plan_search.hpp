@@ -11,6 +11,14 @@
 
 namespace hoplab {
 
+inline constexpr int kSpeedLevels = 8;  // energy changes tried on each side of the target
+// The share of each tolerance (and the inverse of the margin's) that a hop ahead may use.
+inline constexpr double kLookaheadShare = 0.75;
+
+// The options of a hop ahead: it starts from a predicted apex that the leg misses by a little,
+// so it is planned with part of each tolerance held back, and a wider margin.
+PlannerOptions cautious_options(const PlannerOptions& options);
+
 // One control of a hop, stepped with the model.
 struct Probe {
   double u = 0.0;     // alpha (rad) or k (N/m)
@@ -24,6 +32,11 @@ struct Probe {
 
 // Among candidates, the one whose control is nearest `near`, else the first (smallest).
 const Probe& choose(const std::vector<Probe>& candidates, std::optional<double> near);
+
+// The speed at the target height that the hop's energy implies; checks the target and the
+// tolerances against it (InputError).
+double target_speed(const StepModel& model, const PlannerOptions& options, const Apex& apex,
+                    const HopTarget& target, const Terrain& terrain);
 
 class PlanSearch {
  public:
@@ -44,11 +57,25 @@ class PlanSearch {
                       std::optional<double> near, const std::function<bool(const Probe&)>& visit);
   // The scanned control (refined) whose apex is closest to the target, safe footholds first.
   Probe closest(const std::vector<Probe>& scanned);
+  // Throws InfeasibleHop with the explanation of infeasibility_report.hpp.
   [[noreturn]] void throw_infeasible(const std::vector<Probe>& roots,
-                                     const std::vector<Probe>& scanned) const;
+                                     const std::vector<Probe>& scanned);
   Plan plan_of(const Probe& p, bool adjusted, bool feasible) const;
+  // The safe control nearest a root on each side, when its apex is within y_tolerance.
+  void trade_height(const std::vector<Probe>& roots, const std::vector<Probe>& scanned,
+                    std::vector<Probe>& out);
+  // The safe roots at the energy change that moves the apex speed by `change` (m/s), the one
+  // nearest `near` first.
+  std::vector<Probe> trade_speed(double change, std::optional<double> near);
+  double vx_target() const { return vx_target_; }
 
   std::string range_text() const;
+  StepModel& model() const { return model_; }
+  const PlannerOptions& options() const { return options_; }
+  const Apex& apex() const { return apex_; }
+  const Terrain& terrain() const { return terrain_; }
+  const HopTarget& target() const { return target_; }
+  bool by_alpha() const { return by_alpha_; }
   const std::string& last_failure() const { return last_failure_; }
 
  private:
@@ -59,11 +86,6 @@ class PlanSearch {
   // The completed control nearest the failed one of a pair (one ok, one not), by bisection.
   Probe gap_edge(const Probe& a, const Probe& b, double dE);
   StepCommand command_at(double u, double dE) const;
-  // The safe control nearest a root on each side, when its apex is within y_tolerance.
-  void trade_height(const std::vector<Probe>& roots, const std::vector<Probe>& scanned,
-                    std::vector<Probe>& out);
-  // The safe roots at the energy change that moves the apex speed by `change` (m/s).
-  std::vector<Probe> trade_speed(double change, std::optional<double> near);
   // The part of its tolerance a trade gives up.
   double cost(const Probe& p) const;
 

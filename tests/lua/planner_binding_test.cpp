@@ -68,10 +68,12 @@ TEST_F(PlannerBindingTest, PlannedSlipicHoldsTheApexAndTakesTheEnergyStep) {
 }
 
 TEST_F(PlannerBindingTest, InfeasibleTargets) {
-  EXPECT_NE(error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
-                     "target = {y = 0.15}}")
-                .find("deadbeat:plan: target.y must be reachable"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+               "target = {y = 0.15}}")
+          .find("deadbeat:plan: no plan for the hop (height): target.y = 0.15 m is outside the "
+                "apex heights reachable"),
+      std::string::npos);
   Results closest = results(
       "local p = hop.deadbeat{model = hop.slip{}, on_infeasible = 'closest'}:plan{"
       "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return {feasible = p.feasible, "

@@ -81,11 +81,14 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   const Apex apex{0, 0.5, 2.5};
   const HopTarget too_low{0.15, 0.0};  // SLIP's next apex stays above 0.2 m at 5-40 deg
   DeadbeatPlanner strict(slip, alpha_options());
+  Infeasibility why;
   try {
     strict.plan(apex, too_low, ground);
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("target.y must be reachable"), std::string::npos)
+  } catch (const InfeasibleHop& e) {
+    why = e.infeasibility();
+    EXPECT_EQ(why.constraint, "height");
+    EXPECT_EQ(std::string(e.what()).rfind("no plan for the hop (height): target.y = 0.15 m", 0), 0u)
         << e.what();
   }
   PlannerOptions options = alpha_options();
@@ -93,16 +96,22 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   DeadbeatPlanner lenient(slip, options);
   Plan plan = lenient.plan(apex, too_low, ground);
   EXPECT_FALSE(plan.feasible);
-  // No alpha of a fine scan comes closer than the chosen one.
+  // No alpha of a fine scan comes closer than the chosen one; the scan's lowest apex is the
+  // reachable range's end that the explanation reports, and its distance from the target the
+  // y_tolerance it says a plan needs.
   HybridModel probe = slip_model();
-  for (double alpha = 5 * kDeg; alpha <= 40 * kDeg; alpha += 0.05 * kDeg) {
+  double lowest = INFINITY;
+  for (double alpha = 5 * kDeg; alpha <= 40 * kDeg + 1e-12; alpha += 0.05 * kDeg) {
     StepCommand command;
     command.alpha = alpha;
     StepResult r = probe.step(apex, command, ground);
     if (r.ok) {
       EXPECT_GE(std::abs(r.apex.y - 0.15), std::abs(plan.miss) - 1e-9) << alpha;
+      lowest = std::min(lowest, r.apex.y);
     }
   }
+  EXPECT_NEAR(why.apex_min, lowest, 1e-6);
+  EXPECT_NEAR(why.y_tolerance_needed, lowest - 0.15, 1e-6);
 }
 
 TEST(Deadbeat, AnAlphaThatCannotTakeTheEnergyChangeIsSkippedNotFatal) {

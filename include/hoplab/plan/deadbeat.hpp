@@ -22,6 +22,7 @@
 #include "hoplab/model/step_model.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/commands.hpp"
+#include "hoplab/plan/infeasibility.hpp"
 
 namespace hoplab {
 
@@ -45,7 +46,12 @@ struct PlannerOptions {
   // (else the plan that reaches furthest), so a hop does not leave the next foot nowhere safe to
   // land; 0: plan each hop alone.
   int lookahead = 0;
+  // Hops planned jointly (1 to kMaxHorizon): with more than 1, the plan of this hop is the first
+  // hop of the least-cost sequence of controls over that many hops (plan_horizon.hpp states the
+  // cost), re-planned at every hop (receding horizon); 1: this hop alone, as above.
+  int horizon = 1;
 };
+inline constexpr int kMaxHorizon = 4;
 
 // Every option, by the names of hop.deadbeat (a study's checkpoint records a planner by them).
 nlohmann::json to_json(const PlannerOptions& options);
@@ -59,6 +65,10 @@ struct Plan {
   double foothold_x = 0.0;  // m, where the foot touches down
   // m, horizontal distance of the foothold from the nearest riser (+inf beyond 1 m or none)
   double edge_distance = 0.0;
+  // With horizon > 1: the cost of the horizon's plan (plan_horizon.hpp), and how many of its
+  // hops have plans (horizon, or fewer when every sequence dead-ends before the last hop).
+  double horizon_cost = 0.0;
+  int horizon_hops = 1;
 };
 
 class DeadbeatPlanner {
@@ -67,7 +77,8 @@ class DeadbeatPlanner {
   DeadbeatPlanner(const StepModel& model, const PlannerOptions& options);
 
   // Among several plans, the one whose control is nearest `near`, else the smallest. Throws
-  // InputError when no plan fits (and options().closest_when_infeasible is false), for a target
+  // InfeasibleHop (an InputError explaining which constraint has no solution) when no plan fits
+  // (and options().closest_when_infeasible is false), InputError for a target
   // above the energy level, for tolerances that make the target meaningless, or a foothold
   // margin on a terrain without a profile (a Lua function).
   // The target of the hop `ahead` hops after this one, from its start apex; nullopt when the run
@@ -81,13 +92,18 @@ class DeadbeatPlanner {
   const StepModel& model() const { return *model_; }
 
  private:
-  // The speed at the target height that the hop's energy implies; checks the target and the
-  // tolerances against it (InputError).
-  double checked_speed(const Apex& apex, const HopTarget& target, const Terrain& terrain) const;
   // How many of the hops from the one `ahead` hops on (from `apex`) have plans in a row, up to
   // depth: 0 when that hop has none, depth when a chain of plans reaches that far.
-  int horizon(const Apex& apex, int ahead, int depth, const Terrain& terrain,
-              const NextTarget& next_target);
+  int reach_ahead(const Apex& apex, int ahead, int depth, const Terrain& terrain,
+                  const NextTarget& next_target);
+  // The plan of one hop (horizon 1), with lookahead.
+  Plan plan_one_hop(const Apex& apex, const HopTarget& target, const Terrain& terrain,
+                    std::optional<double> near, const NextTarget& next_target);
+  // The first hop of the horizon's best sequence (plan_horizon.hpp); nullopt when the first hop
+  // has no candidate.
+  std::optional<Plan> plan_horizon(const Apex& apex, const HopTarget& target,
+                                   const Terrain& terrain, std::optional<double> near,
+                                   const NextTarget& next_target);
 
   std::unique_ptr<StepModel> model_;
   PlannerOptions options_;
@@ -97,9 +113,9 @@ class DeadbeatPlanner {
 // `commands` for hop i is planned from the hop's start apex (near the previous hop's control
 // when options().continuity; looking ahead no further than the last hop). Each plan is appended
 // to `plans` when given. A hop without a plan throws CommandFailure (infeasible), so the run
-// ends there with its hops kept.
+// ends there with its hops kept, and its explanation goes to `infeasible` when given.
 CommandLaw planned_command_law(DeadbeatPlanner& planner, const CommandSequence& commands,
                                const Terrain& terrain, std::vector<Plan>* plans = nullptr,
-                               int hops = 0);
+                               int hops = 0, Infeasibility* infeasible = nullptr);
 
 }  // namespace hoplab
