@@ -46,7 +46,7 @@ std::vector<std::pair<double, double>> blocked_footholds(const Terrain& terrain,
 }
 
 // The least |apex height miss| of a safe control at the hop's energy: the safe control nearest
-// each root (any miss), else the safe grid controls.
+// each root (any miss), or the closest safe control (refined from the grid).
 double height_needed(PlanSearch& search, const std::vector<Probe>& roots,
                      const std::vector<Probe>& scanned) {
   PlannerOptions wide = search.options();
@@ -55,8 +55,8 @@ double height_needed(PlanSearch& search, const std::vector<Probe>& roots,
                      search.vx_target());
   std::vector<Probe> candidates;
   widened.trade_height(roots, scanned, candidates);
-  for (const Probe& p : scanned)
-    if (p.safe) candidates.push_back(p);
+  const Probe closest = search.closest(scanned);
+  if (closest.safe) candidates.push_back(closest);
   double best = Infeasibility::kUnknown;
   for (const Probe& p : candidates) {
     const double miss = std::abs(p.next.y - search.target().y);
@@ -154,6 +154,10 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
   const std::string reachable = "the apex heights reachable from apex " + apex_text(search.apex()) +
                                 " with " + search.range_text() + " are " + number_m(out.apex_min) +
                                 " to " + number_m(out.apex_max);
+  // The reachable range's end nearest the target, refined from the grid.
+  const Probe closest = search.closest(scanned);
+  out.apex_min = std::min(out.apex_min, closest.next.y);
+  out.apex_max = std::max(out.apex_max, closest.next.y);
   if (y < out.apex_min || y > out.apex_max) {
     out.constraint = "height";
     out.message = "no plan for the hop (height): target.y = " + number_m(y) + " is outside " +

@@ -96,9 +96,9 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   DeadbeatPlanner lenient(slip, options);
   Plan plan = lenient.plan(apex, too_low, ground);
   EXPECT_FALSE(plan.feasible);
-  // No alpha of a fine scan comes closer than the chosen one; the scan's lowest apex is the
-  // reachable range's end that the explanation reports, and its distance from the target the
-  // y_tolerance it says a plan needs.
+  // No alpha of a fine scan comes closer than the chosen one, nor below the reachable range's
+  // end that the explanation reports (refined between grid points: near the scan's lowest);
+  // its distance from the target is the y_tolerance a plan needs.
   HybridModel probe = slip_model();
   double lowest = INFINITY;
   for (double alpha = 5 * kDeg; alpha <= 40 * kDeg + 1e-12; alpha += 0.05 * kDeg) {
@@ -110,8 +110,9 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
       lowest = std::min(lowest, r.apex.y);
     }
   }
-  EXPECT_NEAR(why.apex_min, lowest, 1e-6);
-  EXPECT_NEAR(why.y_tolerance_needed, lowest - 0.15, 1e-6);
+  EXPECT_LE(why.apex_min, lowest + 1e-9);
+  EXPECT_NEAR(why.apex_min, lowest, 1e-3);
+  EXPECT_NEAR(why.y_tolerance_needed, why.apex_min - 0.15, 1e-12);
 }
 
 TEST(Deadbeat, AnAlphaThatCannotTakeTheEnergyChangeIsSkippedNotFatal) {
