@@ -208,5 +208,37 @@ TEST_F(PlannerBindingTest, BadInput) {
             std::string::npos);
 }
 
+TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 5}"),
+            "hop.deadbeat: horizon must be a whole number in [1, 4], got 5");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 0}"),
+            "hop.deadbeat: horizon must be a whole number in [1, 4], got 0");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 2, lookahead = 1}")
+                .rfind("hop.deadbeat: lookahead must be 0 with horizon > 1", 0),
+            0u);
+  // A run whose first foothold is forced onto the edge at x = 0.5 m: the hop's record says
+  // which constraint has no solution, in numbers.
+  Results r = results(R"(
+    local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+    local terrain = hop.terrain.random_steps{seed = 2, length = 10, width = 0.5, max_height = 0.06}
+    local planner = hop.deadbeat{model = hop.slipic{leg = leg}, foothold_margin = 0.03,
+                                 y_tolerance = 0.003, vx_tolerance = 0.2, horizon = 2}
+    local run = hop.slipic{leg = leg}:trajectory{y = 0.5, vx = 2.2, steps = 3, dt = 1e-2,
+                                                terrain = terrain, planner = planner}
+    local why = run.hops[#run.hops].infeasible
+    return {ok = run.ok, failure = run.failure, reason = run.reason, constraint = why.constraint,
+            lo = why.foothold_min, hi = why.foothold_max, blocked_lo = why.blocked[1].lo,
+            blocked_hi = why.blocked[1].hi})");
+  EXPECT_FALSE(r.flag("ok"));
+  EXPECT_EQ(r.str("failure"), "infeasible");
+  EXPECT_EQ(r.str("constraint"), "foothold");
+  EXPECT_EQ(r.str("reason").rfind("hop 1: planner: no plan for the hop (foothold)", 0), 0u)
+      << r.str("reason");
+  EXPECT_LT(r.num("lo"), 0.5);
+  EXPECT_GT(r.num("hi"), 0.5);
+  EXPECT_LE(r.num("blocked_lo"), 0.5 - 0.03 + 1e-3);
+  EXPECT_GE(r.num("blocked_hi"), 0.5 + 0.03 - 1e-3);
+}
+
 }  // namespace
 }  // namespace hoplab::lua
