@@ -169,6 +169,56 @@ int deadbeat_plan(lua_State* L) {
   return 1;
 }
 
+const std::vector<Field>& crossing_fields() {
+  static const std::vector<Field> fields = {
+      {"crossable", "", "true when some sequence of the planner's hop candidates crosses"},
+      {"decided", "", "false when the search budget ran out first (crossable is then false)"},
+      {"hops", "", "the most hops a sequence found crosses"},
+  };
+  return fields;
+}
+
+const FunctionSpec& crossing_spec() {
+  static const FunctionSpec spec{
+      "deadbeat:crossing",
+      "the terrain benchmark's oracle: could the model cross `hops` hops from apex at all, with "
+      "this planner's candidates (exact roots, height and speed trades at its tolerances and "
+      "margin) on every hop, holding the apex? A depth-first search over every sequence",
+      {table("apex", &apex_fields(), Param::kRequired, "the start apex {x=0, y=, vx=}"),
+       integer("hops", Param::kRequired, "hops to cross", Rule::whole(1, 1000)),
+       terrain_param("the model's (flat at 0)", "the ground"),
+       integer("max_searches", "20000", "the most hops expanded before giving up (undecided)",
+               Rule::whole(1, 1e7))},
+      CallShape::options,
+      "{crossable=, decided=, hops=}",
+      &crossing_fields(),
+      nullptr,
+      "planner = hop.deadbeat{model = hop.slipic{}, foothold_margin = 0.03, vx_tolerance = 0.2}\n"
+      "t = hop.terrain.random_steps{seed = 2, length = 10, width = 0.5, max_height = 0.06}\n"
+      "print(planner:crossing{apex = {y = 0.5, vx = 2.2}, hops = 8, terrain = t}.crossable)"};
+  return spec;
+}
+
+int deadbeat_crossing(lua_State* L) {
+  DeadbeatPlanner& planner = check_planner(L, 1);
+  Options options(L, 2, crossing_spec());
+  Options apex_options = options.table("apex");
+  Apex apex{apex_options.number("x"), apex_options.number("y"), apex_options.number("vx")};
+  apex_options.finish();
+  const int hops = options.integer("hops");
+  lua_getiuservalue(L, 1, 1);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
+  const int max_searches = options.integer("max_searches");
+  options.finish();
+  const DeadbeatPlanner::Crossing c =
+      planner.crossing(apex, {apex.y, 0.0}, *terrain, hops, {}, max_searches);
+  lua_createtable(L, 0, 3);
+  set_boolean(L, "crossable", c.crossable);
+  set_boolean(L, "decided", c.decided);
+  set_integer(L, "hops", c.hops);
+  return 1;
+}
+
 int deadbeat_tostring(lua_State* L) {
   DeadbeatPlanner& planner = check_planner(L, 1);
   bool by_alpha = planner.options().control == PlannerControl::alpha;
@@ -259,9 +309,11 @@ void open_deadbeat(lua_State* L, int hop) {
       kDeadbeatClass,
       "dead-beat planner: before each touchdown, the alpha (or k) that brings the next apex to "
       "its target; give it to m:trajectory or sim:run as planner="};
-  define_class<DeadbeatPlanner>(L, planner_class, "deadbeat",
-                                {{"plan", protected_function<deadbeat_plan>, &plan_spec()}},
-                                protected_function<deadbeat_tostring>);
+  define_class<DeadbeatPlanner>(
+      L, planner_class, "deadbeat",
+      {{"plan", protected_function<deadbeat_plan>, &plan_spec()},
+       {"crossing", protected_function<deadbeat_crossing>, &crossing_spec()}},
+      protected_function<deadbeat_tostring>);
   set_function(L, hop, "deadbeat", protected_function<deadbeat_new>, deadbeat_spec());
 }
 

@@ -100,14 +100,9 @@ std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTar
                                                   std::optional<double> near,
                                                   const NextTarget& next_target) {
   const double vx_target = target_speed(*model_, options_, apex, target, terrain);
-  const double m = model_->mass(), g = model_->gravity();
-  // A single plan (no run): the hops ahead hold the target's apex.
-  const double E_goal = m * g * target.y + 0.5 * m * vx_target * vx_target;
-  const NextTarget hold = [&](int, const Apex& a) -> std::optional<HopTarget> {
-    return HopTarget{target.y, E_goal - (m * g * a.y + 0.5 * m * a.vx * a.vx)};
-  };
+  const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
   const PlannerOptions cautious = cautious_options(options_);
-  HorizonSearch search(*model_, options_, cautious, terrain, next_target ? next_target : hold);
+  HorizonSearch search(*model_, options_, cautious, terrain, ahead);
   const HorizonChoice choice = search.first_hop(apex, target, near);
   if (!choice.first) return std::nullopt;
   Plan plan = PlanSearch(*model_, options_, apex, terrain, target, vx_target)
@@ -115,6 +110,32 @@ std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTar
   plan.horizon_cost = choice.cost;
   plan.horizon_hops = choice.hops;
   return plan;
+}
+
+DeadbeatPlanner::NextTarget DeadbeatPlanner::targets_ahead(const Apex& apex,
+                                                           const HopTarget& target,
+                                                           const Terrain& terrain,
+                                                           const NextTarget& next_target) const {
+  if (next_target) return next_target;
+  // A single plan (no run): the hops ahead hold the apex the target aims at.
+  const double vx_target = target_speed(*model_, options_, apex, target, terrain);
+  const double m = model_->mass(), g = model_->gravity();
+  const double E_goal = m * g * target.y + 0.5 * m * vx_target * vx_target;
+  const double y = target.y;
+  return [m, g, E_goal, y](int, const Apex& a) -> std::optional<HopTarget> {
+    return HopTarget{y, E_goal - (m * g * a.y + 0.5 * m * a.vx * a.vx)};
+  };
+}
+
+DeadbeatPlanner::Crossing DeadbeatPlanner::crossing(const Apex& apex, const HopTarget& target,
+                                                    const Terrain& terrain, int hops,
+                                                    const NextTarget& next_target,
+                                                    int max_searches) {
+  if (!(hops >= 1)) throw InputError("hops", ">= 1", std::to_string(hops));
+  const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
+  HorizonSearch search(*model_, options_, options_, terrain, ahead);
+  const SequenceSearch found = search.any_sequence(apex, target, hops, max_searches);
+  return {found.decided, found.exists, found.hops};
 }
 
 Plan DeadbeatPlanner::plan_one_hop(const Apex& apex, const HopTarget& target,

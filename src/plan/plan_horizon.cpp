@@ -26,7 +26,8 @@ HorizonSearch::HorizonSearch(StepModel& model, const PlannerOptions& options,
       options_(options),
       cautious_(cautious),
       terrain_(terrain),
-      next_target_(next_target) {}
+      next_target_(next_target),
+      horizon_(options.horizon) {}
 
 HorizonChoice HorizonSearch::first_hop(const Apex& apex, const HopTarget& target,
                                        std::optional<double> near) {
@@ -34,6 +35,17 @@ HorizonChoice HorizonSearch::first_hop(const Apex& apex, const HopTarget& target
   seen_.clear();
   expand(apex, target, 0, 0.0, near);
   return best_;
+}
+
+SequenceSearch HorizonSearch::any_sequence(const Apex& apex, const HopTarget& target, int hops,
+                                           int max_searches) {
+  best_ = HorizonChoice{};
+  seen_.clear();
+  horizon_ = hops;
+  any_ = true;
+  searches_left_ = max_searches;
+  expand(apex, target, 0, 0.0, std::nullopt);
+  return {complete() || searches_left_ >= 0, complete(), best_.hops};
 }
 
 double HorizonSearch::hop_cost(const Probe& p, const HopTarget& target, double vx_target,
@@ -66,7 +78,10 @@ bool HorizonSearch::seen_cheaper(int index, const Apex& apex, double cost) {
 void HorizonSearch::expand(const Apex& apex, const HopTarget& target, int index, double cost,
                            std::optional<double> near) {
   if (index > 0) record(index, cost);
-  if (index == options_.horizon || (index > 0 && seen_cheaper(index, apex, cost))) return;
+  if (index == horizon_ || (any_ && complete())) return;
+  // Looking for any sequence, an apex met again is a dead end already known.
+  if (index > 0 && seen_cheaper(index, apex, any_ ? 0.0 : cost)) return;
+  if (any_ && --searches_left_ < 0) return;  // the budget is spent: undecided
   const PlannerOptions& options = index == 0 ? options_ : cautious_;
   double vx_target = 0.0;
   try {
@@ -90,7 +105,7 @@ void HorizonSearch::expand(const Apex& apex, const HopTarget& target, int index,
         const double total = cost + c.cost;
         std::optional<HopTarget> next = next_target_(index + 1, c.probe.next);
         if (!next) {
-          record(options_.horizon, total);  // the run ends before the next hop
+          record(horizon_, total);  // the run ends before the next hop
           continue;
         }
         expand(c.probe.next, *next, index + 1, total, c.probe.u);

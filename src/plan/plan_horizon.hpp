@@ -43,6 +43,13 @@ struct HorizonChoice {
   int hops = 0;
 };
 
+// Whether any sequence of candidates crosses a number of hops (DeadbeatPlanner::crossing).
+struct SequenceSearch {
+  bool decided = true;  // false: the search budget ran out first
+  bool exists = false;
+  int hops = 0;  // the most hops of a sequence found
+};
+
 class HorizonSearch {
  public:
   // `cautious`: the options of the hops after the first; `next_target` as DeadbeatPlanner::plan.
@@ -50,6 +57,10 @@ class HorizonSearch {
                 const Terrain& terrain, const DeadbeatPlanner::NextTarget& next_target);
 
   HorizonChoice first_hop(const Apex& apex, const HopTarget& target, std::optional<double> near);
+  // Depth-first for any sequence of `hops` hops (no costs: the first found ends the search),
+  // expanding at most `max_searches` hops.
+  SequenceSearch any_sequence(const Apex& apex, const HopTarget& target, int hops,
+                              int max_searches);
 
  private:
   struct Candidate {
@@ -70,7 +81,7 @@ class HorizonSearch {
                   const PlannerOptions& options) const;
   // The sequence so far (`hops` hops, `cost`) as the best when it beats it.
   void record(int hops, double cost);
-  bool complete() const { return best_.hops == options_.horizon; }
+  bool complete() const { return best_.hops == horizon_; }
   // True when the apex was expanded at this depth before with no higher cost (then it is not).
   bool seen_cheaper(int index, const Apex& apex, double cost);
 
@@ -79,6 +90,9 @@ class HorizonSearch {
   const PlannerOptions& cautious_;
   const Terrain& terrain_;
   const DeadbeatPlanner::NextTarget& next_target_;
+  int horizon_;            // hops of a complete sequence
+  bool any_ = false;       // any_sequence: the first complete sequence ends the search
+  int searches_left_ = 0;  // any_sequence: hops it may still expand
   HorizonChoice best_;
   Candidate current_first_;
   std::map<std::tuple<int, long long, long long, long long>, double> seen_;

@@ -88,6 +88,19 @@ class DeadbeatPlanner {
   Plan plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
             std::optional<double> near = std::nullopt, const NextTarget& next_target = {});
 
+  // The terrain benchmark's oracle: whether some sequence of this planner's hop candidates (exact
+  // roots, height and speed trades at its tolerances and margin, on every hop alike) crosses
+  // `hops` hops from `apex` toward the targets (`next_target` as for plan; empty: hold the
+  // target's apex). Depth-first, an apex state met again (to 1e-4) not expanded twice, at most
+  // `max_searches` hops expanded (else undecided).
+  struct Crossing {
+    bool decided = true;
+    bool crossable = false;
+    int hops = 0;  // the most hops a sequence found crosses
+  };
+  Crossing crossing(const Apex& apex, const HopTarget& target, const Terrain& terrain, int hops,
+                    const NextTarget& next_target = {}, int max_searches = 20000);
+
   const PlannerOptions& options() const { return options_; }
   const StepModel& model() const { return *model_; }
 
@@ -101,6 +114,9 @@ class DeadbeatPlanner {
                     std::optional<double> near, const NextTarget& next_target);
   // The first hop of the horizon's best sequence (plan_horizon.hpp); nullopt when the first hop
   // has no candidate.
+  // The targets of the hops ahead: `next_target`, or holding the apex `target` aims at.
+  NextTarget targets_ahead(const Apex& apex, const HopTarget& target, const Terrain& terrain,
+                           const NextTarget& next_target) const;
   std::optional<Plan> plan_horizon(const Apex& apex, const HopTarget& target,
                                    const Terrain& terrain, std::optional<double> near,
                                    const NextTarget& next_target);
