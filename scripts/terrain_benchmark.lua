@@ -1,7 +1,7 @@
 -- Terrain benchmark with a feasibility oracle (issue 25): families of terrains over difficulty,
 -- 8 hops at the commanded apex (0.5 m, vx of the instance) from x = 0, planned with SLIPic of the
 -- 0.25 m-segment leg, foothold-aware (margin 0.03 m, y_tolerance 3 mm, vx_tolerance 0.2 m/s,
--- horizon 2), run by SLIPic alone and by the ODE leg (hop.legsim, mu = 1).
+-- horizon 3), run by SLIPic alone and by the ODE leg (hop.legsim, mu = 1).
 -- For every instance the oracle (deadbeat:crossing: every sequence of the planner's hop
 -- candidates, depth-first with apex states deduplicated) says whether the model could cross it
 -- at all; the planner's score is the fraction of model-feasible instances it crosses. An
@@ -16,7 +16,7 @@
 -- (scripts/reproduce runs that). Other options: --set seeds=N, --set horizon=H, --set ode=0.
 local full = (params.full or 0) ~= 0
 local seeds = params.seeds or (full and 20 or 2)
-local horizon = params.horizon or 2
+local horizon = params.horizon or 3
 local with_ode = (params.ode or 1) ~= 0
 local hops, y0 = 8, 0.5
 

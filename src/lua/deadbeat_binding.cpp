@@ -47,6 +47,15 @@ const FunctionSpec& deadbeat_spec() {
                "hops planned jointly, re-planned at every hop: the first hop of the least-cost "
                "controls over that many hops (docs/PLANNING.md); 1: each hop alone",
                Rule::whole(1, kMaxHorizon)),
+       number("sensing_horizon", "m", "none",
+              "how far ahead of the CoG the planner knows the ground; beyond, the last known "
+              "height, flat (none: all of it)",
+              Rule::positive()),
+       number("terrain_noise", "m", "0",
+              "standard deviation of the planner's map error: each step's height offset by a "
+              "normal deviate (the run steps on the true ground)",
+              Rule::closed(0, 1)),
+       integer("noise_seed", "1", "seed of the map error's deviates", Rule::whole(0, 9e15)),
        boolean("continuity", "true",
                "in a run, of several plans the one nearest the previous hop's control; false: "
                "the smallest")},
@@ -87,6 +96,9 @@ int deadbeat_new(lua_State* L) {
   planner.vx_tolerance = options.number("vx_tolerance");
   planner.lookahead = options.integer("lookahead");
   planner.horizon = options.integer("horizon");
+  planner.sensing_horizon = options.optional_number("sensing_horizon").value_or(INFINITY);
+  planner.terrain_noise = options.number("terrain_noise");
+  planner.noise_seed = static_cast<std::uint64_t>(options.integer("noise_seed"));
   planner.continuity = options.boolean("continuity");
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);

@@ -7,6 +7,7 @@
 #include "hoplab/core/quantity_rules.hpp"
 #include "plan_horizon.hpp"
 #include "plan_search.hpp"
+#include "terrain_knowledge.hpp"
 
 namespace hoplab {
 namespace {
@@ -52,6 +53,10 @@ DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& o
     throw InputError("horizon",
                      "a whole number from 1 to " + std::to_string(kMaxHorizon) + " (hops)",
                      std::to_string(options_.horizon));
+  if (!(options_.sensing_horizon > 0))
+    throw InputError("sensing_horizon", "> 0 m (none: the whole terrain)",
+                     format_number(options_.sensing_horizon));
+  check_tolerance("terrain_noise", options_.terrain_noise, 1.0, "m");
   if (options_.horizon > 1 && options_.lookahead > 0)
     throw InputError("lookahead", "0 with horizon > 1 (the horizon plans the hops ahead itself)",
                      std::to_string(options_.lookahead));
@@ -86,6 +91,15 @@ int DeadbeatPlanner::reach_ahead(const Apex& apex, int ahead, int depth, const T
 
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                            std::optional<double> near, const NextTarget& next_target) {
+  if (knowledge_is_partial(options_)) {
+    const PolylineTerrain map = known_map(terrain, options_, apex.x);
+    return plan_known(apex, target, map, near, next_target);
+  }
+  return plan_known(apex, target, terrain, near, next_target);
+}
+
+Plan DeadbeatPlanner::plan_known(const Apex& apex, const HopTarget& target, const Terrain& terrain,
+                                 std::optional<double> near, const NextTarget& next_target) {
   if (options_.horizon > 1) {
     std::optional<Plan> plan = plan_horizon(apex, target, terrain, near, next_target);
     if (plan) return *plan;
@@ -102,8 +116,15 @@ std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTar
   const double vx_target = target_speed(*model_, options_, apex, target, terrain);
   const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
   const PlannerOptions cautious = cautious_options(options_);
-  HorizonSearch search(*model_, options_, cautious, terrain, ahead);
-  const HorizonChoice choice = search.first_hop(apex, target, near);
+  HorizonChoice choice =
+      HorizonSearch(*model_, options_, cautious, terrain, ahead).first_hop(apex, target, near);
+  if (choice.first && choice.hops < options_.horizon) {
+    // Every sequence dead-ends with the hops ahead held to the cautious share: allow them the
+    // full tolerances and margin rather than walk into the dead end.
+    const HorizonChoice bolder =
+        HorizonSearch(*model_, options_, options_, terrain, ahead).first_hop(apex, target, near);
+    if (bolder.hops > choice.hops) choice = bolder;
+  }
   if (!choice.first) return std::nullopt;
   Plan plan = PlanSearch(*model_, options_, apex, terrain, target, vx_target)
                   .plan_of(*choice.first, choice.traded, true);
@@ -217,6 +238,11 @@ nlohmann::json to_json(const PlannerOptions& options) {
           {"vx_tolerance", options.vx_tolerance},
           {"lookahead", options.lookahead},
           {"horizon", options.horizon},
+          {"sensing_horizon", std::isfinite(options.sensing_horizon)
+                                  ? nlohmann::json(options.sensing_horizon)
+                                  : nlohmann::json(nullptr)},
+          {"terrain_noise", options.terrain_noise},
+          {"noise_seed", options.noise_seed},
           {"continuity", options.continuity}};
 }
 

@@ -6,7 +6,9 @@
 // exact roots with a safe foothold, the height trades (the safe control nearest a root, apex
 // within y_tolerance), and the speed trades (the safe roots at the energy change that moves the
 // apex speed by j/8 of vx_tolerance, j = 1..8, either side). The hops after the first are
-// checked as the lookahead checks them: tolerances at kLookaheadShare, the margin divided by it.
+// checked as the lookahead checks them: tolerances at kLookaheadShare, the margin divided by it
+// (DeadbeatPlanner::plan_horizon searches again with the full ones when every sequence of the
+// cautious search dead-ends before the horizon).
 //
 // Cost of a sequence: the sum over its hops of
 //   ((y - y_target) / y_tolerance)^2 + ((vx - vx_target) / vx_tolerance)^2

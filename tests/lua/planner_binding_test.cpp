@@ -209,13 +209,23 @@ TEST_F(PlannerBindingTest, BadInput) {
 }
 
 TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
-  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 5}"),
-            "hop.deadbeat: horizon must be a whole number in [1, 4], got 5");
-  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 0}"),
-            "hop.deadbeat: horizon must be a whole number in [1, 4], got 0");
-  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slipic{}, horizon = 2, lookahead = 1}")
-                .rfind("hop.deadbeat: lookahead must be 0 with horizon > 1", 0),
-            0u);
+  // Bad input names the function, the option, the rule and the value.
+  const std::pair<const char*, const char*> bad[] = {
+      {"horizon = 5", "hop.deadbeat: horizon must be a whole number in [1, 4], got 5"},
+      {"horizon = 0", "hop.deadbeat: horizon must be a whole number in [1, 4], got 0"},
+      {"horizon = 2, lookahead = 1",
+       "hop.deadbeat: lookahead must be 0 with horizon > 1 (the horizon plans the hops ahead "
+       "itself), got 1"},
+      {"terrain_noise = -0.01", "hop.deadbeat: terrain_noise must be in [0, 1], got -0.01"},
+      {"terrain_noise = 0/0", "hop.deadbeat: terrain_noise must be in [0, 1], got nan"},
+      {"terrain_noise = math.huge", "hop.deadbeat: terrain_noise must be in [0, 1], got inf"},
+      {"sensing_horizon = 0", "hop.deadbeat: sensing_horizon must be > 0, got 0"},
+  };
+  for (const auto& [options, message] : bad) {
+    const std::string error =
+        error_of(std::string("hop.deadbeat{model = hop.slipic{}, ") + options + "}");
+    EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
   // A run whose first foothold is forced onto the edge at x = 0.5 m: the hop's record says
   // which constraint has no solution, in numbers.
   Results r = results(R"(

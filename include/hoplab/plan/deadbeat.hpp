@@ -12,6 +12,8 @@
 // has no plan gives way to one (of the exact plans, then the trades) whose next hop has. A plan
 // depends only on its inputs: the planner keeps no memory of earlier calls (a run passes the
 // previous hop's control as `near` when continuity is on, and the next hop's target).
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -50,6 +52,14 @@ struct PlannerOptions {
   // hop of the least-cost sequence of controls over that many hops (plan_horizon.hpp states the
   // cost), re-planned at every hop (receding horizon); 1: this hop alone, as above.
   int horizon = 1;
+  // What the planner knows of the ground (terrain_knowledge.hpp): the profile up to this far
+  // ahead of the CoG (m; infinity: all of it), beyond it the last known height, flat; and its
+  // map's error, a normal offset of each step of this standard deviation (m) drawn from
+  // noise_seed. The run steps on the true ground. Robust plans: a foothold_margin wider than
+  // the foot's shift that a height error causes.
+  double sensing_horizon = INFINITY;
+  double terrain_noise = 0.0;
+  std::uint64_t noise_seed = 1;
 };
 inline constexpr int kMaxHorizon = 4;
 
@@ -109,6 +119,9 @@ class DeadbeatPlanner {
   // depth: 0 when that hop has none, depth when a chain of plans reaches that far.
   int reach_ahead(const Apex& apex, int ahead, int depth, const Terrain& terrain,
                   const NextTarget& next_target);
+  // plan() on the ground as the planner knows it (`terrain` is its map).
+  Plan plan_known(const Apex& apex, const HopTarget& target, const Terrain& terrain,
+                  std::optional<double> near, const NextTarget& next_target);
   // The plan of one hop (horizon 1), with lookahead.
   Plan plan_one_hop(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                     std::optional<double> near, const NextTarget& next_target);

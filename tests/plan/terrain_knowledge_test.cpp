@@ -1,0 +1,123 @@
+// What the planner knows of the ground: a sensing horizon and a noisy map (the run on the truth).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "hoplab/core/errors.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/model/trajectory.hpp"
+#include "hoplab/plan/deadbeat.hpp"
+#include "hoplab/slipic/slipic_model.hpp"
+
+namespace hoplab {
+namespace {
+
+constexpr double kDeg = M_PI / 180;
+
+SlipicParams short_leg() {
+  SlipicParams params;
+  params.leg.thigh = {1.2, 0.25, 0.075, 0.004};
+  params.leg.shank = {0.6, 0.25, 0.10, 0.002};
+  return params;
+}
+
+PlannerOptions aware(double margin, double noise, std::uint64_t seed) {
+  PlannerOptions options;
+  options.alpha_min = 0.5 * kDeg;
+  options.alpha_max = 45 * kDeg;
+  options.foothold_margin = margin;
+  options.y_tolerance = 0.003;
+  options.vx_tolerance = 0.2;
+  options.horizon = 2;
+  options.terrain_noise = noise;
+  options.noise_seed = seed;
+  return options;
+}
+
+TEST(TerrainKnowledge, BeyondTheSensingHorizonTheLastKnownHeightHolds) {
+  // A 5 cm step up at x = 2 m: from x = 0 with 0.5 m of sight the planner sees flat ground
+  // (its plan is the one on flat ground); with 3 m it sees the step (the plan on the terrain).
+  HybridModel model = slipic_model(short_leg());
+  const PolylineTerrain step = step_terrain({{0, 0}, {2.0, 0.05}});
+  const FlatTerrain flat(0);
+  PlannerOptions options = aware(0, 0, 1);
+  const Plan on_flat = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, flat);
+  const Plan on_step = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  options.sensing_horizon = 0.5;
+  const Plan near_sighted = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  options.sensing_horizon = 3;
+  const Plan far_sighted = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  // (The map is a polyline, the flat ground not: their touchdowns agree to rounding.)
+  EXPECT_NEAR(near_sighted.command.alpha, on_flat.command.alpha, 1e-12);
+  EXPECT_NEAR(far_sighted.command.alpha, on_step.command.alpha, 1e-12);
+  EXPECT_NE(on_flat.command.alpha, on_step.command.alpha);  // the horizon plans two hops
+}
+
+TEST(TerrainKnowledge, NoiseFailsAMarginFreePlanAndARobustOneCrosses) {
+  // Random steps; the planner's map is off by 2 cm (standard deviation) per step. A plan with
+  // no foothold margin puts a foot near an edge, and the error on the step's height moves the
+  // touchdown onto the edge (the run on the true ground fails there), where it crosses without
+  // the noise; a 6 cm margin keeps the foot clear. The seeds are found here.
+  int shown = 0;
+  for (std::uint64_t seed = 1; seed <= 10 && shown == 0; ++seed) {
+    const PolylineTerrain terrain = random_step_terrain(seed, 10, 0.5, 0.05);
+    auto run = [&](double margin, double noise) {
+      HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
+      DeadbeatPlanner planner(planning, aware(margin, noise, seed));
+      const CommandSequence commands({{1, 0.5, 2.2, {}}});
+      return run_trajectory(runner, {-0.25, 0.5, 2.2},
+                            planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain,
+                            1e-2);
+    };
+    const TrajectoryResult noisy = run(0, 0.02);
+    if (noisy.ok || noisy.failure != Failure::edge_contact) continue;
+    EXPECT_TRUE(run(0, 0).ok) << seed;  // the noise made it fail
+    const TrajectoryResult robust = run(0.06, 0.02);
+    if (!robust.ok) continue;
+    ++shown;
+    for (const StepResult& step : robust.steps) EXPECT_TRUE(step.ok);
+  }
+  EXPECT_GE(shown, 1);
+}
+
+TEST(TerrainKnowledge, BadInput) {
+  HybridModel model = slipic_model();
+  const std::pair<const char*, PlannerOptions> bad[] = {
+      {"terrain_noise must be >= 0 and finite, got -0.01", aware(0, -0.01, 1)},
+      {"terrain_noise must be finite, got nan", aware(0, NAN, 1)},
+      {"terrain_noise must be finite, got inf", aware(0, INFINITY, 1)},
+  };
+  for (const auto& [message, options] : bad) {
+    try {
+      DeadbeatPlanner(model, options);
+      ADD_FAILURE() << message;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
+    }
+  }
+  PlannerOptions blind = aware(0, 0, 1);
+  blind.sensing_horizon = 0;
+  try {
+    DeadbeatPlanner(model, blind);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("sensing_horizon must be > 0 m", 0), 0u) << e.what();
+  }
+  // A map of a function h(x) cannot be offset or cut.
+  class Function final : public Terrain {
+   public:
+    double height(double) const override { return 0; }
+  } function;
+  PlannerOptions noisy = aware(0, 0.01, 1);
+  try {
+    DeadbeatPlanner(model, noisy).plan({0, 0.5, 2.5}, {0.5, 0}, function);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("terrain_noise must be 0 on a terrain without", 0), 0u)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hoplab
