@@ -28,8 +28,9 @@ local function random_steps(seed, width, max_height)
 end
 
 -- The families: each makes an instance {terrain=, vx=, planner=(extra planner options)} for a
--- difficulty level and a seed; `levels` run with full=1, `reduced` in ctest. A new family (a
--- slope, gaps, stairs) is one more entry.
+-- difficulty level and a seed; `levels` run with full=1, `reduced` in ctest; `noisy`: the
+-- planner does not know the ground (SLIPic need not cross every feasible instance). A new
+-- family (a slope, gaps, stairs) is one more entry.
 local families = {
   {name = "height", unit = "m", levels = {0.02, 0.04, 0.06, 0.08}, reduced = {0.06},
    instance = function(level, seed)
@@ -42,6 +43,19 @@ local families = {
   {name = "speed", unit = "m/s", levels = {1.8, 2.2, 2.6}, reduced = {2.6},
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, 0.05), vx = level}
+   end},
+  -- The planner's map off by `level` (standard deviation) per step; the oracle and the run on
+  -- the true ground. Plain: the margin of the others; robust: a margin of 6 cm.
+  {name = "noise", unit = "m", levels = {0.005, 0.01, 0.02, 0.03}, reduced = {0.02}, noisy = true,
+   instance = function(level, seed)
+     return {terrain = random_steps(seed, 0.5, 0.05), vx = 2.2,
+             planner = {terrain_noise = level, noise_seed = seed}}
+   end},
+  {name = "noise_robust", unit = "m", levels = {0.005, 0.01, 0.02, 0.03}, reduced = {0.02},
+   noisy = true,
+   instance = function(level, seed)
+     return {terrain = random_steps(seed, 0.5, 0.05), vx = 2.2,
+             planner = {terrain_noise = level, noise_seed = seed, foothold_margin = 0.06}}
    end},
 }
 
@@ -155,7 +169,7 @@ print("  the infeasible instances' constraints: " .. (#names > 0 and table.conca
                                                      "none"))
 
 local series = {}
-local colors = {"blue", "red", "green", "orange", "violet"}
+local colors = {"blue", "red", "green", "orange", "purple", "brown", "black", "cyan", "navy"}
 for f, family in ipairs(families) do
   local part = hop.trace{columns = {"level_index", "feasible", "ode_of_feasible"}}
   for i = 1, #summary:column("family") do
@@ -177,10 +191,11 @@ hop.plot{out = "terrain_benchmark.png", xlabel = "difficulty level (1 = easiest)
          ylabel = "fraction", yrange = {0, 1.05}, key = "bottom left", series = series,
          title = string.format("8 hops, horizon %d, %d seeds a level", horizon, seeds)}
 
--- Every feasible instance crossed by SLIPic (the planner's own model); every infeasible one
--- explained by a named constraint.
+-- Every feasible instance crossed by SLIPic (the planner's own model) where the planner knows
+-- the ground; every infeasible one explained by a named constraint.
 for f, family in ipairs(families) do
   local t = totals[f]
-  assert(t.slipic == t.feasible, family.name .. ": SLIPic misses a model-feasible instance")
+  assert(family.noisy or t.slipic == t.feasible,
+         family.name .. ": SLIPic misses a model-feasible instance")
   assert(t.explained == t.infeasible, family.name .. ": an infeasible instance is not explained")
 end
