@@ -217,8 +217,8 @@ TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
        "hop.deadbeat: lookahead must be 0 with horizon > 1 (the horizon plans the hops ahead "
        "itself), got 1"},
       {"terrain_noise = -0.01", "hop.deadbeat: terrain_noise must be in [0, 1], got -0.01"},
-      {"terrain_noise = 0/0", "hop.deadbeat: terrain_noise must be in [0, 1], got nan"},
-      {"terrain_noise = math.huge", "hop.deadbeat: terrain_noise must be in [0, 1], got inf"},
+      {"terrain_noise = 0/0", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got nan"},
+      {"terrain_noise = math.huge", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got inf"},
       {"sensing_horizon = 0", "hop.deadbeat: sensing_horizon must be > 0, got 0"},
   };
   for (const auto& [options, message] : bad) {
