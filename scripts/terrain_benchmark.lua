@@ -78,7 +78,7 @@ local function verdict(run)
     constraint = (last and last.infeasible and last.infeasible.constraint) or run.failure or
                  "edge_contact"
   end
-  return {crossed = crossed, constraint = constraint}
+  return {crossed = crossed, constraint = constraint, hops = #run.hops}
 end
 
 local function run_slipic(instance)
@@ -94,8 +94,9 @@ local function run_ode(instance)
                          planner = planner(instance.planner, horizon)})
 end
 
+-- slipic_hops, ode_hops: the hops a run attempted (the failed one last).
 local rows = hop.trace{columns = {"family", "level", "seed", "feasible", "decided", "oracle_hops",
-                                  "slipic", "ode", "explained"}}
+                                  "slipic", "slipic_hops", "ode", "ode_hops", "explained"}}
 local summary = hop.trace{columns = {"family", "level_index", "level", "instances", "feasible",
                                      "slipic_of_feasible", "ode_of_feasible",
                                      "infeasible_explained"}}
@@ -111,7 +112,7 @@ for f, family in ipairs(families) do
       local oracle = planner(nil, 1):crossing{apex = {y = y0, vx = instance.vx}, hops = hops,
                                               terrain = instance.terrain}
       local slipic = run_slipic(instance)
-      local ode = with_ode and run_ode(instance) or {crossed = false, constraint = ""}
+      local ode = with_ode and run_ode(instance) or {crossed = false, constraint = "", hops = 0}
       local explained = ""
       count.instances = count.instances + 1
       if oracle.crossable then
@@ -135,7 +136,8 @@ for f, family in ipairs(families) do
       end
       rows:push{family = f, level = level, seed = seed, feasible = oracle.crossable and 1 or 0,
                 decided = oracle.decided and 1 or 0, oracle_hops = oracle.hops,
-                slipic = slipic.crossed and 1 or 0, ode = ode.crossed and 1 or 0,
+                slipic = slipic.crossed and 1 or 0, slipic_hops = slipic.hops,
+                ode = ode.crossed and 1 or 0, ode_hops = ode.hops,
                 explained = explained ~= "" and 1 or 0}
     end
     local function share(n, of) return of > 0 and n / of or 0 / 0 end
