@@ -40,6 +40,8 @@ const std::map<std::string, std::string>& result_calls() {
       {"deadbeat:plan",
        "return hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, target = "
        "{y = 0.5}}"},
+      {"deadbeat:crossing",
+       "return hop.deadbeat{model = hop.slipic{}}:crossing{apex = {y = 0.5, vx = 2.5}, hops = 2}"},
       {"legsim:run", "return hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32, steps = 1}"},
       {"hop.knee_torque",
        "return hop.knee_torque{trace = hop.legsim{}:run{y = 0.5, vx = 2.5, alpha = 0.32}.trace}"},
