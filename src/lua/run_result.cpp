@@ -153,7 +153,9 @@ const std::vector<Field>& run_result_fields() {
       {"ok", "", "true when every hop reached its apex"},
       {"failure, reason", "", "when not ok: the failure's name and what happened"},
       {"hop", "", "when not ok: the index of the hop that failed"},
-      {"hops", "", "one record per hop attempted (step result fields, alpha, dE, k, plan)"},
+      {"hops", "",
+       "one record per hop attempted (step result fields, alpha, dE, k, plan; a hop the planner "
+       "found no plan for: infeasible = {constraint=, message=, ...}, docs/PLANNING.md)"},
       {"trace", "", "every row recorded (hop.Trace), also when the run stopped early"},
       {"terrain", "", "the ground it ran on (hop.Terrain)"},
   };
