@@ -9,7 +9,10 @@
 // target exactly, the planner may aim the apex up to y_tolerance from the target height, or change
 // the hop's energy so that the apex speed moves by up to vx_tolerance, and flags the plan
 // adjusted; only when nothing fits is the hop infeasible. With lookahead, a plan whose next hop
-// has no plan gives way to one (of the exact plans, then the trades) whose next hop has. A plan
+// has no plan gives way to one (of the exact plans, then the trades) whose next hop has. With a
+// horizon of H > 1 hops, the plan is the first hop of the least-cost sequence of H hops
+// (src/plan/plan_horizon.hpp). A hop without a plan throws InfeasibleHop, naming the constraint
+// (infeasibility.hpp). The planner may plan on a map of the ground (sensing horizon, noise). A plan
 // depends only on its inputs: the planner keeps no memory of earlier calls (a run passes the
 // previous hop's control as `near` when continuity is on, and the next hop's target).
 #include <cmath>
