@@ -164,8 +164,9 @@ TEST(Horizon, AForcedFirstFootholdIsExplainedAsTheFootholdConstraint) {
         StepCommand command;
         command.alpha = alpha;
         const StepResult r = probe.step({0, 0.5, 2.2}, command, terrain);
-        if (r.ok && std::abs(r.apex.y - 0.5) <= kYTolerance)
+        if (r.ok && std::abs(r.apex.y - 0.5) <= kYTolerance) {
           EXPECT_LT(distance_to_riser(terrain, r.touchdown.foot_x), kMargin) << alpha;
+        }
       }
     }
   }
