@@ -109,7 +109,7 @@ GappedTerrain mixed_terrain(const MixedTerrainShape& s) {
   if (s.max_slope > 0) kinds.push_back(Kind::slope);
   if (s.max_gap > 0) kinds.push_back(Kind::gap);
   if (s.stair_rise > 0) kinds.push_back(Kind::stairs);
-  Builder b{s, Draw(s.seed)};
+  Builder b{s, Draw(s.seed), {{0.0, 0.0}}, {}, 0.0};
   for (long i = 1; static_cast<double>(i) * s.segment < s.length; ++i)
     b.add(kinds[b.draw.index(kinds.size())], static_cast<double>(i) * s.segment);
   auto ground = std::make_shared<PolylineTerrain>(std::move(b.vertices));

@@ -43,6 +43,19 @@ const FunctionSpec& deadbeat_spec() {
        integer("lookahead", "0",
                "hops ahead whose plans must exist too (a quarter of each tolerance held back)",
                Rule::whole(0, 2)),
+       integer("horizon", "1",
+               "hops planned jointly, re-planned at every hop: the first hop of the least-cost "
+               "controls over that many hops (docs/PLANNING.md); 1: each hop alone",
+               Rule::whole(1, kMaxHorizon)),
+       number("sensing_horizon", "m", "none",
+              "how far ahead of the CoG the planner knows the ground; beyond, the last known "
+              "height, flat (none: all of it)",
+              Rule::positive()),
+       number("terrain_noise", "m", "0",
+              "standard deviation of the planner's map error: each step's height offset by a "
+              "normal deviate (the run steps on the true ground)",
+              Rule::closed(0, 1)),
+       integer("noise_seed", "1", "seed of the map error's deviates", Rule::whole(0, 9e15)),
        boolean("continuity", "true",
                "in a run, of several plans the one nearest the previous hop's control; false: "
                "the smallest")},
@@ -82,6 +95,10 @@ int deadbeat_new(lua_State* L) {
   planner.y_tolerance = options.number("y_tolerance");
   planner.vx_tolerance = options.number("vx_tolerance");
   planner.lookahead = options.integer("lookahead");
+  planner.horizon = options.integer("horizon");
+  planner.sensing_horizon = options.optional_number("sensing_horizon").value_or(INFINITY);
+  planner.terrain_noise = options.number("terrain_noise");
+  planner.noise_seed = static_cast<std::uint64_t>(options.integer("noise_seed"));
   planner.continuity = options.boolean("continuity");
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);
@@ -116,6 +133,8 @@ const std::vector<Field>& plan_fields() {
       {"adjusted", "", "true when apex height or speed was traded for a foothold"},
       {"foothold_x", "m", "where the foot touches down"},
       {"edge_distance", "m", "horizontal distance of the foothold from the nearest riser"},
+      {"horizon_cost", "", "with horizon > 1: the cost of the horizon's plan (docs/PLANNING.md)"},
+      {"horizon_hops", "", "with horizon > 1: how many hops of the horizon have plans"},
   };
   return fields;
 }
@@ -159,6 +178,56 @@ int deadbeat_plan(lua_State* L) {
   CommandSequence single({entry});
   HopTarget target = single.target(1, m * g * apex.y + 0.5 * m * apex.vx * apex.vx, m, g);
   push_plan(L, planner.plan(apex, target, *terrain, near), planner.model().stiffness());
+  return 1;
+}
+
+const std::vector<Field>& crossing_fields() {
+  static const std::vector<Field> fields = {
+      {"crossable", "", "true when some sequence of the planner's hop candidates crosses"},
+      {"decided", "", "false when the search budget ran out first (crossable is then false)"},
+      {"hops", "", "the most hops a sequence found crosses"},
+  };
+  return fields;
+}
+
+const FunctionSpec& crossing_spec() {
+  static const FunctionSpec spec{
+      "deadbeat:crossing",
+      "the terrain benchmark's oracle: could the model cross `hops` hops from apex at all, with "
+      "this planner's candidates (exact roots, height and speed trades at its tolerances and "
+      "margin) on every hop, holding the apex? A depth-first search over every sequence",
+      {table("apex", &apex_fields(), Param::kRequired, "the start apex {x=0, y=, vx=}"),
+       integer("hops", Param::kRequired, "hops to cross", Rule::whole(1, 1000)),
+       terrain_param("the model's (flat at 0)", "the ground"),
+       integer("max_searches", "20000", "the most hops expanded before giving up (undecided)",
+               Rule::whole(1, 1e7))},
+      CallShape::options,
+      "{crossable=, decided=, hops=}",
+      &crossing_fields(),
+      nullptr,
+      "planner = hop.deadbeat{model = hop.slipic{}, foothold_margin = 0.03, vx_tolerance = 0.2}\n"
+      "t = hop.terrain.random_steps{seed = 2, length = 10, width = 0.5, max_height = 0.06}\n"
+      "print(planner:crossing{apex = {y = 0.5, vx = 2.2}, hops = 8, terrain = t}.crossable)"};
+  return spec;
+}
+
+int deadbeat_crossing(lua_State* L) {
+  DeadbeatPlanner& planner = check_planner(L, 1);
+  Options options(L, 2, crossing_spec());
+  Options apex_options = options.table("apex");
+  Apex apex{apex_options.number("x"), apex_options.number("y"), apex_options.number("vx")};
+  apex_options.finish();
+  const int hops = options.integer("hops");
+  lua_getiuservalue(L, 1, 1);
+  auto terrain = read_terrain_option(options, lua_gettop(L));
+  const int max_searches = options.integer("max_searches");
+  options.finish();
+  const DeadbeatPlanner::Crossing c =
+      planner.crossing(apex, {apex.y, 0.0}, *terrain, hops, {}, max_searches);
+  lua_createtable(L, 0, 3);
+  set_boolean(L, "crossable", c.crossable);
+  set_boolean(L, "decided", c.decided);
+  set_integer(L, "hops", c.hops);
   return 1;
 }
 
@@ -215,11 +284,36 @@ void push_plan(lua_State* L, const Plan& plan, double default_k) {
                   {"dE", plan.command.dE},
                   {"miss", plan.miss},
                   {"foothold_x", plan.foothold_x},
-                  {"edge_distance", plan.edge_distance}});
+                  {"edge_distance", plan.edge_distance},
+                  {"horizon_cost", plan.horizon_cost}});
+  set_integer(L, "horizon_hops", plan.horizon_hops);
   set_boolean(L, "feasible", plan.feasible);
   set_boolean(L, "adjusted", plan.adjusted);
   push_record(L, {{"x", plan.predicted.x}, {"y", plan.predicted.y}, {"vx", plan.predicted.vx}});
   lua_setfield(L, -2, "predicted");
+}
+
+void push_infeasibility(lua_State* L, const Infeasibility& infeasibility) {
+  lua_createtable(L, 0, 11);
+  set_string(L, "constraint", infeasibility.constraint);
+  set_string(L, "message", infeasibility.message);
+  const std::pair<const char*, double> numbers[] = {
+      {"apex_min", infeasibility.apex_min},
+      {"apex_max", infeasibility.apex_max},
+      {"foothold_min", infeasibility.foothold_min},
+      {"foothold_max", infeasibility.foothold_max},
+      {"y_tolerance_needed", infeasibility.y_tolerance_needed},
+      {"vx_tolerance_needed", infeasibility.vx_tolerance_needed},
+      {"friction_ratio", infeasibility.friction_ratio}};
+  for (const auto& [name, value] : numbers)
+    if (std::isfinite(value)) set_number(L, name, value);
+  lua_createtable(L, static_cast<int>(infeasibility.blocked.size()), 0);
+  for (std::size_t i = 0; i < infeasibility.blocked.size(); ++i) {
+    push_record(L,
+                {{"lo", infeasibility.blocked[i].first}, {"hi", infeasibility.blocked[i].second}});
+    lua_rawseti(L, -2, static_cast<lua_Integer>(i) + 1);
+  }
+  lua_setfield(L, -2, "blocked");
 }
 
 void open_deadbeat(lua_State* L, int hop) {
@@ -227,9 +321,11 @@ void open_deadbeat(lua_State* L, int hop) {
       kDeadbeatClass,
       "dead-beat planner: before each touchdown, the alpha (or k) that brings the next apex to "
       "its target; give it to m:trajectory or sim:run as planner="};
-  define_class<DeadbeatPlanner>(L, planner_class, "deadbeat",
-                                {{"plan", protected_function<deadbeat_plan>, &plan_spec()}},
-                                protected_function<deadbeat_tostring>);
+  define_class<DeadbeatPlanner>(
+      L, planner_class, "deadbeat",
+      {{"plan", protected_function<deadbeat_plan>, &plan_spec()},
+       {"crossing", protected_function<deadbeat_crossing>, &crossing_spec()}},
+      protected_function<deadbeat_tostring>);
   set_function(L, hop, "deadbeat", protected_function<deadbeat_new>, deadbeat_spec());
 }
 

@@ -68,10 +68,12 @@ TEST_F(PlannerBindingTest, PlannedSlipicHoldsTheApexAndTakesTheEnergyStep) {
 }
 
 TEST_F(PlannerBindingTest, InfeasibleTargets) {
-  EXPECT_NE(error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
-                     "target = {y = 0.15}}")
-                .find("deadbeat:plan: target.y must be reachable"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("hop.deadbeat{model = hop.slip{}}:plan{apex = {y = 0.5, vx = 2.5}, "
+               "target = {y = 0.15}}")
+          .find("deadbeat:plan: no plan for the hop (height): target.y = 0.15 m is outside the "
+                "apex heights reachable"),
+      std::string::npos);
   Results closest = results(
       "local p = hop.deadbeat{model = hop.slip{}, on_infeasible = 'closest'}:plan{"
       "apex = {y = 0.5, vx = 2.5}, target = {y = 0.15}} return {feasible = p.feasible, "
@@ -204,6 +206,48 @@ TEST_F(PlannerBindingTest, BadInput) {
   EXPECT_NE(error_of("hop.terrain.from_csv('/nonexistent.csv')")
                 .find("hop.terrain.from_csv: path must be a readable CSV file"),
             std::string::npos);
+}
+
+TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
+  // Bad input names the function, the option, the rule and the value.
+  const std::pair<const char*, const char*> bad[] = {
+      {"horizon = 5", "hop.deadbeat: horizon must be a whole number in [1, 4], got 5"},
+      {"horizon = 0", "hop.deadbeat: horizon must be a whole number in [1, 4], got 0"},
+      {"horizon = 2, lookahead = 1",
+       "hop.deadbeat: lookahead must be 0 with horizon > 1 (the horizon plans the hops ahead "
+       "itself), got 1"},
+      {"terrain_noise = -0.01", "hop.deadbeat: terrain_noise must be in [0, 1], got -0.01"},
+      {"terrain_noise = 0/0", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got nan"},
+      {"terrain_noise = math.huge", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got inf"},
+      {"sensing_horizon = 0", "hop.deadbeat: sensing_horizon must be > 0, got 0"},
+  };
+  for (const auto& [options, message] : bad) {
+    const std::string error =
+        error_of(std::string("hop.deadbeat{model = hop.slipic{}, ") + options + "}");
+    EXPECT_NE(error.find(message), std::string::npos) << error;
+  }
+  // A run whose first foothold is forced onto the edge at x = 0.5 m: the hop's record says
+  // which constraint has no solution, in numbers.
+  Results r = results(R"(
+    local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+    local terrain = hop.terrain.random_steps{seed = 2, length = 10, width = 0.5, max_height = 0.06}
+    local planner = hop.deadbeat{model = hop.slipic{leg = leg}, foothold_margin = 0.03,
+                                 y_tolerance = 0.003, vx_tolerance = 0.2, horizon = 2}
+    local run = hop.slipic{leg = leg}:trajectory{y = 0.5, vx = 2.2, steps = 3, dt = 1e-2,
+                                                terrain = terrain, planner = planner}
+    local why = run.hops[#run.hops].infeasible
+    return {ok = run.ok, failure = run.failure, reason = run.reason, constraint = why.constraint,
+            lo = why.foothold_min, hi = why.foothold_max, blocked_lo = why.blocked[1].lo,
+            blocked_hi = why.blocked[1].hi})");
+  EXPECT_FALSE(r.flag("ok"));
+  EXPECT_EQ(r.str("failure"), "infeasible");
+  EXPECT_EQ(r.str("constraint"), "foothold");
+  EXPECT_EQ(r.str("reason").rfind("hop 1: planner: no plan for the hop (foothold)", 0), 0u)
+      << r.str("reason");
+  EXPECT_LT(r.num("lo"), 0.5);
+  EXPECT_GT(r.num("hi"), 0.5);
+  EXPECT_LE(r.num("blocked_lo"), 0.5 - 0.03 + 1e-3);
+  EXPECT_GE(r.num("blocked_hi"), 0.5 + 0.03 - 1e-3);
 }
 
 }  // namespace
