@@ -78,6 +78,7 @@ TEST_F(InputEdgesTest, ARecursionThroughCallbacksIsAStackErrorWithItsLocation) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20);
   EXPECT_NE(error.find("stack overflow"), std::string::npos) << error.substr(0, 300);
   EXPECT_EQ(error.rfind("ERROR: test:2: hop.sweep: ", 0), 0u) << error.substr(0, 300);
+  EXPECT_LT(error.size(), 3000u) << error.size();  // not one prefix per level (was 30 kB)
 }
 
 TEST_F(InputEdgesTest, RewritingTheUpvaluesOfEveryHoplabFunctionCannotDeadlockIt) {
