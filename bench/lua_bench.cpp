@@ -51,12 +51,13 @@ BENCHMARK(step_through_lua);
 
 void step_in_cpp(benchmark::State& state) {
   HybridModel model = slip_model(SlipParams{});
+  const std::unique_ptr<StepData> data = model.make_data();
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = std::stod(std::to_string(kAlpha));  // the alpha the Lua chunk reads
   for (auto _ : state) {
     for (int i = 0; i < kCallsPerIteration; ++i) {
-      StepResult r = model.step({0, 0.5, 2.5}, command, ground);
+      StepResult r = model.step(*data, {0, 0.5, 2.5}, command, ground);
       benchmark::DoNotOptimize(r.apex.y);
     }
   }

@@ -21,7 +21,7 @@ void plan_one_hop(benchmark::State& state, const HybridModel& model, bool footho
   }
   options.alpha_min = 0.5 * M_PI / 180;
   options.alpha_max = 45 * M_PI / 180;
-  DeadbeatPlanner planner(model, options);
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(model), options);
   PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
   const Apex apex{1.3, 0.5, 2.5};  // the second hop: touchdown on the lowered ground

@@ -62,13 +62,14 @@ void legsim_map_step(benchmark::State& state, LegReturnMap map, bool iterated) {
   LegSimParams params;
   params.leg = leg_preset("paper");
   LegSimStepModel model(params, map);
+  const std::unique_ptr<StepData> data = model.make_data();
   StepCommand command;
   command.alpha = 12 * M_PI / 180;
   const FlatTerrain ground(0);
   const Apex start{0, 0.3072, 2.633}, nudged{0, 0.3073, 2.633};
   Apex apex = start;
   for (auto _ : state) {
-    const StepResult s = model.step(apex, command, ground);
+    const StepResult s = model.step(*data, apex, command, ground);
     if (!s.ok) state.SkipWithError(s.detail.c_str());
     apex = iterated ? s.apex : (apex.y == start.y ? nudged : start);
   }

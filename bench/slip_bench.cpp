@@ -15,11 +15,12 @@ void apex_to_apex(benchmark::State& state, StanceIntegratorKind integrator) {
   SlipParams params;
   params.stance.integrator = integrator;
   HybridModel model = slip_model(params);
+  const std::unique_ptr<StepData> data = model.make_data();
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 24.3 * deg;
   for (auto _ : state) {
-    StepResult r = model.step({0, 0.5, 2.5}, command, ground);
+    StepResult r = model.step(*data, {0, 0.5, 2.5}, command, ground);
     benchmark::DoNotOptimize(r.apex.y);
   }
   state.counters["steps/s"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);

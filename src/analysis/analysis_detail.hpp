@@ -13,8 +13,8 @@ inline constexpr double kMaxApexResidual = 1e-8;
 
 // P(y) without input checks: failures (including an apex below touchdown or an energy too low
 // for the height) come back as !ok.
-ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepCommand& command,
-                           const Terrain& terrain);
+ApexMapResult try_apex_map(const StepModel& model, StepData& data, double y, double E,
+                           const StepCommand& command, const Terrain& terrain);
 
 // Throws InputError for a non-finite or out-of-range alpha, or a bad k.
 void check_command(const StepCommand& command);

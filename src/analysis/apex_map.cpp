@@ -6,8 +6,8 @@
 namespace hoplab {
 namespace analysis_detail {
 
-ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepCommand& command,
-                           const Terrain& terrain) {
+ApexMapResult try_apex_map(const StepModel& model, StepData& data, double y, double E,
+                           const StepCommand& command, const Terrain& terrain) {
   ApexMapResult out;
   double kinetic = E - model.mass() * model.gravity() * y;
   if (!(kinetic >= 0)) {
@@ -15,7 +15,8 @@ ApexMapResult try_apex_map(StepModel& model, double y, double E, const StepComma
     out.detail = "energy level too low for the height";
     return out;
   }
-  StepResult step = model.step({0.0, y, std::sqrt(2 * kinetic / model.mass())}, command, terrain);
+  StepResult step =
+      model.step(data, {0.0, y, std::sqrt(2 * kinetic / model.mass())}, command, terrain);
   out.ok = step.ok;
   out.failure = step.failure;
   out.detail = step.detail;
@@ -51,11 +52,11 @@ double apex_speed(const StepModel& model, double y, double E) {
   return std::sqrt(2 * (E - potential) / model.mass());
 }
 
-ApexMapResult apex_map(StepModel& model, double y, double E, const StepCommand& command,
-                       const Terrain& terrain) {
+ApexMapResult apex_map(const StepModel& model, StepData& data, double y, double E,
+                       const StepCommand& command, const Terrain& terrain) {
   analysis_detail::check_command(command);
   apex_speed(model, y, E);  // InputError when the energy level is too low for the height
-  ApexMapResult out = analysis_detail::try_apex_map(model, y, E, command, terrain);
+  ApexMapResult out = analysis_detail::try_apex_map(model, data, y, E, command, terrain);
   if (out.failure == Failure::apex_below_touchdown)
     throw InputError("y", "above the touchdown height (leg placed at alpha)", format_number(y));
   return out;

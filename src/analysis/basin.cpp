@@ -6,16 +6,18 @@
 
 namespace hoplab {
 
-std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
-                                 double y_min, double y_max, int n, const Terrain& terrain,
-                                 int max_iterations, double edge_tolerance) {
-  return basin(model, command, E, fixed_points(model, command, E, y_min, y_max, n, terrain), y_min,
-               y_max, n, terrain, max_iterations, edge_tolerance);
+std::vector<BasinInterval> basin(const StepModel& model, StepData& data, const StepCommand& command,
+                                 double E, double y_min, double y_max, int n,
+                                 const Terrain& terrain, int max_iterations,
+                                 double edge_tolerance) {
+  return basin(model, data, command, E,
+               fixed_points(model, data, command, E, y_min, y_max, n, terrain), y_min, y_max, n,
+               terrain, max_iterations, edge_tolerance);
 }
 
-std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, double E,
-                                 const std::vector<FixedPoint>& all, double y_min, double y_max,
-                                 int n, const Terrain& terrain, int max_iterations,
+std::vector<BasinInterval> basin(const StepModel& model, StepData& data, const StepCommand& command,
+                                 double E, const std::vector<FixedPoint>& all, double y_min,
+                                 double y_max, int n, const Terrain& terrain, int max_iterations,
                                  double edge_tolerance) {
   if (max_iterations < 1)
     throw InputError("max_iterations", ">= 1", std::to_string(max_iterations));
@@ -31,13 +33,13 @@ std::vector<BasinInterval> basin(StepModel& model, const StepCommand& command, d
   std::vector<int> labels(n);
   for (int i = 0; i < n; ++i) {
     poll_interrupt();
-    labels[i] = destination(model, command, E, terrain, a, scan.height(i), max_iterations);
+    labels[i] = destination(model, data, command, E, terrain, a, scan.height(i), max_iterations);
   }
   const std::vector<BasinBrackets> bracketed = brackets(a, scan, labels);
   std::vector<double> edges;
   for (const EdgeBracket& bracket : edge_list(bracketed))
     edges.push_back(
-        bisect_edge(model, command, E, terrain, a, bracket, max_iterations, edge_tolerance));
+        bisect_edge(model, data, command, E, terrain, a, bracket, max_iterations, edge_tolerance));
   return intervals(a, scan, labels, bracketed, edges);
 }
 

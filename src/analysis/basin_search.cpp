@@ -24,10 +24,10 @@ Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_lengt
   return a;
 }
 
-int destination(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
-                const Attractors& a, double y, int max_iterations) {
+int destination(const StepModel& model, StepData& data, const StepCommand& command, double E,
+                const Terrain& terrain, const Attractors& a, double y, int max_iterations) {
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
-    ApexMapResult next = analysis_detail::try_apex_map(model, y, E, command, terrain);
+    ApexMapResult next = analysis_detail::try_apex_map(model, data, y, E, command, terrain);
     if (!next.ok) return -1;
     for (std::size_t j = 0; j < a.stable.size(); ++j) {
       double d = std::abs(y - a.stable[j].y);
@@ -77,11 +77,13 @@ std::optional<double> unstable_between(const Attractors& a, double lo, double hi
 
 }  // namespace
 
-double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
-                   const Attractors& a, const EdgeBracket& bracket, int max_iterations,
-                   double tolerance) {
+double bisect_edge(const StepModel& model, StepData& data, const StepCommand& command, double E,
+                   const Terrain& terrain, const Attractors& a, const EdgeBracket& bracket,
+                   int max_iterations, double tolerance) {
   double inside = bracket.inside, outside = bracket.outside;
-  auto to = [&](double y) { return destination(model, command, E, terrain, a, y, max_iterations); };
+  auto to = [&](double y) {
+    return destination(model, data, command, E, terrain, a, y, max_iterations);
+  };
   // A basin edge on an unstable fixed point u (the usual upper edge): iterates near u leave it
   // slowly, so each bisection step there costs many steps of the map, and to 1e-9 m there are
   // about 30 of them. When u is the only unstable fixed point in the bracket and the heights

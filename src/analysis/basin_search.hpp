@@ -29,8 +29,8 @@ Attractors attractors(const std::vector<FixedPoint>& all, double touchdown_lengt
 
 // The stable fixed point (an index into a.stable) whose capture the iterates of an apex at
 // height y reach within max_iterations steps, or -1 (a failed step, or none reached).
-int destination(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
-                const Attractors& a, double y, int max_iterations);
+int destination(const StepModel& model, StepData& data, const StepCommand& command, double E,
+                const Terrain& terrain, const Attractors& a, double y, int max_iterations);
 
 // A basin edge to bisect: between a height that returns to stable fixed point `fixed_point`
 // and one that does not.
@@ -50,9 +50,9 @@ std::vector<BasinBrackets> brackets(const Attractors& a, const HeightScan& scan,
 // the bracket holds exactly one unstable fixed point u and the heights tolerance / 2 inside and
 // outside u go to the attractor and elsewhere, u - tolerance / 2 (inside) is the edge, found
 // in two runs of the map.
-double bisect_edge(StepModel& model, const StepCommand& command, double E, const Terrain& terrain,
-                   const Attractors& a, const EdgeBracket& bracket, int max_iterations,
-                   double tolerance);
+double bisect_edge(const StepModel& model, StepData& data, const StepCommand& command, double E,
+                   const Terrain& terrain, const Attractors& a, const EdgeBracket& bracket,
+                   int max_iterations, double tolerance);
 
 // The brackets left to bisect, in order: each stable fixed point's lower, then upper one.
 std::vector<EdgeBracket> edge_list(const std::vector<BasinBrackets>& brackets);

@@ -8,10 +8,10 @@
 namespace hoplab {
 using analysis_detail::try_apex_map;
 
-double map_slope(StepModel& model, double y, double E, const StepCommand& command,
-                 const Terrain& terrain) {
+double map_slope(const StepModel& model, StepData& data, double y, double E,
+                 const StepCommand& command, const Terrain& terrain) {
   auto P = [&](double height) {
-    ApexMapResult r = try_apex_map(model, height, E, command, terrain);
+    ApexMapResult r = try_apex_map(model, data, height, E, command, terrain);
     return r.ok ? r.y : NAN;
   };
   auto central = [&](double h) { return (P(y + h) - P(y - h)) / (2 * h); };
@@ -24,8 +24,9 @@ double map_slope(StepModel& model, double y, double E, const StepCommand& comman
   return NAN;
 }
 
-std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& command, double E,
-                                     double y_min, double y_max, int n, const Terrain& terrain) {
+std::vector<FixedPoint> fixed_points(const StepModel& model, StepData& data,
+                                     const StepCommand& command, double E, double y_min,
+                                     double y_max, int n, const Terrain& terrain) {
   analysis_detail::check_command(command);
   analysis_detail::check_scan(E, "y_min", y_min, "y_max", y_max, n);
   double y_top = E / (model.mass() * model.gravity());
@@ -38,7 +39,7 @@ std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& comman
   std::vector<double> heights(n);
   for (int i = 0; i < n; ++i) heights[i] = y_min + (y_max - y_min) * i / (n - 1);
   auto excess = [&](double y) {
-    ApexMapResult r = try_apex_map(model, y, E, command, terrain);
+    ApexMapResult r = try_apex_map(model, data, y, E, command, terrain);
     return r.ok ? r.y - y : NAN;
   };
   std::vector<FixedPoint> out;
@@ -48,7 +49,7 @@ std::vector<FixedPoint> fixed_points(StepModel& model, const StepCommand& comman
     FixedPoint p;
     p.y = y;
     p.vx = apex_speed(model, y, E);
-    p.slope = map_slope(model, y, E, command, terrain);
+    p.slope = map_slope(model, data, y, E, command, terrain);
     p.stable = std::abs(p.slope) < 1;
     out.push_back(p);
   }

@@ -13,8 +13,8 @@ constexpr int kScanPerDecade = 10;  // periodic_k: stiffness values scanned per 
 // Roots over `grid` of P(y) - y, where the command at each value comes from `command_at`.
 // Every root is checked by a step from it: a sign change across a jump of the map (a change of
 // failure mode, a different foothold) is no periodic solution.
-std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
-                                             const Terrain& terrain,
+std::vector<PeriodicSolution> periodic_roots(const StepModel& model, StepData& data,
+                                             const Apex& apex, const Terrain& terrain,
                                              const std::vector<double>& grid,
                                              RootTolerance tolerance,
                                              const std::function<StepCommand(double)>& command_at) {
@@ -23,7 +23,8 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
   double E = model.mass() * (model.gravity() * apex.y + 0.5 * apex.vx * apex.vx);
   int below_touchdown = 0;
   auto excess = [&](double value) {
-    ApexMapResult r = analysis_detail::try_apex_map(model, apex.y, E, command_at(value), terrain);
+    ApexMapResult r =
+        analysis_detail::try_apex_map(model, data, apex.y, E, command_at(value), terrain);
     below_touchdown += r.failure == Failure::apex_below_touchdown;
     return r.ok ? r.y - apex.y : NAN;
   };
@@ -36,7 +37,7 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
   for (double value : roots) {
     PeriodicSolution s;
     s.value = value;
-    s.slope = map_slope(model, apex.y, E, command_at(value), terrain);
+    s.slope = map_slope(model, data, apex.y, E, command_at(value), terrain);
     s.stable = std::abs(s.slope) < 1;
     out.push_back(s);
   }
@@ -45,8 +46,9 @@ std::vector<PeriodicSolution> periodic_roots(StepModel& model, const Apex& apex,
 
 }  // namespace
 
-std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex, double alpha_min,
-                                             double alpha_max, const Terrain& terrain, int n,
+std::vector<PeriodicSolution> periodic_alpha(const StepModel& model, StepData& data,
+                                             const Apex& apex, double alpha_min, double alpha_max,
+                                             const Terrain& terrain, int n,
                                              const StepCommand& base) {
   analysis_detail::check_scan(0.0, "alpha_min", alpha_min, "alpha_max", alpha_max, n);
   StepCommand probe = base;
@@ -56,16 +58,16 @@ std::vector<PeriodicSolution> periodic_alpha(StepModel& model, const Apex& apex,
   }
   std::vector<double> grid(n);
   for (int i = 0; i < n; ++i) grid[i] = alpha_min + (alpha_max - alpha_min) * i / (n - 1);
-  return periodic_roots(model, apex, terrain, grid, RootTolerance{1e-13}, [&](double alpha) {
+  return periodic_roots(model, data, apex, terrain, grid, RootTolerance{1e-13}, [&](double alpha) {
     StepCommand c = base;
     c.alpha = alpha;
     return c;
   });
 }
 
-std::vector<PeriodicSolution> periodic_k(StepModel& model, const Apex& apex, double alpha,
-                                         double k_min, double k_max, const Terrain& terrain,
-                                         int n) {
+std::vector<PeriodicSolution> periodic_k(const StepModel& model, StepData& data, const Apex& apex,
+                                         double alpha, double k_min, double k_max,
+                                         const Terrain& terrain, int n) {
   analysis_detail::check_scan(0.0, "k_min", k_min, "k_max", k_max, n);
   require_positive("k_min", k_min);
   StepCommand base;
@@ -80,7 +82,7 @@ std::vector<PeriodicSolution> periodic_k(StepModel& model, const Apex& apex, dou
   for (int i = 0; i < scan; ++i)
     grid[i] = std::pow(10.0, std::log10(k_min) + decades * i / (scan - 1));
   grid.back() = k_max;
-  return periodic_roots(model, apex, terrain, grid, RootTolerance{0, 1e-12}, [&](double k) {
+  return periodic_roots(model, data, apex, terrain, grid, RootTolerance{0, 1e-12}, [&](double k) {
     StepCommand c = base;
     c.k = k;
     return c;

@@ -50,7 +50,7 @@ Cell cell_of(const PeriodicScanSpec& spec, std::size_t index) {
 class PeriodicWorker final : public CellWorker {
  public:
   PeriodicWorker(std::shared_ptr<const PeriodicScanSpec> spec, const Terrain& terrain)
-      : spec_(std::move(spec)), terrain_(terrain), model_(spec_->model->clone()) {}
+      : spec_(std::move(spec)), terrain_(terrain), data_(spec_->model->make_data()) {}
 
   CellRows compute(std::size_t index) override {
     const PeriodicScanSpec& spec = *spec_;
@@ -58,11 +58,12 @@ class PeriodicWorker final : public CellWorker {
     const Apex apex{0.0, c.y, c.vx};
     std::vector<PeriodicSolution> solutions;
     if (spec.solve_k) {
-      solutions = periodic_k(*model_, apex, *c.at, spec.lo, spec.hi, terrain_, spec.n);
+      solutions = periodic_k(*spec.model, *data_, apex, *c.at, spec.lo, spec.hi, terrain_, spec.n);
     } else {
       StepCommand base;
       if (c.at) base.k = *c.at;
-      solutions = periodic_alpha(*model_, apex, spec.lo, spec.hi, terrain_, spec.n, base);
+      solutions =
+          periodic_alpha(*spec.model, *data_, apex, spec.lo, spec.hi, terrain_, spec.n, base);
     }
     CellRows rows;
     const double count = static_cast<double>(solutions.size());
@@ -79,7 +80,7 @@ class PeriodicWorker final : public CellWorker {
  private:
   std::shared_ptr<const PeriodicScanSpec> spec_;
   const Terrain& terrain_;
-  std::unique_ptr<StepModel> model_;
+  std::unique_ptr<StepData> data_;  // the worker's workspace of the spec's model
 };
 
 }  // namespace

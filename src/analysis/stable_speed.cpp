@@ -35,7 +35,8 @@ void check(const StableSpeedSpec& spec) {
 }
 
 struct Scan {
-  StepModel& model;
+  const StepModel& model;
+  StepData& data;
   const StableSpeedSpec& spec;
   const Terrain& terrain;
   double y_top;  // the highest apex scanned: y_max, or the energy's ceiling E / (m g)
@@ -48,7 +49,7 @@ struct Scan {
     command.k = spec.k;
     std::optional<FixedPoint> best;
     for (const FixedPoint& p :
-         fixed_points(model, command, spec.E, spec.y_min, y_top, spec.n_heights, terrain))
+         fixed_points(model, data, command, spec.E, spec.y_min, y_top, spec.n_heights, terrain))
       if (p.stable && (!best || p.vx > best->vx)) best = p;
     return best;
   }
@@ -64,14 +65,14 @@ void keep_if_faster(StableSpeed& out, double alpha, const std::optional<FixedPoi
 
 }  // namespace
 
-StableSpeed largest_stable_speed(StepModel& model, const StableSpeedSpec& spec,
-                                 const Terrain& terrain) {
+StableSpeed largest_stable_speed(const StepModel& model, StepData& data,
+                                 const StableSpeedSpec& spec, const Terrain& terrain) {
   check(spec);
   StableSpeed out;
   out.alpha = out.alpha_lowest = out.alpha_highest = NAN;
   const double y_top = std::min(spec.y_max, spec.E / (model.mass() * model.gravity()));
   if (!(y_top > spec.y_min)) return out;  // the energy cannot lift an apex into the scan
-  Scan scan{model, spec, terrain, y_top};
+  Scan scan{model, data, spec, terrain, y_top};
 
   const double spacing = (spec.alpha_max - spec.alpha_min) / (spec.n_alpha - 1);
   for (int i = 0; i < spec.n_alpha; ++i) {

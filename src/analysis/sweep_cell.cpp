@@ -32,10 +32,11 @@ HeightScan cell_scan(const SweepSpec& spec, const StepModel& model, double E) {
 }
 
 // The cell's fixed points over its scan (none when the scan has fewer than 2 heights).
-std::vector<FixedPoint> cell_fixed_points(StepModel& model, const StepCommand& command, double E,
+std::vector<FixedPoint> cell_fixed_points(const StepModel& model, StepData& data,
+                                          const StepCommand& command, double E,
                                           const HeightScan& scan, const Terrain& terrain) {
   if (scan.n < 2) return {};
-  return fixed_points(model, command, E, scan.y_min, scan.y_max, scan.n, terrain);
+  return fixed_points(model, data, command, E, scan.y_min, scan.y_max, scan.n, terrain);
 }
 
 StepCommand cell_command(const SweepSpec& spec, const CellIndex& c) {
@@ -82,23 +83,24 @@ CellIndex cell_index(const SweepSpec& spec, std::size_t cell) {
   return c;
 }
 
-StepModel& SweepWorker::model(std::size_t variant) {
-  std::unique_ptr<StepModel>& model = models_[variant];
-  if (!model) model = spec_->variants[variant].model->clone();
-  return *model;
+StepData& SweepWorker::data(std::size_t variant) {
+  std::unique_ptr<StepData>& data = data_[variant];
+  if (!data) data = spec_->variants[variant].model->make_data();
+  return *data;
 }
 
 CellRows SweepWorker::compute(std::size_t index) {
   const SweepSpec& spec = *spec_;
   const CellIndex c = cell_index(spec, index);
-  StepModel& m = model(c.variant);
+  const StepModel& m = *spec.variants[c.variant].model;
+  StepData& d = data(c.variant);
   const StepCommand command = cell_command(spec, c);
   const double E = spec.E[c.E];
   const HeightScan scan = cell_scan(spec, m, E);
-  const std::vector<FixedPoint> points = cell_fixed_points(m, command, E, scan, terrain_);
+  const std::vector<FixedPoint> points = cell_fixed_points(m, d, command, E, scan, terrain_);
   std::vector<BasinInterval> basins;
   if (spec.basins && !points.empty())
-    basins = basin(m, command, E, points, scan.y_min, scan.y_max, scan.n, terrain_,
+    basins = basin(m, d, command, E, points, scan.y_min, scan.y_max, scan.n, terrain_,
                    spec.max_iterations, spec.basin_tolerance);
   return cell_rows(spec, points, basins);
 }
@@ -106,25 +108,26 @@ CellRows SweepWorker::compute(std::size_t index) {
 StagePayload SweepWorker::compute_task(const CellTask& task) {
   const SweepSpec& spec = *spec_;
   const CellIndex c = cell_index(spec, task.cell);
-  StepModel& m = model(c.variant);
+  const StepModel& m = *spec.variants[c.variant].model;
+  StepData& d = data(c.variant);
   const StepCommand command = cell_command(spec, c);
   const double E = spec.E[c.E];
   switch (static_cast<SweepStage>(task.stage)) {
     case SweepStage::fixed_points: {
       const HeightScan scan = cell_scan(spec, m, E);
-      return encode(ScannedCell{scan, cell_fixed_points(m, command, E, scan, terrain_)});
+      return encode(ScannedCell{scan, cell_fixed_points(m, d, command, E, scan, terrain_)});
     }
     case SweepStage::destinations: {
       const HeightTask height = decode_height_task(task.input);
       const Attractors a = basin_search::attractors(height.cell.points, m.touchdown_length());
       const double y = height.cell.scan.height(height.height);
       return encode_label(
-          basin_search::destination(m, command, E, terrain_, a, y, spec.max_iterations));
+          basin_search::destination(m, d, command, E, terrain_, a, y, spec.max_iterations));
     }
     case SweepStage::edges: {
       const EdgeTask edge = decode_edge_task(task.input);
       const Attractors a = basin_search::attractors(edge.cell.points, m.touchdown_length());
-      return encode_edge(basin_search::bisect_edge(m, command, E, terrain_, a, edge.edge,
+      return encode_edge(basin_search::bisect_edge(m, d, command, E, terrain_, a, edge.edge,
                                                    spec.max_iterations, spec.basin_tolerance));
     }
   }

@@ -24,17 +24,18 @@ CellIndex cell_index(const SweepSpec& spec, std::size_t cell);
 class SweepWorker final : public CellWorker {
  public:
   SweepWorker(std::shared_ptr<const SweepSpec> spec, const Terrain& terrain)
-      : spec_(std::move(spec)), terrain_(terrain), models_(spec_->variants.size()) {}
+      : spec_(std::move(spec)), terrain_(terrain), data_(spec_->variants.size()) {}
 
   CellRows compute(std::size_t index) override;
   StagePayload compute_task(const CellTask& task) override;
 
  private:
-  StepModel& model(std::size_t variant);
+  // The worker's workspace of a variant's model, made when first needed.
+  StepData& data(std::size_t variant);
 
   std::shared_ptr<const SweepSpec> spec_;
   const Terrain& terrain_;
-  std::vector<std::unique_ptr<StepModel>> models_;  // a copy of each variant, made when needed
+  std::vector<std::unique_ptr<StepData>> data_;  // one per variant
 };
 
 // What follows the finished stages of `cell` (Study::advance).

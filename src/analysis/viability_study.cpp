@@ -26,11 +26,11 @@ std::shared_ptr<const Shared> share(const ViabilityProblem& problem) {
 }
 
 // One step; a command the model refuses from this apex is `refused`.
-Transition transition(StepModel& model, const Apex& start, const StepCommand& command,
-                      const Terrain& ground) {
+Transition transition(const StepModel& model, StepData& data, const Apex& start,
+                      const StepCommand& command, const Terrain& ground) {
   Transition t;
   try {
-    StepResult step = model.step(start, command, ground);
+    StepResult step = model.step(data, start, command, ground);
     t.failure = step.ok ? Failure::none : step.failure;
     if (step.ok) t.next = step.apex;
   } catch (const InputError&) {
@@ -54,15 +54,16 @@ class ViabilityWorker final : public CellWorker {
   // Every transition of one state.
   CellRows compute(std::size_t state) override {
     const ViabilityProblem& p = shared_->problem;
-    if (!model_) model_ = p.model->clone();
-    const Apex start = p.states.apex(state, p.x, model_->mass(), model_->gravity());
+    const StepModel& model = *p.model;
+    if (!data_) data_ = model.make_data();
+    const Apex start = p.states.apex(state, p.x, model.mass(), model.gravity());
     CellRows rows;
     rows.values.reserve(p.actions.size() * p.disturbances.size() * kRowValues);
     for (std::size_t a = 0; a < p.actions.size(); ++a) {
       const StepCommand command = p.actions.command(a);
       const double second = p.actions.kind == ActionKind::alpha_k ? *command.k : command.dE;
       for (std::size_t d = 0; d < p.disturbances.size(); ++d) {
-        const Transition t = transition(*model_, start, command, *shared_->grounds[d]);
+        const Transition t = transition(model, *data_, start, command, *shared_->grounds[d]);
         rows.values.insert(rows.values.end(), {command.alpha, second, p.disturbances[d], t.next.y,
                                                t.next.vx, outcome(t)});
       }
@@ -72,7 +73,7 @@ class ViabilityWorker final : public CellWorker {
 
  private:
   std::shared_ptr<const Shared> shared_;
-  std::unique_ptr<StepModel> model_;
+  std::unique_ptr<StepData> data_;  // the worker's workspace of the problem's model
 };
 
 nlohmann::json grid_identity(const ViabilityProblem& p) {
@@ -91,12 +92,12 @@ nlohmann::json grid_identity(const ViabilityProblem& p) {
 
 // InputError unless the model takes an energy change (plain SLIP refuses any dE).
 void check_takes_energy_change(const StepModel& model) {
-  std::unique_ptr<StepModel> probe = model.clone();
+  const std::unique_ptr<StepData> probe = model.make_data();
   StepCommand command;
   command.dE = 1e-6;
   const double l0 = model.touchdown_length();
   try {
-    probe->step({0.0, 1.5 * l0, 1.0}, command, FlatTerrain(0.0));
+    model.step(*probe, {0.0, 1.5 * l0, 1.0}, command, FlatTerrain(0.0));
   } catch (const InputError&) {
     throw InputError("action.dE",
                      "used with a model that takes an energy change (SLIPic, the ODE leg)",
@@ -212,14 +213,15 @@ StateActionMap compute_state_action_map(const ViabilityProblem& problem,
 
 std::string refusal_reason(const ViabilityProblem& problem, const StateActionMap& map) {
   const auto shared = share(problem);
-  std::unique_ptr<StepModel> model = problem.model->clone();
+  const StepModel& model = *problem.model;
+  const std::unique_ptr<StepData> data = model.make_data();
   for (std::size_t s = 0; s < map.state_count(); ++s)
     for (std::size_t a = 0; a < map.action_count(); ++a)
       for (std::size_t d = 0; d < map.disturbance_count(); ++d) {
         if (!map.at(s, a, d).refused) continue;
         try {
-          model->step(map.states().apex(s, problem.x, model->mass(), model->gravity()),
-                      map.actions().command(a), *shared->grounds[d]);
+          model.step(*data, map.states().apex(s, problem.x, model.mass(), model.gravity()),
+                     map.actions().command(a), *shared->grounds[d]);
         } catch (const InputError& e) {
           return e.what();
         }

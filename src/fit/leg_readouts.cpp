@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "hoplab/analysis/return_map.hpp"
@@ -53,15 +54,16 @@ void fig2(const LegParams& leg, Values& out) {
   const std::vector<const char*> names = {
       "fig2_alpha",  "fig2_l0_plus",     "fig2_cog_min", "fig2_vy_before",       "fig2_vy_after",
       "fig2_vx_min", "fig2_touchdown_x", "fig2_apex_x",  "touchdown_inner_knee", "touchdown_loss"};
-  HybridModel model = slipic_of(leg);
+  const HybridModel model = slipic_of(leg);
+  const std::unique_ptr<StepData> data = model.make_data();
   const FlatTerrain ground(0);
   const Apex apex{0.0, 0.5, 2.5};
-  auto solutions = periodic_alpha(model, apex, 1 * kDeg, 60 * kDeg, ground);
+  auto solutions = periodic_alpha(model, *data, apex, 1 * kDeg, 60 * kDeg, ground);
   if (solutions.empty())
     return fail_all(out, names, "no periodic alpha in 1..60 deg from the apex 0.5 m at 2.5 m/s");
   const double alpha = solutions.front().value;
   TrajectoryResult run = run_trajectory(
-      model, apex, [alpha](int, const Apex&) { return alpha; }, 1, ground, 1e-4);
+      model, *data, apex, [alpha](int, const Apex&) { return alpha; }, 1, ground, 1e-4);
   if (!run.ok) return fail_all(out, names, "the periodic hop failed: " + run.detail);
   const StepResult& step = run.steps.front();
   const auto& y = run.trace.column("y");
@@ -83,7 +85,8 @@ void fig2(const LegParams& leg, Values& out) {
 
 // Fig. 3c: the largest stable apex speed of the backward knee at each energy.
 void fig3c(const LegParams& leg, const ReadoutSetup& setup, Values& out) {
-  HybridModel model = slipic_of(with_knee(leg, Knee::backward));
+  const HybridModel model = slipic_of(with_knee(leg, Knee::backward));
+  const std::unique_ptr<StepData> data = model.make_data();
   const FlatTerrain ground(0);
   for (int E : {25, 35, 50}) {
     StableSpeedSpec spec;
@@ -94,7 +97,7 @@ void fig3c(const LegParams& leg, const ReadoutSetup& setup, Values& out) {
     spec.y_min = 0.2;
     spec.y_max = 1.0;
     spec.n_heights = setup.fig3c_n_heights;
-    const StableSpeed s = largest_stable_speed(model, spec, ground);
+    const StableSpeed s = largest_stable_speed(model, *data, spec, ground);
     const std::string name = "fig3c_speed_" + std::to_string(E);
     if (!s.found)
       out[name] = {NAN, "no stable fixed point"};
@@ -112,7 +115,8 @@ const std::vector<TerrainStep>& fig4_steps() {
 // True when the first four hops of Fig. 4 (dead-beat alpha, apex held at 0.5 m) succeed with
 // the energy step dE at the fourth.
 bool fig4_step_fits(const LegParams& leg, double dE) {
-  HybridModel model = slipic_of(leg);
+  const auto model = std::make_shared<const HybridModel>(slipic_of(leg));
+  const std::unique_ptr<StepData> data = model->make_data();
   const PolylineTerrain terrain = step_terrain(fig4_steps());
   PlannerOptions options;
   options.alpha_min = 0.5 * kDeg;
@@ -126,8 +130,9 @@ bool fig4_step_fits(const LegParams& leg, double dE) {
   entries[1].dE = dE;
   const CommandSequence commands(entries);
   try {
-    TrajectoryResult run = run_trajectory(
-        model, {0.0, 0.5, 2.5}, planned_command_law(planner, commands, terrain), 4, terrain, 0.05);
+    TrajectoryResult run =
+        run_trajectory(*model, *data, {0.0, 0.5, 2.5},
+                       planned_command_law(planner, commands, terrain), 4, terrain, 0.05);
     return run.ok;
   } catch (const InputError&) {  // the planner found no alpha, or the leg cannot store dE
     return false;

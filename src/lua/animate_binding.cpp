@@ -205,7 +205,7 @@ void push_row(lua_State* L, const Trace& trace, std::size_t row) {
 // What computes a cell's run: a Lua function(row) or a model stepped from the row's fixed point.
 struct CellRuns {
   int function = 0;  // stack index of run=
-  StepModel* model = nullptr;
+  ModelObject* model = nullptr;
   int steps = 3;
   double dt = 1e-3;
   std::shared_ptr<const Terrain> terrain;
@@ -248,8 +248,8 @@ std::optional<RunInput> model_run(CellRuns& cells, const Trace& trace, std::size
   command.alpha = alpha;
   if (std::isfinite(k)) command.k = k;
   cells.results.push_back(run_trajectory(
-      *cells.model, Apex{0, y, vx}, [command](int, const Apex&) { return command; }, cells.steps,
-      *cells.terrain, cells.dt));
+      *cells.model->model, *cells.model->data, Apex{0, y, vx},
+      [command](int, const Apex&) { return command; }, cells.steps, *cells.terrain, cells.dt));
   const TrajectoryResult& result = cells.results.back();
   // Ctrl-C during a cell's run stops the view (it said "run.trace must be a trace with at least
   // one row" and exited 1, issue 27).

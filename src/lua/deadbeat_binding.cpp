@@ -58,7 +58,8 @@ const FunctionSpec& deadbeat_spec() {
 int deadbeat_new(lua_State* L) {
   Options options(L, 1, deadbeat_spec());
   options.push("model");
-  const StepModel& model = check_model(L, -1, "model");
+  const std::shared_ptr<const StepModel> shared = check_model(L, -1, "model").model;
+  const StepModel& model = *shared;
   push_model_terrain(L, -1);
   const int terrain = lua_gettop(L);
   PlannerOptions planner;
@@ -84,7 +85,7 @@ int deadbeat_new(lua_State* L) {
   planner.lookahead = options.integer("lookahead");
   planner.continuity = options.boolean("continuity");
   options.finish();
-  push_object(L, std::make_unique<DeadbeatPlanner>(model, planner), kDeadbeatClass, 1);
+  push_object(L, std::make_unique<DeadbeatPlanner>(shared, planner), kDeadbeatClass, 1);
   lua_pushvalue(L, terrain);
   lua_setiuservalue(L, -2, 1);
   return 1;

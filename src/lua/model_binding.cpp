@@ -50,8 +50,8 @@ Param count_param(const char* name, const char* fallback, const char* doc) {
   return integer(name, fallback, doc, Rule::whole(2, 1e6));
 }
 
-// The model at 1 (the method's self).
-StepModel& self(lua_State* L) {
+// The model object at 1 (the method's self).
+ModelObject& self(lua_State* L) {
   return check_model(L, 1, "self");
 }
 
@@ -90,13 +90,15 @@ const FunctionSpec& step_spec() {
 }
 
 int model_step(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, step_spec());
   Apex start{options.number("x"), options.number("y"), options.number("vx")};
   StepCommand command = read_command(options);
   auto terrain = read_model_terrain(L, options);
   options.finish();
-  push_step_result(L, model.step(start, command, *terrain), model.mass(), model.gravity());
+  push_step_result(L, model.step(*object.data, start, command, *terrain), model.mass(),
+                   model.gravity());
   return 1;
 }
 
@@ -126,7 +128,8 @@ const FunctionSpec& trajectory_spec() {
 }
 
 int model_trajectory(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, trajectory_spec());
   Apex start{options.number("x"), options.number("y"), options.number("vx")};
   const int steps = options.integer("steps");
@@ -135,7 +138,8 @@ int model_trajectory(lua_State* L) {
   RunCommands commands(options, start, *terrain, steps);
   options.finish();
   nlohmann::json call = {{"function", current_function_name(L)}, {"inputs", options.inputs()}};
-  TrajectoryResult result = run_trajectory(model, start, commands.law(), steps, *terrain, dt);
+  TrajectoryResult result =
+      run_trajectory(model, *object.data, start, commands.law(), steps, *terrain, dt);
   result.trace.metadata()["call"] = std::move(call);
   RunOutcome outcome{result.ok, result.failure, result.detail,
                      result.ok ? 0 : static_cast<int>(result.steps.size())};
@@ -179,12 +183,12 @@ const FunctionSpec& apex_map_spec() {
 }
 
 // The map over a list of heights: one row per height, NaN where the step fails.
-Trace apex_map_trace(StepModel& model, const std::vector<double>& heights, double E,
-                     const StepCommand& command, const Terrain& terrain) {
+Trace apex_map_trace(const StepModel& model, StepData& data, const std::vector<double>& heights,
+                     double E, const StepCommand& command, const Terrain& terrain) {
   Trace trace({"y", "y_next", "vx_next", "ok"}, {"m", "m", "m/s", ""});
   for (double y : heights) {
     poll_interrupt();
-    const ApexMapResult r = apex_map(model, y, E, command, terrain);
+    const ApexMapResult r = apex_map(model, data, y, E, command, terrain);
     const double row[] = {y, r.ok ? r.y : NAN, r.ok ? r.vx : NAN, r.ok ? 1.0 : 0.0};
     trace.push(row, 4);
   }
@@ -192,7 +196,8 @@ Trace apex_map_trace(StepModel& model, const std::vector<double>& heights, doubl
 }
 
 int model_apex_map(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, apex_map_spec());
   const bool listed = options.push("y") == LUA_TTABLE;
   lua_pop(L, 1);
@@ -202,14 +207,15 @@ int model_apex_map(lua_State* L) {
   auto terrain = read_model_terrain(L, options);
   options.finish();
   if (listed) {
-    Trace& trace = push_trace(L, apex_map_trace(model, heights, E, command, *terrain));
+    Trace& trace =
+        push_trace(L, apex_map_trace(model, *object.data, heights, E, command, *terrain));
     trace.metadata()["call"] = {{"function", current_function_name(L)},
                                 {"inputs", options.inputs()}};
     trace.metadata()["model"] = model.parameters();
     return 1;
   }
   const double y = heights.front();
-  ApexMapResult r = apex_map(model, y, E, command, *terrain);
+  ApexMapResult r = apex_map(model, *object.data, y, E, command, *terrain);
   lua_createtable(L, 0, 3);
   set_boolean(L, "ok", r.ok);
   if (r.ok) {
@@ -287,10 +293,12 @@ const FunctionSpec& fixed_points_spec() {
 }
 
 int model_fixed_points(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, fixed_points_spec());
   HeightScan s = read_height_scan(L, options, model);
-  auto points = fixed_points(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
+  auto points =
+      fixed_points(model, *object.data, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(points.size()), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     push_fixed_point(L, points[i]);
@@ -322,10 +330,11 @@ const FunctionSpec& basin_spec() {
 }
 
 int model_basin(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, basin_spec());
   HeightScan s = read_height_scan(L, options, model);
-  auto basins = basin(model, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
+  auto basins = basin(model, *object.data, s.command, s.E, s.y_min, s.y_max, s.n, *s.terrain);
   lua_createtable(L, static_cast<int>(basins.size()), 0);
   for (std::size_t i = 0; i < basins.size(); ++i) {
     push_fixed_point(L, basins[i].fixed_point);
@@ -400,7 +409,8 @@ const FunctionSpec& periodic_alpha_spec() {
 }
 
 int model_periodic_alpha(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, periodic_alpha_spec());
   Apex apex{0.0, options.number("y"), options.number("vx")};
   const double alpha_min = options.optional_number("alpha_min").value_or(M_PI / 180);
@@ -410,7 +420,8 @@ int model_periodic_alpha(lua_State* L) {
   base.k = options.optional_number("k");
   auto terrain = read_model_terrain(L, options);
   options.finish();
-  auto solutions = periodic_alpha(model, apex, alpha_min, alpha_max, *terrain, n, base);
+  auto solutions =
+      periodic_alpha(model, *object.data, apex, alpha_min, alpha_max, *terrain, n, base);
   push_periodic(L, solutions, "alpha", format_angle_range(alpha_min, alpha_max));
   return 1;
 }
@@ -433,7 +444,8 @@ const FunctionSpec& periodic_k_spec() {
 }
 
 int model_periodic_k(lua_State* L) {
-  StepModel& model = self(L);
+  ModelObject& object = self(L);
+  const StepModel& model = *object.model;
   Options options(L, 2, periodic_k_spec());
   Apex apex{0.0, options.number("y"), options.number("vx")};
   const double alpha = options.number("alpha");
@@ -442,7 +454,7 @@ int model_periodic_k(lua_State* L) {
   const int n = options.integer("n");
   auto terrain = read_model_terrain(L, options);
   options.finish();
-  auto solutions = periodic_k(model, apex, alpha, k_min, k_max, *terrain, n);
+  auto solutions = periodic_k(model, *object.data, apex, alpha, k_min, k_max, *terrain, n);
   push_periodic(L, solutions, "k", range_text(k_min, k_max) + " N/m");
   return 1;
 }
@@ -483,7 +495,7 @@ const FunctionSpec& stability_map_spec() {
 }
 
 int model_stability_map(lua_State* L) {
-  StepModel& model = self(L);
+  const StepModel& model = *self(L).model;
   Options options(L, 2, stability_map_spec());
   StabilityMapSpec map;
   read_fields(options, parameter_table<StabilityMapSpec>(), map);
@@ -507,13 +519,13 @@ const FunctionSpec& params_spec() {
 }
 
 int model_params(lua_State* L) {
-  push_json(L, self(L).parameters());
+  push_json(L, self(L).model->parameters());
   return 1;
 }
 
 // "hop.Slip(m=5.4, k=4000, ...)": the class name and the scalar parameters, as Lua prints them.
 int model_tostring(lua_State* L) {
-  StepModel& model = self(L);
+  const StepModel& model = *self(L).model;
   luaL_getmetafield(L, 1, "__name");
   std::string text = std::string(lua_tostring(L, -1)) + "(";
   bool first = true;
@@ -552,13 +564,16 @@ const std::vector<Method>& model_methods() {
 }  // namespace
 
 void define_model_class(lua_State* L, const ClassSpec& spec, const char* prefix) {
-  define_class<StepModel>(L, spec, prefix, model_methods(), protected_function<model_tostring>);
+  define_class<ModelObject>(L, spec, prefix, model_methods(), protected_function<model_tostring>);
 }
 
-StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char* class_name,
-                      int terrain_index) {
+ModelObject& push_model(lua_State* L, std::shared_ptr<const StepModel> model,
+                        const char* class_name, int terrain_index) {
   if (terrain_index != 0) terrain_index = lua_absindex(L, terrain_index);
-  StepModel& pushed = push_object(L, std::move(model), class_name, 1);
+  auto object = std::make_unique<ModelObject>();
+  object->data = model->make_data();
+  object->model = std::move(model);
+  ModelObject& pushed = push_object(L, std::move(object), class_name, 1);
   if (terrain_index != 0) {
     lua_pushvalue(L, terrain_index);
     lua_setiuservalue(L, -2, 1);
@@ -566,8 +581,8 @@ StepModel& push_model(lua_State* L, std::unique_ptr<StepModel> model, const char
   return pushed;
 }
 
-StepModel& check_model(lua_State* L, int index, const char* parameter) {
-  return check_object<StepModel>(L, index, "hopping model", parameter);
+ModelObject& check_model(lua_State* L, int index, const char* parameter) {
+  return check_object<ModelObject>(L, index, "hopping model", parameter);
 }
 
 void push_model_terrain(lua_State* L, int index) {

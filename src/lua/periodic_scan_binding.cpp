@@ -89,7 +89,7 @@ int periodic_scan(lua_State* L) {
   Options options(L, 1, periodic_scan_spec());
   options.push("model");
   const int model_index = lua_gettop(L);
-  const StepModel& model = check_model(L, model_index, "model");
+  const StepModel& model = *check_model(L, model_index, "model").model;
   const PeriodicScanSpec spec = read_scan(options, model);
   StudyCall call = read_study_call(options);
   push_model_terrain(L, model_index);

@@ -98,7 +98,8 @@ int largest_stable_speed_fn(lua_State* L) {
   Options options(L, 1, stable_speed_spec());
   options.push("model");
   const int model_index = lua_gettop(L);
-  StepModel& model = check_model(L, model_index, "model");
+  ModelObject& object = check_model(L, model_index, "model");
+  const StepModel& model = *object.model;
   StableSpeedSpec spec;
   const std::vector<double> energies = read_energies(options);
   spec.alpha_min = options.number("alpha_min");
@@ -120,7 +121,7 @@ int largest_stable_speed_fn(lua_State* L) {
   Trace trace(names, units);
   for (double E : energies) {
     spec.E = E;
-    const StableSpeed s = largest_stable_speed(model, spec, *terrain);
+    const StableSpeed s = largest_stable_speed(model, *object.data, spec, *terrain);
     const double nan = NAN;
     trace.push({E, s.found ? s.point.vx : nan, s.found ? s.point.y : nan, s.alpha,
                 s.found ? s.point.slope : nan, s.at_edge ? 1.0 : 0.0,

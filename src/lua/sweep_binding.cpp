@@ -126,7 +126,7 @@ int sweep(lua_State* L) {
   Options options(L, 1, sweep_spec());
   options.push("model");
   const int model_index = lua_gettop(L);
-  const StepModel& model = check_model(L, model_index, "model");
+  const StepModel& model = *check_model(L, model_index, "model").model;
   SweepSpec spec;
   spec.alpha = number_or_list(options, "alpha");
   spec.k = number_or_list(options, "k", model.stiffness());

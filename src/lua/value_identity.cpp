@@ -16,6 +16,7 @@
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/plan/deadbeat.hpp"
 #include "hoplab/sim/leg_sim.hpp"
+#include "model_binding.hpp"
 
 namespace hoplab::lua {
 namespace {
@@ -55,7 +56,8 @@ nlohmann::json trace_identity(const Trace& trace) {
 
 // The parameters of the hoplab object at `index`; null for a userdata that is none.
 nlohmann::json object_parameters(lua_State* L, int index) {
-  if (const StepModel* model = test_object<StepModel>(L, index)) return model_identity(*model);
+  if (const ModelObject* object = test_object<ModelObject>(L, index))
+    return model_identity(*object->model);
   if (const LegSim* sim = test_object<LegSim>(L, index))
     return {{"parameters", to_json(sim->params())}};
   if (const LegParams* leg = test_object<LegParams>(L, index))

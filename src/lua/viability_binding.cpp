@@ -271,7 +271,7 @@ int viability(lua_State* L) {
   options.push("model");
   const int model_index = lua_gettop(L);
   ViabilityProblem problem;
-  problem.model = &check_model(L, model_index, "model");
+  problem.model = check_model(L, model_index, "model").model.get();
   problem.states = read_states(options);
   problem.actions = read_actions(options);
   if (options.has("terrain_disturbance"))

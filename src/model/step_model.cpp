@@ -1,6 +1,8 @@
 #include "hoplab/model/step_model.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "hoplab/core/errors.hpp"
 #include "hoplab/core/quantity_rules.hpp"
@@ -81,6 +83,11 @@ const char* failure_name(Failure failure) {
 
 const char* failure_text(Failure failure) {
   return entry(failure).text;
+}
+
+void StepData::throw_foreign(const char* model_name) {
+  throw std::invalid_argument(std::string(model_name) +
+                              ": step data made by another kind of model");
 }
 
 }  // namespace hoplab

@@ -73,8 +73,9 @@ std::vector<double> start_row(const StepModel& model, const Apex& start) {
 
 }  // namespace
 
-TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const CommandLaw& command,
-                                int steps, const Terrain& terrain, double dt) {
+TrajectoryResult run_trajectory(const StepModel& model, StepData& data, const Apex& start,
+                                const CommandLaw& command, int steps, const Terrain& terrain,
+                                double dt) {
   if (steps < 1) throw InputError("steps", ">= 1", std::to_string(steps));
   require_finite("dt", dt);
   if (!(dt >= 1e-6 && dt <= 1)) throw InputError("dt", "in [1e-6, 1] s", format_number(dt));
@@ -92,7 +93,7 @@ TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const Comma
       poll_interrupt();
       const StepCommand hop_command = command(hop_number, apex);
       poll_interrupt();  // the command law (a planner) may have taken a while
-      step = model.step(apex, hop_command, terrain, &recorder);
+      step = model.step(data, apex, hop_command, terrain, &recorder);
     } catch (...) {
       step.failure = failure_of_current_exception(step.detail);
     }
@@ -115,14 +116,15 @@ TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const Comma
   return out;
 }
 
-TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const AlphaLaw& alpha,
-                                int steps, const Terrain& terrain, double dt) {
+TrajectoryResult run_trajectory(const StepModel& model, StepData& data, const Apex& start,
+                                const AlphaLaw& alpha, int steps, const Terrain& terrain,
+                                double dt) {
   CommandLaw command = [&](int hop, const Apex& apex) {
     StepCommand c;
     c.alpha = alpha(hop, apex);
     return c;
   };
-  return run_trajectory(model, start, command, steps, terrain, dt);
+  return run_trajectory(model, data, start, command, steps, terrain, dt);
 }
 
 }  // namespace hoplab

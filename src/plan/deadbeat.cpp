@@ -30,8 +30,9 @@ void check_tolerance(const char* name, double value, double most, const char* un
 
 }  // namespace
 
-DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& options)
-    : model_(model.clone()), options_(options) {
+DeadbeatPlanner::DeadbeatPlanner(std::shared_ptr<const StepModel> model,
+                                 const PlannerOptions& options)
+    : model_(std::move(model)), data_(model_->make_data()), options_(options) {
   if (options_.control == PlannerControl::alpha) {
     check_alpha("alpha_min", options_.alpha_min);
     check_alpha("alpha_max", options_.alpha_max);
@@ -97,7 +98,7 @@ int DeadbeatPlanner::horizon(const Apex& apex, int ahead, int depth, const Terra
     cautious.y_tolerance *= kLookaheadShare;
     cautious.vx_tolerance *= kLookaheadShare;
     cautious.foothold_margin /= kLookaheadShare;
-    PlanSearch search(*model_, cautious, apex, terrain, target,
+    PlanSearch search(*model_, *data_, cautious, apex, terrain, target,
                       checked_speed(apex, target, terrain));
     std::vector<Probe> scanned;
     const std::vector<Probe> roots = search.roots(target.dE, &scanned);
@@ -119,7 +120,8 @@ int DeadbeatPlanner::horizon(const Apex& apex, int ahead, int depth, const Terra
 
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                            std::optional<double> near, const NextTarget& next_target) {
-  PlanSearch search(*model_, options_, apex, terrain, target, checked_speed(apex, target, terrain));
+  PlanSearch search(*model_, *data_, options_, apex, terrain, target,
+                    checked_speed(apex, target, terrain));
   std::vector<Probe> scanned;
   const std::vector<Probe> roots = search.roots(target.dE, &scanned);
   if (!search.any_completed(scanned))

@@ -37,9 +37,11 @@ const Probe& choose(const std::vector<Probe>& candidates, std::optional<double> 
   return *best;
 }
 
-PlanSearch::PlanSearch(StepModel& model, const PlannerOptions& options, const Apex& apex,
-                       const Terrain& terrain, const HopTarget& target, double vx_target)
+PlanSearch::PlanSearch(const StepModel& model, StepData& data, const PlannerOptions& options,
+                       const Apex& apex, const Terrain& terrain, const HopTarget& target,
+                       double vx_target)
     : model_(model),
+      data_(data),
       options_(options),
       apex_(apex),
       terrain_(terrain),
@@ -70,7 +72,7 @@ Probe PlanSearch::probe(double u, double dE) {
   p.dE = dE;
   StepResult r;
   try {
-    r = model_.step(apex_, command_at(u, dE), terrain_);
+    r = model_.step(data_, apex_, command_at(u, dE), terrain_);
   } catch (const InputError& e) {
     last_failure_ = e.what();  // this control cannot take the command: skip it
     return p;

@@ -27,8 +27,8 @@ const Probe& choose(const std::vector<Probe>& candidates, std::optional<double> 
 
 class PlanSearch {
  public:
-  PlanSearch(StepModel& model, const PlannerOptions& options, const Apex& apex,
-             const Terrain& terrain, const HopTarget& target, double vx_target);
+  PlanSearch(const StepModel& model, StepData& data, const PlannerOptions& options,
+             const Apex& apex, const Terrain& terrain, const HopTarget& target, double vx_target);
 
   Probe probe(double u, double dE);
   // The exact roots of the apex miss at energy change dE (probes that reached their apex); the
@@ -67,7 +67,8 @@ class PlanSearch {
   // The part of its tolerance a trade gives up.
   double cost(const Probe& p) const;
 
-  StepModel& model_;
+  const StepModel& model_;
+  StepData& data_;
   const PlannerOptions& options_;
   const Apex& apex_;
   const Terrain& terrain_;

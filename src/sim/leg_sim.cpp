@@ -132,7 +132,8 @@ struct LegSim::Run {
   const LegSimParams& p_;
   const LegParams& leg_;
   LegWorld& world_;
-  StepModel& reference_model_;
+  const StepModel& reference_model_;
+  StepData& reference_data_;
   const CommandLaw& command_;
   const int steps_;
   const Terrain& terrain_;
@@ -168,6 +169,7 @@ LegSim::Run::Run(LegSim& sim, const CommandLaw& command, int steps, const Terrai
       leg_(p_.leg),
       world_(*sim.world_),
       reference_model_(*sim.reference_),
+      reference_data_(*sim.reference_data_),
       command_(command),
       steps_(steps),
       terrain_(terrain),
@@ -206,7 +208,8 @@ void LegSim::Run::start_first_hop(const Apex& start, const LegRunState* from) {
       plan_swing(hop_.command, observe());
   }
   hop_energy_ = mechanical_energy();
-  reference_.start(reference_model_, start, hop_.command, terrain_, 0.0, reference_dt_);
+  reference_.start(reference_model_, reference_data_, start, hop_.command, terrain_, 0.0,
+                   reference_dt_);
 }
 
 void LegSim::Run::plan_swing(const StepCommand& next, const Observation& o) {
@@ -342,7 +345,8 @@ bool LegSim::Run::reach_apex(const Observation& o) {
   hop_ = HopRecord{};
   hop_.command = next_command_;
   hop_start_ = t_apex;
-  reference_.start(reference_model_, apex, hop_.command, terrain_, t_apex, reference_dt_);
+  reference_.start(reference_model_, reference_data_, apex, hop_.command, terrain_, t_apex,
+                   reference_dt_);
   phase_ = Phase::descending;
   phase_start_ = t_;
   return false;
@@ -591,7 +595,8 @@ LegSim::LegSim(const LegSimParams& params) : params_(params) {
   // The reference follows the leg wherever it lands, step edges included.
   SlipicParams reference = equivalent_slipic(params_);
   reference.edge.allow_edge_contact = true;
-  reference_ = slipic_model(reference).clone();
+  reference_ = std::make_unique<HybridModel>(slipic_model(reference));
+  reference_data_ = reference_->make_data();
 }
 
 LegSim::~LegSim() = default;

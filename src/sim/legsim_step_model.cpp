@@ -32,6 +32,23 @@ void record_rows(const Trace& rows, StepRecorder* recorder) {
   }
 }
 
+// The leg state to start a continuous step from `start` in `data` (a lead-in hop where
+// needed), or nullptr with the lead-in's failure.
+const LegRunState* running_state(LegSimData& data, const Apex& start, const StepCommand& command,
+                                 const Terrain& terrain, StepResult& failure) {
+  if (data.last && same_apex(data.last->apex, start)) return &*data.last;
+  data.last.reset();
+  LegSimResult lead_in = data.sim.run(
+      start, [&command](int, const Apex&) { return command; }, 1, terrain);
+  if (!lead_in.ok || !lead_in.end) {
+    failure = step_of(lead_in);
+    failure.detail = "the lead-in hop from this apex: " + failure.detail;
+    return nullptr;
+  }
+  data.last = lead_in.end;
+  return &*data.last;
+}
+
 }  // namespace
 
 const char* return_map_name(LegReturnMap map) {
@@ -39,46 +56,34 @@ const char* return_map_name(LegReturnMap map) {
 }
 
 LegSimStepModel::LegSimStepModel(const LegSimParams& params, LegReturnMap map)
-    : sim_(params), map_(map) {}
+    : params_(params), map_(map) {
+  validate(params_);
+}
 
-std::unique_ptr<StepModel> LegSimStepModel::clone() const {
-  return std::make_unique<LegSimStepModel>(sim_.params(), map_);
+std::unique_ptr<StepData> LegSimStepModel::make_data() const {
+  return std::make_unique<LegSimData>(params_);
 }
 
 nlohmann::json LegSimStepModel::parameters() const {
-  nlohmann::json j = to_json(sim_.params());
+  nlohmann::json j = to_json(params_);
   j["return_map"] = return_map_name(map_);
   return j;
 }
 
-const LegRunState* LegSimStepModel::running_state(const Apex& start, const StepCommand& command,
-                                                  const Terrain& terrain, StepResult& failure) {
-  if (last_ && same_apex(last_->apex, start)) return &*last_;
-  last_.reset();
-  LegSimResult lead_in = sim_.run(
-      start, [&command](int, const Apex&) { return command; }, 1, terrain);
-  if (!lead_in.ok || !lead_in.end) {
-    failure = step_of(lead_in);
-    failure.detail = "the lead-in hop from this apex: " + failure.detail;
-    return nullptr;
-  }
-  last_ = lead_in.end;
-  return &*last_;
-}
-
-StepResult LegSimStepModel::step(const Apex& start, const StepCommand& command,
-                                 const Terrain& terrain, StepRecorder* recorder) {
+StepResult LegSimStepModel::step(StepData& data, const Apex& start, const StepCommand& command,
+                                 const Terrain& terrain, StepRecorder* recorder) const {
+  LegSimData& workspace = data.as<LegSimData>("legsim");
   const LegRunState* from = nullptr;
   if (map_ == LegReturnMap::continuous) {
     StepResult failure;
-    from = running_state(start, command, terrain, failure);
+    from = running_state(workspace, start, command, terrain, failure);
     if (!from) return failure;
   }
-  // `from` (in last_) is read when the run starts; last_ is replaced only after it.
-  LegSimResult run = sim_.run(
+  // `from` (in workspace.last) is read when the run starts; it is replaced only after it.
+  LegSimResult run = workspace.sim.run(
       start, [&command](int, const Apex&) { return command; }, 1, terrain, from);
   record_rows(run.trace, recorder);
-  last_ = run.ok ? run.end : std::nullopt;
+  workspace.last = run.ok ? run.end : std::nullopt;
   return step_of(run);
 }
 

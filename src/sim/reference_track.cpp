@@ -6,14 +6,15 @@
 
 namespace hoplab {
 
-void ReferenceTrack::start(StepModel& model, const Apex& apex, const StepCommand& command,
-                           const Terrain& terrain, double t_start, double row_dt) {
+void ReferenceTrack::start(const StepModel& model, StepData& data, const Apex& apex,
+                           const StepCommand& command, const Terrain& terrain, double t_start,
+                           double row_dt) {
   trace_ = Trace(model.trajectory_columns());
   index_ = 0;
   if (!(apex.vx >= 0)) return;  // SLIPic runs forward only; the reference stays empty
   StepRecorder recorder{&trace_, row_dt, t_start, true};
   try {
-    model.step(apex, command, terrain, &recorder);
+    model.step(data, apex, command, terrain, &recorder);
   } catch (const InputError&) {
     // A command SLIPic refuses (a dE beyond its reach) leaves the reference empty: the
     // simulated hop decides on its own whether it can take it.

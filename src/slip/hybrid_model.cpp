@@ -1,29 +1,32 @@
 #include "hoplab/slip/hybrid_model.hpp"
 
+#include <stdexcept>
+
 namespace hoplab {
 
+HybridData::HybridData(StanceIntegratorKind kind)
+    : kind(kind), stance(make_stance_integrator(kind)) {}
+
 HybridModel::HybridModel(HybridModelSpec spec)
-    : spec_(std::move(spec)),
-      stiffness_(stiffness_at_rest(spec_.spring, spec_.system.l0)),
-      stance_(make_stance_integrator(spec_.integrator)) {}
+    : spec_(std::move(spec)), stiffness_(stiffness_at_rest(spec_.spring, spec_.system.l0)) {}
 
-HybridModel::HybridModel(const HybridModel& other)
-    : spec_(other.spec_), stiffness_(other.stiffness_), stance_(other.stance_->clone()) {}
-
-std::unique_ptr<StepModel> HybridModel::clone() const {
-  return std::make_unique<HybridModel>(*this);
+std::unique_ptr<StepData> HybridModel::make_data() const {
+  return std::make_unique<HybridData>(spec_.integrator);
 }
 
 std::vector<std::string> HybridModel::trajectory_columns() const {
   return hybrid_trajectory_columns();
 }
 
-StepResult HybridModel::step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                             StepRecorder* recorder) {
+StepResult HybridModel::step(StepData& data, const Apex& start, const StepCommand& command,
+                             const Terrain& terrain, StepRecorder* recorder) const {
+  HybridData& workspace = data.as<HybridData>(spec_.name.c_str());
+  if (workspace.kind != spec_.integrator)
+    throw std::invalid_argument(spec_.name + ": step data made for another stance integrator");
   check_step_input(start, command);
   spec_.reset->check(command);
-  return hybrid_step(spec_.system, *stance_, start, command, command.k.value_or(stiffness_),
-                     terrain, recorder, *spec_.reset);
+  return hybrid_step(spec_.system, *workspace.stance, start, command,
+                     command.k.value_or(stiffness_), terrain, recorder, *spec_.reset);
 }
 
 }  // namespace hoplab

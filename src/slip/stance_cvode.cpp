@@ -96,10 +96,6 @@ class CvodeStance final : public StanceIntegrator {
     }
   }
 
-  std::unique_ptr<StanceIntegrator> clone() const override {
-    return std::make_unique<CvodeStance>();
-  }
-
  private:
   // Declared in the order of creation, so they are freed in reverse (the context last).
   sundials::Context context_;

@@ -71,10 +71,6 @@ class OdeintStance final : public StanceIntegrator {
     }
   }
 
-  std::unique_ptr<StanceIntegrator> clone() const override {
-    return std::make_unique<OdeintStance>();
-  }
-
  private:
   static StanceState single_step(const StanceProblem& p, const StanceState& x0, double t0,
                                  double t) {

@@ -38,29 +38,32 @@ TEST(Analysis, ApexSpeedFollowsTheEnergy) {
 
 TEST(Analysis, ApexMapMatchesTheReference) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   auto leg = reference::linear_leg(5.4, 4000, 0.3);
   for (double y : {0.35, 0.45, 0.55}) {
-    ApexMapResult r = apex_map(model, y, E_fig2, at(24 * deg), ground);
+    ApexMapResult r = apex_map(model, *data, y, E_fig2, at(24 * deg), ground);
     auto ref = reference::step(leg, y, apex_speed(model, y, E_fig2), 24 * deg);
     ASSERT_EQ(r.ok, ref.ok);
     if (r.ok) {
       EXPECT_NEAR(r.y, ref.y, 1e-9);
     }
   }
-  ApexMapResult fail = apex_map(model, 0.5, E_fig2, at(70 * deg), ground);
+  ApexMapResult fail = apex_map(model, *data, 0.5, E_fig2, at(70 * deg), ground);
   EXPECT_FALSE(fail.ok);
   EXPECT_NE(fail.failure, Failure::none);
-  EXPECT_THROW(apex_map(model, 0.2, E_fig2, at(0.3), ground), InputError);  // below touchdown
-  EXPECT_THROW(apex_map(model, 0.9, E_fig2, at(0.3), ground), InputError);  // energy too low
-  EXPECT_THROW(apex_map(model, NAN, E_fig2, at(0.3), ground), InputError);
-  EXPECT_THROW(apex_map(model, 0.5, INFINITY, at(0.3), ground), InputError);
-  EXPECT_THROW(apex_map(model, 0.5, E_fig2, at(1.6), ground), InputError);
+  EXPECT_THROW(apex_map(model, *data, 0.2, E_fig2, at(0.3), ground),
+               InputError);  // below touchdown
+  EXPECT_THROW(apex_map(model, *data, 0.9, E_fig2, at(0.3), ground), InputError);  // energy too low
+  EXPECT_THROW(apex_map(model, *data, NAN, E_fig2, at(0.3), ground), InputError);
+  EXPECT_THROW(apex_map(model, *data, 0.5, INFINITY, at(0.3), ground), InputError);
+  EXPECT_THROW(apex_map(model, *data, 0.5, E_fig2, at(1.6), ground), InputError);
 }
 
 // Paper Fig. 2: plain SLIP needs alpha ~ 24.3 deg for the apex 0.5 m at 2.5 m/s.
 TEST(Analysis, PeriodicAlphaReproducesFig2) {
   HybridModel model = slip_model();
-  auto roots = periodic_alpha(model, {0, 0.5, 2.5}, 15 * deg, 35 * deg, ground);
+  const std::unique_ptr<StepData> data = model.make_data();
+  auto roots = periodic_alpha(model, *data, {0, 0.5, 2.5}, 15 * deg, 35 * deg, ground);
   ASSERT_FALSE(roots.empty());
   bool near_paper = false;
   for (const auto& s : roots) {
@@ -74,14 +77,14 @@ TEST(Analysis, PeriodicAlphaReproducesFig2) {
   EXPECT_TRUE(near_paper) << roots.front().value / deg;
   // The stiffness search at that alpha finds k = 4000 back.
   double alpha = roots.front().value;
-  auto ks = periodic_k(model, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
+  auto ks = periodic_k(model, *data, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
   bool found = false;
   for (const auto& s : ks) found |= std::abs(s.value - 4000) < 1e-4;
   EXPECT_TRUE(found);
-  EXPECT_THROW(periodic_alpha(model, {0, 0.2, 2.5}, 10 * deg, 30 * deg, ground), InputError);
-  EXPECT_THROW(periodic_alpha(model, {0, 0.5, 2.5}, 30 * deg, 10 * deg, ground), InputError);
-  EXPECT_THROW(periodic_alpha(model, {0, 0.5, 2.5}, 10 * deg, 2.0, ground), InputError);
-  EXPECT_THROW(periodic_k(model, {0, 0.5, 2.5}, alpha, -1, 8000, ground), InputError);
+  EXPECT_THROW(periodic_alpha(model, *data, {0, 0.2, 2.5}, 10 * deg, 30 * deg, ground), InputError);
+  EXPECT_THROW(periodic_alpha(model, *data, {0, 0.5, 2.5}, 30 * deg, 10 * deg, ground), InputError);
+  EXPECT_THROW(periodic_alpha(model, *data, {0, 0.5, 2.5}, 10 * deg, 2.0, ground), InputError);
+  EXPECT_THROW(periodic_k(model, *data, {0, 0.5, 2.5}, alpha, -1, 8000, ground), InputError);
 }
 
 // Wide stiffness brackets: k_max = 9.2e18 returned a k that is not periodic (its bracket was
@@ -90,12 +93,13 @@ TEST(Analysis, PeriodicAlphaReproducesFig2) {
 // reference SLIP back to its apex, and the wide searches must find the narrow search's root.
 TEST(Analysis, PeriodicKOverWideBracketsReturnsOnlyVerifiedRoots) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   const double alpha = 24.3 * deg;
-  auto narrow = periodic_k(model, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
+  auto narrow = periodic_k(model, *data, {0, 0.5, 2.5}, alpha, 2000, 8000, ground);
   ASSERT_EQ(narrow.size(), 1u);
   for (double k_max : {9.2e18, 1e308}) {
     SCOPED_TRACE(k_max);
-    auto wide = periodic_k(model, {0, 0.5, 2.5}, alpha, 400, k_max, ground);
+    auto wide = periodic_k(model, *data, {0, 0.5, 2.5}, alpha, 400, k_max, ground);
     ASSERT_FALSE(wide.empty());
     bool has_narrow_root = false;
     for (const auto& s : wide) {
@@ -107,7 +111,7 @@ TEST(Analysis, PeriodicKOverWideBracketsReturnsOnlyVerifiedRoots) {
     EXPECT_TRUE(has_narrow_root);
   }
   // Bounds whose ratio overflows a double still scan (no k = inf).
-  EXPECT_NO_THROW(periodic_k(model, {0, 0.5, 2.5}, alpha, 1e-300, 1e308, ground));
+  EXPECT_NO_THROW(periodic_k(model, *data, {0, 0.5, 2.5}, alpha, 1e-300, 1e308, ground));
 }
 
 TEST(Analysis, HumanScalePeriodicAlpha) {
@@ -116,7 +120,8 @@ TEST(Analysis, HumanScalePeriodicAlpha) {
   p.spring.k = 20000;
   p.l0 = 1;
   HybridModel model = slip_model(p);
-  auto roots = periodic_alpha(model, {0, 1.0, 5.0}, 15 * deg, 35 * deg, ground);
+  const std::unique_ptr<StepData> data = model.make_data();
+  auto roots = periodic_alpha(model, *data, {0, 1.0, 5.0}, 15 * deg, 35 * deg, ground);
   ASSERT_FALSE(roots.empty());
   for (const auto& s : roots) {
     auto ref = reference::step(reference::linear_leg(80, 20000, 1), 1.0, 5.0, s.value);
@@ -127,8 +132,9 @@ TEST(Analysis, HumanScalePeriodicAlpha) {
 
 TEST(Analysis, FixedPointsAndSlopes) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   auto leg = reference::linear_leg(5.4, 4000, 0.3);
-  auto fps = fixed_points(model, at(24.3 * deg), E_fig2, 0.28, 0.75, 80, ground);
+  auto fps = fixed_points(model, *data, at(24.3 * deg), E_fig2, 0.28, 0.75, 80, ground);
   ASSERT_FALSE(fps.empty());
   for (const FixedPoint& p : fps) {
     // Fixed point of the independent reference map.
@@ -139,24 +145,25 @@ TEST(Analysis, FixedPointsAndSlopes) {
     // Slope: Richardson against the variational equation and a plain central difference.
     EXPECT_NEAR(p.slope, ref.slope, 1e-6);
     double h = 3e-5;
-    auto P = [&](double y) { return apex_map(model, y, E_fig2, at(24.3 * deg), ground).y; };
+    auto P = [&](double y) { return apex_map(model, *data, y, E_fig2, at(24.3 * deg), ground).y; };
     EXPECT_NEAR(p.slope, (P(p.y + h) - P(p.y - h)) / (2 * h), 1e-6);
     EXPECT_EQ(p.stable, std::abs(p.slope) < 1);
   }
-  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.3, 0.9, 50, ground), InputError);
-  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.5, 0.4, 50, ground), InputError);
-  EXPECT_THROW(fixed_points(model, at(0.4), E_fig2, 0.3, 0.6, 1, ground), InputError);
-  EXPECT_THROW(fixed_points(model, at(0.4), NAN, 0.3, 0.6, 20, ground), InputError);
+  EXPECT_THROW(fixed_points(model, *data, at(0.4), E_fig2, 0.3, 0.9, 50, ground), InputError);
+  EXPECT_THROW(fixed_points(model, *data, at(0.4), E_fig2, 0.5, 0.4, 50, ground), InputError);
+  EXPECT_THROW(fixed_points(model, *data, at(0.4), E_fig2, 0.3, 0.6, 1, ground), InputError);
+  EXPECT_THROW(fixed_points(model, *data, at(0.4), NAN, 0.3, 0.6, 20, ground), InputError);
 }
 
 // Fig. 2 alpha at several stiffnesses: some stable fixed point with a basin around it.
 TEST(Analysis, BasinOfAStableFixedPoint) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   std::vector<BasinInterval> basins;
   StepCommand command = at(24 * deg);
   for (double k : {4000.0, 6000.0, 8000.0}) {
     command.k = k;
-    basins = basin(model, command, 35, 0.26, 0.66, 60, ground);
+    basins = basin(model, *data, command, 35, 0.26, 0.66, 60, ground);
     if (!basins.empty()) break;
   }
   ASSERT_FALSE(basins.empty());
@@ -168,7 +175,7 @@ TEST(Analysis, BasinOfAStableFixedPoint) {
     // Heights inside return to the fixed point; iterate the map here.
     for (double y : {b.lower + 0.1 * (b.upper - b.lower), b.upper - 0.1 * (b.upper - b.lower)}) {
       for (int i = 0; i < 3000; ++i) {
-        ApexMapResult r = apex_map(model, y, 35, command, ground);
+        ApexMapResult r = apex_map(model, *data, y, 35, command, ground);
         ASSERT_TRUE(r.ok);
         y = r.y;
       }
@@ -182,21 +189,23 @@ TEST(Analysis, BasinOfAStableFixedPoint) {
 // returns to the stable fixed point and the height just outside does not.
 TEST(Analysis, ABasinEdgeOnAnUnstableFixedPointLiesOnIt) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   StepCommand command = at(24 * deg);
   const double tolerance = 1e-9;
   int edges_checked = 0;
   for (double k : {4000.0, 6000.0, 8000.0}) {
     command.k = k;
-    const std::vector<FixedPoint> points = fixed_points(model, command, 35, 0.26, 0.66, 60, ground);
+    const std::vector<FixedPoint> points =
+        fixed_points(model, *data, command, 35, 0.26, 0.66, 60, ground);
     const std::vector<BasinInterval> basins =
-        basin(model, command, 35, points, 0.26, 0.66, 60, ground, 1000, tolerance);
+        basin(model, *data, command, 35, points, 0.26, 0.66, 60, ground, 1000, tolerance);
     for (const BasinInterval& b : basins) {
       for (const FixedPoint& u : points) {
         if (u.stable || u.y <= b.fixed_point.y || u.y - b.upper > 2 * tolerance) continue;
         EXPECT_NEAR(b.upper, u.y, tolerance);
         auto after = [&](double y) -> double {
           for (int i = 0; i < 3000; ++i) {
-            ApexMapResult r = apex_map(model, y, 35, command, ground);
+            ApexMapResult r = apex_map(model, *data, y, 35, command, ground);
             if (!r.ok) return NAN;
             y = r.y;
           }
@@ -214,6 +223,7 @@ TEST(Analysis, ABasinEdgeOnAnUnstableFixedPointLiesOnIt) {
 
 TEST(Analysis, StabilityMapIsASweepWithoutBasinsAndTheSameForAnyWorkerCount) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   StabilityMapSpec map;
   map.alpha_min = 20 * deg;
   map.alpha_max = 28 * deg;
@@ -251,7 +261,7 @@ TEST(Analysis, StabilityMapIsASweepWithoutBasinsAndTheSameForAnyWorkerCount) {
     for (std::size_t k = 0; k < 3; ++k) {
       StepCommand command = at(spec.alpha[a]);
       command.k = spec.k[k];
-      auto direct = fixed_points(model, command, 35, 0.26, 0.64, 30, ground);
+      auto direct = fixed_points(model, *data, command, 35, 0.26, 0.64, 30, ground);
       const CellRows& rows = one.cells[a * 3 + k].rows;
       ASSERT_EQ(rows.row_count(5), std::max<std::size_t>(1, direct.size()));
       EXPECT_EQ(rows.values[4], static_cast<double>(direct.size()));

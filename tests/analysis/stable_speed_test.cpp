@@ -36,15 +36,16 @@ StableSpeedSpec spec_at(double E, double alpha_min, double alpha_max, int n_alph
 }
 
 // The fastest stable fixed point over alpha in [lo, hi] at `step`, by direct fixed-point scans.
-double brute_force(StepModel& model, const StableSpeedSpec& spec, double lo, double hi,
+double brute_force(const StepModel& model, const StableSpeedSpec& spec, double lo, double hi,
                    double step) {
   double best = -INFINITY;
+  const std::unique_ptr<StepData> data = model.make_data();
   const double y_top = std::min(spec.y_max, spec.E / (model.mass() * model.gravity()));
   for (double alpha = lo; alpha <= hi + 1e-12; alpha += step) {
     StepCommand command;
     command.alpha = alpha;
     for (const FixedPoint& p :
-         fixed_points(model, command, spec.E, spec.y_min, y_top, spec.n_heights, ground))
+         fixed_points(model, *data, command, spec.E, spec.y_min, y_top, spec.n_heights, ground))
       if (p.stable) best = std::max(best, p.vx);
   }
   return best;
@@ -54,8 +55,9 @@ TEST(StableSpeed, TheRefinedScanFindsTheFineScansMaximum) {
   // Backward knee at 35 J: the stable branch ends near alpha = -10 deg, between scan points of
   // a 1.2 deg coarse scan; three refinements resolve it to 0.02 deg.
   HybridModel model = backward_slipic();
+  const std::unique_ptr<StepData> data = model.make_data();
   const StableSpeedSpec spec = spec_at(35, -12 * deg, 0, 11);
-  const StableSpeed s = largest_stable_speed(model, spec, ground);
+  const StableSpeed s = largest_stable_speed(model, *data, spec, ground);
   ASSERT_TRUE(s.found);
   EXPECT_FALSE(s.at_edge);
   const double fine = brute_force(model, spec, -12 * deg, 0, 0.05 * deg);
@@ -63,7 +65,7 @@ TEST(StableSpeed, TheRefinedScanFindsTheFineScansMaximum) {
   // The result is a stable fixed point of the map at its alpha and energy.
   StepCommand command;
   command.alpha = s.alpha;
-  ApexMapResult next = apex_map(model, s.point.y, 35, command, ground);
+  ApexMapResult next = apex_map(model, *data, s.point.y, 35, command, ground);
   ASSERT_TRUE(next.ok);
   EXPECT_NEAR(next.y, s.point.y, 1e-8);
   EXPECT_LT(std::abs(s.point.slope), 1);
@@ -73,16 +75,18 @@ TEST(StableSpeed, TheRefinedScanFindsTheFineScansMaximum) {
 
 TEST(StableSpeed, WithoutRefinementItIsTheCoarseScansBest) {
   HybridModel model = backward_slipic();
+  const std::unique_ptr<StepData> data = model.make_data();
   StableSpeedSpec spec = spec_at(35, -12 * deg, 0, 7);
   spec.refinements = 0;
-  const StableSpeed s = largest_stable_speed(model, spec, ground);
+  const StableSpeed s = largest_stable_speed(model, *data, spec, ground);
   EXPECT_NEAR(s.point.vx, brute_force(model, spec, -12 * deg, 0, 2 * deg), 1e-12);
 }
 
 TEST(StableSpeed, AMaximumAtTheEndOfTheRangeIsFlagged) {
   // Over 0..10 deg the speed of the stable points rises as alpha falls: the best is alpha = 0.
   HybridModel model = backward_slipic();
-  const StableSpeed s = largest_stable_speed(model, spec_at(35, 0, 10 * deg, 11), ground);
+  const std::unique_ptr<StepData> data = model.make_data();
+  const StableSpeed s = largest_stable_speed(model, *data, spec_at(35, 0, 10 * deg, 11), ground);
   ASSERT_TRUE(s.found);
   EXPECT_TRUE(s.at_edge);
   EXPECT_EQ(s.alpha, 0);
@@ -103,7 +107,9 @@ TEST(StableSpeed, AMaximumAtTheEndOfTheRangeIsFlagged) {
 
 TEST(StableSpeed, SlipHasNoStablePointAt25J) {
   HybridModel slip = slip_model();
-  const StableSpeed s = largest_stable_speed(slip, spec_at(25, 0, 35 * deg, 36), ground);
+  const std::unique_ptr<StepData> slip_data = slip.make_data();
+  const StableSpeed s =
+      largest_stable_speed(slip, *slip_data, spec_at(25, 0, 35 * deg, 36), ground);
   EXPECT_FALSE(s.found);
   EXPECT_TRUE(std::isnan(s.alpha));
   EXPECT_EQ(s.stable_alphas, 0);
@@ -112,14 +118,16 @@ TEST(StableSpeed, SlipHasNoStablePointAt25J) {
 
 TEST(StableSpeed, AnEnergyBelowTheScanHasNoStablePoint) {
   HybridModel model = backward_slipic();
-  const StableSpeed s = largest_stable_speed(model, spec_at(5, 0, 10 * deg, 3), ground);
+  const std::unique_ptr<StepData> data = model.make_data();
+  const StableSpeed s = largest_stable_speed(model, *data, spec_at(5, 0, 10 * deg, 3), ground);
   EXPECT_FALSE(s.found);  // 5 J lifts 5.4 kg to 0.094 m, below the scan's 0.2 m
 }
 
 std::string message_of(const StableSpeedSpec& spec) {
   HybridModel model = backward_slipic();
+  const std::unique_ptr<StepData> data = model.make_data();
   try {
-    largest_stable_speed(model, spec, ground);
+    largest_stable_speed(model, *data, spec, ground);
   } catch (const InputError& e) {
     return e.what();
   }

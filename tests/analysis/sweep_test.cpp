@@ -80,6 +80,7 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
         const CellResult& c = result.cells[cell++];
         ASSERT_EQ(c.status, CellStatus::done);
         HybridModel fresh = slipic_model();
+        const std::unique_ptr<StepData> fresh_data = fresh.make_data();
         StepCommand command;
         command.alpha = alpha;
         command.k = k;
@@ -88,8 +89,8 @@ TEST(Sweep, CellsEqualIndependentFixedPointAndBasinCalls) {
         int n = spec.n_heights;
         while (spec.y_min + spacing * (n - 1) > E / (fresh.mass() * fresh.gravity())) --n;
         const double y_max = n == spec.n_heights ? spec.y_max : spec.y_min + spacing * (n - 1);
-        auto points = fixed_points(fresh, command, E, spec.y_min, y_max, n, ground);
-        auto basins = basin(fresh, command, E, spec.y_min, y_max, n, ground);
+        auto points = fixed_points(fresh, *fresh_data, command, E, spec.y_min, y_max, n, ground);
+        auto basins = basin(fresh, *fresh_data, command, E, spec.y_min, y_max, n, ground);
         const std::vector<double>& v = c.rows.values;
         ASSERT_EQ(c.rows.row_count(kWidth), std::max<std::size_t>(1, points.size()));
         std::size_t b = 0;

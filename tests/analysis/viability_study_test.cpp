@@ -42,13 +42,11 @@ ViabilityProblem slip_problem(const StepModel& model, int n_y = 13, int n_alpha 
 class RaisingSlip final : public StepModel {
  public:
   explicit RaisingSlip(double bad_y) : bad_y_(bad_y) {}
-  StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                  StepRecorder* recorder) override {
+  std::unique_ptr<StepData> make_data() const override { return slip_.make_data(); }
+  StepResult step(StepData& data, const Apex& start, const StepCommand& command,
+                  const Terrain& terrain, StepRecorder* recorder) const override {
     if (start.y == bad_y_) throw std::runtime_error("boom");
-    return slip_.step(start, command, terrain, recorder);
-  }
-  std::unique_ptr<StepModel> clone() const override {
-    return std::make_unique<RaisingSlip>(bad_y_);
+    return slip_.step(data, start, command, terrain, recorder);
   }
   double mass() const override { return slip_.mass(); }
   double gravity() const override { return slip_.gravity(); }
@@ -218,6 +216,7 @@ TEST(ViabilityStudy, ACheckpointedRerunGivesTheSameMap) {
 TEST(ViabilityStudy, RaisedGroundIsTheStepFromALowerApex) {
   // On flat ground raised by d, a step from (y, vx) is the step from (y - d, vx) raised by d.
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   ViabilityProblem p = slip_problem(model, 4, 3);
   p.disturbances = {-0.03, 0.0, 0.05};
   const StateActionMap map = compute_state_action_map(p);
@@ -230,7 +229,7 @@ TEST(ViabilityStudy, RaisedGroundIsTheStepFromALowerApex) {
         start.y -= offset;
         StepCommand command;
         command.alpha = p.actions.alpha[a];
-        const StepResult step = model.step(start, command, FlatTerrain(0));
+        const StepResult step = model.step(*data, start, command, FlatTerrain(0));
         const Transition& t = map.at(s, a, d);
         ASSERT_EQ(t.ok(), step.ok);
         if (!step.ok) continue;
@@ -245,6 +244,7 @@ TEST(ViabilityStudy, DisturbedStepsAreTheStepsOnTheRaisedProfile) {
   // A riser 0.03 m high at x = 0.45 under the stance, raised by d: against the same steps
   // built with raised heights.
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   ViabilityProblem p = slip_problem(model, 4, 4);
   p.terrain =
       std::make_shared<PolylineTerrain>(std::vector<TerrainVertex>{{0.45, 0.0}, {0.45, 0.03}});
@@ -258,7 +258,8 @@ TEST(ViabilityStudy, DisturbedStepsAreTheStepsOnTheRaisedProfile) {
       for (std::size_t a = 0; a < map.action_count(); ++a) {
         StepCommand command;
         command.alpha = p.actions.alpha[a];
-        const StepResult step = model.step(map.states().apex(s, 0.0, 5.4, 9.81), command, raised);
+        const StepResult step =
+            model.step(*data, map.states().apex(s, 0.0, 5.4, 9.81), command, raised);
         const Transition& t = map.at(s, a, d);
         ASSERT_EQ(t.failure, step.ok ? Failure::none : step.failure) << s << " " << a << " " << d;
         if (!step.ok) continue;

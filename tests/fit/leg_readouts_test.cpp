@@ -57,8 +57,11 @@ TEST(LegReadouts, Fig2FlightIsTheBallisticArcToTheTouchdownHeight) {
 
 TEST(LegReadouts, MasslessSegmentsGiveSlipsHopAndNoLoss) {
   HybridModel slip = slip_model();
+  const std::unique_ptr<StepData> slip_data = slip.make_data();
   const double slip_alpha =
-      periodic_alpha(slip, {0, 0.5, 2.5}, 1 * deg, 60 * deg, FlatTerrain(0)).front().value;
+      periodic_alpha(slip, *slip_data, {0, 0.5, 2.5}, 1 * deg, 60 * deg, FlatTerrain(0))
+          .front()
+          .value;
   ReadoutSetup setup;
   setup.knee = Knee::forward;
   auto r = leg_readouts(
@@ -92,9 +95,11 @@ TEST(LegReadouts, NearlyMasslessKneeTorqueIsTheLegForceTimesTheKneesLever) {
   // distance from that line for equal segments s. The SLIP stance of the same hop gives F(l).
   const LegParams leg = light(1e-2, Knee::backward);
   HybridModel slip = slip_model();
+  const std::unique_ptr<StepData> slip_data = slip.make_data();
   const double m = slip.mass(), y = 0.7, vx = std::sqrt(2 * (50 - m * g * y) / m);
   TrajectoryResult run = run_trajectory(
-      slip, {0, y, vx}, [](int, const Apex&) { return 10 * deg; }, 1, FlatTerrain(0), 1e-5);
+      slip, *slip_data, {0, y, vx}, [](int, const Apex&) { return 10 * deg; }, 1, FlatTerrain(0),
+      1e-5);
   ASSERT_TRUE(run.ok);
   const auto &l = run.trace.column("l"), &F = run.trace.column("F_leg");
   double peak = 0;
@@ -133,12 +138,13 @@ bool four_hops(const LegParams& leg, double dE, double* l0_plus) {
   SlipicParams p;
   p.leg = leg;
   HybridModel model = slipic_model(p);
+  const std::unique_ptr<StepData> data = model.make_data();
   const PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
   PlannerOptions options;
   options.alpha_min = 0.5 * deg;
   options.alpha_max = 45 * deg;
-  DeadbeatPlanner planner(model, options);
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(model), options);
   CommandEntry first, fourth;
   first.y = 0.5;
   first.vx = 2.5;
@@ -146,7 +152,7 @@ bool four_hops(const LegParams& leg, double dE, double* l0_plus) {
   fourth.dE = dE;
   try {
     TrajectoryResult run = run_trajectory(
-        model, {0, 0.5, 2.5},
+        model, *data, {0, 0.5, 2.5},
         planned_command_law(planner, CommandSequence({first, fourth}), terrain), 4, terrain, 0.05);
     if (run.ok) *l0_plus = run.steps.back().l0_stance;
     return run.ok;

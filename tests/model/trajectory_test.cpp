@@ -20,12 +20,13 @@ bool has_time(const std::vector<double>& t, double value) {
 
 TEST(Trajectory, SampledEveryDtAndAtEachEvent) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   std::vector<int> hops;
   AlphaLaw alpha = [&](int hop, const Apex&) {
     hops.push_back(hop);
     return 24.3 * deg;
   };
-  TrajectoryResult r = run_trajectory(model, {0, 0.5, 2.5}, alpha, 3, FlatTerrain(0), 1e-3);
+  TrajectoryResult r = run_trajectory(model, *data, {0, 0.5, 2.5}, alpha, 3, FlatTerrain(0), 1e-3);
   ASSERT_TRUE(r.ok) << r.detail;
   EXPECT_EQ(hops, (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(r.trace.names(), model.trajectory_columns());
@@ -70,8 +71,9 @@ TEST(Trajectory, SampledEveryDtAndAtEachEvent) {
 
 TEST(Trajectory, StopsAtTheFirstFailureKeepingTheTrace) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   AlphaLaw alpha = [](int hop, const Apex&) { return hop < 2 ? 24.3 * deg : 80 * deg; };
-  TrajectoryResult r = run_trajectory(model, {0, 0.5, 2.5}, alpha, 5, FlatTerrain(0), 1e-2);
+  TrajectoryResult r = run_trajectory(model, *data, {0, 0.5, 2.5}, alpha, 5, FlatTerrain(0), 1e-2);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.steps.size(), 2u);
   EXPECT_NE(r.failure, Failure::none);
@@ -83,10 +85,12 @@ TEST(Trajectory, CvodePathRecordsTheSameEvents) {
   SlipParams p;
   p.stance.integrator = StanceIntegratorKind::cvode;
   HybridModel cvode = slip_model(p);
+  const std::unique_ptr<StepData> cvode_data = cvode.make_data();
   HybridModel odeint = slip_model();
+  const std::unique_ptr<StepData> odeint_data = odeint.make_data();
   AlphaLaw alpha = [](int, const Apex&) { return 24.3 * deg; };
-  auto a = run_trajectory(odeint, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
-  auto b = run_trajectory(cvode, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
+  auto a = run_trajectory(odeint, *odeint_data, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
+  auto b = run_trajectory(cvode, *cvode_data, {0, 0.5, 2.5}, alpha, 2, FlatTerrain(0), 5e-3);
   ASSERT_TRUE(a.ok && b.ok);
   ASSERT_EQ(a.trace.row_count(), b.trace.row_count());
   const auto& ya = a.trace.column("y");
@@ -96,16 +100,22 @@ TEST(Trajectory, CvodePathRecordsTheSameEvents) {
 
 TEST(Trajectory, BadInput) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   AlphaLaw alpha = [](int, const Apex&) { return 0.3; };
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 0, FlatTerrain(0), 1e-3), InputError);
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 0), InputError);
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), NAN), InputError);
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-308), InputError);
-  EXPECT_THROW(run_trajectory(model, {0, 0.5, -2}, alpha, 2, FlatTerrain(0), 1e-3), InputError);
-  EXPECT_THROW(run_trajectory(model, {2e6, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-3), InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {0, 0.5, 2}, alpha, 0, FlatTerrain(0), 1e-3),
+               InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 0), InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), NAN),
+               InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {0, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-308),
+               InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {0, 0.5, -2}, alpha, 2, FlatTerrain(0), 1e-3),
+               InputError);
+  EXPECT_THROW(run_trajectory(model, *data, {2e6, 0.5, 2}, alpha, 2, FlatTerrain(0), 1e-3),
+               InputError);
   // A trace that would not fit is refused before anything is allocated, naming its size.
   try {
-    run_trajectory(model, {0, 0.5, 2}, alpha, 1000000, FlatTerrain(0), 1e-6);
+    run_trajectory(model, *data, {0, 0.5, 2}, alpha, 1000000, FlatTerrain(0), 1e-6);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("dt must be large enough that the trace fits in 2 GB"),
@@ -118,13 +128,14 @@ TEST(Trajectory, BadInput) {
 // Hops 1 and 2 at the Fig. 2 periodic alpha, then `third` for hop 3.
 TrajectoryResult run_with_third_hop(const std::function<StepCommand()>& third, int steps = 4) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   CommandLaw law = [&](int hop, const Apex&) {
     if (hop == 3) return third();
     StepCommand c;
     c.alpha = 24.3 * deg;
     return c;
   };
-  return run_trajectory(model, {0, 0.5, 2.5}, law, steps, FlatTerrain(0), 1e-3);
+  return run_trajectory(model, *data, {0, 0.5, 2.5}, law, steps, FlatTerrain(0), 1e-3);
 }
 
 TEST(Trajectory, ACommandThatFailsAtHopKKeepsHopsOneToKMinusOne) {

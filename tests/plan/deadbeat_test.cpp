@@ -9,6 +9,7 @@
 #include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -24,11 +25,12 @@ PlannerOptions alpha_options() {
 
 TEST(Deadbeat, HoldingTheApexOnFlatGroundIsThePeriodicAlpha) {
   HybridModel slip = slip_model();
-  DeadbeatPlanner planner(slip, alpha_options());
+  const std::unique_ptr<StepData> slip_data = slip.make_data();
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slip), alpha_options());
   FlatTerrain ground(0);
   Plan plan = planner.plan({0, 0.5, 2.5}, {0.5, 0.0}, ground);
   // The fixed-point search of the analysis layer is a separate computation of the same alpha.
-  auto periodic = periodic_alpha(slip, {0, 0.5, 2.5}, 5 * kDeg, 40 * kDeg, ground);
+  auto periodic = periodic_alpha(slip, *slip_data, {0, 0.5, 2.5}, 5 * kDeg, 40 * kDeg, ground);
   ASSERT_EQ(periodic.size(), 1u);
   EXPECT_NEAR(plan.command.alpha, periodic[0].value, 1e-9);
   EXPECT_TRUE(plan.feasible);
@@ -37,15 +39,16 @@ TEST(Deadbeat, HoldingTheApexOnFlatGroundIsThePeriodicAlpha) {
 
 TEST(Deadbeat, SlipHoldsTheApexOverTheFig4Terrain) {
   HybridModel slip = slip_model();
-  DeadbeatPlanner planner(slip, alpha_options());
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slip), alpha_options());
   PolylineTerrain terrain = step_terrain(
       {{0, 0}, {1.25, -0.08}, {2.65, 0.08}, {3.65, 0.02}, {4.85, 0.05}, {6.35, -0.08}});
   CommandSequence commands({{1, 0.5, 2.5, {}}});
   std::vector<Plan> plans;
   HybridModel runner = slip_model();  // a separate model executes the plans
+  const std::unique_ptr<StepData> runner_data = runner.make_data();
   TrajectoryResult run =
-      run_trajectory(runner, {0, 0.5, 2.5}, planned_command_law(planner, commands, terrain, &plans),
-                     6, terrain, 1e-3);
+      run_trajectory(runner, *runner_data, {0, 0.5, 2.5},
+                     planned_command_law(planner, commands, terrain, &plans), 6, terrain, 1e-3);
   ASSERT_TRUE(run.ok) << run.detail;
   ASSERT_EQ(run.steps.size(), 6u);
   bool saw_uneven_ground = false;
@@ -65,14 +68,14 @@ TEST(Deadbeat, StiffnessControl) {
   options.alpha = 24 * kDeg;
   options.k_min = 1000;
   options.k_max = 20000;
-  DeadbeatPlanner planner(slip, options);
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slip), options);
   FlatTerrain ground(0);
   Plan plan = planner.plan({0, 0.5, 2.5}, {0.48, 0.0}, ground);
   ASSERT_TRUE(plan.command.k);
   StepCommand command;
   command.alpha = 24 * kDeg;
   command.k = plan.command.k;
-  EXPECT_NEAR(slip_model().step({0, 0.5, 2.5}, command, ground).apex.y, 0.48, 1e-9);
+  EXPECT_NEAR(test::step_once(slip_model(), {0, 0.5, 2.5}, command, ground).apex.y, 0.48, 1e-9);
 }
 
 TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
@@ -80,7 +83,7 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   FlatTerrain ground(0);
   const Apex apex{0, 0.5, 2.5};
   const HopTarget too_low{0.15, 0.0};  // SLIP's next apex stays above 0.2 m at 5-40 deg
-  DeadbeatPlanner strict(slip, alpha_options());
+  DeadbeatPlanner strict(std::make_shared<HybridModel>(slip), alpha_options());
   try {
     strict.plan(apex, too_low, ground);
     FAIL();
@@ -90,15 +93,16 @@ TEST(Deadbeat, UnreachableTargetIsAnErrorOrTheFlaggedClosest) {
   }
   PlannerOptions options = alpha_options();
   options.closest_when_infeasible = true;
-  DeadbeatPlanner lenient(slip, options);
+  DeadbeatPlanner lenient(std::make_shared<HybridModel>(slip), options);
   Plan plan = lenient.plan(apex, too_low, ground);
   EXPECT_FALSE(plan.feasible);
   // No alpha of a fine scan comes closer than the chosen one.
   HybridModel probe = slip_model();
+  const std::unique_ptr<StepData> probe_data = probe.make_data();
   for (double alpha = 5 * kDeg; alpha <= 40 * kDeg; alpha += 0.05 * kDeg) {
     StepCommand command;
     command.alpha = alpha;
-    StepResult r = probe.step(apex, command, ground);
+    StepResult r = probe.step(*probe_data, apex, command, ground);
     if (r.ok) {
       EXPECT_GE(std::abs(r.apex.y - 0.15), std::abs(plan.miss) - 1e-9) << alpha;
     }
@@ -109,11 +113,12 @@ TEST(Deadbeat, AnAlphaThatCannotTakeTheEnergyChangeIsSkippedNotFatal) {
   // Issue 13: some scanned alphas leave too little reach for dE = 0.1 J of pre-compression;
   // the plan takes one that can.
   HybridModel slipic = slipic_model();
-  DeadbeatPlanner planner(slipic, alpha_options());
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slipic), alpha_options());
   const Plan plan = planner.plan({0, 0.5, 2.5}, {0.5, 0.1}, FlatTerrain(0));
   EXPECT_TRUE(plan.feasible);
   EXPECT_DOUBLE_EQ(plan.command.dE, 0.1);
-  const StepResult check = slipic_model().step({0, 0.5, 2.5}, plan.command, FlatTerrain(0));
+  const StepResult check =
+      test::step_once(slipic_model(), {0, 0.5, 2.5}, plan.command, FlatTerrain(0));
   ASSERT_TRUE(check.ok) << check.detail;
   EXPECT_NEAR(check.apex.y, 0.5, 1e-9);
   const double E = 5.4 * (9.81 * 0.5 + 0.5 * 2.5 * 2.5);
@@ -126,7 +131,8 @@ TEST(Deadbeat, APlanDependsOnlyOnItsInputs) {
   HybridModel slip = slip_model();
   PlannerOptions options = alpha_options();
   options.alpha_max = 60 * kDeg;
-  DeadbeatPlanner used(slip, options), fresh(slip, options);
+  DeadbeatPlanner used(std::make_shared<HybridModel>(slip), options),
+      fresh(std::make_shared<HybridModel>(slip), options);
   const Apex apex{0, 0.5, 2.5};
   const Plan first = used.plan(apex, {0.5, 0.0}, FlatTerrain(0));
   used.plan({0, 0.6, 2.0}, {0.45, 0.0}, FlatTerrain(0));
@@ -143,8 +149,8 @@ struct NearEdge {
   double foothold;
   PolylineTerrain terrain;
 };
-NearEdge edge_after_the_foothold(const StepModel& model) {
-  DeadbeatPlanner plain(model, alpha_options());
+NearEdge edge_after_the_foothold(const HybridModel& model) {
+  DeadbeatPlanner plain(std::make_shared<HybridModel>(model), alpha_options());
   const double x = plain.plan({0, 0.5, 2.5}, {0.5, 0.0}, FlatTerrain(0)).foothold_x;
   return {x, step_terrain({{0, 0}, {x + 0.01, -0.05}})};
 }
@@ -157,7 +163,8 @@ TEST(Deadbeat, AFootholdMarginTradesApexHeightOrSpeedAndFlagsThePlan) {
   options.foothold_margin = 0.03;
   // Without tolerances nothing lands 3 cm from the edge at the target: infeasible, by name.
   try {
-    DeadbeatPlanner(slipic, options).plan({0, 0.5, 2.5}, {0.5, 0.0}, edge.terrain);
+    DeadbeatPlanner(std::make_shared<HybridModel>(slipic), options)
+        .plan({0, 0.5, 2.5}, {0.5, 0.0}, edge.terrain);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("foothold_margin = 0.03 m"), std::string::npos)
@@ -171,13 +178,13 @@ TEST(Deadbeat, AFootholdMarginTradesApexHeightOrSpeedAndFlagsThePlan) {
   for (const Trade t : {Trade{0.08, 0.0}, Trade{0.0, 0.3}, Trade{0.08, 0.3}}) {
     options.y_tolerance = t.y_tolerance;
     options.vx_tolerance = t.vx_tolerance;
-    const Plan plan =
-        DeadbeatPlanner(slipic, options).plan({0, 0.5, 2.5}, {0.5, 0.0}, edge.terrain);
+    const Plan plan = DeadbeatPlanner(std::make_shared<HybridModel>(slipic), options)
+                          .plan({0, 0.5, 2.5}, {0.5, 0.0}, edge.terrain);
     EXPECT_TRUE(plan.adjusted);
     EXPECT_TRUE(plan.feasible);
     // Checked on a step of its own: the foothold clears the riser by the margin, the apex is
     // within the tolerance that was traded.
-    const StepResult r = slipic_model().step({0, 0.5, 2.5}, plan.command, edge.terrain);
+    const StepResult r = test::step_once(slipic_model(), {0, 0.5, 2.5}, plan.command, edge.terrain);
     ASSERT_TRUE(r.ok) << r.detail;
     EXPECT_GE(std::abs(r.touchdown.foot_x - riser), 0.03 - 1e-9);
     EXPECT_NEAR(plan.edge_distance, std::abs(r.touchdown.foot_x - riser), 1e-9);
@@ -215,12 +222,13 @@ TEST(Deadbeat, LookaheadKeepsARunOverRoughGroundOnSafeFootholds) {
   int complete = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const PolylineTerrain terrain = random_step_terrain(seed, 10, 0.6, 0.05);
-    DeadbeatPlanner planner(slipic, options);
+    DeadbeatPlanner planner(std::make_shared<HybridModel>(slipic), options);
     const CommandSequence commands({{1, 0.5, 2.0, {}}});
     HybridModel runner = slipic_model(params);
+    const std::unique_ptr<StepData> runner_data = runner.make_data();
     const TrajectoryResult run = run_trajectory(
-        runner, {0, 0.5, 2.0}, planned_command_law(planner, commands, terrain, nullptr, 8), 8,
-        terrain, 1e-2);
+        runner, *runner_data, {0, 0.5, 2.0},
+        planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain, 1e-2);
     if (!run.ok) continue;
     ++complete;
     for (const StepResult& step : run.steps) {
@@ -238,7 +246,7 @@ TEST(Deadbeat, LookaheadKeepsARunOverRoughGroundOnSafeFootholds) {
 TEST(Deadbeat, BadInput) {
   HybridModel slip = slip_model();
   FlatTerrain ground(0);
-  DeadbeatPlanner planner(slip, alpha_options());
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slip), alpha_options());
   // Above the energy level.
   EXPECT_THROW(planner.plan({0, 0.5, 2.5}, {0.9, 0.0}, ground), InputError);
   // Plain SLIP cannot change its energy.
@@ -253,10 +261,10 @@ TEST(Deadbeat, BadInput) {
   }
   PlannerOptions reversed = alpha_options();
   reversed.alpha_max = 0;
-  EXPECT_THROW(DeadbeatPlanner(slip, reversed), InputError);
+  EXPECT_THROW(DeadbeatPlanner(std::make_shared<HybridModel>(slip), reversed), InputError);
   PlannerOptions steep = alpha_options();
   steep.alpha_max = 2;
-  EXPECT_THROW(DeadbeatPlanner(slip, steep), InputError);
+  EXPECT_THROW(DeadbeatPlanner(std::make_shared<HybridModel>(slip), steep), InputError);
   // Margins and tolerances: negative, not finite, or meaningless for the target.
   auto with = [&](auto set) {
     PlannerOptions o = alpha_options();
@@ -272,7 +280,7 @@ TEST(Deadbeat, BadInput) {
   };
   for (const auto& [message, options] : bad) {
     try {
-      DeadbeatPlanner(slip, options);
+      DeadbeatPlanner(std::make_shared<HybridModel>(slip), options);
       ADD_FAILURE() << message;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
@@ -280,7 +288,8 @@ TEST(Deadbeat, BadInput) {
   }
   auto plan_error = [&](const PlannerOptions& o, const Terrain& terrain) {
     try {
-      DeadbeatPlanner(slip, o).plan({0, 0.5, 2.5}, {0.5, 0.0}, terrain);
+      DeadbeatPlanner(std::make_shared<HybridModel>(slip), o)
+          .plan({0, 0.5, 2.5}, {0.5, 0.0}, terrain);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -22,7 +22,8 @@ TEST(PlannedLeg, ARunGoesOnPastAHundredMetres) {
   LegSimParams params;
   params.trace_dt = 0.05;
   LegSim sim(params);
-  DeadbeatPlanner planner(slipic_model(equivalent_slipic(params)), alpha_options());
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(slipic_model(equivalent_slipic(params))),
+                          alpha_options());
   const CommandSequence commands({{1, 0.5, 2.5, {}}});
   const LegSimResult r =
       sim.run({0, 0.5, 2.5}, planned_command_law(planner, commands, terrain), 85, terrain);

@@ -16,6 +16,7 @@
 #include "hoplab/leg/impact.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -26,7 +27,8 @@ const Apex kFig2Apex{0, 0.5, 2.5};
 double periodic_alpha_fig2() {
   static const double alpha = [] {
     HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
-    return periodic_alpha(slipic, kFig2Apex, 0.05, 0.6, FlatTerrain(0)).at(0).value;
+    const std::unique_ptr<StepData> slipic_data = slipic.make_data();
+    return periodic_alpha(slipic, *slipic_data, kFig2Apex, 0.05, 0.6, FlatTerrain(0)).at(0).value;
   }();
   return alpha;
 }
@@ -57,13 +59,14 @@ double distance_to(const Trace& sim, const std::vector<double>& rt, const std::v
 // against a SLIPic step run here.
 double per_hop_deviation(const LegSimResult& r) {
   HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   double worst = 0;
   Apex apex = kFig2Apex;
   double t0 = 0;
   for (const HopRecord& hop : r.hops) {
     Trace ref(slipic.trajectory_columns());
     StepRecorder recorder{&ref, 1e-4, t0, true};
-    const StepResult s = slipic.step(apex, hop.command, FlatTerrain(0), &recorder);
+    const StepResult s = slipic.step(*slipic_data, apex, hop.command, FlatTerrain(0), &recorder);
     EXPECT_TRUE(s.ok);
     Trace rows(legsim_trace_columns(), legsim_trace_units());
     const auto& hops = r.trace.column("hop");
@@ -106,9 +109,11 @@ TEST(LegSim, FiveHopTrajectoryConvergesToSlipicAtFirstOrder) {
   // is unstable (slope > 1), so per-hop errors grow from hop to hop; the deviation still falls
   // linearly with dt.
   HybridModel slipic = slipic_model(equivalent_slipic(LegSimParams{}));
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   const double alpha = periodic_alpha_fig2();
   const TrajectoryResult ref = run_trajectory(
-      slipic, kFig2Apex, [alpha](int, const Apex&) { return alpha; }, 5, FlatTerrain(0), 1e-4);
+      slipic, *slipic_data, kFig2Apex, [alpha](int, const Apex&) { return alpha; }, 5,
+      FlatTerrain(0), 1e-4);
   ASSERT_TRUE(ref.ok);
   const auto &rt = ref.trace.column("t"), &rx = ref.trace.column("x"), &ry = ref.trace.column("y");
   const double d1 = distance_to(fig2_run(2e-4).trace, rt, rx, ry);
@@ -170,19 +175,22 @@ TEST(LegSim, APlannedStiffnessOfTheRectifiedSpringIsTheOneItsSlipicModelUses) {
   params.spring.c_rot = 100.0;
   LegSim sim(params);
   HybridModel slipic = slipic_model(equivalent_slipic(params));
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   StepCommand command;
   command.alpha = 18 * M_PI / 180;
   command.k = 5000;
   const LegSimResult r = sim.run(
       kFig2Apex, [&](int, const Apex&) { return command; }, 1, FlatTerrain(0));
-  const StepResult s = slipic.step(kFig2Apex, command, FlatTerrain(0));
+  const StepResult s = slipic.step(*slipic_data, kFig2Apex, command, FlatTerrain(0));
   ASSERT_TRUE(r.ok) << r.detail;
   ASSERT_TRUE(s.ok) << s.detail;
   EXPECT_NEAR(r.hops[0].step.apex.y, s.apex.y, 2e-3);
   // The stiffness really is the commanded one: at the model's own stiffness SLIPic lands higher.
   StepCommand model_k = command;
   model_k.k.reset();
-  EXPECT_GT(std::abs(slipic.step(kFig2Apex, model_k, FlatTerrain(0)).apex.y - s.apex.y), 2e-2);
+  EXPECT_GT(
+      std::abs(slipic.step(*slipic_data, kFig2Apex, model_k, FlatTerrain(0)).apex.y - s.apex.y),
+      2e-2);
 }
 
 TEST(LegSim, TwoSimulationsOnTwoThreadsAtOnceGiveTheSerialResult) {
@@ -214,11 +222,13 @@ TEST(LegSim, AFootOnARisersFaceSlidesDownIt) {
   SlipicParams slipic_params = equivalent_slipic(LegSimParams{});
   slipic_params.edge.allow_edge_contact = true;
   HybridModel slipic = slipic_model(slipic_params);
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   StepCommand command;
   command.alpha = alpha;
-  const double riser = slipic.step(kFig2Apex, command, FlatTerrain(0)).touchdown.foot_x - 0.01;
+  const double riser =
+      slipic.step(*slipic_data, kFig2Apex, command, FlatTerrain(0)).touchdown.foot_x - 0.01;
   const PolylineTerrain step_up = step_terrain({{0, 0}, {riser, 0.05}});
-  const StepResult planned = slipic.step(kFig2Apex, command, step_up);
+  const StepResult planned = slipic.step(*slipic_data, kFig2Apex, command, step_up);
   ASSERT_TRUE(planned.ok) << planned.detail;
   ASSERT_NEAR(planned.touchdown.foot_x, riser, 1e-12);
   LegSimParams params;
@@ -353,8 +363,8 @@ TEST(LegSim, NearTheStraightKneeTheMotorsSaturateAndTheLiftOffComesEarly) {
   const HopRecord& hop = r.hops[0];
   StepCommand command;
   command.alpha = alpha;
-  const StepResult slipic =
-      slipic_model(equivalent_slipic(backward_knee())).step(start, command, FlatTerrain(0));
+  const StepResult slipic = test::step_once(slipic_model(equivalent_slipic(backward_knee())), start,
+                                            command, FlatTerrain(0));
   EXPECT_TRUE(hop.early_liftoff);
   EXPECT_GT(hop.saturated_steps, 0);
   EXPECT_GT(slipic.apex.y - hop.step.apex.y, 1e-3);

@@ -17,14 +17,16 @@ constexpr double deg = M_PI / 180;
 
 TEST(LegSimStepModel, ApexMapFollowsSlipic) {
   LegSimStepModel leg{LegSimParams{}};
+  const std::unique_ptr<StepData> leg_data = leg.make_data();
   HybridModel slipic = slipic_model();
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   FlatTerrain ground(0);
   StepCommand command;
   command.alpha = 18.5 * deg;
   const double E = 5.4 * 9.81 * 0.5 + 0.5 * 5.4 * 2.5 * 2.5;
   for (double y : {0.45, 0.5, 0.55}) {
-    ApexMapResult a = apex_map(leg, y, E, command, ground);
-    ApexMapResult b = apex_map(slipic, y, E, command, ground);
+    ApexMapResult a = apex_map(leg, *leg_data, y, E, command, ground);
+    ApexMapResult b = apex_map(slipic, *slipic_data, y, E, command, ground);
     ASSERT_TRUE(a.ok && b.ok) << a.detail << b.detail;
     EXPECT_NEAR(a.y, b.y, 2e-3) << y;  // the per-hop equivalence of Fig. 2
   }
@@ -34,11 +36,13 @@ TEST(LegSimStepModel, ApexMapFollowsSlipic) {
 
 TEST(LegSimStepModel, PeriodicAlphaIsSlipics) {
   LegSimStepModel leg{LegSimParams{}};
+  const std::unique_ptr<StepData> leg_data = leg.make_data();
   HybridModel slipic = slipic_model();
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   FlatTerrain ground(0);
   const Apex apex{0, 0.5, 2.5};
-  auto on_leg = periodic_alpha(leg, apex, 16 * deg, 21 * deg, ground, 6);
-  auto on_model = periodic_alpha(slipic, apex, 16 * deg, 21 * deg, ground, 6);
+  auto on_leg = periodic_alpha(leg, *leg_data, apex, 16 * deg, 21 * deg, ground, 6);
+  auto on_model = periodic_alpha(slipic, *slipic_data, apex, 16 * deg, 21 * deg, ground, 6);
   ASSERT_EQ(on_leg.size(), 1u);
   ASSERT_EQ(on_model.size(), 1u);
   EXPECT_NEAR(on_leg[0].value, on_model[0].value, 0.3 * deg);
@@ -46,15 +50,16 @@ TEST(LegSimStepModel, PeriodicAlphaIsSlipics) {
 
 TEST(LegSimStepModel, FailuresComeBackAsResultsAndTrajectoriesRecordRows) {
   LegSimStepModel leg{LegSimParams{}};
+  const std::unique_ptr<StepData> leg_data = leg.make_data();
   StepCommand command;
   command.alpha = 0.3;
-  StepResult r = leg.step({0, 0.5, 2.5}, command, FlatTerrain(-1000));
+  StepResult r = leg.step(*leg_data, {0, 0.5, 2.5}, command, FlatTerrain(-1000));
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.failure, Failure::no_touchdown);
   Trace trace(leg.trajectory_columns());
   StepRecorder recorder{&trace, 1e-3, 2.0, true};
   command.alpha = 18.5 * deg;
-  StepResult ok = leg.step({0, 0.5, 2.5}, command, FlatTerrain(0), &recorder);
+  StepResult ok = leg.step(*leg_data, {0, 0.5, 2.5}, command, FlatTerrain(0), &recorder);
   ASSERT_TRUE(ok.ok);
   ASSERT_GT(trace.row_count(), 100u);
   EXPECT_EQ(trace.column("t").front(), 2.0);  // rows shifted by the recorder's offset

@@ -164,12 +164,12 @@ TEST(PhysicalLeg, TheEnergyResidualIsFirstOrderInDtAndUnderOnePercentAtTheDefaul
 }
 
 // n steps of a model from `start` at alpha: the apexes after each.
-std::vector<Apex> iterate(StepModel& model, Apex start, double alpha, int n) {
+std::vector<Apex> iterate(const StepModel& model, StepData& data, Apex start, double alpha, int n) {
   std::vector<Apex> apexes;
   StepCommand command;
   command.alpha = alpha;
   for (int i = 0; i < n; ++i) {
-    const StepResult s = model.step(start, command, FlatTerrain(0));
+    const StepResult s = model.step(data, start, command, FlatTerrain(0));
     if (!s.ok) break;
     apexes.push_back(s.apex);
     start = s.apex;
@@ -181,12 +181,13 @@ std::vector<Apex> iterate(StepModel& model, Apex start, double alpha, int n) {
 // same apex, over n steps from `start`; infinite when the continuous map fails.
 double reset_gap(const LegSimParams& params, const Apex& start, double alpha, int n) {
   LegSimStepModel continuous(params, LegReturnMap::continuous), reset(params, LegReturnMap::reset);
-  const std::vector<Apex> running = iterate(continuous, start, alpha, n);
+  const std::unique_ptr<StepData> continuous_data = continuous.make_data();
+  const std::vector<Apex> running = iterate(continuous, *continuous_data, start, alpha, n);
   if (static_cast<int>(running.size()) < n) return INFINITY;
   double gap = 0;
   for (int i = 0; i < n; ++i) {
     const Apex from = i == 0 ? start : running[i - 1];
-    const std::vector<Apex> one = iterate(reset, from, alpha, 1);
+    const std::vector<Apex> one = iterate(reset, *reset.make_data(), from, alpha, 1);
     gap = one.empty() ? INFINITY : std::max(gap, std::abs(one[0].y - running[i].y));
   }
   return gap;
@@ -210,7 +211,8 @@ TEST(PhysicalLeg, IteratingTheContinuousMapIsARunAndTheResetMapAgreesOnlyWhenThe
   const LegSimResult run = sim.run(start, law, 4, FlatTerrain(0), &*lead_in.end);
   ASSERT_TRUE(run.ok) << run.detail;
   LegSimStepModel continuous(params, LegReturnMap::continuous);
-  const std::vector<Apex> mapped = iterate(continuous, start, alpha, 4);
+  const std::unique_ptr<StepData> continuous_data = continuous.make_data();
+  const std::vector<Apex> mapped = iterate(continuous, *continuous_data, start, alpha, 4);
   ASSERT_EQ(mapped.size(), 4u);
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(mapped[i].y, run.hops[i].step.apex.y, 1e-9) << i;

@@ -41,7 +41,8 @@ TEST_P(AgainstReference, ApexEventsAndEnergy) {
   params.l0 = c.l0;
   params.stance.integrator = integrator;
   HybridModel model = slip_model(params);
-  StepResult r = model.step({0, c.y, c.vx}, {c.alpha, {}, 0}, FlatTerrain(0));
+  const std::unique_ptr<StepData> data = model.make_data();
+  StepResult r = model.step(*data, {0, c.y, c.vx}, {c.alpha, {}, 0}, FlatTerrain(0));
   reference::Step ref = reference::step(reference::linear_leg(c.m, c.k, c.l0), c.y, c.vx, c.alpha);
   ASSERT_TRUE(ref.ok) << c.name;
   ASSERT_TRUE(r.ok) << c.name << ": " << r.detail;
@@ -66,13 +67,15 @@ INSTANTIATE_TEST_SUITE_P(Slip, AgainstReference,
 TEST(SlipModel, OdeintAndCvodeAgree) {
   SlipParams p;
   HybridModel fast = slip_model(p);
+  const std::unique_ptr<StepData> fast_data = fast.make_data();
   p.stance.integrator = StanceIntegratorKind::cvode;
   HybridModel reference = slip_model(p);
+  const std::unique_ptr<StepData> reference_data = reference.make_data();
   int checked = 0;
   for (double alpha : {18 * deg, 22 * deg, 26 * deg})
     for (double y : {0.4, 0.5, 0.6}) {
-      StepResult a = fast.step({0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
-      StepResult b = reference.step({0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
+      StepResult a = fast.step(*fast_data, {0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
+      StepResult b = reference.step(*reference_data, {0, y, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
       ASSERT_EQ(a.ok, b.ok);
       if (!a.ok) continue;
       ++checked;
@@ -91,8 +94,9 @@ TEST(SlipModel, RectifiedSpringMatchesEq14AndConservesEnergy) {
   for (auto integrator : {StanceIntegratorKind::odeint, StanceIntegratorKind::cvode}) {
     p.stance.integrator = integrator;
     HybridModel model = slip_model(p);
+    const std::unique_ptr<StepData> data = model.make_data();
     for (double alpha : {22 * deg, 26 * deg}) {
-      StepResult r = model.step({0, 0.5, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
+      StepResult r = model.step(*data, {0, 0.5, 2.5}, {alpha, {}, 0}, FlatTerrain(0));
       auto ref = reference::step(reference::rectified_leg(5.4, 70.0, 0.2, 0.3), 0.5, 2.5, alpha);
       ASSERT_TRUE(ref.ok && r.ok) << r.detail;
       EXPECT_NEAR(r.apex.y, ref.y, 1e-9);
@@ -127,8 +131,9 @@ TEST(SlipModel, VerticalHoppingClosedForm) {
     SlipParams p;
     p.stance.integrator = integrator;
     HybridModel model = slip_model(p);
+    const std::unique_ptr<StepData> data = model.make_data();
     double y0 = 0.45, g = 9.81, w = std::sqrt(4000 / 5.4);
-    StepResult r = model.step({0, y0, 0}, {0, {}, 0}, FlatTerrain(0));
+    StepResult r = model.step(*data, {0, y0, 0}, {0, {}, 0}, FlatTerrain(0));
     ASSERT_TRUE(r.ok) << r.detail;
     double t_fall = std::sqrt(2 * (y0 - 0.3) / g), v = g * t_fall;
     double theta = std::atan2(v / w, 5.4 * g / 4000);
@@ -147,7 +152,8 @@ TEST(SlipModel, StiffSpringLimitIsAReflection) {
     SlipParams p;
     p.spring.k = k;
     HybridModel model = slip_model(p);
-    StepResult r = model.step({0, 0.5, 2.0}, {0, {}, 0}, FlatTerrain(0));
+    const std::unique_ptr<StepData> data = model.make_data();
+    StepResult r = model.step(*data, {0, 0.5, 2.0}, {0, {}, 0}, FlatTerrain(0));
     EXPECT_TRUE(r.ok) << r.detail;
     EXPECT_LT(r.stance_time, 1.5 * M_PI * std::sqrt(5.4 / k));
     return std::max(std::abs(r.apex.y - 0.5), std::abs(r.apex.vx - 2.0));
@@ -160,9 +166,10 @@ TEST(SlipModel, StiffSpringLimitIsAReflection) {
 
 TEST(SlipModel, Failures) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   FlatTerrain ground(0);
-  auto failure = [&](double y, double vx, double alpha, HybridModel& m) {
-    return m.step({0, y, vx}, {alpha, {}, 0}, ground).failure;
+  auto failure = [&](double y, double vx, double alpha, const HybridModel& m) {
+    return m.step(*m.make_data(), {0, y, vx}, {alpha, {}, 0}, ground).failure;
   };
   EXPECT_EQ(failure(0.25, 2, 10 * deg, model), Failure::apex_below_touchdown);
   EXPECT_EQ(failure(0.5, 0.3, 60 * deg, model), Failure::reversal);
@@ -171,9 +178,9 @@ TEST(SlipModel, Failures) {
   soft.spring.k = 100;
   HybridModel soft_model = slip_model(soft);
   EXPECT_EQ(failure(0.5, 1, 10 * deg, soft_model), Failure::fall);
-  EXPECT_EQ(model.step({0, 0.5, 2}, {0.2, {}, 0}, FlatTerrain(-1e6)).failure,
+  EXPECT_EQ(model.step(*data, {0, 0.5, 2}, {0.2, {}, 0}, FlatTerrain(-1e6)).failure,
             Failure::no_touchdown);
-  StepResult r = model.step({0, 0.5, 0.3}, {60 * deg, {}, 0}, ground);
+  StepResult r = model.step(*data, {0, 0.5, 0.3}, {60 * deg, {}, 0}, ground);
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.detail.empty());
   EXPECT_STREQ(failure_name(r.failure), "reversal");
@@ -183,9 +190,11 @@ TEST(SlipModel, CommandStiffnessOverridesTheModel) {
   SlipParams p;
   p.spring.k = 6000;
   HybridModel stiff = slip_model(p);
+  const std::unique_ptr<StepData> stiff_data = stiff.make_data();
   HybridModel base = slip_model();
-  StepResult a = base.step({0, 0.5, 2.5}, {24 * deg, 6000.0, 0}, FlatTerrain(0));
-  StepResult b = stiff.step({0, 0.5, 2.5}, {24 * deg, {}, 0}, FlatTerrain(0));
+  const std::unique_ptr<StepData> base_data = base.make_data();
+  StepResult a = base.step(*base_data, {0, 0.5, 2.5}, {24 * deg, 6000.0, 0}, FlatTerrain(0));
+  StepResult b = stiff.step(*stiff_data, {0, 0.5, 2.5}, {24 * deg, {}, 0}, FlatTerrain(0));
   ASSERT_TRUE(a.ok && b.ok);
   EXPECT_EQ(a.apex.y, b.apex.y);
 }
@@ -194,15 +203,16 @@ TEST(SlipModel, AnApexBeyondAMillionMetresIsRefused) {
   // Issue 13: at x = 1e12 the rounding of x (1e-4 m) changed the apex (0.49883 against
   // 0.49903). Up to 1e6 m the step is that of x = 0 to the accuracy of the tests.
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   const StepCommand command{24.3 * deg, {}, 0};
-  const StepResult here = model.step({0, 0.5, 2.5}, command, FlatTerrain(0));
-  const StepResult far = model.step({1e6, 0.5, 2.5}, command, FlatTerrain(0));
+  const StepResult here = model.step(*data, {0, 0.5, 2.5}, command, FlatTerrain(0));
+  const StepResult far = model.step(*data, {1e6, 0.5, 2.5}, command, FlatTerrain(0));
   ASSERT_TRUE(here.ok && far.ok);
   EXPECT_NEAR(far.apex.y, here.apex.y, 1e-9);
   EXPECT_NEAR(far.apex.x - 1e6, here.apex.x, 1e-9);
   for (double x : {1.0000001e6, -2e6, 1e12, 1e308}) {
     try {
-      model.step({x, 0.5, 2.5}, command, FlatTerrain(0));
+      model.step(*data, {x, 0.5, 2.5}, command, FlatTerrain(0));
       ADD_FAILURE() << x;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind("x must be within +-1e6 m", 0), 0u) << e.what();
@@ -212,10 +222,11 @@ TEST(SlipModel, AnApexBeyondAMillionMetresIsRefused) {
 
 TEST(SlipModel, BadInputNamesTheParameter) {
   HybridModel model = slip_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   FlatTerrain ground(0);
   auto message = [&](const Apex& a, const StepCommand& c) {
     try {
-      model.step(a, c, ground);
+      model.step(*data, a, c, ground);
     } catch (const InputError& e) {
       return std::string(e.what());
     }

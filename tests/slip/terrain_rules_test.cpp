@@ -7,6 +7,7 @@
 
 #include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -23,7 +24,7 @@ double foothold_on_level(double h) {
 StepResult step_on(const Terrain& terrain, bool allow_edges = false) {
   SlipParams params;
   params.edge.allow_edge_contact = allow_edges;
-  return slip_model(params).step(kApex, {kAlpha, {}, 0}, terrain);
+  return test::step_once(slip_model(params), kApex, {kAlpha, {}, 0}, terrain);
 }
 
 TEST(EdgeContact, AFootWithinItsRadiusOfAStepEdgeFails) {
@@ -41,8 +42,8 @@ TEST(EdgeContact, AFootWithinItsRadiusOfAStepEdgeFails) {
   // A larger foot makes the same foothold an edge contact.
   SlipParams big_foot;
   big_foot.edge.foot_radius = 5e-3;
-  EXPECT_EQ(slip_model(big_foot)
-                .step(kApex, {kAlpha, {}, 0}, step_terrain({{0, 0.02}, {x + 3e-3, 0}}))
+  EXPECT_EQ(test::step_once(slip_model(big_foot), kApex, {kAlpha, {}, 0},
+                            step_terrain({{0, 0.02}, {x + 3e-3, 0}}))
                 .failure,
             Failure::edge_contact);
 }
@@ -80,11 +81,12 @@ TEST(CogInTheGround, AnApexInsideAWallIsAFall) {
   const PolylineTerrain wall = step_terrain({{0, 0}, {0.5, 0.48}});
   SlipParams params;
   params.edge.allow_edge_contact = true;
-  const StepResult r = slip_model(params).step({-0.5, 0.467, 2.5}, {0.3, {}, 0}, wall);
+  const StepResult r = test::step_once(slip_model(params), {-0.5, 0.467, 2.5}, {0.3, {}, 0}, wall);
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.failure, Failure::fall) << r.detail;
   // Without the wall the same hop is fine, and its apex is below the wall's top.
-  const StepResult open = slip_model(params).step({-0.5, 0.467, 2.5}, {0.3, {}, 0}, FlatTerrain(0));
+  const StepResult open =
+      test::step_once(slip_model(params), {-0.5, 0.467, 2.5}, {0.3, {}, 0}, FlatTerrain(0));
   ASSERT_TRUE(open.ok);
   EXPECT_LT(open.apex.y, 0.48);
   EXPECT_GT(open.apex.x, 0.5);

@@ -20,10 +20,10 @@ double apex_energy(const StepModel& model, const Apex& a) {
 }
 
 // Plain central difference of the apex map, against map_slope's Richardson extrapolation.
-double central_difference(StepModel& model, double y, double E, const StepCommand& command,
-                          double h) {
-  ApexMapResult up = apex_map(model, y + h, E, command, ground);
-  ApexMapResult down = apex_map(model, y - h, E, command, ground);
+double central_difference(const StepModel& model, StepData& data, double y, double E,
+                          const StepCommand& command, double h) {
+  ApexMapResult up = apex_map(model, data, y + h, E, command, ground);
+  ApexMapResult down = apex_map(model, data, y - h, E, command, ground);
   EXPECT_TRUE(up.ok && down.ok);
   return (up.y - down.y) / (2 * h);
 }
@@ -34,17 +34,18 @@ TEST_P(KneeDirection, PeriodicAlphaIsAFixedPointOfTheApexMap) {
   SlipicParams p;
   p.leg.knee = GetParam();
   HybridModel model = slipic_model(p);
+  const std::unique_ptr<StepData> data = model.make_data();
   const double E = apex_energy(model, fig2);
-  auto periodic = periodic_alpha(model, fig2, 5 * deg, 40 * deg, ground);
+  auto periodic = periodic_alpha(model, *data, fig2, 5 * deg, 40 * deg, ground);
   ASSERT_FALSE(periodic.empty());
   for (const PeriodicSolution& s : periodic) {
     StepCommand command{s.value, {}, 0};
-    StepResult r = model.step(fig2, command, ground);
+    StepResult r = model.step(*data, fig2, command, ground);
     ASSERT_TRUE(r.ok) << r.detail;
     EXPECT_NEAR(r.apex.y, fig2.y, 1e-9);
     EXPECT_NEAR(r.apex.vx, fig2.vx, 1e-9);
 
-    auto fps = fixed_points(model, command, E, 0.32, 0.8, 60, ground);
+    auto fps = fixed_points(model, *data, command, E, 0.32, 0.8, 60, ground);
     const FixedPoint* at_fig2 = nullptr;
     for (const FixedPoint& fp : fps)
       if (std::abs(fp.y - fig2.y) < 1e-8) at_fig2 = &fp;
@@ -53,11 +54,11 @@ TEST_P(KneeDirection, PeriodicAlphaIsAFixedPointOfTheApexMap) {
     EXPECT_NEAR(at_fig2->slope, s.slope, 1e-6);
     EXPECT_EQ(at_fig2->stable, std::abs(at_fig2->slope) < 1);
     for (const FixedPoint& fp : fps) {
-      ApexMapResult next = apex_map(model, fp.y, E, command, ground);
+      ApexMapResult next = apex_map(model, *data, fp.y, E, command, ground);
       ASSERT_TRUE(next.ok);
       EXPECT_NEAR(next.y, fp.y, 1e-9);
-      EXPECT_NEAR(fp.slope, central_difference(model, fp.y, E, command, 1e-4), 1e-6);
-      EXPECT_NEAR(fp.slope, map_slope(model, fp.y, E, command, ground), 1e-9);
+      EXPECT_NEAR(fp.slope, central_difference(model, *data, fp.y, E, command, 1e-4), 1e-6);
+      EXPECT_NEAR(fp.slope, map_slope(model, *data, fp.y, E, command, ground), 1e-9);
     }
   }
 }
@@ -68,9 +69,11 @@ TEST(SlipicAnalysis, MasslessSegmentsGiveSlipsPeriodicAlpha) {
   SlipicParams p;
   p.leg = test::light_leg(1e-9);
   HybridModel slipic = slipic_model(p);
+  const std::unique_ptr<StepData> slipic_data = slipic.make_data();
   HybridModel slip = slip_model(equivalent_slip(p));
-  auto a = periodic_alpha(slipic, fig2, 5 * deg, 40 * deg, ground);
-  auto b = periodic_alpha(slip, fig2, 5 * deg, 40 * deg, ground);
+  const std::unique_ptr<StepData> slip_data = slip.make_data();
+  auto a = periodic_alpha(slipic, *slipic_data, fig2, 5 * deg, 40 * deg, ground);
+  auto b = periodic_alpha(slip, *slip_data, fig2, 5 * deg, 40 * deg, ground);
   ASSERT_EQ(a.size(), b.size());
   ASSERT_FALSE(a.empty());
   for (std::size_t i = 0; i < a.size(); ++i) {

@@ -27,14 +27,15 @@ struct Hop {
   double y_min = 0.0, vx_min = 0.0;
 };
 
-Hop periodic_hop(StepModel& model) {
-  auto periodic = periodic_alpha(model, fig2, 5 * deg, 40 * deg, ground);
+Hop periodic_hop(const StepModel& model) {
+  const std::unique_ptr<StepData> data = model.make_data();
+  auto periodic = periodic_alpha(model, *data, fig2, 5 * deg, 40 * deg, ground);
   EXPECT_EQ(periodic.size(), 1u) << model.name();
   Hop hop;
   if (periodic.empty()) return hop;
   hop.alpha = periodic.front().value;
   TrajectoryResult run = run_trajectory(
-      model, fig2, [&](int, const Apex&) { return hop.alpha; }, 1, ground, 1e-4);
+      model, *data, fig2, [&](int, const Apex&) { return hop.alpha; }, 1, ground, 1e-4);
   EXPECT_TRUE(run.ok) << run.detail;
   hop.step = run.steps.front();
   const auto &y = run.trace.column("y"), &vx = run.trace.column("vx");

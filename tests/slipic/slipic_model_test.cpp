@@ -11,6 +11,7 @@
 #include "hoplab/slip/slip_model.hpp"
 #include "input_error.hpp"
 #include "light_leg.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -43,6 +44,7 @@ SlipicParams with_knee(Knee knee, StanceIntegratorKind integrator = StanceIntegr
 class KneeAndIntegrator : public ::testing::TestWithParam<std::tuple<Knee, StanceIntegratorKind>> {
  protected:
   HybridModel model = slipic_model(with_knee(std::get<0>(GetParam()), std::get<1>(GetParam())));
+  const std::unique_ptr<StepData> data = model.make_data();
 };
 
 // The kinetic energy the leg's impact map (eq. 15) takes from the CoG at this touchdown.
@@ -58,7 +60,7 @@ TEST_P(KneeAndIntegrator, ApexEnergyIsConservedAndLiftOffIsAtTheStanceRestLength
   int checked = 0;
   for (double alpha : {12 * deg, 18 * deg, 24 * deg})
     for (Apex start : {Apex{0, 0.5, 2.5}, Apex{0, 0.4, 1.5}, Apex{0, 0.6, 3.0}}) {
-      StepResult r = model.step(start, {alpha, {}, 0}, ground);
+      StepResult r = model.step(*data, start, {alpha, {}, 0}, ground);
       if (!r.ok) continue;  // a fall at a steep alpha from a low apex
       ++checked;
       // The apex energy comes back although the impact took some: the pre-compression (eq.
@@ -79,10 +81,11 @@ TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
   SlipicParams long_leg = with_knee(std::get<0>(GetParam()), std::get<1>(GetParam()));
   long_leg.leg.thigh.length = long_leg.leg.shank.length = 0.25;
   HybridModel model = slipic_model(long_leg);
+  const std::unique_ptr<StepData> data = model.make_data();
   const Apex start{0, 0.5, 2.5};
   const double E0 = apex_energy(model, start);
   for (double dE : {11.5, 2.0, -0.5}) {
-    StepResult r = model.step(start, {18 * deg, {}, dE}, ground);
+    StepResult r = model.step(*data, start, {18 * deg, {}, dE}, ground);
     ASSERT_TRUE(r.ok) << r.detail;
     EXPECT_LT(std::abs(apex_energy(model, r.apex) - (E0 + dE)) / E0, 1e-9) << dE;
   }
@@ -90,8 +93,8 @@ TEST_P(KneeAndIntegrator, CommandedEnergyRaisesTheApexEnergyByExactlydE) {
 
 TEST_P(KneeAndIntegrator, StanceStiffnessOfTheCommandSetsThePrecompression) {
   const Apex start{0, 0.5, 2.5};
-  StepResult stiff = model.step(start, {18 * deg, 6000.0, 0}, ground);
-  StepResult own = model.step(start, {18 * deg, {}, 0}, ground);
+  StepResult stiff = model.step(*data, start, {18 * deg, 6000.0, 0}, ground);
+  StepResult own = model.step(*data, start, {18 * deg, {}, 0}, ground);
   ASSERT_TRUE(stiff.ok);
   ASSERT_TRUE(own.ok);
   // The commanded k shapes the stance (another apex speed) and the pre-compression still
@@ -111,11 +114,12 @@ TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
   SlipicParams p;
   p.spring.kind = SpringKind::rectified;
   HybridModel model = slipic_model(p);
+  const std::unique_ptr<StepData> data = model.make_data();
   const Apex start{0, 0.5, 2.5};
   const double E0 = apex_energy(model, start);
   for (double dE : {0.0, 2.0}) {
     TrajectoryResult run = run_trajectory(
-        model, start,
+        model, *data, start,
         [&](int, const Apex&) {
           return StepCommand{18 * deg, {}, dE};
         },
@@ -139,10 +143,12 @@ TEST(SlipicModel, RectifiedSpringConservesEnergyWithTheKneeRestFlexionTurned) {
 
 TEST(SlipicModel, OdeintAndCvodeAgree) {
   HybridModel fast = slipic_model(with_knee(Knee::backward));
+  const std::unique_ptr<StepData> fast_data = fast.make_data();
   HybridModel reference = slipic_model(with_knee(Knee::backward, StanceIntegratorKind::cvode));
+  const std::unique_ptr<StepData> reference_data = reference.make_data();
   for (double alpha : {12 * deg, 16 * deg, 20 * deg}) {
-    StepResult a = fast.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
-    StepResult b = reference.step({0, 0.5, 2.5}, {alpha, {}, 0}, ground);
+    StepResult a = fast.step(*fast_data, {0, 0.5, 2.5}, {alpha, {}, 0}, ground);
+    StepResult b = reference.step(*reference_data, {0, 0.5, 2.5}, {alpha, {}, 0}, ground);
     ASSERT_TRUE(a.ok && b.ok);
     EXPECT_NEAR(a.apex.y, b.apex.y, 1e-9);
     EXPECT_NEAR(a.apex.vx, b.apex.vx, 1e-9);
@@ -156,12 +162,13 @@ TEST(SlipicModel, TrajectoryKeepsTheTotalEnergyAcrossTheImpact) {
   for (Knee knee : {Knee::forward, Knee::backward}) {
     const SlipicParams params = with_knee(knee);
     HybridModel model = slipic_model(params);
+    const std::unique_ptr<StepData> data = model.make_data();
     // The periodic alpha of the start apex keeps every hop at it.
-    auto periodic = periodic_alpha(model, {0, 0.5, 2.5}, 5 * deg, 40 * deg, ground);
+    auto periodic = periodic_alpha(model, *data, {0, 0.5, 2.5}, 5 * deg, 40 * deg, ground);
     ASSERT_FALSE(periodic.empty());
     const double alpha = periodic.front().value;
     TrajectoryResult run = run_trajectory(
-        model, {0, 0.5, 2.5}, [&](int, const Apex&) { return alpha; }, 3, ground, 1e-3);
+        model, *data, {0, 0.5, 2.5}, [&](int, const Apex&) { return alpha; }, 3, ground, 1e-3);
     ASSERT_TRUE(run.ok) << run.detail;
     const Trace& tr = run.trace;
     const auto &E = tr.column("E_total"), &t = tr.column("t"), &phase = tr.column("phase");
@@ -197,13 +204,15 @@ TEST(SlipicModel, MasslessSegmentsConvergeToSlip) {
     SlipicParams p;
     p.leg = test::light_leg(scale);
     HybridModel slipic = slipic_model(p);
+    const std::unique_ptr<StepData> slipic_data = slipic.make_data();
     HybridModel slip = slip_model(equivalent_slip(p));
+    const std::unique_ptr<StepData> slip_data = slip.make_data();
     ASSERT_DOUBLE_EQ(slip.mass(), slipic.mass());
     double offset = 0, uncompensated = 0;
     for (double alpha : {18 * deg, 22 * deg, 26 * deg}) {
-      StepResult a = slipic.step(start, {alpha, {}, 0}, ground);
-      StepResult b = slip.step(start, {alpha, {}, 0}, ground);
-      StepResult c = slipic.step(start, {alpha, {}, -a.loss}, ground);
+      StepResult a = slipic.step(*slipic_data, start, {alpha, {}, 0}, ground);
+      StepResult b = slip.step(*slip_data, start, {alpha, {}, 0}, ground);
+      StepResult c = slipic.step(*slipic_data, start, {alpha, {}, -a.loss}, ground);
       ASSERT_TRUE(a.ok && b.ok && c.ok);
       offset = std::max({offset, std::abs(a.apex.y - b.apex.y), std::abs(a.apex.vx - b.apex.vx),
                          std::abs(a.apex.x - b.apex.x)});
@@ -228,28 +237,31 @@ bool names(const std::string& message, const std::string& part) {
 TEST(SlipicModel, ATouchdownAtAStepEdgeIsAnEdgeContact) {
   // A 5 cm step up 1 cm before the level-ground foothold: the foot meets the riser's face.
   HybridModel model = slipic_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   StepCommand command;
   command.alpha = 18.5 * deg;
-  const double x = model.step({0, 0.5, 2.5}, command, FlatTerrain(0)).touchdown.foot_x;
-  const StepResult r = model.step({0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
+  const double x = model.step(*data, {0, 0.5, 2.5}, command, FlatTerrain(0)).touchdown.foot_x;
+  const StepResult r = model.step(*data, {0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
   EXPECT_EQ(r.failure, Failure::edge_contact) << r.detail;
   SlipicParams allow;
   allow.edge.allow_edge_contact = true;
-  const StepResult allowed = slipic_model(allow).step({0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
+  const StepResult allowed =
+      test::step_once(slipic_model(allow), {0, 0.5, 2.5}, command, EdgeAt(x - 0.01));
   ASSERT_TRUE(allowed.ok) << allowed.detail;
   EXPECT_NEAR(allowed.touchdown.foot_x, x - 0.01, 1e-9);
   // 20 cm before the foothold the step is far behind the foot: it lands on the upper level.
-  const StepResult upper = model.step({0, 0.5, 2.5}, command, EdgeAt(x - 0.2));
+  const StepResult upper = model.step(*data, {0, 0.5, 2.5}, command, EdgeAt(x - 0.2));
   ASSERT_TRUE(upper.ok) << upper.detail;
   EXPECT_NEAR(upper.touchdown.foot_y, 0.05, 1e-9);
 }
 
 TEST(SlipicModel, BadInputIsAnError) {
   HybridModel model = slipic_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   const Apex start{0, 0.5, 2.5};
-  const double loss = model.step(start, {18 * deg, {}, 0}, ground).loss;
+  const double loss = model.step(*data, start, {18 * deg, {}, 0}, ground).loss;
   auto step = [&](Apex a, StepCommand c) {
-    return input_error_message([&] { model.step(a, c, ground); });
+    return input_error_message([&] { model.step(*data, a, c, ground); });
   };
   EXPECT_TRUE(names(step(start, {18 * deg, {}, -1.01 * loss}), "dE must be >= -loss"));
   EXPECT_TRUE(names(step(start, {M_PI / 2, {}, 0}), "alpha must be in (-pi/2"));
@@ -260,7 +272,7 @@ TEST(SlipicModel, BadInputIsAnError) {
   EXPECT_TRUE(names(step(start, {0.3, {}, NAN}), "dE"));
   EXPECT_TRUE(names(step(start, {0.3, -1.0, 0}), "k must be > 0"));
   // A dE exactly cancelling the loss leaves the rest length at l0-: SLIP's stance.
-  StepResult r = model.step(start, {18 * deg, {}, -loss}, ground);
+  StepResult r = model.step(*data, start, {18 * deg, {}, -loss}, ground);
   ASSERT_TRUE(r.ok);
   EXPECT_NEAR(r.dl, 0, 1e-9);
 
@@ -268,8 +280,9 @@ TEST(SlipicModel, BadInputIsAnError) {
   p.spring.kind = SpringKind::rectified;
   p.spring.s_seg = 0.152;  // 0.32 rad of knee flexion at l0-: too little for the loss
   HybridModel rectified = slipic_model(p);
+  const std::unique_ptr<StepData> rectified_data = rectified.make_data();
   EXPECT_TRUE(names(input_error_message([&] {
-                      rectified.step(start, {18 * deg, {}, 0}, ground);
+                      rectified.step(*rectified_data, start, {18 * deg, {}, 0}, ground);
                     }),
                     "l0+ must be < 2 s_seg"));
 }
@@ -292,15 +305,16 @@ TEST(SlipicParams, Validation) {
 
 TEST(SlipicModel, Parameters) {
   HybridModel model = slipic_model();
+  const std::unique_ptr<StepData> data = model.make_data();
   nlohmann::json j = model.parameters();
   EXPECT_EQ(j["model"], "slipic");
   EXPECT_EQ(j["leg"]["knee"], "forward");
   EXPECT_DOUBLE_EQ(j["m"].get<double>(), LegParams{}.total_mass());
   EXPECT_EQ(model.name(), "slipic");
   EXPECT_EQ(model.trajectory_columns(), slip_model().trajectory_columns());
-  std::unique_ptr<StepModel> copy = model.clone();
-  StepResult a = model.step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);
-  StepResult b = copy->step({0, 0.5, 2.5}, {0.3, {}, 0}, ground);
+  const std::unique_ptr<StepData> other = model.make_data();
+  StepResult a = model.step(*data, {0, 0.5, 2.5}, {0.3, {}, 0}, ground);
+  StepResult b = model.step(*other, {0, 0.5, 2.5}, {0.3, {}, 0}, ground);
   EXPECT_EQ(a.apex.y, b.apex.y);
 }
 

@@ -35,8 +35,9 @@ const LegSimResult& leg_run() {
 const TrajectoryResult& slip_run() {
   static const TrajectoryResult run = [] {
     HybridModel model = slip_model();
+    const std::unique_ptr<StepData> data = model.make_data();
     return run_trajectory(
-        model, Apex{0, 0.5, 2.5}, [](int, const Apex&) { return 24.3 * M_PI / 180; }, 2,
+        model, *data, Apex{0, 0.5, 2.5}, [](int, const Apex&) { return 24.3 * M_PI / 180; }, 2,
         step_down(), 1e-3);
   }();
   return run;
@@ -45,8 +46,9 @@ const TrajectoryResult& slip_run() {
 const TrajectoryResult& failed_slip_run() {
   static const TrajectoryResult run = [] {
     HybridModel model = slip_model();
+    const std::unique_ptr<StepData> data = model.make_data();
     return run_trajectory(
-        model, Apex{0, 0.4, 2.5}, [](int, const Apex&) { return 50 * M_PI / 180; }, 2,
+        model, *data, Apex{0, 0.4, 2.5}, [](int, const Apex&) { return 50 * M_PI / 180; }, 2,
         FlatTerrain(0.0), 1e-3);
   }();
   return run;

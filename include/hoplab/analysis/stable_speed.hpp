@@ -35,7 +35,7 @@ struct StableSpeed {
 };
 
 // Polls poll_interrupt() once per alpha. InputError for a bad range, height scan, E or k.
-StableSpeed largest_stable_speed(StepModel& model, const StableSpeedSpec& spec,
-                                 const Terrain& terrain);
+StableSpeed largest_stable_speed(const StepModel& model, StepData& data,
+                                 const StableSpeedSpec& spec, const Terrain& terrain);
 
 }  // namespace hoplab

@@ -43,7 +43,7 @@ struct SweepSpec {
 inline constexpr std::size_t kMaxSweepCells = 1'000'000;
 
 // The sweep as a study: one cell per (variant, alpha, k, E), variant-major, then alpha, k, E
-// (E fastest), each computed from the worker's own copy of its model. Keys:
+// (E fastest), each computed in the worker's own data of its model. Keys:
 // [variant_column] alpha (rad), k (N/m), E (J); values (one row per fixed point, ascending y;
 // a cell without any gives one row of NaN with n_fixed = 0):
 //   y (m), vx (m/s), slope (1), stable (1 stable, 0 unstable),

@@ -1,6 +1,6 @@
 #pragma once
 // Filling a state-action map from a model through the cell engine (engine/cell_engine.hpp):
-// one cell per state, whose worker (with its own model copy) steps from the state's apex at x
+// one cell per state, whose worker (with its own data of the model) steps from the state's apex at x
 // with every action, on the nominal ground and on the ground raised by each disturbance. So the
 // map is the same for any number of workers or MPI ranks, progress, Ctrl-C and checkpoints
 // behave as in every study, and a state whose steps raise is either the end of the study or,

@@ -1,9 +1,9 @@
 #pragma once
 // The one engine behind every study (hop.sweep, m:stability_map, hop.map, and any later grid
 // analysis): a study is N independent cells, each computed into rows by a worker that owns
-// its own copies of the models (StepModel::clone()). Results are ordered by cell and are the
-// same for any number of worker threads or MPI ranks, and progress, Ctrl-C, cell errors and
-// checkpoints behave the same for every study.
+// its own workspaces of the models it shares (StepModel::make_data()). Results are ordered by
+// cell and are the same for any number of worker threads or MPI ranks, and progress, Ctrl-C,
+// cell errors and checkpoints behave the same for every study.
 //
 // - Threads. A study runs on `workers` threads of this process. When a study is not
 //   thread_safe (a Lua terrain or callback, which must run on the thread that owns the Lua

@@ -89,15 +89,35 @@ struct StepRecorder {
   bool include_start = true;  // false: the start apex row is already in the trace
 };
 
+// A model's workspace: what a step changes (integrator memory, a simulated world, the state a
+// continuous map goes on from). Made by the model (StepModel::make_data), one per thread; a
+// model itself is const parameters and may be shared by any number of threads.
+class StepData {
+ public:
+  virtual ~StepData() = default;
+
+  // This data as the workspace type D of the model stepping it; throws std::invalid_argument
+  // for data made by another kind of model (a programming error, never bad user input).
+  template <typename D>
+  D& as(const char* model_name) {
+    if (auto* data = dynamic_cast<D*>(this)) return *data;
+    throw_foreign(model_name);
+  }
+
+ private:
+  [[noreturn]] static void throw_foreign(const char* model_name);
+};
+
 class StepModel {
  public:
   virtual ~StepModel() = default;
-  // One apex-to-apex step from `start` (vy = 0 there). Physical failures come back as !ok;
-  // bad input (alpha outside (-pi/2, pi/2), ...) throws InputError.
-  virtual StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                          StepRecorder* recorder = nullptr) = 0;
-  // An independent copy for another thread (own integrator workspace).
-  virtual std::unique_ptr<StepModel> clone() const = 0;
+  // A fresh workspace for this model's steps.
+  virtual std::unique_ptr<StepData> make_data() const = 0;
+  // One apex-to-apex step from `start` (vy = 0 there) in `data` (made by make_data of this
+  // model or an equal one). Physical failures come back as !ok; bad input (alpha outside
+  // (-pi/2, pi/2), ...) throws InputError.
+  virtual StepResult step(StepData& data, const Apex& start, const StepCommand& command,
+                          const Terrain& terrain, StepRecorder* recorder = nullptr) const = 0;
 
   virtual double mass() const = 0;              // kg (whole body)
   virtual double gravity() const = 0;           // m/s^2
@@ -107,8 +127,8 @@ class StepModel {
   // Column names a recorder's trace must have for this model.
   virtual std::vector<std::string> trajectory_columns() const = 0;
   virtual nlohmann::json parameters() const = 0;  // for CSV sidecars and leg:params()
-  // False when copies of the model must not step on several threads at once (the ODE build of
-  // Debian has no thread support); sweeps then use one thread.
+  // False when two data of the model must not step on several threads at once (an ODE build
+  // without thread support); studies then use one thread.
   virtual bool thread_safe() const { return true; }
 };
 

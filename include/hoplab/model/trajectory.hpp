@@ -56,9 +56,11 @@ double hop_duration_estimate(double y, double l0, double g, double m, double k);
 // Rows every dt (s) and exactly at each apex, touchdown and lift-off; trace metadata "model"
 // holds model.parameters(). Throws InputError for bad input found before the first hop
 // (steps < 1, dt outside [1e-6, 1] s, a trace too large, the start apex).
-TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const CommandLaw& command,
-                                int steps, const Terrain& terrain, double dt);
-TrajectoryResult run_trajectory(StepModel& model, const Apex& start, const AlphaLaw& alpha,
-                                int steps, const Terrain& terrain, double dt);
+TrajectoryResult run_trajectory(const StepModel& model, StepData& data, const Apex& start,
+                                const CommandLaw& command, int steps, const Terrain& terrain,
+                                double dt);
+TrajectoryResult run_trajectory(const StepModel& model, StepData& data, const Apex& start,
+                                const AlphaLaw& alpha, int steps, const Terrain& terrain,
+                                double dt);
 
 }  // namespace hoplab

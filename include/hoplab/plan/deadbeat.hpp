@@ -63,8 +63,9 @@ struct Plan {
 
 class DeadbeatPlanner {
  public:
-  // Keeps its own copy of the model. Throws InputError for bad options.
-  DeadbeatPlanner(const StepModel& model, const PlannerOptions& options);
+  // Shares the (const) model and plans in a workspace of its own. Throws InputError for bad
+  // options.
+  DeadbeatPlanner(std::shared_ptr<const StepModel> model, const PlannerOptions& options);
 
   // Among several plans, the one whose control is nearest `near`, else the smallest. Throws
   // InputError when no plan fits (and options().closest_when_infeasible is false), for a target
@@ -89,7 +90,8 @@ class DeadbeatPlanner {
   int horizon(const Apex& apex, int ahead, int depth, const Terrain& terrain,
               const NextTarget& next_target);
 
-  std::unique_ptr<StepModel> model_;
+  std::shared_ptr<const StepModel> model_;
+  std::unique_ptr<StepData> data_;  // the workspace of the planner's probe steps
   PlannerOptions options_;
 };
 

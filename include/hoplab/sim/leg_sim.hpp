@@ -107,7 +107,8 @@ class LegSim {
   LegSimParams params_;
   bool running_ = false;
   std::unique_ptr<LegWorld> world_;
-  std::unique_ptr<StepModel> reference_;
+  std::unique_ptr<const StepModel> reference_;  // SLIPic for the trace's cog_ref columns
+  std::unique_ptr<StepData> reference_data_;
 };
 
 }  // namespace hoplab

@@ -12,10 +12,10 @@ namespace hoplab {
 
 class ReferenceTrack {
  public:
-  // Steps `model` from `apex`, rows every row_dt from the time t_start of the apex. A reference
-  // that cannot run (vx < 0, or a command the model refuses) stays empty.
-  void start(StepModel& model, const Apex& apex, const StepCommand& command, const Terrain& terrain,
-             double t_start, double row_dt);
+  // Steps `model` (in `data`) from `apex`, rows every row_dt from the time t_start of the apex. A
+  // reference that cannot run (vx < 0, or a command the model refuses) stays empty.
+  void start(const StepModel& model, StepData& data, const Apex& apex, const StepCommand& command,
+             const Terrain& terrain, double t_start, double row_dt);
   // The reference CoG at time t, linear between rows; NaN outside the recorded hop.
   Vec2 at(double t);
 

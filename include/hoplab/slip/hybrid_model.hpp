@@ -1,8 +1,8 @@
 #pragma once
 // One StepModel for every model of the hybrid step (hybrid_step.hpp): SLIP and SLIPic are this
 // class with different touchdown resets, the identity (slip_model.hpp) or the leg's impact map
-// and pre-compression (slipic/slipic_model.hpp). It holds its stance integrator's workspace, so
-// one object per thread (clone()).
+// and pre-compression (slipic/slipic_model.hpp). The model is const parameters; the stance
+// integrator (its CVODE memory) lives in the data (HybridData), one per thread.
 #include <memory>
 #include <string>
 
@@ -23,19 +23,23 @@ struct HybridModelSpec {
   std::shared_ptr<const TouchdownReset> reset;
 };
 
+// The workspace of a HybridModel's steps: its stance integrator.
+struct HybridData final : StepData {
+  explicit HybridData(StanceIntegratorKind kind);
+  StanceIntegratorKind kind;
+  std::unique_ptr<StanceIntegrator> stance;
+};
+
 class HybridModel final : public StepModel {
  public:
   explicit HybridModel(HybridModelSpec spec);
-  HybridModel(const HybridModel& other);
-  HybridModel(HybridModel&&) noexcept = default;
-  HybridModel& operator=(const HybridModel&) = delete;
-  HybridModel& operator=(HybridModel&&) = delete;
 
+  std::unique_ptr<StepData> make_data() const override;
   // One apex-to-apex step. Throws InputError(...) for non-finite input, vx < 0, alpha outside
-  // (-pi/2, pi/2), k <= 0, or a command the reset refuses.
-  StepResult step(const Apex& start, const StepCommand& command, const Terrain& terrain,
-                  StepRecorder* recorder = nullptr) override;
-  std::unique_ptr<StepModel> clone() const override;
+  // (-pi/2, pi/2), k <= 0, or a command the reset refuses; std::invalid_argument for data that
+  // is no HybridData of this model's integrator.
+  StepResult step(StepData& data, const Apex& start, const StepCommand& command,
+                  const Terrain& terrain, StepRecorder* recorder = nullptr) const override;
 
   double mass() const override { return spec_.system.m; }
   double gravity() const override { return spec_.system.g; }
@@ -51,7 +55,6 @@ class HybridModel final : public StepModel {
  private:
   HybridModelSpec spec_;
   double stiffness_;
-  std::unique_ptr<StanceIntegrator> stance_;
 };
 
 }  // namespace hoplab

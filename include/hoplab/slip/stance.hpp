@@ -43,7 +43,6 @@ class StanceIntegrator {
   virtual ~StanceIntegrator() = default;
   virtual StanceOutcome integrate(const StanceProblem& problem,
                                   const StanceSampling* sampling = nullptr) = 0;
-  virtual std::unique_ptr<StanceIntegrator> clone() const = 0;
 };
 
 std::unique_ptr<StanceIntegrator> make_stance_integrator(StanceIntegratorKind kind);

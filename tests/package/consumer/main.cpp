@@ -2,17 +2,19 @@
 // apex, and fails unless the energy is conserved (the step is a conservative hybrid system).
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "hoplab/core/terrain.hpp"
 #include "hoplab/slip/slip_model.hpp"
 
 int main() {
   hoplab::SlipParams params;
-  hoplab::HybridModel model = hoplab::slip_model(params);
+  const hoplab::HybridModel model = hoplab::slip_model(params);
+  const std::unique_ptr<hoplab::StepData> data = model.make_data();  // the step's workspace
   const hoplab::Apex start{0.0, 0.5, 2.5};
   hoplab::StepCommand command;
   command.alpha = 24.3 * M_PI / 180;
-  const hoplab::StepResult result = model.step(start, command, hoplab::FlatTerrain(0.0));
+  const hoplab::StepResult result = model.step(*data, start, command, hoplab::FlatTerrain(0.0));
   const auto energy = [&](const hoplab::Apex& a) {
     return params.m * params.g * a.y + 0.5 * params.m * a.vx * a.vx;
   };
