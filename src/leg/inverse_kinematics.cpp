@@ -30,7 +30,7 @@ LegLengthRange leg_length_range(const LegParams& p) {
   return {std::abs(c.d1 - c.d2), c.d1 + c.d2};
 }
 
-Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog) {
+Vec2 joint_angles_at(const LegParams& p, double alpha, double l) {
   rules::angle_of_attack().check("alpha", alpha);
   const LegLengthRange range = leg_length_range(p);
   if (!(l >= range.l_min && l <= range.l_max))
@@ -47,8 +47,12 @@ Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& c
   // Angle of the CoG-to-foot line from the thigh; the thigh is turned so that line is at alpha.
   const double line_from_thigh =
       std::atan2(c.d2 * std::sin(phi_knee), c.d1 + c.d2 * std::cos(phi_knee));
+  return {alpha - line_from_thigh, phi_knee};
+}
+
+Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog) {
   Posture posture;
-  posture.q << 0, 0, alpha - line_from_thigh, phi_knee;
+  posture.q << 0, 0, joint_angles_at(p, alpha, l);
   posture.q.head<2>() = cog - (cog_position(p, posture.q) - posture.q.head<2>());
   posture.inner_knee = inner_knee_angle(posture.q);
   return posture;

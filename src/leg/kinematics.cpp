@@ -24,6 +24,15 @@ Mat24 cog_jacobian(const LegParams& p, const Vec4& q) {
   return chain_jacobian(arms.k1, arms.k2, segment_angles(q));
 }
 
+CogMotion cog_motion(const LegParams& p, const Vec4& q, const Vec4& qd) {
+  const SegmentAngles a = segment_angles(q);
+  const CogArms arms = cog_arms(p);
+  const Vec2 position =
+      q.head<2>() + arms.k1 * direction(a.s1, a.c1) + arms.k2 * direction(a.s2, a.c2);
+  const Mat24 jacobian = chain_jacobian(arms.k1, arms.k2, a);
+  return {position, jacobian * qd};
+}
+
 Vec2 cog_jacobian_dot_qd(const LegParams& p, const Vec4& q, const Vec4& qd) {
   const CogArms arms = cog_arms(p);
   return chain_jacobian_dot_qd(arms.k1, arms.k2, segment_angles(q), qd);

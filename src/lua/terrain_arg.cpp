@@ -45,8 +45,11 @@ std::shared_ptr<const Terrain> read_terrain(lua_State* L, int index) {
   index = lua_absindex(L, index);
   switch (lua_type(L, index)) {
     case LUA_TNONE:
-    case LUA_TNIL:
-      return std::make_shared<FlatTerrain>(0.0);
+    case LUA_TNIL: {
+      // Flat ground at 0 is immutable: one for every call that gives none (no allocation).
+      static const std::shared_ptr<const Terrain> flat = std::make_shared<const FlatTerrain>(0.0);
+      return flat;
+    }
     case LUA_TNUMBER:
       return std::make_shared<FlatTerrain>(check_number(L, index, "terrain"));
     case LUA_TFUNCTION:

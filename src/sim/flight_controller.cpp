@@ -25,7 +25,7 @@ Vec2 FlightController::reference(double t) const {
   const LegPolar p = swing_.at(t);
   const double phi = std::clamp(p.phi, -1.5, 1.5);  // within (-pi/2, pi/2)
   const double l = std::clamp(p.l, range_.l_min, longest_);
-  return posture_at_cog(leg_, phi, l, Vec2::Zero()).q.tail<2>();
+  return joint_angles_at(leg_, phi, l);
 }
 
 Vec2 FlightController::torque(const LegState& s, double t) const {

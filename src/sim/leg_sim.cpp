@@ -305,8 +305,9 @@ void LegSim::Run::simulate(const Apex& start, const LegRunState* from) {
 Observation LegSim::Run::observe() const {
   Observation o;
   o.s = world_.state();
-  o.cog = cog_position(leg_, o.s.q);
-  o.v = cog_jacobian(leg_, o.s.q) * o.s.qd;
+  const CogMotion cog = cog_motion(leg_, o.s.q, o.s.qd);
+  o.cog = cog.position;
+  o.v = cog.velocity;
   return o;
 }
 
@@ -497,7 +498,7 @@ StepWork LegSim::Run::step_world(const Vec2& tau, double h, const Vec2& rates0) 
   if (!touching_.empty()) normal_ = touching_.front().normal;  // the deepest
   world_.step(h, tau, touching_);
   sliding_ = world_.foot_sliding();
-  const Vec2 rates1 = world_.state().qd.tail<2>(), foot_v1 = world_.foot_velocity();
+  const Vec2 rates1 = world_.joint_rates(), foot_v1 = world_.foot_velocity();
   return {h * tau.dot(0.5 * (rates0 + rates1)),
           h * world_.foot_force().dot(0.5 * (foot_v0 + foot_v1))};
 }

@@ -164,6 +164,11 @@ LegState LegWorld::state() const {
   return s;
 }
 
+Vec2 LegWorld::joint_rates() const {
+  const double w1 = dBodyGetAngularVel(impl_->thigh)[2], w2 = dBodyGetAngularVel(impl_->shank)[2];
+  return {w1, w2 - w1};
+}
+
 Vec2 LegWorld::cog_position() const {
   const Impl& w = *impl_;
   const dBodyID bodies[3] = {w.body, w.thigh, w.shank};

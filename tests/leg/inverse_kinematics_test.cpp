@@ -39,6 +39,7 @@ TEST(LegInverseKinematics, RoundTripBothKnees) {
         const Posture at_body = posture_at_body(p, alpha, l, Vec2(0.3, 0.7));
         EXPECT_EQ(at_body.q.head<2>(), Vec2(0.3, 0.7));
         EXPECT_EQ(at_body.q.tail<2>(), q.tail<2>());
+        EXPECT_EQ(joint_angles_at(p, alpha, l), Vec2(q.tail<2>()));
       }
     }
 }
@@ -59,11 +60,12 @@ TEST(LegInverseKinematics, UnreachableLengthIsAClearError) {
       posture_at_cog(p, 0.3, l, Vec2::Zero());
       FAIL() << "l = " << l << " accepted";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("l must be within ["), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("l must be within ["), std::string::npos) << e.what();
     }
+    EXPECT_THROW(joint_angles_at(p, 0.3, l), InputError) << l;
   }
   EXPECT_THROW(posture_at_cog(p, INFINITY, 0.3, Vec2::Zero()), InputError);
+  EXPECT_THROW(joint_angles_at(p, INFINITY, 0.3), InputError);
 }
 
 }  // namespace

@@ -24,6 +24,22 @@ TEST(LegKinematics, PositionsMatchIndependentGeometry) {
     }
 }
 
+// cog_motion is the simulation's one-pass read of both: the same values bit for bit, and the
+// velocity a finite difference of the position along qd.
+TEST(LegKinematics, CogMotionIsThePositionAndTheJacobianTimesTheRates) {
+  test::Random random(4);
+  for (const LegParams& p : {LegParams{}, test::uneven_leg()})
+    for (int trial = 0; trial < 20; ++trial) {
+      const Vec4 q = random.posture(), qd = random.velocity();
+      const CogMotion m = cog_motion(p, q, qd);
+      EXPECT_EQ(m.position, cog_position(p, q));
+      EXPECT_EQ(m.velocity, Vec2(cog_jacobian(p, q) * qd));
+      const double h = 1e-4 / qd.norm();
+      const Vec2 fd = (cog_position(p, q + h * qd) - cog_position(p, q - h * qd)) / (2 * h);
+      EXPECT_LT((m.velocity - fd).norm(), 1e-6 * qd.norm());
+    }
+}
+
 TEST(LegKinematics, SignConventions) {
   const LegParams p;
   // phi_hip > 0 puts the knee ahead of the hip; the stretched leg hangs L1 + L2 below it.

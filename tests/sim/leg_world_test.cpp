@@ -50,6 +50,7 @@ TEST(LegWorld, ReadsBackTheStateItWasGiven) {
   const LegState s = world.state();
   EXPECT_LT((s.q - q).norm(), 1e-12);
   EXPECT_LT((s.qd - qd).norm(), 1e-12);
+  EXPECT_EQ(world.joint_rates(), Vec2(s.qd.tail<2>()));
   EXPECT_LT((world.cog_position() - cog_position(leg, q)).norm(), 1e-12);
   EXPECT_LT((world.cog_velocity() - cog_jacobian(leg, q) * qd).norm(), 1e-12);
   EXPECT_LT((world.foot_position() - foot_position(leg, q)).norm(), 1e-12);

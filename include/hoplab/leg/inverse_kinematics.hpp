@@ -25,6 +25,9 @@ LegLengthRange leg_length_range(const LegParams& p);
 // when l is outside leg_length_range, and InputError("alpha", ...) unless alpha is in
 // (-pi/2, pi/2).
 Posture posture_at_cog(const LegParams& p, double alpha, double l, const Vec2& cog);
+// The joint angles (phi_hip, phi_knee) of that posture, the body left unplaced (the same
+// values and errors, without the body's position: the flight controller's reference).
+Vec2 joint_angles_at(const LegParams& p, double alpha, double l);
 Posture posture_at_body(const LegParams& p, double alpha, double l, const Vec2& body);
 
 }  // namespace hoplab

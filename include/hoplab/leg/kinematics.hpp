@@ -14,6 +14,12 @@ Vec2 cog_position(const LegParams& p, const Vec4& q);
 // J_CoG = d r_CoG / dq (2x4) and dJ_CoG/dt * qd.
 Mat24 cog_jacobian(const LegParams& p, const Vec4& q);
 Vec2 cog_jacobian_dot_qd(const LegParams& p, const Vec4& q, const Vec4& qd);
+// The CoG's position and velocity: cog_position(p, q) and cog_jacobian(p, q) * qd, the same
+// values from one evaluation of the segment angles (the simulation observes both every step).
+struct CogMotion {
+  Vec2 position, velocity;
+};
+CogMotion cog_motion(const LegParams& p, const Vec4& q, const Vec4& qd);
 
 // Foot point x_s, support Jacobian J_s = d x_s / dq (2x4) and dJ_s/dt * qd (eq. 3).
 Vec2 foot_position(const LegParams& p, const Vec4& q);

@@ -50,6 +50,8 @@ class LegWorld {
   // Places the bodies at (q, qd), with no ground contact.
   void set_state(const Vec4& q, const Vec4& qd);
   LegState state() const;
+  // The joint rates (hip, knee) of state().qd without its angles (rad/s).
+  Vec2 joint_rates() const;
   // Centre of gravity of the three bodies (mass-weighted) and its velocity: the simulated CoG,
   // free of the joint drift that the analytic cog_position(q) would carry.
   Vec2 cog_position() const;
