@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "hoplab/core/polyline_terrain.hpp"
@@ -46,11 +47,11 @@ std::vector<Hop> hops_to_plan() {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const PolylineTerrain terrain = random_step_terrain(seed, 10, 0.5, 0.06);
     HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
-    DeadbeatPlanner planner(planning, aware(3));
+    DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), aware(3));
     const CommandSequence commands({{1, 0.5, 2.2, {}}});
     const TrajectoryResult run = run_trajectory(
-        runner, {-0.25, 0.5, 2.2}, planned_command_law(planner, commands, terrain, nullptr, 8), 8,
-        terrain, 1e-2);
+        runner, *runner.make_data(), {-0.25, 0.5, 2.2},
+        planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain, 1e-2);
     out.push_back({seed, {-0.25, 0.5, 2.2}});
     for (std::size_t i = 0; i + 1 < run.steps.size(); ++i) out.push_back({seed, run.steps[i].apex});
   }
@@ -64,7 +65,7 @@ void plan_per_hop(benchmark::State& state) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed)
     terrains.push_back(random_step_terrain(seed, 10, 0.5, 0.06));
   HybridModel model = slipic_model(short_leg());
-  DeadbeatPlanner planner(model, aware(horizon));
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(model), aware(horizon));
   const CommandSequence commands({{1, 0.5, 2.2, {}}});
   const double m = model.mass(), g = model.gravity();
   for (auto _ : state) {

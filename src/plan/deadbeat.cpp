@@ -25,8 +25,9 @@ void check_tolerance(const char* name, double value, double most, const char* un
 
 }  // namespace
 
-DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& options)
-    : model_(model.clone()), options_(options) {
+DeadbeatPlanner::DeadbeatPlanner(std::shared_ptr<const StepModel> model,
+                                 const PlannerOptions& options)
+    : model_(std::move(model)), data_(model_->make_data()), options_(options) {
   if (options_.control == PlannerControl::alpha) {
     check_alpha("alpha_min", options_.alpha_min);
     check_alpha("alpha_max", options_.alpha_max);
@@ -69,7 +70,7 @@ int DeadbeatPlanner::reach_ahead(const Apex& apex, int ahead, int depth, const T
     if (!next) return depth;  // the run ends before that hop
     const HopTarget& target = *next;
     const PlannerOptions cautious = cautious_options(options_);
-    PlanSearch search(*model_, cautious, apex, terrain, target,
+    PlanSearch search(*model_, *data_, cautious, apex, terrain, target,
                       target_speed(*model_, options_, apex, target, terrain));
     std::vector<Probe> scanned;
     const std::vector<Probe> roots = search.roots(target.dE, &scanned);
@@ -117,16 +118,16 @@ std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTar
   const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
   const PlannerOptions cautious = cautious_options(options_);
   HorizonChoice choice =
-      HorizonSearch(*model_, options_, cautious, terrain, ahead).first_hop(apex, target, near);
+      HorizonSearch(*model_, *data_, options_, cautious, terrain, ahead).first_hop(apex, target, near);
   if (choice.first && choice.hops < options_.horizon) {
     // Every sequence dead-ends with the hops ahead held to the cautious share: allow them the
     // full tolerances and margin rather than walk into the dead end.
     const HorizonChoice bolder =
-        HorizonSearch(*model_, options_, options_, terrain, ahead).first_hop(apex, target, near);
+        HorizonSearch(*model_, *data_, options_, options_, terrain, ahead).first_hop(apex, target, near);
     if (bolder.hops > choice.hops) choice = bolder;
   }
   if (!choice.first) return std::nullopt;
-  Plan plan = PlanSearch(*model_, options_, apex, terrain, target, vx_target)
+  Plan plan = PlanSearch(*model_, *data_, options_, apex, terrain, target, vx_target)
                   .plan_of(*choice.first, choice.traded, true);
   plan.horizon_cost = choice.cost;
   plan.horizon_hops = choice.hops;
@@ -154,7 +155,7 @@ DeadbeatPlanner::Crossing DeadbeatPlanner::crossing(const Apex& apex, const HopT
                                                     int max_searches) {
   if (!(hops >= 1)) throw InputError("hops", ">= 1", std::to_string(hops));
   const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
-  HorizonSearch search(*model_, options_, options_, terrain, ahead);
+  HorizonSearch search(*model_, *data_, options_, options_, terrain, ahead);
   const SequenceSearch found = search.any_sequence(apex, target, hops, max_searches);
   return {found.decided, found.exists, found.hops};
 }
@@ -162,7 +163,7 @@ DeadbeatPlanner::Crossing DeadbeatPlanner::crossing(const Apex& apex, const HopT
 Plan DeadbeatPlanner::plan_one_hop(const Apex& apex, const HopTarget& target,
                                    const Terrain& terrain, std::optional<double> near,
                                    const NextTarget& next_target) {
-  PlanSearch search(*model_, options_, apex, terrain, target,
+  PlanSearch search(*model_, *data_, options_, apex, terrain, target,
                     target_speed(*model_, options_, apex, target, terrain));
   std::vector<Probe> scanned;
   const std::vector<Probe> roots = search.roots(target.dE, &scanned);

@@ -51,7 +51,7 @@ double height_needed(PlanSearch& search, const std::vector<Probe>& roots,
                      const std::vector<Probe>& scanned) {
   PlannerOptions wide = search.options();
   wide.y_tolerance = kMostHeightNeeded;
-  PlanSearch widened(search.model(), wide, search.apex(), search.terrain(), search.target(),
+  PlanSearch widened(search.model(), search.data(), wide, search.apex(), search.terrain(), search.target(),
                      search.vx_target());
   std::vector<Probe> candidates;
   widened.trade_height(roots, scanned, candidates);

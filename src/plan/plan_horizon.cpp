@@ -19,10 +19,11 @@ double squared_share(double deviation, double tolerance) {
 
 }  // namespace
 
-HorizonSearch::HorizonSearch(StepModel& model, const PlannerOptions& options,
+HorizonSearch::HorizonSearch(const StepModel& model, StepData& data, const PlannerOptions& options,
                              const PlannerOptions& cautious, const Terrain& terrain,
                              const DeadbeatPlanner::NextTarget& next_target)
     : model_(model),
+      data_(data),
       options_(options),
       cautious_(cautious),
       terrain_(terrain),
@@ -89,7 +90,7 @@ void HorizonSearch::expand(const Apex& apex, const HopTarget& target, int index,
   } catch (const InputError&) {
     return;  // a target this apex cannot aim at: the sequence ends here
   }
-  PlanSearch search(model_, options, apex, terrain_, target, vx_target);
+  PlanSearch search(model_, data_, options, apex, terrain_, target, vx_target);
   std::vector<Probe> scanned;
   const std::vector<Probe> roots = search.roots(target.dE, &scanned);
   const int levels = options.vx_tolerance > 0 ? kSpeedLevels : 0;

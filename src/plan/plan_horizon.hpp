@@ -55,7 +55,7 @@ struct SequenceSearch {
 class HorizonSearch {
  public:
   // `cautious`: the options of the hops after the first; `next_target` as DeadbeatPlanner::plan.
-  HorizonSearch(StepModel& model, const PlannerOptions& options, const PlannerOptions& cautious,
+  HorizonSearch(const StepModel& model, StepData& data, const PlannerOptions& options, const PlannerOptions& cautious,
                 const Terrain& terrain, const DeadbeatPlanner::NextTarget& next_target);
 
   HorizonChoice first_hop(const Apex& apex, const HopTarget& target, std::optional<double> near);
@@ -87,7 +87,8 @@ class HorizonSearch {
   // True when the apex was expanded at this depth before with no higher cost (then it is not).
   bool seen_cheaper(int index, const Apex& apex, double cost);
 
-  StepModel& model_;
+  const StepModel& model_;
+  StepData& data_;
   const PlannerOptions& options_;
   const PlannerOptions& cautious_;
   const Terrain& terrain_;

@@ -40,8 +40,8 @@ double target_speed(const StepModel& model, const PlannerOptions& options, const
 
 class PlanSearch {
  public:
-  PlanSearch(StepModel& model, const PlannerOptions& options, const Apex& apex,
-             const Terrain& terrain, const HopTarget& target, double vx_target);
+  PlanSearch(const StepModel& model, StepData& data, const PlannerOptions& options,
+             const Apex& apex, const Terrain& terrain, const HopTarget& target, double vx_target);
 
   Probe probe(double u, double dE);
   // The exact roots of the apex miss at energy change dE (probes that reached their apex); the
@@ -70,7 +70,8 @@ class PlanSearch {
   double vx_target() const { return vx_target_; }
 
   std::string range_text() const;
-  StepModel& model() const { return model_; }
+  const StepModel& model() const { return model_; }
+  StepData& data() const { return data_; }
   const PlannerOptions& options() const { return options_; }
   const Apex& apex() const { return apex_; }
   const Terrain& terrain() const { return terrain_; }
@@ -89,7 +90,8 @@ class PlanSearch {
   // The part of its tolerance a trade gives up.
   double cost(const Probe& p) const;
 
-  StepModel& model_;
+  const StepModel& model_;
+  StepData& data_;
   const PlannerOptions& options_;
   const Apex& apex_;
   const Terrain& terrain_;

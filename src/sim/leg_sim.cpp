@@ -132,7 +132,8 @@ struct LegSim::Run {
   const LegSimParams& p_;
   const LegParams& leg_;
   LegWorld& world_;
-  StepModel& reference_model_;
+  const StepModel& reference_model_;
+  StepData& reference_data_;
   const CommandLaw& command_;
   const int steps_;
   const Terrain& terrain_;
@@ -168,6 +169,7 @@ LegSim::Run::Run(LegSim& sim, const CommandLaw& command, int steps, const Terrai
       leg_(p_.leg),
       world_(*sim.world_),
       reference_model_(*sim.reference_),
+      reference_data_(*sim.reference_data_),
       command_(command),
       steps_(steps),
       terrain_(terrain),
@@ -206,7 +208,8 @@ void LegSim::Run::start_first_hop(const Apex& start, const LegRunState* from) {
       plan_swing(hop_.command, observe());
   }
   hop_energy_ = mechanical_energy();
-  reference_.start(reference_model_, start, hop_.command, terrain_, 0.0, reference_dt_);
+  reference_.start(reference_model_, reference_data_, start, hop_.command, terrain_, 0.0,
+                   reference_dt_);
 }
 
 void LegSim::Run::plan_swing(const StepCommand& next, const Observation& o) {
@@ -302,8 +305,9 @@ void LegSim::Run::simulate(const Apex& start, const LegRunState* from) {
 Observation LegSim::Run::observe() const {
   Observation o;
   o.s = world_.state();
-  o.cog = cog_position(leg_, o.s.q);
-  o.v = cog_jacobian(leg_, o.s.q) * o.s.qd;
+  const CogMotion cog = cog_motion(leg_, o.s.q, o.s.qd);
+  o.cog = cog.position;
+  o.v = cog.velocity;
   return o;
 }
 
@@ -342,7 +346,8 @@ bool LegSim::Run::reach_apex(const Observation& o) {
   hop_ = HopRecord{};
   hop_.command = next_command_;
   hop_start_ = t_apex;
-  reference_.start(reference_model_, apex, hop_.command, terrain_, t_apex, reference_dt_);
+  reference_.start(reference_model_, reference_data_, apex, hop_.command, terrain_, t_apex,
+                   reference_dt_);
   phase_ = Phase::descending;
   phase_start_ = t_;
   return false;
@@ -493,7 +498,7 @@ StepWork LegSim::Run::step_world(const Vec2& tau, double h, const Vec2& rates0) 
   if (!touching_.empty()) normal_ = touching_.front().normal;  // the deepest
   world_.step(h, tau, touching_);
   sliding_ = world_.foot_sliding();
-  const Vec2 rates1 = world_.state().qd.tail<2>(), foot_v1 = world_.foot_velocity();
+  const Vec2 rates1 = world_.joint_rates(), foot_v1 = world_.foot_velocity();
   return {h * tau.dot(0.5 * (rates0 + rates1)),
           h * world_.foot_force().dot(0.5 * (foot_v0 + foot_v1))};
 }
@@ -597,7 +602,8 @@ LegSim::LegSim(const LegSimParams& params) : params_(params) {
   // The reference follows the leg wherever it lands, step edges included.
   SlipicParams reference = equivalent_slipic(params_);
   reference.edge.allow_edge_contact = true;
-  reference_ = slipic_model(reference).clone();
+  reference_ = std::make_unique<HybridModel>(slipic_model(reference));
+  reference_data_ = reference_->make_data();
 }
 
 LegSim::~LegSim() = default;

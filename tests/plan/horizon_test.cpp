@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "hoplab/core/errors.hpp"
@@ -9,6 +10,7 @@
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/deadbeat.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -49,13 +51,13 @@ struct PlannedRun {
 PlannedRun planned_run(std::uint64_t seed, int horizon, double x0) {
   const PolylineTerrain terrain = rough(seed);
   HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
-  DeadbeatPlanner planner(planning, aware(horizon));
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), aware(horizon));
   const CommandSequence commands({{1, 0.5, 2.2, {}}});
   std::vector<Plan> plans;
   Infeasibility why;
   TrajectoryResult result = run_trajectory(
-      runner, {x0, 0.5, 2.2}, planned_command_law(planner, commands, terrain, &plans, 8, &why), 8,
-      terrain, 1e-2);
+      runner, *runner.make_data(), {x0, 0.5, 2.2},
+      planned_command_law(planner, commands, terrain, &plans, 8, &why), 8, terrain, 1e-2);
   return {std::move(plans), std::move(why), std::move(result)};
 }
 
@@ -75,8 +77,10 @@ TEST(Horizon, OnFlatGroundTwoHopsChooseTheOneHopPlan) {
   FlatTerrain ground(0);
   PlannerOptions one = aware(1), two = aware(2);
   one.foothold_margin = two.foothold_margin = 0;
-  const Plan a = DeadbeatPlanner(model, one).plan({0, 0.5, 2.2}, {0.5, 0}, ground);
-  const Plan b = DeadbeatPlanner(model, two).plan({0, 0.5, 2.2}, {0.5, 0}, ground);
+  const Plan a = DeadbeatPlanner(std::make_shared<HybridModel>(model), one)
+                     .plan({0, 0.5, 2.2}, {0.5, 0}, ground);
+  const Plan b = DeadbeatPlanner(std::make_shared<HybridModel>(model), two)
+                     .plan({0, 0.5, 2.2}, {0.5, 0}, ground);
   EXPECT_EQ(a.command.alpha, b.command.alpha);
   EXPECT_EQ(b.horizon_hops, 2);
   EXPECT_LT(b.horizon_cost, 1e-6);  // the effort term only (dE = 0)
@@ -93,10 +97,10 @@ TEST(Horizon, AHorizonOfOneIsTheDefaultAndTheOneHopPlanner) {
     defaults.horizon = PlannerOptions{}.horizon;
     const PolylineTerrain terrain = rough(seed);
     HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
-    DeadbeatPlanner planner(planning, defaults);
+    DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), defaults);
     const CommandSequence commands({{1, 0.5, 2.2, {}}});
     std::vector<Plan> plans;
-    run_trajectory(runner, {-0.25, 0.5, 2.2},
+    run_trajectory(runner, *runner.make_data(), {-0.25, 0.5, 2.2},
                    planned_command_law(planner, commands, terrain, &plans, 8), 8, terrain, 1e-2);
     ASSERT_EQ(plans.size(), a.plans.size());
     for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -142,7 +146,7 @@ TEST(Horizon, AForcedFirstFootholdIsExplainedAsTheFootholdConstraint) {
   int forced = 0;
   for (std::uint64_t seed = 1; seed <= 30; ++seed) {
     const PolylineTerrain terrain = rough(seed);
-    DeadbeatPlanner planner(model, aware(1));
+    DeadbeatPlanner planner(std::make_shared<HybridModel>(model), aware(1));
     try {
       planner.plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
       continue;
@@ -163,7 +167,7 @@ TEST(Horizon, AForcedFirstFootholdIsExplainedAsTheFootholdConstraint) {
       for (double alpha = 0.5 * kDeg; alpha <= 45 * kDeg; alpha += 0.1 * kDeg) {
         StepCommand command;
         command.alpha = alpha;
-        const StepResult r = probe.step({0, 0.5, 2.2}, command, terrain);
+        const StepResult r = test::step_once(probe, {0, 0.5, 2.2}, command, terrain);
         if (r.ok && std::abs(r.apex.y - 0.5) <= kYTolerance) {
           EXPECT_LT(distance_to_riser(terrain, r.touchdown.foot_x), kMargin) << alpha;
         }
@@ -183,7 +187,7 @@ TEST(Horizon, BadInput) {
     PlannerOptions options = aware(bad[i].first);
     options.lookahead = bad[i].second;
     try {
-      DeadbeatPlanner(model, options);
+      DeadbeatPlanner(std::make_shared<HybridModel>(model), options);
       ADD_FAILURE() << messages[i];
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(messages[i], 0), 0u) << e.what();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "hoplab/core/errors.hpp"
@@ -42,12 +43,16 @@ TEST(TerrainKnowledge, BeyondTheSensingHorizonTheLastKnownHeightHolds) {
   const PolylineTerrain step = step_terrain({{0, 0}, {2.0, 0.05}});
   const FlatTerrain flat(0);
   PlannerOptions options = aware(0, 0, 1);
-  const Plan on_flat = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, flat);
-  const Plan on_step = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  const Plan on_flat = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                           .plan({0, 0.5, 2.2}, {0.5, 0}, flat);
+  const Plan on_step = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                           .plan({0, 0.5, 2.2}, {0.5, 0}, step);
   options.sensing_horizon = 0.5;
-  const Plan near_sighted = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  const Plan near_sighted = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                                .plan({0, 0.5, 2.2}, {0.5, 0}, step);
   options.sensing_horizon = 3;
-  const Plan far_sighted = DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, step);
+  const Plan far_sighted = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                               .plan({0, 0.5, 2.2}, {0.5, 0}, step);
   // (The map is a polyline, the flat ground not: their touchdowns agree to rounding.)
   EXPECT_NEAR(near_sighted.command.alpha, on_flat.command.alpha, 1e-12);
   EXPECT_NEAR(far_sighted.command.alpha, on_step.command.alpha, 1e-12);
@@ -64,9 +69,9 @@ TEST(TerrainKnowledge, NoiseFailsAMarginFreePlanAndARobustOneCrosses) {
     const PolylineTerrain terrain = random_step_terrain(seed, 10, 0.5, 0.05);
     auto run = [&](double margin, double noise) {
       HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
-      DeadbeatPlanner planner(planning, aware(margin, noise, seed));
+      DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), aware(margin, noise, seed));
       const CommandSequence commands({{1, 0.5, 2.2, {}}});
-      return run_trajectory(runner, {-0.25, 0.5, 2.2},
+      return run_trajectory(runner, *runner.make_data(), {-0.25, 0.5, 2.2},
                             planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain,
                             1e-2);
     };
@@ -90,7 +95,7 @@ TEST(TerrainKnowledge, BadInput) {
   };
   for (const auto& [message, options] : bad) {
     try {
-      DeadbeatPlanner(model, options);
+      DeadbeatPlanner(std::make_shared<HybridModel>(model), options);
       ADD_FAILURE() << message;
     } catch (const InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
@@ -99,7 +104,7 @@ TEST(TerrainKnowledge, BadInput) {
   PlannerOptions blind = aware(0, 0, 1);
   blind.sensing_horizon = 0;
   try {
-    DeadbeatPlanner(model, blind);
+    DeadbeatPlanner(std::make_shared<HybridModel>(model), blind);
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("sensing_horizon must be > 0 m", 0), 0u) << e.what();
@@ -111,7 +116,8 @@ TEST(TerrainKnowledge, BadInput) {
   } function;
   PlannerOptions noisy = aware(0, 0.01, 1);
   try {
-    DeadbeatPlanner(model, noisy).plan({0, 0.5, 2.5}, {0.5, 0}, function);
+    DeadbeatPlanner(std::make_shared<HybridModel>(model), noisy)
+        .plan({0, 0.5, 2.5}, {0.5, 0}, function);
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("terrain_noise must be 0 on a terrain without", 0), 0u)

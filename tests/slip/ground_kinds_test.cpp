@@ -11,6 +11,7 @@
 #include "hoplab/core/shaped_terrain.hpp"
 #include "hoplab/model/foothold.hpp"
 #include "hoplab/slip/slip_model.hpp"
+#include "support/step_once.hpp"
 
 namespace hoplab {
 namespace {
@@ -31,7 +32,7 @@ double foothold_on_line(double x0, double h0, double angle) {
 StepResult step_on(const Terrain& terrain) {
   SlipParams params;
   params.l0 = kL0;
-  return slip_model(params).step(kApex, {kAlpha, {}, 0}, terrain);
+  return test::step_once(slip_model(params), kApex, {kAlpha, {}, 0}, terrain);
 }
 
 TEST(SlipOnSlope, TheFootholdIsTheParabolaMeetingTheInclinedLine) {
