@@ -56,6 +56,30 @@ endif()
 if(HOPLAB_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+# The Python module `hoplab` (src/python/, docs/PYTHON.md): Debian's python3-dev, python3-numpy
+# and pybind11-dev, for the system interpreter /usr/bin/python3 (whose dist-packages it installs
+# into) unless Python3_EXECUTABLE says otherwise. On by default when all three are found. Not in
+# the fuzz build.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+if(NOT HOPLAB_FUZZ)
+  find_package(Python3 QUIET COMPONENTS Interpreter Development NumPy)
+  find_package(pybind11 QUIET CONFIG)
+endif()
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(HOPLAB_PYTHON_FOUND ON)
+else()
+  set(HOPLAB_PYTHON_FOUND OFF)
+endif()
+option(HOPLAB_BUILD_PYTHON "Build the Python module hoplab (needs python3-dev, python3-numpy, pybind11-dev)"
+       ${HOPLAB_PYTHON_FOUND})
+if(HOPLAB_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+  find_package(pybind11 REQUIRED CONFIG)
+  # The extension is a shared object that links the layers' static libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Our own code gets warnings; system headers are included as -isystem by the imported targets.
 set(HOPLAB_WARNINGS -Wall -Wextra -Wpedantic)
@@ -101,7 +125,7 @@ function(hoplab_bench name)
 endfunction()
 
 # Layers, bottom to top (each folder's CMakeLists.txt names its sources and tests).
-set(HOPLAB_LAYERS core engine model slip leg slipic sim plan analysis fit view lua cli)
+set(HOPLAB_LAYERS core engine model slip leg slipic sim plan analysis fit view lua python cli)
 foreach(layer ${HOPLAB_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

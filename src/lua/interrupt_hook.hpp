@@ -8,6 +8,8 @@
 #include <lua.hpp>
 #include <string>
 
+#include "hoplab/lua/interrupt.hpp"  // InterruptScope, is_interrupt_error
+
 namespace hoplab::lua {
 
 // Installs the count hook on L; every coroutine created from L afterwards inherits it.
@@ -15,16 +17,5 @@ void install_interrupt_hook(lua_State* L);
 
 // Pushes an interrupt error object with `message` ("interrupted after 3 of 10 cells").
 void push_interrupt_error(lua_State* L, const std::string& message);
-// True when the value at `index` is an interrupt error.
-bool is_interrupt_error(lua_State* L, int index);
-
-// Installs the SIGINT handler for the lifetime of the object.
-class InterruptScope {
- public:
-  InterruptScope();
-  ~InterruptScope();
-  InterruptScope(const InterruptScope&) = delete;
-  InterruptScope& operator=(const InterruptScope&) = delete;
-};
 
 }  // namespace hoplab::lua

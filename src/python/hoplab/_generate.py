@@ -1,0 +1,171 @@
+"""The Python face generated from the Lua API's specs (lua/spec.hpp via _hoplab.Session): one
+Python function per hop.* function and one class per hoplab class, with the same names, options
+(keyword arguments), defaults, units and docs. Nothing here knows any particular function."""
+import inspect
+import keyword
+import re
+
+from . import _errors, _hoplab, _values
+
+_PYTHON_TYPES = {"number": "float", "integer": "int", "boolean": "bool", "string": "str",
+                 "choice": "str", "numbers": "list of float | numpy.ndarray",
+                 "strings": "list of str", "table": "dict"}
+
+
+def python_class_name(lua_class):
+    """hop.Slip -> Slip."""
+    return lua_class.split(".", 1)[1]
+
+
+def _default(param):
+    """The Python default of an option (inspect.Parameter.empty when required), and its text."""
+    if param["required"]:
+        return inspect.Parameter.empty, "required"
+    text = param["default"]
+    if param["number_default"] is not None and param["type"] in ("number", "integer"):
+        value = param["number_default"]
+        return (int(value) if param["type"] == "integer" else value), text
+    if text in ("true", "false") and param["type"] == "boolean":
+        return text == "true", text
+    if param["type"] in ("choice", "string") and text and " " not in text and text != "none":
+        return text, repr(text)
+    return None, text  # a default hoplab computes ("the model's", "l0 cos(alpha)")
+
+
+def _param_doc(param, names):
+    kind = _PYTHON_TYPES.get(param["type"]) or names.python(param["type_text"] or "value")
+    unit = " [%s]" % param["unit"] if param["unit"] else ""
+    _, default = _default(param)
+    lines = ["%s : %s%s, %s" % (param["name"], kind, unit,
+                                "required" if param["required"] else "default " + default)]
+    doc = names.python(param["doc"])
+    if param["choices"]:
+        doc += "; one of " + ", ".join(map(repr, param["choices"]))
+    rule = param["rule"]
+    if param["type"] in ("number", "integer", "numbers") and rule not in ("finite", "a number"):
+        doc += "; %s %s" % ("each" if param["type"] == "numbers" else "must be", rule)
+    lines.append("    " + doc)
+    for field in param["fields"]:
+        lines.append("    %s.%s" % (param["name"], _param_doc(field, names)[0]))
+    return lines
+
+
+def python_example(lua, names):
+    """The spec's Lua example in Python form (hop.slip{k = 1} -> hoplab.slip(k=1), s:step -> s.step)."""
+    text = names.python(lua)
+    text = re.sub(r"--", "#", text)
+    text = re.sub(r"\blocal\s+", "", text)
+    text = re.sub(r"(\w):(\w+)", r"\1.\2", text)
+    text = re.sub(r"(\w|\))\s*\{([^{}]*)\}", r"\1(\2)", text)  # f{...} -> f(...)
+    text = re.sub(r"(\w)\s*=\s*", r"\1=", text)
+    text = re.sub(r"\bnil\b", "None", text)
+    text = re.sub(r"\btrue\b", "True", text)
+    return re.sub(r"\bfalse\b", "False", text)
+
+
+def docstring(spec, python_name, names):
+    call = "%s(%s)" % (python_name, ", ".join(
+        p["name"] + ("" if spec["shape"] == "positional" else "=" + _default(p)[1])
+        for p in spec["params"]))
+    returns = names.python(spec["returns"])
+    lines = [call + (" -> " + returns if returns else ""), "", names.python(spec["summary"])]
+    if spec["params"]:
+        lines += ["", "Parameters" if spec["shape"] == "positional" else "Keyword arguments",
+                  "----------"]
+        for param in spec["params"]:
+            lines += _param_doc(param, names)
+    if returns or spec["fields"]:
+        lines += ["", "Returns", "-------", returns]
+        for field in spec["fields"]:
+            unit = " [%s]" % field["unit"] if field["unit"] else ""
+            lines.append("    %s%s: %s" % (field["name"], unit, names.python(field["doc"])))
+    if spec["columns"]:
+        lines += ["", "Trace columns", "-------------"]
+        for column in spec["columns"]:
+            unit = " [%s]" % column["unit"] if column["unit"] else ""
+            lines.append("    %s%s: %s" % (column["name"], unit, names.python(column["doc"])))
+    if spec["example"]:
+        lines += ["", "Example", "-------"]
+        lines += [">>> " + line for line in python_example(spec["example"], names).splitlines()]
+    lines += ["", "Generated from the spec of the Lua API's %s." % spec["name"]]
+    return "\n".join(lines)
+
+
+def signature(spec, method):
+    params = [inspect.Parameter("self", inspect.Parameter.POSITIONAL_ONLY)] if method else []
+    open_keywords = False
+    kind = (inspect.Parameter.POSITIONAL_OR_KEYWORD if spec["shape"] == "positional"
+            else inspect.Parameter.KEYWORD_ONLY)
+    for param in spec["params"]:
+        name = param["name"]
+        if not name.isidentifier() or keyword.iskeyword(name):
+            open_keywords = True
+            continue
+        default = _default(param)[0]
+        if kind is inspect.Parameter.POSITIONAL_OR_KEYWORD and not param["required"]:
+            default = None
+        elif default is None and not param["required"]:
+            default = None
+        params.append(inspect.Parameter(name, kind, default=default))
+    if kind is inspect.Parameter.POSITIONAL_OR_KEYWORD:  # optional ones after required ones
+        seen_default = False
+        for i, param in enumerate(params):
+            if param.default is not inspect.Parameter.empty:
+                seen_default = True
+            elif seen_default and param.name != "self":
+                params[i] = param.replace(default=None)
+    if open_keywords:
+        params.append(inspect.Parameter("options", inspect.Parameter.VAR_KEYWORD))
+    return inspect.Signature(params)
+
+
+def _arguments(spec, python_name, args, kwargs):
+    """(positional arguments, options dict or None) for the Lua call."""
+    if spec["shape"] == "options":
+        if args:
+            if len(args) == 1 and isinstance(args[0], dict) and not kwargs:
+                return (), args[0]
+            raise _errors.InputTypeError(
+                "%s: takes keyword arguments only (%s), got %d positional argument(s)"
+                % (python_name, ", ".join(p["name"] for p in spec["params"]), len(args)))
+        return (), kwargs
+    names = [p["name"] for p in spec["params"]]
+    if len(args) > len(names):
+        raise _errors.InputTypeError("%s: takes %d argument(s) (%s), got %d" % (
+            python_name, len(names), ", ".join(names), len(args)))
+    values = list(args) + [None] * (len(names) - len(args))
+    for key, value in kwargs.items():
+        if key not in names:
+            raise _errors.InputTypeError("%s: unknown argument %r (arguments: %s)" % (
+                python_name, key, ", ".join(names)))
+        if names.index(key) < len(args):
+            raise _errors.InputTypeError("%s: %s given twice" % (python_name, key))
+        values[names.index(key)] = value
+    while values and values[-1] is None:
+        values.pop()
+    return tuple(values), None
+
+
+def make_callable(spec, python_name, names, invoke, method):
+    """A Python function (or method when `method`) calling invoke(self, args, options)."""
+    fields = tuple(field["name"] for field in spec["fields"])
+
+    def call(*args, **kwargs):
+        if method:
+            if not args or not isinstance(args[0], _values.LuaValue):
+                raise _errors.InputTypeError("%s: call it on a hoplab object" % python_name)
+            self, args = args[0], args[1:]
+        else:
+            self = None
+        lua_args, options = _arguments(spec, python_name, args, kwargs)
+        try:
+            result = invoke(self, lua_args, options)
+        except _hoplab.LuaError as error:
+            raise _errors.translate(error, names) from None
+        return _values.wrap(result, fields)
+
+    call.__name__ = python_name.rsplit(".", 1)[-1]
+    call.__qualname__ = python_name.split(".", 1)[1] if python_name.startswith("hoplab.") else python_name
+    call.__doc__ = docstring(spec, python_name, names)
+    call.__signature__ = signature(spec, method)
+    return call

@@ -1,0 +1,99 @@
+"""Every function's results through Python equal the Lua API's on the same inputs, bit for bit:
+the same computation runs in `hoplab -e` (printing %.17g, exact for doubles) and in Python."""
+import numpy as np
+import pytest
+
+import hoplab
+from conftest import PRINT, lua, lua_numbers
+
+ALPHA = "hop.deg(24.3)"
+
+
+def exact(values):
+    return [float("%.17g" % v) for v in values]
+
+
+def test_slip_step():
+    lua_values = lua_numbers(PRINT + "local r = hop.slip{k = 4500}:step{y = 0.5, vx = 2.5, alpha = "
+                             + ALPHA + "} p(r.x, r.y, r.vx, r.E, r.stance_time, r.touchdown.vy)")
+    r = hoplab.slip(k=4500).step(y=0.5, vx=2.5, alpha=hoplab.deg(24.3))
+    assert r.ok
+    assert exact([r.x, r.y, r.vx, r.E, r.stance_time, r.touchdown.vy]) == lua_values
+
+
+def test_slip_trajectory_trace_columns():
+    chunk = (PRINT + "local run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = " + ALPHA +
+             ", steps = 2} for _, v in ipairs(run.trace:column('y')) do p(v) end "
+             "for _, v in ipairs(run.trace:column('F_leg')) do p(v) end")
+    run = hoplab.slip().trajectory(y=0.5, vx=2.5, alpha=hoplab.deg(24.3), steps=2)
+    assert run.ok and len(run.hops) == 2
+    assert exact(np.concatenate([run.trace["y"], run.trace["F_leg"]])) == lua_numbers(chunk)
+
+
+def test_apex_map_over_a_numpy_array_of_heights():
+    heights = np.linspace(0.3, 0.6, 13)
+    chunk = (PRINT + "local m = hop.slip{}:apex_map{y = hop.range(0.3, 0.6, 13), alpha = "
+             "hop.deg(24), E = 43.4} for _, v in ipairs(m:column('y_next')) do p(v) end")
+    trace = hoplab.slip().apex_map(y=heights, alpha=hoplab.deg(24), E=43.4)
+    assert isinstance(trace, hoplab.Trace)
+    np.testing.assert_array_equal(trace["y"], heights)  # hop.range and linspace agree here
+    y_next = trace["y_next"]
+    assert exact(y_next[np.isfinite(y_next)]) == [v for v in lua_numbers(chunk) if v == v]
+
+
+def test_fixed_points_and_basin():
+    chunk = (PRINT + "local m = hop.slip{} for _, f in ipairs(m:fixed_points{alpha = hop.deg(24), "
+             "E = 43.4}) do p(f.y, f.vx, f.slope) end")
+    points = hoplab.slip().fixed_points(alpha=hoplab.deg(24), E=43.4)
+    assert points, "the Fig. 2 energy has fixed points"
+    assert exact([v for f in points for v in (f.y, f.vx, f.slope)]) == lua_numbers(chunk)
+    assert isinstance(points[0].stable, bool)
+
+
+def test_slipic_step_on_a_leg():
+    chunk = (PRINT + "local r = hop.slipic{leg = hop.leg{}}:step{y = 0.5, vx = 2.5, alpha = "
+             "hop.deg(18.5)} p(r.y, r.vx, r.loss, r.dl)")
+    r = hoplab.slipic(leg=hoplab.leg()).step(y=0.5, vx=2.5, alpha=hoplab.deg(18.5))
+    assert exact([r.y, r.vx, r.loss, r.dl]) == lua_numbers(chunk)
+
+
+def test_terrain_and_deadbeat_plan():
+    steps = "{{x = 0, h = 0}, {x = 1.25, h = -0.08}, {x = 2.65, h = 0.08}}"
+    chunk = (PRINT + "local g = hop.terrain.steps(" + steps + ") p(g:height(1.3), g:height(3)) "
+             "local d = hop.deadbeat{model = hop.slip{}} local plan = d:plan{apex = {y = 0.5, "
+             "vx = 2.5}, target = {y = 0.55, vx = 2.5}} p(plan.alpha)")
+    ground = hoplab.terrain.steps([{"x": 0, "h": 0}, {"x": 1.25, "h": -0.08},
+                                   {"x": 2.65, "h": 0.08}])
+    planner = hoplab.deadbeat(model=hoplab.slip())
+    plan = planner.plan(apex={"y": 0.5, "vx": 2.5}, target={"y": 0.55, "vx": 2.5})
+    assert exact([ground.height(1.3), ground.height(3), plan.alpha]) == lua_numbers(chunk)
+
+
+def test_legsim_run_with_the_planner_and_knee_torque():
+    chunk = (PRINT + "local sim = hop.legsim{} local run = sim:run{y = 0.5, vx = 2.5, steps = 2, "
+             "planner = hop.deadbeat{model = sim:model()}} local kt = hop.knee_torque{trace = "
+             "run.trace} p(run.hops[2].y, run.hops[2].alpha, kt.work, #run.trace)")
+    sim = hoplab.legsim()
+    run = sim.run(y=0.5, vx=2.5, steps=2, planner=hoplab.deadbeat(model=sim.model()))
+    assert run.ok, run.reason
+    kt = hoplab.knee_torque(trace=run.trace)
+    assert exact([run.hops[1].y, run.hops[1].alpha, kt.work, len(run.trace)]) == lua_numbers(chunk)
+
+
+def test_sweep_rows():
+    chunk = (PRINT + "local t = hop.sweep{model = hop.slip{}, alpha = {0.38, 0.42}, E = 43.4, "
+             "y = {0.45, 0.6}, basins = false, threads = 1} for _, v in ipairs(t:column('y')) do "
+             "p(v) end")
+    trace = hoplab.sweep(model=hoplab.slip(), alpha=[0.38, 0.42], E=43.4, y=[0.45, 0.6],
+                         basins=False, threads=1)
+    table = trace[0] if isinstance(trace, tuple) else trace
+    assert exact(table["y"]) == lua_numbers(chunk)
+
+
+def test_to_csv_writes_what_lua_writes(tmp_cwd):
+    lua("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = " + ALPHA + "}.trace:csv('lua.csv')",
+        cwd=tmp_cwd)
+    path = hoplab.slip().trajectory(y=0.5, vx=2.5, alpha=hoplab.deg(24.3)).trace.to_csv("py.csv")
+    assert path.endswith("py.csv")
+    assert (tmp_cwd / "py.csv").read_bytes() == (tmp_cwd / "lua.csv").read_bytes()
+    assert (tmp_cwd / "py.csv.json").exists() or any(tmp_cwd.glob("py*.json"))

@@ -1,0 +1,36 @@
+"""Ctrl-C (SIGINT) during a study raises KeyboardInterrupt and keeps the finished cells, as in Lua
+(hop.interrupted_study): .study of the exception holds them."""
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import hoplab
+
+
+def test_sigint_stops_a_study_and_keeps_its_finished_cells():
+    model = hoplab.slip()
+    alphas = [0.30 + 0.002 * i for i in range(200)]
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    start = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt) as raised:
+            hoplab.sweep(model=model, alpha=alphas, E=43.4, y=[0.45, 0.6], threads=1,
+                         progress=False)
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 60
+    error = raised.value
+    assert isinstance(error, hoplab.Interrupted)
+    assert "interrupted after" in str(error)
+    study = error.study
+    assert study is not None
+    done = int(str(error).split("after ")[1].split(" of")[0])
+    assert 0 < done < len(alphas) * 2
+
+
+def test_the_runtime_works_after_an_interrupt():
+    assert hoplab.slip().step(y=0.5, vx=2.5, alpha=0.42).ok
