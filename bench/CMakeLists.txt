@@ -14,3 +14,10 @@ hoplab_bench(viability_bench viability_bench.cpp)
 target_link_libraries(viability_bench PRIVATE hoplab_slip hoplab_analysis hoplab_lua)
 hoplab_bench(lua_bench lua_bench.cpp)
 target_link_libraries(lua_bench PRIVATE hoplab_lua)
+if(HOPLAB_BUILD_PYTHON)  # embeds python3 and imports the module from build/python
+  hoplab_bench(python_bench python_bench.cpp)
+  target_link_libraries(python_bench PRIVATE hoplab_lua pybind11::embed)
+  target_compile_definitions(python_bench PRIVATE
+                             HOPLAB_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(python_bench hoplab_python)
+endif()

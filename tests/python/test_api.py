@@ -6,16 +6,9 @@ import re
 import pytest
 
 import hoplab
-from conftest import lua
 
 ISSUE_NAMES = ["slip", "slipic", "leg", "legsim", "deadbeat", "sweep", "viability",
                "knee_torque", "animate", "view", "fit_leg", "trace", "deg", "todeg", "range"]
-
-
-def lua_names():
-    """hop.* functions and methods as the Lua runtime lists them."""
-    text = lua("for _, name in ipairs(hop.__names or {}) do print(name) end")
-    return text.split()
 
 
 def test_every_hop_function_of_the_api_reference_exists_in_python():

@@ -8,6 +8,7 @@ Each Python thread gets its own embedded hoplab runtime (a Lua state is not thre
 object remembers the runtime that made it, and a call on it from another thread waits for that
 runtime. Calls release the GIL while they run, so threads run studies in parallel.
 """
+import re
 import sys
 import threading
 import types
@@ -52,14 +53,14 @@ def _method(lua_name, python_name, spec):
     def invoke(self, args, options):
         return self._hoplab_object.call(method, args, options, python_name)
 
-    return _generate.make_callable(spec, python_name, _NAMES, invoke, method=True)
+    return _generate.make_callable(spec, python_name, _NAMES, invoke, True, _POSITIONAL)
 
 
 def _function(lua_name, python_name, spec):
     def invoke(_, args, options):
         return _session_of(args, options).call(lua_name, args, options, python_name)
 
-    return _generate.make_callable(spec, python_name, _NAMES, invoke, method=False)
+    return _generate.make_callable(spec, python_name, _NAMES, invoke, False, _POSITIONAL)
 
 
 def _make_class(lua_class, specs):
@@ -82,9 +83,11 @@ def _make_class(lua_class, specs):
 
 
 def _generate_api(namespace):
-    global _NAMES
+    global _NAMES, _POSITIONAL
     root = session()
     specs = {spec["name"]: spec for spec in root.function_specs()}
+    _POSITIONAL = frozenset(re.split(r"[.:]", name)[-1] for name, spec in specs.items()
+                            if spec["shape"] == "positional" and len(spec["params"]) == 1)
     classes = root.class_specs()
     prefixes = {}
     for lua_class in classes:
@@ -115,5 +118,6 @@ def _generate_api(namespace):
 
 
 _NAMES = None
+_POSITIONAL = frozenset()
 __all__ = _generate_api(globals()) + ["InputError", "InputTypeError", "Interrupted", "Record",
                                       "LuaFunction", "session"]

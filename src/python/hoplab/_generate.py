@@ -50,20 +50,43 @@ def _param_doc(param, names):
     return lines
 
 
-def python_example(lua, names):
-    """The spec's Lua example in Python form (hop.slip{k = 1} -> hoplab.slip(k=1), s:step -> s.step)."""
+_INNER_TABLE = re.compile(r"(\w+|[)\]])?(\s*)\{([^{}]*)\}")
+
+
+def _convert_table(match, positional):
+    """The innermost Lua table constructor: the options of a call (f{k = 1} -> f(k=1)), the one
+    table argument of a positional function (f{...} -> f([...]) or f(dict(...))), a record
+    (dict(...)) or a list ([...])."""
+    before, space, inner = match.groups()
+    keywords = re.sub(r"(\w)\s*=\s*", r"\1=", inner)
+    is_record = re.search(r"\w\s*=", re.sub(r"\([^()]*\)", "", inner)) is not None
+    table = ("dict(" + keywords + ")") if is_record else "[" + inner + "]"
+    if before and before in positional:
+        return before + "(" + table + ")"
+    if before:
+        return before + "(" + keywords + ")"
+    return space + table
+
+
+def python_example(lua, names, positional=frozenset()):
+    """The spec's Lua example in Python form (hop.slip{k = 1} -> hoplab.slip(k=1), s:step ->
+    s.step, {x = 0} -> dict(x=0), {1, 2} -> [1, 2]); `positional` names the functions that take
+    a table as their one argument. Rough for loops and the like."""
     text = names.python(lua)
     text = re.sub(r"--", "#", text)
     text = re.sub(r"\blocal\s+", "", text)
-    text = re.sub(r"(\w):(\w+)", r"\1.\2", text)
-    text = re.sub(r"(\w|\))\s*\{([^{}]*)\}", r"\1(\2)", text)  # f{...} -> f(...)
-    text = re.sub(r"(\w)\s*=\s*", r"\1=", text)
+    text = re.sub(r"([\w})\]]):(\w+)", r"\1.\2", text)
+    while True:
+        converted = _INNER_TABLE.sub(lambda m: _convert_table(m, positional), text)
+        if converted == text:
+            break
+        text = converted
     text = re.sub(r"\bnil\b", "None", text)
     text = re.sub(r"\btrue\b", "True", text)
     return re.sub(r"\bfalse\b", "False", text)
 
 
-def docstring(spec, python_name, names):
+def docstring(spec, python_name, names, positional=frozenset()):
     call = "%s(%s)" % (python_name, ", ".join(
         p["name"] + ("" if spec["shape"] == "positional" else "=" + _default(p)[1])
         for p in spec["params"]))
@@ -86,7 +109,7 @@ def docstring(spec, python_name, names):
             lines.append("    %s%s: %s" % (column["name"], unit, names.python(column["doc"])))
     if spec["example"]:
         lines += ["", "Example", "-------"]
-        lines += [">>> " + line for line in python_example(spec["example"], names).splitlines()]
+        lines += [">>> " + line for line in python_example(spec["example"], names, positional).splitlines()]
     lines += ["", "Generated from the spec of the Lua API's %s." % spec["name"]]
     return "\n".join(lines)
 
@@ -146,7 +169,7 @@ def _arguments(spec, python_name, args, kwargs):
     return tuple(values), None
 
 
-def make_callable(spec, python_name, names, invoke, method):
+def make_callable(spec, python_name, names, invoke, method, positional=frozenset()):
     """A Python function (or method when `method`) calling invoke(self, args, options)."""
     fields = tuple(field["name"] for field in spec["fields"])
 
@@ -166,6 +189,6 @@ def make_callable(spec, python_name, names, invoke, method):
 
     call.__name__ = python_name.rsplit(".", 1)[-1]
     call.__qualname__ = python_name.split(".", 1)[1] if python_name.startswith("hoplab.") else python_name
-    call.__doc__ = docstring(spec, python_name, names)
+    call.__doc__ = docstring(spec, python_name, names, positional)
     call.__signature__ = signature(spec, method)
     return call
