@@ -32,5 +32,8 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS "gnuplot-nox")  # hop.plot runs it
 # What a program built against the installed package needs (find_package(hoplab)).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
     "libeigen3-dev, libsundials-dev, libode-dev, liblua5.4-dev, nlohmann-json3-dev, libboost-dev, pkg-config")
+if(HOPLAB_BUILD_PYTHON)  # the Python module (src/python/) imports numpy
+  string(APPEND CPACK_DEBIAN_PACKAGE_RECOMMENDS ", python3, python3-numpy")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

@@ -11,16 +11,19 @@ target_link_libraries(hoplab_python PRIVATE hoplab_lua Python3::NumPy)
 set(HOPLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/hoplab CACHE INTERNAL "")
 set_target_properties(hoplab_python PROPERTIES OUTPUT_NAME _hoplab
                       LIBRARY_OUTPUT_DIRECTORY ${HOPLAB_PYTHON_PACKAGE_DIR})
-# The package's Python files, copied next to the extension at every build.
+# The package's Python files, copied next to the extension whenever they change.
 set(package_files __init__.py _generate.py _values.py _errors.py _trace.py)
 foreach(file ${package_files})
   list(APPEND package_sources ${CMAKE_CURRENT_SOURCE_DIR}/hoplab/${file})
+  list(APPEND package_copies ${HOPLAB_PYTHON_PACKAGE_DIR}/${file})
+  add_custom_command(OUTPUT ${HOPLAB_PYTHON_PACKAGE_DIR}/${file}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/hoplab/${file}
+                             ${HOPLAB_PYTHON_PACKAGE_DIR}/${file}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hoplab/${file})
 endforeach()
-add_custom_command(TARGET hoplab_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_sources}
-                           ${HOPLAB_PYTHON_PACKAGE_DIR}
-                   COMMENT "hoplab Python package in ${HOPLAB_PYTHON_PACKAGE_DIR}")
-add_custom_target(hoplab_python_sources SOURCES ${package_sources})
+add_custom_target(hoplab_python_package ALL DEPENDS ${package_copies} SOURCES ${package_sources})
+add_dependencies(hoplab_python hoplab_python_package)
+
 # Installed where the system's python3 looks: Debian's dist-packages for packaged modules
 # (/usr/lib/python3/dist-packages) when the prefix is /usr, as in the .deb, and the interpreter's
 # site directory for local installs otherwise (/usr/local/lib/python3.11/dist-packages). Chosen

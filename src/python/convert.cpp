@@ -85,7 +85,7 @@ void push_array(lua_State* L, const py::array& array, const std::string& where) 
                          " array (convert it with .astype(float))");
   if (array.ndim() != 1)
     throw py::value_error(where + " must be a 1-D array (a list of numbers), got shape " +
-                          std::string(py::str(py::tuple(py::cast(array.attr("shape"))))));
+                          std::string(py::str(array.attr("shape"))));
   const auto values = py::array_t<double>(array).unchecked<1>();
   lua_createtable(L, static_cast<int>(values.shape(0)), 0);
   for (py::ssize_t i = 0; i < values.shape(0); ++i) {

@@ -1,8 +1,7 @@
 #include "session.hpp"
 
-#include <pythread.h>
-
 #include "convert.hpp"
+#include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/interrupt.hpp"
 #include "python_errors.hpp"
 
@@ -26,7 +25,7 @@ int run_body(lua_State* L) {
   int results = 0;
   try {
     results = call->body(L, call->data);
-  } catch (...) {  // Lua's own errors (C++ mode) are not caught: they reach the pcall
+  } catch (const std::exception&) {  // Lua's own errors (C++ mode) are no std::exception
     *call->error = std::current_exception();
   }
   if (*call->error) {
@@ -194,6 +193,12 @@ py::object Session::call(const Callee& callee, const py::tuple& args, const py::
     ++sigint_scopes;
     status = lua_pcall(L, nargs, LUA_MULTRET, 0);
     --sigint_scopes;
+    // A Ctrl-C that came after the last poll: Python raises it once this call has returned.
+    if (catch_sigint && interrupt_requested()) {
+      clear_interrupt();
+      py::gil_scoped_acquire gil;
+      PyErr_SetInterrupt();
+    }
   }
   if (status != LUA_OK) raise_error(base);
   callback_error_.reset();

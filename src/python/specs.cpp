@@ -1,5 +1,7 @@
 #include "specs.hpp"
 
+#include <pybind11/stl.h>
+
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/spec.hpp"
 

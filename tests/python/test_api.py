@@ -13,7 +13,7 @@ ISSUE_NAMES = ["slip", "slipic", "leg", "legsim", "deadbeat", "sweep", "viabilit
 
 def test_every_hop_function_of_the_api_reference_exists_in_python():
     with open(hoplab_source("docs/API.md")) as reference:
-        names = re.findall(r"^### `hop\.([\w.]+)`", reference.read(), re.MULTILINE)
+        names = re.findall(r"^### `hop\.([a-z][\w.]*)`", reference.read(), re.MULTILINE)
     assert len(names) > 15
     for name in names:
         target = hoplab

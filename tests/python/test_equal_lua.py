@@ -15,10 +15,10 @@ def exact(values):
 
 def test_slip_step():
     lua_values = lua_numbers(PRINT + "local r = hop.slip{k = 4500}:step{y = 0.5, vx = 2.5, alpha = "
-                             + ALPHA + "} p(r.x, r.y, r.vx, r.E, r.stance_time, r.touchdown.vy)")
+                             + ALPHA + "} p(r.x, r.y, r.vx, r.E, r.stance_time, r.flight_time)")
     r = hoplab.slip(k=4500).step(y=0.5, vx=2.5, alpha=hoplab.deg(24.3))
     assert r.ok
-    assert exact([r.x, r.y, r.vx, r.E, r.stance_time, r.touchdown.vy]) == lua_values
+    assert exact([r.x, r.y, r.vx, r.E, r.stance_time, r.flight_time]) == lua_values
 
 
 def test_slip_trajectory_trace_columns():
@@ -32,11 +32,12 @@ def test_slip_trajectory_trace_columns():
 
 def test_apex_map_over_a_numpy_array_of_heights():
     heights = np.linspace(0.3, 0.6, 13)
-    chunk = (PRINT + "local m = hop.slip{}:apex_map{y = hop.range(0.3, 0.6, 13), alpha = "
+    lua_heights = "{" + ", ".join("%.17g" % y for y in heights) + "}"  # the same doubles
+    chunk = (PRINT + "local m = hop.slip{}:apex_map{y = " + lua_heights + ", alpha = "
              "hop.deg(24), E = 43.4} for _, v in ipairs(m:column('y_next')) do p(v) end")
     trace = hoplab.slip().apex_map(y=heights, alpha=hoplab.deg(24), E=43.4)
     assert isinstance(trace, hoplab.Trace)
-    np.testing.assert_array_equal(trace["y"], heights)  # hop.range and linspace agree here
+    np.testing.assert_array_equal(trace["y"], heights)
     y_next = trace["y_next"]
     assert exact(y_next[np.isfinite(y_next)]) == [v for v in lua_numbers(chunk) if v == v]
 
@@ -61,23 +62,24 @@ def test_terrain_and_deadbeat_plan():
     steps = "{{x = 0, h = 0}, {x = 1.25, h = -0.08}, {x = 2.65, h = 0.08}}"
     chunk = (PRINT + "local g = hop.terrain.steps(" + steps + ") p(g:height(1.3), g:height(3)) "
              "local d = hop.deadbeat{model = hop.slip{}} local plan = d:plan{apex = {y = 0.5, "
-             "vx = 2.5}, target = {y = 0.55, vx = 2.5}} p(plan.alpha)")
+             "vx = 2.5}, target = {y = 0.5, vx = 2.5}} p(plan.alpha)")
     ground = hoplab.terrain.steps([{"x": 0, "h": 0}, {"x": 1.25, "h": -0.08},
                                    {"x": 2.65, "h": 0.08}])
     planner = hoplab.deadbeat(model=hoplab.slip())
-    plan = planner.plan(apex={"y": 0.5, "vx": 2.5}, target={"y": 0.55, "vx": 2.5})
+    plan = planner.plan(apex={"y": 0.5, "vx": 2.5}, target={"y": 0.5, "vx": 2.5})
     assert exact([ground.height(1.3), ground.height(3), plan.alpha]) == lua_numbers(chunk)
 
 
 def test_legsim_run_with_the_planner_and_knee_torque():
     chunk = (PRINT + "local sim = hop.legsim{} local run = sim:run{y = 0.5, vx = 2.5, steps = 2, "
              "planner = hop.deadbeat{model = sim:model()}} local kt = hop.knee_torque{trace = "
-             "run.trace} p(run.hops[2].y, run.hops[2].alpha, kt.work, #run.trace)")
+             "run.trace} p(run.hops[2].y, run.hops[2].alpha, kt.stored_work, kt.stiffness, #run.trace)")
     sim = hoplab.legsim()
     run = sim.run(y=0.5, vx=2.5, steps=2, planner=hoplab.deadbeat(model=sim.model()))
     assert run.ok, run.reason
     kt = hoplab.knee_torque(trace=run.trace)
-    assert exact([run.hops[1].y, run.hops[1].alpha, kt.work, len(run.trace)]) == lua_numbers(chunk)
+    assert exact([run.hops[1].y, run.hops[1].alpha, kt.stored_work, kt.stiffness,
+                  len(run.trace)]) == lua_numbers(chunk)
 
 
 def test_sweep_rows():

@@ -12,14 +12,15 @@ import hoplab
 
 def test_sigint_stops_a_study_and_keeps_its_finished_cells():
     model = hoplab.slip()
-    alphas = [0.30 + 0.002 * i for i in range(200)]
-    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    alphas = [0.30 + 0.001 * i for i in range(400)]
+    stiffnesses = [3000 + 10 * i for i in range(200)]  # 80000 cells: about 5 s
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()
     start = time.perf_counter()
     try:
         with pytest.raises(KeyboardInterrupt) as raised:
-            hoplab.sweep(model=model, alpha=alphas, E=43.4, y=[0.45, 0.6], threads=1,
-                         progress=False)
+            hoplab.sweep(model=model, alpha=alphas, k=stiffnesses, E=43.4, y=[0.45, 0.6],
+                         threads=1, progress=False)
     finally:
         timer.cancel()
     assert time.perf_counter() - start < 60
@@ -29,7 +30,7 @@ def test_sigint_stops_a_study_and_keeps_its_finished_cells():
     study = error.study
     assert study is not None
     done = int(str(error).split("after ")[1].split(" of")[0])
-    assert 0 < done < len(alphas) * 2
+    assert 0 < done < len(alphas) * len(stiffnesses)
 
 
 def test_the_runtime_works_after_an_interrupt():

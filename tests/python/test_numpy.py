@@ -34,7 +34,7 @@ def test_units_and_metadata():
     trace = run().trace
     assert trace.units["y"] == "m" and trace.units["vx"] == "m/s" and trace.units["E_total"] == "J"
     assert trace.names[0] == "t"
-    assert trace.metadata["parameters"]["k"] == 4000
+    assert trace.metadata["model"]["k"] == 4000
 
 
 def test_energy_is_conserved_along_the_shared_columns():

@@ -93,8 +93,8 @@ def docstring(spec, python_name, names, positional=frozenset()):
     returns = names.python(spec["returns"])
     lines = [call + (" -> " + returns if returns else ""), "", names.python(spec["summary"])]
     if spec["params"]:
-        lines += ["", "Parameters" if spec["shape"] == "positional" else "Keyword arguments",
-                  "----------"]
+        title = "Parameters" if spec["shape"] == "positional" else "Keyword arguments"
+        lines += ["", title, "-" * len(title)]
         for param in spec["params"]:
             lines += _param_doc(param, names)
     if returns or spec["fields"]:
@@ -171,7 +171,7 @@ def _arguments(spec, python_name, args, kwargs):
 
 def make_callable(spec, python_name, names, invoke, method, positional=frozenset()):
     """A Python function (or method when `method`) calling invoke(self, args, options)."""
-    fields = tuple(field["name"] for field in spec["fields"])
+    fields = frozenset(name.strip() for field in spec["fields"] for name in field["name"].split(","))
 
     def call(*args, **kwargs):
         if method:
