@@ -23,20 +23,23 @@ set_tests_properties(python.test_threads PROPERTIES RUN_SERIAL TRUE)
 
 # The notebook, run as CI runs it: nbconvert executes every cell with a kernel that is this
 # build's /usr/bin/python3 on build/python (a kernelspec of our own in the build tree, so a
-# python3 on PATH, e.g. pyenv's, is never the kernel) and fails on any error.
+# python3 on PATH, e.g. pyenv's, is never the kernel) and fails on any error. It runs on a copy
+# in build/example-out/notebooks/, where the files it writes land.
 set(kernel_dir ${PROJECT_BINARY_DIR}/python/jupyter/kernels/hoplab-python3)
 file(MAKE_DIRECTORY ${kernel_dir})
 file(WRITE ${kernel_dir}/kernel.json
      "{\"argv\": [\"${Python3_EXECUTABLE}\", \"-m\", \"ipykernel_launcher\", \"-f\", "
      "\"{connection_file}\"], \"display_name\": \"hoplab (build tree)\", \"language\": \"python\", "
-     "\"env\": {\"PYTHONPATH\": \"${PROJECT_BINARY_DIR}/python\", \"MPLBACKEND\": \"Agg\"}}\n")
+     "\"env\": {\"PYTHONPATH\": \"${PROJECT_BINARY_DIR}/python\"}}\n")
+set(notebook_dir ${PROJECT_BINARY_DIR}/example-out/notebooks)
+configure_file(${PROJECT_SOURCE_DIR}/examples/notebooks/first_hop.ipynb
+               ${notebook_dir}/first_hop.ipynb COPYONLY)
 add_test(NAME example.notebook_first_hop
          COMMAND ${Python3_EXECUTABLE} -m nbconvert --to notebook --execute
                  --ExecutePreprocessor.kernel_name=hoplab-python3
-                 --ExecutePreprocessor.timeout=120
-                 --output-dir ${PROJECT_BINARY_DIR}/example-out/notebooks
-                 ${PROJECT_SOURCE_DIR}/examples/notebooks/first_hop.ipynb
-         WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/example-out)
+                 --ExecutePreprocessor.timeout=120 --output first_hop.executed.ipynb
+                 ${notebook_dir}/first_hop.ipynb
+         WORKING_DIRECTORY ${notebook_dir})
 set_tests_properties(example.notebook_first_hop PROPERTIES
-                     ENVIRONMENT "JUPYTER_PATH=${PROJECT_BINARY_DIR}/python/jupyter;MPLBACKEND=Agg"
+                     ENVIRONMENT "JUPYTER_PATH=${PROJECT_BINARY_DIR}/python/jupyter"
                      LABELS example TIMEOUT 300)
