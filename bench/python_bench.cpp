@@ -32,7 +32,8 @@ py::module_& python() {
 import numpy as np
 import hoplab
 s = hoplab.slip()
-heights = np.linspace(0.3, 0.6, )" + std::to_string(kHeights) + R"()
+heights = np.linspace(0.3, 0.6, )" +
+                 std::to_string(kHeights) + R"()
 def steps(n, alpha):
     for _ in range(n):
         r = s.step(y=0.5, vx=2.5, alpha=alpha)

@@ -218,8 +218,8 @@ py::object table_to_python(lua_State* L, const std::shared_ptr<Session>& session
   bool list = true;
   for (lua_pushnil(L); lua_next(L, index); lua_pop(L, 1)) {
     ++keys;
-    list = list && lua_isinteger(L, -2) && lua_tointeger(L, -2) >= 1 &&
-           lua_tointeger(L, -2) <= length;
+    list =
+        list && lua_isinteger(L, -2) && lua_tointeger(L, -2) >= 1 && lua_tointeger(L, -2) <= length;
   }
   if (list && keys == length) return list_to_python(L, session, index, length, depth);
   py::dict dict;
@@ -249,8 +249,7 @@ py::object object_to_python(lua_State* L, const std::shared_ptr<Session>& sessio
 
 }  // namespace
 
-py::object to_python(lua_State* L, const std::shared_ptr<Session>& session, int index,
-                     int depth) {
+py::object to_python(lua_State* L, const std::shared_ptr<Session>& session, int index, int depth) {
   index = lua_absindex(L, index);
   if (depth > kMaxDepth) throw py::value_error("hoplab: a Lua table nested too deeply (a cycle?)");
   luaL_checkstack(L, 4, "hoplab: nested too deeply");

@@ -39,8 +39,7 @@ PYBIND11_MODULE(_hoplab, module) {
           "call",
           [](const LuaObject& object, const std::string& method, const py::tuple& args,
              const py::object& options, const std::string& python_name) {
-            return object.session()->call(Callee{"", &object, method}, args, options,
-                                          python_name);
+            return object.session()->call(Callee{"", &object, method}, args, options, python_name);
           },
           py::arg("method"), py::arg("args"), py::arg("options"), py::arg("python_name"),
           "Calls the object's method (or the object, a Lua function, when method is \"\").")

@@ -10,7 +10,8 @@ namespace hoplab::python {
 
 namespace py = pybind11;
 
-// Creates _hoplab.LuaError (an Exception) and _hoplab.Interrupted (a KeyboardInterrupt) in `module`.
+// Creates _hoplab.LuaError (an Exception) and _hoplab.Interrupted (a KeyboardInterrupt) in
+// `module`.
 void define_errors(py::module_& module);
 
 // A Lua error, its message as Lua has it ("hop.slip: k must be > 0, got -5").

@@ -76,8 +76,9 @@ int push_call(lua_State* L, void* data) {
   if (call.callee->object) {
     const LuaObject& object = *call.callee->object;
     if (object.session() != session)
-      throw py::value_error(*call.python_name + ": the object belongs to another thread's hoplab "
-                                                "session");
+      throw py::value_error(*call.python_name +
+                            ": the object belongs to another thread's hoplab "
+                            "session");
     if (call.callee->method.empty()) {
       lua_rawgeti(L, LUA_REGISTRYINDEX, object.ref());
     } else {
@@ -187,7 +188,8 @@ py::object Session::call(const Callee& callee, const py::tuple& args, const py::
   int status;
   {
     py::gil_scoped_release no_gil;
-    const bool catch_sigint = sigint_scopes == 0 && PyThread_get_thread_ident() == main_thread_ident;
+    const bool catch_sigint =
+        sigint_scopes == 0 && PyThread_get_thread_ident() == main_thread_ident;
     std::unique_ptr<lua::InterruptScope> sigint;
     if (catch_sigint) sigint = std::make_unique<lua::InterruptScope>();
     ++sigint_scopes;
@@ -235,10 +237,9 @@ void Session::raise_error(int base) {
     lua_settop(L, base);
     raise_interrupted(message, study.result);
   }
-  const std::string message =
-      lua_type(L, -1) == LUA_TSTRING
-          ? std::string(lua_tostring(L, -1))
-          : std::string("(error object is a ") + luaL_typename(L, -1) + " value)";
+  const std::string message = lua_type(L, -1) == LUA_TSTRING ? std::string(lua_tostring(L, -1))
+                                                             : std::string("(error object is a ") +
+                                                                   luaL_typename(L, -1) + " value)";
   lua_settop(L, base);
   raise_lua_error(message);
 }

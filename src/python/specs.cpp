@@ -10,15 +10,24 @@ namespace {
 
 const char* type_name(lua::ParamType type) {
   switch (type) {
-    case lua::ParamType::number: return "number";
-    case lua::ParamType::integer: return "integer";
-    case lua::ParamType::boolean: return "boolean";
-    case lua::ParamType::string: return "string";
-    case lua::ParamType::choice: return "choice";
-    case lua::ParamType::numbers: return "numbers";
-    case lua::ParamType::strings: return "strings";
-    case lua::ParamType::table: return "table";
-    case lua::ParamType::value: return "value";
+    case lua::ParamType::number:
+      return "number";
+    case lua::ParamType::integer:
+      return "integer";
+    case lua::ParamType::boolean:
+      return "boolean";
+    case lua::ParamType::string:
+      return "string";
+    case lua::ParamType::choice:
+      return "choice";
+    case lua::ParamType::numbers:
+      return "numbers";
+    case lua::ParamType::strings:
+      return "strings";
+    case lua::ParamType::table:
+      return "table";
+    case lua::ParamType::value:
+      return "value";
   }
   return "value";
 }

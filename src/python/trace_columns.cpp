@@ -13,7 +13,8 @@ Trace& trace_of(lua_State* L, const LuaObject& object) {
   lua_rawgeti(L, LUA_REGISTRYINDEX, object.ref());
   Trace* trace = lua::test_object<Trace>(L, -1);
   lua_pop(L, 1);
-  if (!trace) throw py::type_error("hoplab: a hop.Trace was expected, got a " + object.class_name());
+  if (!trace)
+    throw py::type_error("hoplab: a hop.Trace was expected, got a " + object.class_name());
   return *trace;
 }
 
