@@ -92,6 +92,25 @@ def test_sweep_rows():
     assert exact(table["y"]) == lua_numbers(chunk)
 
 
+def test_viability_kernel():
+    chunk = (PRINT + "local v = hop.viability{model = hop.slip{}, state = {y = {0.3, 0.4, 0.5, "
+             "0.6}}, E = 43.4, action = {alpha = {0.3, 0.4, 0.5}}, progress = false} "
+             "p(v.kernel_size, v.viable_pairs, v.kernel_lower, v.kernel_upper)")
+    v = hoplab.viability(model=hoplab.slip(), state={"y": [0.3, 0.4, 0.5, 0.6]}, E=43.4,
+                         action={"alpha": [0.3, 0.4, 0.5]}, progress=False)
+    assert exact([v.kernel_size, v.viable_pairs, v.kernel_lower, v.kernel_upper]) == \
+        lua_numbers(chunk)
+
+
+def test_map_with_a_python_function_as_fn():
+    # hop.map calls fn for each job; a Python callable serves as well as a Lua function.
+    chunk = PRINT + ("local t = hop.map{n = 4, fn = function(job) return {v = job * 2.5, "
+                     "w = hop.deg(job)} end} for i = 1, #t do p(t:row(i).v, t:row(i).w) end")
+    rows, failed = hoplab.map(n=4, fn=lambda job, i: {"v": job * 2.5, "w": hoplab.deg(job)})
+    assert failed == []
+    assert exact([x for i in range(4) for x in (rows["v"][i], rows["w"][i])]) == lua_numbers(chunk)
+
+
 def test_to_csv_writes_what_lua_writes(tmp_cwd):
     lua("hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = " + ALPHA + "}.trace:csv('lua.csv')",
         cwd=tmp_cwd)

@@ -37,7 +37,7 @@ def _param_doc(param, names):
     unit = " [%s]" % param["unit"] if param["unit"] else ""
     _, default = _default(param)
     lines = ["%s : %s%s, %s" % (param["name"], kind, unit,
-                                "required" if param["required"] else "default " + default)]
+                                "required" if param["required"] else "default " + names.python(default))]
     doc = names.python(param["doc"])
     if param["choices"]:
         doc += "; one of " + ", ".join(map(repr, param["choices"]))
@@ -88,7 +88,7 @@ def python_example(lua, names, positional=frozenset()):
 
 def docstring(spec, python_name, names, positional=frozenset()):
     call = "%s(%s)" % (python_name, ", ".join(
-        p["name"] + ("" if spec["shape"] == "positional" else "=" + _default(p)[1])
+        p["name"] + ("" if spec["shape"] == "positional" else "=" + names.python(_default(p)[1]))
         for p in spec["params"]))
     returns = names.python(spec["returns"])
     lines = [call + (" -> " + returns if returns else ""), "", names.python(spec["summary"])]
