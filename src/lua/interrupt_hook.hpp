@@ -8,7 +8,7 @@
 #include <lua.hpp>
 #include <string>
 
-#include "hoplab/lua/interrupt.hpp"  // InterruptScope, is_interrupt_error
+#include "hoplab/lua/interrupt.hpp"  // is_interrupt_error
 
 namespace hoplab::lua {
 
@@ -17,5 +17,14 @@ void install_interrupt_hook(lua_State* L);
 
 // Pushes an interrupt error object with `message` ("interrupted after 3 of 10 cells").
 void push_interrupt_error(lua_State* L, const std::string& message);
+
+// Installs the SIGINT handler for the lifetime of the object.
+class InterruptScope {
+ public:
+  InterruptScope();
+  ~InterruptScope();
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+};
 
 }  // namespace hoplab::lua

@@ -5,7 +5,7 @@ if(NOT HOPLAB_BUILD_PYTHON)
   return()
 endif()
 pybind11_add_module(hoplab_python MODULE module.cpp session.cpp convert.cpp specs.cpp
-                    trace_columns.cpp python_errors.cpp)
+                    trace_columns.cpp python_errors.cpp sigint.cpp)
 target_compile_options(hoplab_python PRIVATE ${HOPLAB_WARNINGS})
 target_link_libraries(hoplab_python PRIVATE hoplab_lua Python3::NumPy)
 set(HOPLAB_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/hoplab CACHE INTERNAL "")

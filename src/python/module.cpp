@@ -7,6 +7,7 @@
 
 #include "python_errors.hpp"
 #include "session.hpp"
+#include "sigint.hpp"
 #include "specs.hpp"
 #include "trace_columns.hpp"
 
@@ -18,6 +19,7 @@ using hoplab::python::Session;
 PYBIND11_MODULE(_hoplab, module) {
   module.doc() = "hoplab's C++ core and embedded Lua API (use the package hoplab)";
   hoplab::python::define_errors(module);
+  hoplab::python::install_sigint_forwarder();
 
   py::class_<Session, std::shared_ptr<Session>>(module, "Session")
       .def(py::init<>())

@@ -1,17 +1,17 @@
 #include "session.hpp"
 
+#include <optional>
+
 #include "convert.hpp"
 #include "hoplab/core/interrupt.hpp"
 #include "hoplab/lua/interrupt.hpp"
 #include "python_errors.hpp"
+#include "sigint.hpp"
 
 namespace hoplab::python {
 namespace {
 
-// Ctrl-C reaches a Lua call through the runtime's SIGINT scope (lua/interrupt.hpp), which only
-// the main thread installs (the handler is process-wide, and Python delivers KeyboardInterrupt
-// to the main thread only), and only once when calls nest through a Python callback.
-thread_local int sigint_scopes = 0;
+// Ctrl-C stops calls on the main thread (sigint.hpp), where Python delivers KeyboardInterrupt.
 unsigned long main_thread_ident = 0;
 
 struct ProtectedBody {
@@ -188,13 +188,11 @@ py::object Session::call(const Callee& callee, const py::tuple& args, const py::
   int status;
   {
     py::gil_scoped_release no_gil;
-    const bool catch_sigint =
-        sigint_scopes == 0 && PyThread_get_thread_ident() == main_thread_ident;
-    std::unique_ptr<lua::InterruptScope> sigint;
-    if (catch_sigint) sigint = std::make_unique<lua::InterruptScope>();
-    ++sigint_scopes;
+    const bool catch_sigint = PyThread_get_thread_ident() == main_thread_ident;
+    std::optional<SigintToHoplab> sigint;
+    if (catch_sigint) sigint.emplace();
     status = lua_pcall(L, nargs, LUA_MULTRET, 0);
-    --sigint_scopes;
+    sigint.reset();
     // A Ctrl-C that came after the last poll: Python raises it once this call has returned.
     if (catch_sigint && interrupt_requested()) {
       clear_interrupt();

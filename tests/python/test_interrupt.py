@@ -35,3 +35,13 @@ def test_sigint_stops_a_study_and_keeps_its_finished_cells():
 
 def test_the_runtime_works_after_an_interrupt():
     assert hoplab.slip().step(y=0.5, vx=2.5, alpha=0.42).ok
+
+
+def test_sigint_outside_hoplab_calls_is_pythons_keyboard_interrupt():
+    # The module's SIGINT handler forwards to Python's own while no hoplab call runs.
+    hoplab.slip()
+    with pytest.raises(KeyboardInterrupt) as raised:
+        os.kill(os.getpid(), signal.SIGINT)
+        for _ in range(1000):
+            time.sleep(0.01)
+    assert not isinstance(raised.value, hoplab.Interrupted)
