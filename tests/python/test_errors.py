@@ -99,7 +99,10 @@ def test_an_object_of_another_class():
     with pytest.raises(hoplab.InputTypeError, match=r"hoplab.legsim: leg must be a hoplab.Leg, got "
                                                     r"hoplab.Slip"):
         hoplab.legsim(leg=hoplab.slip())
-    with pytest.raises(hoplab.InputTypeError, match=r"call it on a hoplab object"):
+    with pytest.raises(hoplab.InputTypeError, match=r"Slip.step: self must be a hoplab.Slip, got a "
+                                                    r"hoplab.Leg"):
+        hoplab.Slip.step(hoplab.leg(), y=0.5)
+    with pytest.raises(hoplab.InputTypeError, match=r"self must be a hoplab.Slip, got a int"):
         hoplab.Slip.step(5, y=0.5)
 
 

@@ -47,20 +47,20 @@ def _repr(self):
     return "<hoplab %s>" % _NAMES.python(text)
 
 
-def _method(lua_name, python_name, spec):
+def _method(lua_class, lua_name, python_name, spec):
     method = lua_name.split(":", 1)[1]
 
     def invoke(self, args, options):
         return self._hoplab_object.call(method, args, options, python_name)
 
-    return _generate.make_callable(spec, python_name, _NAMES, invoke, True, _POSITIONAL)
+    return _generate.make_callable(spec, python_name, _NAMES, invoke, lua_class, _POSITIONAL)
 
 
 def _function(lua_name, python_name, spec):
     def invoke(_, args, options):
         return _session_of(args, options).call(lua_name, args, options, python_name)
 
-    return _generate.make_callable(spec, python_name, _NAMES, invoke, False, _POSITIONAL)
+    return _generate.make_callable(spec, python_name, _NAMES, invoke, None, _POSITIONAL)
 
 
 def _make_class(lua_class, specs):
@@ -70,8 +70,8 @@ def _make_class(lua_class, specs):
              ", ".join(m.split(":", 1)[1] for m in lua_class["methods"])}
     bases = (LuaValue,)
     for lua_name in lua_class["methods"]:
-        attrs[lua_name.split(":", 1)[1]] = _method(lua_name, name + "." + lua_name.split(":", 1)[1],
-                                                    specs[lua_name])
+        method = lua_name.split(":", 1)[1]
+        attrs[method] = _method(lua_class["name"], lua_name, name + "." + method, specs[lua_name])
     if lua_class["name"] == "hop.Trace":  # numpy columns (_trace.py) over the generated methods
         bases = (TraceColumns, LuaValue)
         attrs["__slots__"] = ("_column_views",)

@@ -169,14 +169,23 @@ def _arguments(spec, python_name, args, kwargs):
     return tuple(values), None
 
 
+def _describe(value):
+    if isinstance(value, _values.LuaValue):
+        return "a " + value._hoplab_object.class_name.replace("hop.", "hoplab.")
+    return "a " + type(value).__name__
+
+
 def make_callable(spec, python_name, names, invoke, method, positional=frozenset()):
-    """A Python function (or method when `method`) calling invoke(self, args, options)."""
+    """A Python function calling invoke(self, args, options); a method of the Lua class `method`
+    ("hop.Slip") unless that is None."""
     fields = frozenset(name.strip() for field in spec["fields"] for name in field["name"].split(","))
 
     def call(*args, **kwargs):
         if method:
-            if not args or not isinstance(args[0], _values.LuaValue):
-                raise _errors.InputTypeError("%s: call it on a hoplab object" % python_name)
+            if not args or not isinstance(args[0], _values.LuaValue) or \
+                    args[0]._hoplab_object.class_name != method:
+                raise _errors.InputTypeError("%s: self must be a %s, got %s" % (
+                    python_name, names.python(method), _describe(args[0]) if args else "nothing"))
             self, args = args[0], args[1:]
         else:
             self = None
@@ -190,5 +199,5 @@ def make_callable(spec, python_name, names, invoke, method, positional=frozenset
     call.__name__ = python_name.rsplit(".", 1)[-1]
     call.__qualname__ = python_name.split(".", 1)[1] if python_name.startswith("hoplab.") else python_name
     call.__doc__ = docstring(spec, python_name, names, positional)
-    call.__signature__ = signature(spec, method)
+    call.__signature__ = signature(spec, method is not None)
     return call
