@@ -86,3 +86,27 @@ def test_run_result_fields():
 
 def test_repr_uses_the_lua_text():
     assert repr(hoplab.slip()).startswith("<hoplab hoplab.Slip")
+
+
+def test_every_option_of_every_spec_is_in_its_docstring_and_signature():
+    classes = {spec["name"]: spec for spec in hoplab.session().class_specs()}
+    owners = {method: cls for cls, spec in classes.items() for method in spec["methods"]}
+    checked = 0
+    for spec in hoplab.session().function_specs():
+        name = spec["name"]
+        if name.startswith("hop."):
+            target = hoplab
+            for part in name.split(".")[1:]:
+                target = getattr(target, part)
+        elif name in owners:
+            target = getattr(getattr(hoplab, owners[name].split(".")[1]), name.split(":")[1])
+        else:
+            continue  # help(), metamethods
+        parameters = inspect.signature(target).parameters
+        for param in spec["params"]:
+            unit = " [%s]" % param["unit"] if param["unit"] else ""
+            assert "\n%s : " % param["name"] in target.__doc__, (name, param["name"])
+            assert unit in target.__doc__
+            assert param["name"] in parameters or "options" in parameters, (name, param["name"])
+        checked += 1
+    assert checked > 40

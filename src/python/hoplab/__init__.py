@@ -8,6 +8,8 @@ Each Python thread gets its own embedded hoplab runtime (a Lua state is not thre
 object remembers the runtime that made it, and a call on it from another thread waits for that
 runtime. Calls release the GIL while they run, so threads run studies in parallel.
 """
+import functools
+import inspect
 import re
 import sys
 import threading
@@ -63,6 +65,17 @@ def _function(lua_name, python_name, spec):
     return _generate.make_callable(spec, python_name, _NAMES, invoke, None, _POSITIONAL)
 
 
+def _python_override(own, generated):
+    """`own` (a method of _trace.py over the generated one) documented as both."""
+    def method(*args, **kwargs):
+        return own(*args, **kwargs)
+
+    functools.update_wrapper(method, own)
+    method.__doc__ = generated.__doc__ + "\n\nIn Python: " + inspect.cleandoc(own.__doc__)
+    method.__signature__ = inspect.signature(own)
+    return method
+
+
 def _make_class(lua_class, specs):
     name = _generate.python_class_name(lua_class["name"])
     attrs = {"__slots__": (), "__module__": __name__, "__repr__": _repr,
@@ -76,7 +89,8 @@ def _make_class(lua_class, specs):
         bases = (TraceColumns, LuaValue)
         attrs["__slots__"] = ("_column_views",)
         for key in [k for k in attrs if k in vars(TraceColumns) and not k.startswith("__")]:
-            attrs["_generated_" + key] = attrs.pop(key)
+            attrs["_generated_" + key] = generated = attrs.pop(key)
+            attrs[key] = _python_override(vars(TraceColumns)[key], generated)
     cls = type(name, bases, attrs)
     CLASSES[lua_class["name"]] = cls
     return cls
