@@ -219,7 +219,10 @@ void Session::raise_error(int base) {
   }
   if (lua::is_interrupt_error(L, -1)) {
     lua_getfield(L, -1, "message");
-    const std::string message = lua_isstring(L, -1) ? lua_tostring(L, -1) : "interrupted";
+    std::string message = lua_isstring(L, -1) ? lua_tostring(L, -1) : "interrupted";
+    const std::string lua_place = "hop.interrupted_study";  // where Lua keeps the cells
+    if (const auto at = message.find(lua_place); at != std::string::npos)
+      message.replace(at, lua_place.size(), "the exception's .study");
     lua_settop(L, base);
     // The cells a study finished before the interrupt (hop.interrupted_study), if any.
     auto read_study = [](lua_State* L, void* data) {

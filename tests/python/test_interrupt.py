@@ -27,10 +27,13 @@ def test_sigint_stops_a_study_and_keeps_its_finished_cells():
     error = raised.value
     assert isinstance(error, hoplab.Interrupted)
     assert "interrupted after" in str(error)
-    study = error.study
-    assert study is not None
+    assert "their rows are in the exception's .study" in str(error)
     done = int(str(error).split("after ")[1].split(" of")[0])
     assert 0 < done < len(alphas) * len(stiffnesses)
+    study = error.study  # the sweep's rows of the finished cells, as Lua's hop.interrupted_study
+    assert isinstance(study, hoplab.Trace)
+    assert study.metadata["cells_done"] == done and study.metadata["complete"] is False
+    assert len(study) > 0 and set(study["alpha"]) <= set(alphas)
 
 
 def test_the_runtime_works_after_an_interrupt():

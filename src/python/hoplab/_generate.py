@@ -194,6 +194,9 @@ def make_callable(spec, python_name, names, invoke, method, positional=frozenset
             result = invoke(self, lua_args, options)
         except _hoplab.LuaError as error:
             raise _errors.translate(error, names) from None
+        except _hoplab.Interrupted as interrupt:  # keeps the finished cells, in Python form
+            interrupt.study = _values.wrap(interrupt.study)
+            raise
         return _values.wrap(result, fields)
 
     call.__name__ = python_name.rsplit(".", 1)[-1]
