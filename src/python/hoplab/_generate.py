@@ -115,28 +115,23 @@ def docstring(spec, python_name, names, positional=frozenset()):
 
 
 def signature(spec, method):
+    """The call's inspect.Signature: options as keyword-only arguments with the spec's defaults
+    (None where hoplab computes the default), positional arguments in order (None for optional
+    ones, and for any after an optional one, as Python requires); **options when an option's
+    name is no Python identifier."""
     params = [inspect.Parameter("self", inspect.Parameter.POSITIONAL_ONLY)] if method else []
-    open_keywords = False
-    kind = (inspect.Parameter.POSITIONAL_OR_KEYWORD if spec["shape"] == "positional"
-            else inspect.Parameter.KEYWORD_ONLY)
+    positional = spec["shape"] == "positional"
+    kind = inspect.Parameter.POSITIONAL_OR_KEYWORD if positional else inspect.Parameter.KEYWORD_ONLY
+    open_keywords = optional_seen = False
     for param in spec["params"]:
         name = param["name"]
         if not name.isidentifier() or keyword.iskeyword(name):
             open_keywords = True
             continue
         default = _default(param)[0]
-        if kind is inspect.Parameter.POSITIONAL_OR_KEYWORD and not param["required"]:
-            default = None
-        elif default is None and not param["required"]:
-            default = None
+        if positional and (not param["required"] or optional_seen):
+            default, optional_seen = None, True
         params.append(inspect.Parameter(name, kind, default=default))
-    if kind is inspect.Parameter.POSITIONAL_OR_KEYWORD:  # optional ones after required ones
-        seen_default = False
-        for i, param in enumerate(params):
-            if param.default is not inspect.Parameter.empty:
-                seen_default = True
-            elif seen_default and param.name != "self":
-                params[i] = param.replace(default=None)
     if open_keywords:
         params.append(inspect.Parameter("options", inspect.Parameter.VAR_KEYWORD))
     return inspect.Signature(params)
