@@ -1,6 +1,7 @@
 #include "study_state.hpp"
 
 #include <chrono>
+#include <new>
 
 #include "hoplab/core/interrupt.hpp"
 
@@ -119,6 +120,8 @@ void StudyState::advance(std::size_t cell, OpenCell& open, std::string& record) 
   CellPlan plan;
   try {
     plan = study_.advance(cell, open.stages);
+  } catch (const std::bad_alloc&) {  // what() would say "std::bad_alloc"
+    return finish_cell(cell, CellResult{CellStatus::failed, {}, "out of memory"}, record);
   } catch (const std::exception& error) {
     return finish_cell(cell, CellResult{CellStatus::failed, {}, error.what()}, record);
   }
