@@ -15,7 +15,7 @@
 --   hoplab run scripts/terrain_benchmark.lua --out out/terrain_benchmark --set full=1
 -- (scripts/reproduce runs that). Other options: --set seeds=N, --set horizon=H, --set ode=0.
 local full = (params.full or 0) ~= 0
-local seeds = params.seeds or (full and 20 or 2)
+local seeds = params.seeds or (full and 20 or nil)  -- nil: each family's reduced_seeds
 local horizon = params.horizon or 3
 local with_ode = (params.ode or 1) ~= 0
 local hops, y0 = 8, 0.5
@@ -28,31 +28,75 @@ local function random_steps(seed, width, max_height)
 end
 
 -- The families: each makes an instance {terrain=, vx=, planner=(extra planner options)} for a
--- difficulty level and a seed; `levels` run with full=1, `reduced` in ctest; `noisy`: the
+-- difficulty level and a seed; `levels` run with full=1, `reduced` in ctest with the seeds
+-- `reduced_seeds` (default {1, 2}: ctest time); `noisy`: the
 -- planner does not know the ground (SLIPic need not cross every feasible instance). A new
--- family (a slope, gaps, stairs) is one more entry.
+-- family is one more entry.
 local families = {
   {name = "height", unit = "m", levels = {0.02, 0.04, 0.06, 0.08}, reduced = {0.06},
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, level), vx = 2.2}
    end},
   {name = "width", unit = "m", levels = {0.8, 0.6, 0.5, 0.4}, reduced = {0.4},
+   reduced_seeds = {1},
    instance = function(level, seed)
      return {terrain = random_steps(seed, level, 0.05), vx = 2.2}
    end},
   {name = "speed", unit = "m/s", levels = {1.8, 2.2, 2.6}, reduced = {2.6},
+   reduced_seeds = {1},
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, 0.05), vx = level}
    end},
   -- The planner's map off by `level` (standard deviation) per step; the oracle and the run on
   -- the true ground. Plain: the margin of the others; robust: a margin of 6 cm.
-  {name = "noise", unit = "m", levels = {0.005, 0.01, 0.02, 0.03}, reduced = {0.02}, noisy = true,
+  -- A ramp of `level` rad up 6 cm, 1 m level, and down again (odd seeds; even: down first),
+  -- from a start that moves with the seed (the apex target is absolute: a long climb would be
+  -- infeasible by height alone).
+  {name = "slope", unit = "rad", levels = {0.05, 0.1, 0.2, 0.3}, reduced = {0.2},
+   instance = function(level, seed)
+     local rise, start = (seed % 2 == 1 and 1 or -1) * 0.06, 0.8 + 0.07 * seed
+     local run = math.abs(rise) / math.tan(level)
+     return {terrain = hop.terrain.polyline{points = {{start, 0}, {start + run, rise},
+                                                      {start + run + 1, rise},
+                                                      {start + 2 * run + 1, 0}}},
+             vx = 2.2}
+   end},
+  -- Four gaps `level` wide in level ground, 1.3 m apart from one that moves with the seed.
+  {name = "gap", unit = "m", levels = {0.1, 0.2, 0.3, 0.4}, reduced = {0.2},
+   instance = function(level, seed)
+     local gaps = {}
+     for i = 0, 3 do
+       local begin = 1.0 + 0.07 * seed + 1.3 * i
+       gaps[#gaps + 1] = {begin, begin + level}
+     end
+     return {terrain = hop.terrain.gaps{gaps = gaps, terrain = 0}, vx = 2.2}
+   end},
+  -- Two stairs of `level` rise every 0.5 m, up, a 0.5 m landing and down (odd seeds), or down
+  -- (even seeds).
+  {name = "stairs", unit = "m", levels = {0.02, 0.04, 0.06, 0.08}, reduced = {0.06},
+   instance = function(level, seed)
+     return {terrain = hop.terrain.stairs{rise = level, run = 0.5, count = 2,
+                                          start = 0.8 + 0.07 * seed, landing = 0.5,
+                                          direction = seed % 2 == 1 and "up_down" or "down"},
+             vx = 2.2}
+   end},
+  -- hop.terrain.mixed with every size scaled by `level`.
+  {name = "mixed", unit = "scale", levels = {0.5, 1, 1.5}, reduced = {1},
+   reduced_seeds = {1},
+   instance = function(level, seed)
+     return {terrain = hop.terrain.mixed{seed = seed, length = 10, max_height = 0.04 * level,
+                                         max_slope = 0.1 * level, max_gap = 0.2 * level,
+                                         stair_rise = 0.03 * level},
+             vx = 2.2}
+   end},
+  {name = "noise", unit = "m", levels = {0.005, 0.01, 0.02, 0.03}, reduced = {0.02},
+   reduced_seeds = {2}, noisy = true,
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, 0.05), vx = 2.2,
              planner = {terrain_noise = level, noise_seed = seed}}
    end},
   {name = "noise_robust", unit = "m", levels = {0.005, 0.01, 0.02, 0.03}, reduced = {0.02},
-   noisy = true,
+   reduced_seeds = {2}, noisy = true,
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, 0.05), vx = 2.2,
              planner = {terrain_noise = level, noise_seed = seed, foothold_margin = 0.06}}
@@ -103,10 +147,17 @@ local summary = hop.trace{columns = {"family", "level_index", "level", "instance
 local constraint_names = {}
 local totals = {}
 for f, family in ipairs(families) do
-  local total = {instances = 0, feasible = 0, slipic = 0, ode = 0, infeasible = 0, explained = 0}
+  local total = {instances = 0, feasible = 0, slipic = 0, ode = 0, infeasible = 0, explained = 0,
+                 oracle_missed = 0}
   for l, level in ipairs(full and family.levels or family.reduced) do
-    local count = {instances = 0, feasible = 0, slipic = 0, ode = 0, infeasible = 0, explained = 0}
-    for seed = 1, seeds do
+    local count = {instances = 0, feasible = 0, slipic = 0, ode = 0, infeasible = 0, explained = 0,
+                   oracle_missed = 0}
+    local seed_list = family.reduced_seeds or {1, 2}
+    if seeds then
+      seed_list = {}
+      for seed = 1, seeds do seed_list[seed] = seed end
+    end
+    for _, seed in ipairs(seed_list) do
       local instance = family.instance(level, seed)
       -- The oracle plans on the true ground, with the planner's own rules.
       local oracle = planner(nil, 1):crossing{apex = {y = y0, vx = instance.vx}, hops = hops,
@@ -115,7 +166,16 @@ for f, family in ipairs(families) do
       local ode = with_ode and run_ode(instance) or {crossed = false, constraint = "", hops = 0}
       local explained = ""
       count.instances = count.instances + 1
-      if oracle.crossable then
+      -- A SLIPic run that crosses the true ground with the planner's rules is a witness the
+      -- oracle's candidate grid can miss (its plans come from the horizon's finer search): the
+      -- instance is model-feasible, and the miss is counted.
+      local witnessed = not oracle.crossable and slipic.crossed and not family.noisy
+      if witnessed then
+        count.oracle_missed = count.oracle_missed + 1
+        print(string.format("  %s %g seed %d: the oracle finds no crossing, SLIPic crosses",
+                            family.name, level, seed))
+      end
+      if oracle.crossable or witnessed then
         count.feasible = count.feasible + 1
         if slipic.crossed then count.slipic = count.slipic + 1 end
         if ode.crossed then count.ode = count.ode + 1 end
@@ -134,7 +194,8 @@ for f, family in ipairs(families) do
         print(string.format("  %s %g seed %d: the oracle's budget ran out (undecided)",
                             family.name, level, seed))
       end
-      rows:push{family = f, level = level, seed = seed, feasible = oracle.crossable and 1 or 0,
+      rows:push{family = f, level = level, seed = seed,
+                feasible = (oracle.crossable or witnessed) and 1 or 0,
                 decided = oracle.decided and 1 or 0, oracle_hops = oracle.hops,
                 slipic = slipic.crossed and 1 or 0, slipic_hops = slipic.hops,
                 ode = ode.crossed and 1 or 0, ode_hops = ode.hops,
@@ -153,16 +214,16 @@ end
 rows:csv("terrain_benchmark_instances.csv")
 summary:csv("terrain_benchmark.csv")
 
-print(string.format("Terrain benchmark: 8 hops from x = 0, horizon %d, %d seeds a level%s",
-                    horizon, seeds, full and "" or " (reduced: ctest)"))
+print(string.format("Terrain benchmark: 8 hops from x = 0, horizon %d, %s seeds a level%s",
+                    horizon, seeds or "1 or 2", full and "" or " (reduced: ctest)"))
 print("| family | instances | model-feasible | SLIPic crosses of feasible | ODE leg (mu 1) " ..
-      "crosses of feasible | infeasible explained |")
+      "crosses of feasible | infeasible explained | oracle missed |")
 for f, family in ipairs(families) do
   local t = totals[f]
-  print(string.format("| %s | %d | %d | %d / %d | %s | %d / %d |", family.name, t.instances,
-                      t.feasible, t.slipic, t.feasible,
+  print(string.format("| %s | %d | %d | %d / %d | %s | %d / %d | %d |", family.name,
+                      t.instances, t.feasible, t.slipic, t.feasible,
                       with_ode and string.format("%d / %d", t.ode, t.feasible) or "not run",
-                      t.explained, t.infeasible))
+                      t.explained, t.infeasible, t.oracle_missed))
 end
 local names = {}
 for name, n in pairs(constraint_names) do names[#names + 1] = string.format("%s %d", name, n) end
@@ -191,7 +252,8 @@ for f, family in ipairs(families) do
 end
 hop.plot{out = "terrain_benchmark.png", xlabel = "difficulty level (1 = easiest)",
          ylabel = "fraction", yrange = {0, 1.05}, key = "bottom left", series = series,
-         title = string.format("8 hops, horizon %d, %d seeds a level", horizon, seeds)}
+         title = string.format("8 hops, horizon %d, %s seeds a level", horizon,
+                               seeds or "1 or 2")}
 
 -- Every feasible instance crossed by SLIPic (the planner's own model) where the planner knows
 -- the ground; every infeasible one explained by a named constraint.

@@ -92,7 +92,7 @@ int DeadbeatPlanner::reach_ahead(const Apex& apex, int ahead, int depth, const T
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                            std::optional<double> near, const NextTarget& next_target) {
   if (knowledge_is_partial(options_)) {
-    const PolylineTerrain map = known_map(terrain, options_, apex.x);
+    const GappedTerrain map = known_map(terrain, options_, apex.x);
     return plan_known(apex, target, map, near, next_target);
   }
   return plan_known(apex, target, terrain, near, next_target);

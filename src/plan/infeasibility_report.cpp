@@ -45,6 +45,16 @@ std::vector<std::pair<double, double>> blocked_footholds(const Terrain& terrain,
   return out;
 }
 
+// The terrain's gaps (Terrain::gaps()) that overlap [lo, hi], as text ("" without any).
+std::string gaps_text(const Terrain& terrain, double lo, double hi) {
+  std::string out;
+  if (const std::vector<GapInterval>* gaps = terrain.gaps())
+    for (const GapInterval& g : *gaps)
+      if (g.end >= lo && g.begin <= hi)
+        out += (out.empty() ? "" : ", ") + interval_text(g.begin, g.end);
+  return out;
+}
+
 // The least |apex height miss| of a safe control at the hop's energy: the safe control nearest
 // each root (any miss), or the closest safe control (refined from the grid).
 double height_needed(PlanSearch& search, const std::vector<Probe>& roots,
@@ -76,7 +86,34 @@ double speed_needed(PlanSearch& search) {
   return Infeasibility::kUnknown;
 }
 
-void explain_reach(PlanSearch& search, Infeasibility& out) {
+// The gaps of the terrain that the failed controls' feet touched down in or at the edge of
+// (edge_contact at a gap's edge, in_gap), as text ("" when none did).
+std::string gaps_touched(const Terrain& terrain, const std::vector<Probe>& scanned) {
+  const std::vector<GapInterval>* gaps = terrain.gaps();
+  if (!gaps) return "";
+  constexpr double kAtEdge = 1e-6;  // m
+  std::string out;
+  for (const GapInterval& g : *gaps) {
+    const bool touched = std::any_of(scanned.begin(), scanned.end(), [&](const Probe& p) {
+      return (p.failure == Failure::edge_contact || p.failure == Failure::in_gap) &&
+             p.foothold_x >= g.begin - kAtEdge && p.foothold_x <= g.end + kAtEdge;
+    });
+    if (touched) out += (out.empty() ? "" : ", ") + interval_text(g.begin, g.end);
+  }
+  return out;
+}
+
+void explain_reach(PlanSearch& search, const std::vector<Probe>& scanned, Infeasibility& out) {
+  // Every control fails; where their feet come down in a gap, the gap is the constraint.
+  const std::string gaps = gaps_touched(search.terrain(), scanned);
+  if (!gaps.empty()) {
+    out.constraint = "foothold";
+    out.message = "no plan for the hop (foothold): no " + search.range_text() +
+                  " completes the hop from apex " + apex_text(search.apex()) +
+                  ": their feet come down in the gaps " + gaps +
+                  " (the gaps allow no foothold), e.g. " + search.last_failure();
+    return;
+  }
   out.constraint = "reach";
   out.message = "no plan for the hop (reach): no " + search.range_text() +
                 " completes the hop from apex " + apex_text(search.apex()) + ": " +
@@ -147,7 +184,7 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
         std::isnan(out.foothold_max) ? p.foothold_x : std::max(out.foothold_max, p.foothold_x);
   }
   if (std::isnan(out.apex_min)) {
-    explain_reach(search, out);
+    explain_reach(search, scanned, out);
     return out;
   }
   const double y = search.target().y, margin = search.options().foothold_margin;
@@ -166,6 +203,7 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
   }
   out.constraint = "foothold";
   out.blocked = blocked_footholds(search.terrain(), out.foothold_min, out.foothold_max, margin);
+  const std::string gaps = gaps_text(search.terrain(), out.foothold_min, out.foothold_max);
   std::string blocked;
   for (const auto& [lo, hi] : out.blocked)
     blocked += (blocked.empty() ? "" : ", ") + interval_text(lo, hi);
@@ -175,6 +213,7 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
                 " from every step edge; the footholds reachable are x in " +
                 interval_text(out.foothold_min, out.foothold_max) +
                 (blocked.empty() ? "" : ", of which the step edges block " + blocked) +
+                (gaps.empty() ? "" : " (the gaps " + gaps + " allow no foothold)") +
                 remedies(search, roots, scanned, out);
   return out;
 }

@@ -114,6 +114,8 @@ Probe PlanSearch::probe(double u, double dE) {
   }
   if (!r.ok) {
     last_failure_ = std::string(failure_name(r.failure)) + ": " + r.detail;
+    p.failure = r.failure;
+    p.foothold_x = r.touchdown.foot_x;
     return p;
   }
   p.ok = true;

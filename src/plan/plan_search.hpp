@@ -28,6 +28,9 @@ struct Probe {
   double loss = 0.0;  // the impact loss of its touchdown (J, SLIPic)
   double foothold_x = 0.0;
   bool safe = false;  // ok, and the foothold at least the margin from every riser
+  // Why a step that is not ok failed; for a foothold failure (edge_contact, in_gap) foothold_x
+  // is where its foot touched down.
+  Failure failure = Failure::none;
 };
 
 // Among candidates, the one whose control is nearest `near`, else the first (smallest).

@@ -1,10 +1,13 @@
 #include "terrain_knowledge.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/polyline_terrain.hpp"
 
 namespace hoplab {
 namespace {
@@ -38,13 +41,23 @@ std::vector<TerrainVertex> cut_at(const std::vector<TerrainVertex>& vertices, do
   return out;
 }
 
+// The truth's gaps the map shows: those that begin before x_end (all without a horizon), one
+// that runs on beyond x_end cut there (its far edge is not seen).
+std::vector<GapInterval> known_gaps(const Terrain& truth, double x_end) {
+  std::vector<GapInterval> out;
+  if (const std::vector<GapInterval>* gaps = truth.gaps())
+    for (const GapInterval& g : *gaps)
+      if (g.begin < x_end) out.push_back({g.begin, std::min(g.end, x_end)});
+  return out;
+}
+
 }  // namespace
 
 bool knowledge_is_partial(const PlannerOptions& options) {
   return options.terrain_noise > 0 || std::isfinite(options.sensing_horizon);
 }
 
-PolylineTerrain known_map(const Terrain& truth, const PlannerOptions& options, double x_cog) {
+GappedTerrain known_map(const Terrain& truth, const PlannerOptions& options, double x_cog) {
   const std::vector<TerrainVertex>* profile = truth.profile();
   if (!profile) {
     const bool noisy = options.terrain_noise > 0;
@@ -56,9 +69,12 @@ PolylineTerrain known_map(const Terrain& truth, const PlannerOptions& options, d
   }
   std::vector<TerrainVertex> vertices = *profile;
   if (options.terrain_noise > 0) add_noise(vertices, options.terrain_noise, options.noise_seed);
-  if (std::isfinite(options.sensing_horizon))
-    vertices = cut_at(vertices, x_cog + options.sensing_horizon);
-  return PolylineTerrain(std::move(vertices));
+  const double x_end = x_cog + options.sensing_horizon;  // +infinity without a horizon
+  if (std::isfinite(x_end)) vertices = cut_at(vertices, x_end);
+  // The profile already has the holes; cut again over it, each gap's corners are the same (the
+  // floor kGapDepth below its nearer edges), and the planner's foothold rules see gaps().
+  return GappedTerrain(std::make_shared<PolylineTerrain>(std::move(vertices)),
+                       known_gaps(truth, x_end));
 }
 
 }  // namespace hoplab

@@ -5,8 +5,10 @@
 // step of a step terrain) offset in height by its own normal deviate of that standard deviation,
 // the same for every plan of a planner (drawn in order from noise_seed with a 64-bit Mersenne
 // Twister and the Box-Muller transform, so the same seed gives the same map on every machine).
+// The truth's gaps (Terrain::gaps()) are on the map too, as far as the horizon (a gap that runs
+// on beyond it cut there), with the offset heights of their edges.
 // The simulation runs on the true ground; a plan is made on the map.
-#include "hoplab/core/polyline_terrain.hpp"
+#include "hoplab/core/gapped_terrain.hpp"
 #include "hoplab/plan/deadbeat.hpp"
 
 namespace hoplab {
@@ -16,6 +18,6 @@ bool knowledge_is_partial(const PlannerOptions& options);
 
 // The map of `truth` for a plan from a CoG at x_cog. Throws InputError (naming the option) for
 // a terrain without a profile (a Lua function: nothing to offset or cut).
-PolylineTerrain known_map(const Terrain& truth, const PlannerOptions& options, double x_cog);
+GappedTerrain known_map(const Terrain& truth, const PlannerOptions& options, double x_cog);
 
 }  // namespace hoplab

@@ -5,9 +5,12 @@
 #include <string>
 
 #include "hoplab/core/errors.hpp"
+#include "hoplab/core/gapped_terrain.hpp"
+#include "hoplab/core/mixed_terrain.hpp"
 #include "hoplab/core/polyline_terrain.hpp"
 #include "hoplab/model/trajectory.hpp"
 #include "hoplab/plan/deadbeat.hpp"
+#include "hoplab/plan/infeasibility.hpp"
 #include "hoplab/slipic/slipic_model.hpp"
 
 namespace hoplab {
@@ -79,6 +82,69 @@ TEST(TerrainKnowledge, NoiseFailsAMarginFreePlanAndARobustOneCrosses) {
     for (const StepResult& step : robust.steps) EXPECT_TRUE(step.ok);
   }
   EXPECT_GE(shown, 1);
+}
+
+TEST(TerrainKnowledge, APlanOnAPartialMapNeverStepsInAGap) {
+  // Level ground with gaps of 10 to 20 cm (a mixed terrain of only those two kinds), planned
+  // with 1.5 m of sight and a map off by 1 cm per step: the map carries the truth's gaps, so no
+  // touchdown of the run on the true ground is inside one (checked here against the gap list),
+  // and some hops fly over one (the check is not vacuous).
+  MixedTerrainShape shape;
+  shape.length = 12;
+  shape.max_height = 0;
+  shape.max_slope = 0;
+  shape.stair_rise = 0;
+  int flown_over = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    shape.seed = seed;
+    const GappedTerrain terrain = mixed_terrain(shape);
+    const std::vector<GapInterval>& gaps = *terrain.gaps();
+    ASSERT_FALSE(gaps.empty());
+    for (const double noise : {0.0, 0.01}) {
+      PlannerOptions options = aware(0.03, noise, seed);
+      options.sensing_horizon = 1.5;
+      HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
+      DeadbeatPlanner planner(planning, options);
+      const CommandSequence commands({{1, 0.5, 2.2, {}}});
+      const TrajectoryResult run = run_trajectory(
+          runner, {0, 0.5, 2.2}, planned_command_law(planner, commands, terrain, nullptr, 8), 8,
+          terrain, 1e-2);
+      EXPECT_NE(run.failure, Failure::in_gap) << seed << " " << noise << ": " << run.detail;
+      double last_foot = -INFINITY;
+      for (const StepResult& step : run.steps) {
+        const double foot = step.touchdown.foot_x;
+        for (const GapInterval& g : gaps) {
+          EXPECT_FALSE(foot >= g.begin && foot <= g.end) << seed << " " << noise << ": " << foot;
+          if (last_foot < g.begin && foot > g.end) ++flown_over;
+        }
+        last_foot = step.liftoff.foot_x;
+      }
+    }
+  }
+  EXPECT_GE(flown_over, 4);
+}
+
+TEST(TerrainKnowledge, AGapOverTheReachableFootholdsIsNamedOnAPartialMap) {
+  // A gap from 0.15 to 0.9 m covers every foothold the first hop from x = 0 can reach (0.23 to
+  // 0.75 m at 2.2 m/s): no plan, explained as the foothold constraint with the gap named, on
+  // the true ground and on a noisy, near-sighted map alike (the map carries the gap).
+  const GappedTerrain terrain(
+      std::make_shared<PolylineTerrain>(std::vector<TerrainVertex>{{-1, 0}, {5, 0}}),
+      {{0.15, 0.9}});
+  HybridModel model = slipic_model(short_leg());
+  for (const double noise : {0.0, 0.005}) {
+    PlannerOptions options = aware(0.03, noise, 3);
+    options.horizon = 1;
+    if (noise > 0) options.sensing_horizon = 2;
+    try {
+      DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
+      ADD_FAILURE() << noise;
+    } catch (const InfeasibleHop& e) {
+      EXPECT_EQ(e.infeasibility().constraint, "foothold") << e.what();
+      EXPECT_NE(std::string(e.what()).find("the gaps [0.15, 0.9] m"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(TerrainKnowledge, BadInput) {
