@@ -1,7 +1,7 @@
 -- Terrain benchmark with a feasibility oracle (issue 25): families of terrains over difficulty,
 -- 8 hops at the commanded apex (0.5 m, vx of the instance) from x = 0, planned with SLIPic of the
 -- 0.25 m-segment leg, foothold-aware (margin 0.03 m, y_tolerance 3 mm, vx_tolerance 0.2 m/s,
--- horizon 3), run by SLIPic alone and by the ODE leg (hop.legsim, mu = 1).
+-- swing_clearance 1 cm, horizon 3), run by SLIPic alone and by the ODE leg (hop.legsim, mu = 1).
 -- For every instance the oracle (deadbeat:crossing: every sequence of the planner's hop
 -- candidates, depth-first with apex states deduplicated) says whether the model could cross it
 -- at all; the planner's score is the fraction of model-feasible instances it crosses. An
@@ -21,7 +21,8 @@ local with_ode = (params.ode or 1) ~= 0
 local hops, y0 = 8, 0.5
 
 local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
-local planner_options = {foothold_margin = 0.03, y_tolerance = 0.003, vx_tolerance = 0.2}
+local planner_options = {foothold_margin = 0.03, y_tolerance = 0.003, vx_tolerance = 0.2,
+                         swing_clearance = 0.01}
 
 local function random_steps(seed, width, max_height)
   return hop.terrain.random_steps{seed = seed, length = 10, width = width, max_height = max_height}

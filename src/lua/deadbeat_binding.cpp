@@ -34,6 +34,10 @@ const FunctionSpec& deadbeat_spec() {
        number("foothold_margin", "m", "0",
               "least distance of a foothold from every riser and step edge (0: any foothold)",
               Rule::closed(0, 1)),
+       number("swing_clearance", "m", "0",
+              "the lifted-off foot, its path taken to rise at 45 deg from the foothold, must pass "
+              "every step up this far above its top (0: no such rule; docs/PLANNING.md)",
+              Rule::closed(0, 1)),
        number("y_tolerance", "m", "0",
               "apex height the planner may give up to find a foothold (flags the plan adjusted)",
               Rule::closed(0, 1)),
@@ -92,6 +96,7 @@ int deadbeat_new(lua_State* L) {
   planner.scan = options.integer("scan");
   planner.closest_when_infeasible = options.choice("on_infeasible") == "closest";
   planner.foothold_margin = options.number("foothold_margin");
+  planner.swing_clearance = options.number("swing_clearance");
   planner.y_tolerance = options.number("y_tolerance");
   planner.vx_tolerance = options.number("vx_tolerance");
   planner.lookahead = options.integer("lookahead");

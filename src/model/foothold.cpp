@@ -48,6 +48,23 @@ double riser_distance(const Terrain& terrain, double x, double limit) {
   return nearest < limit ? nearest : none;
 }
 
+bool swing_meets_step(const Terrain& terrain, double x, double clearance) {
+  constexpr double kReach = 1.0;  // m, the risers looked at ahead (higher steps are no hop's)
+  constexpr double kRise = 1e-3;  // m, a riser's top this little above the ground is no step up
+  const std::vector<TerrainVertex>* profile = terrain.profile();
+  if (!profile || !(clearance > 0)) return false;
+  const std::vector<TerrainVertex>& v = *profile;
+  const double ground = terrain.height(x);
+  auto after = std::upper_bound(v.begin(), v.end(), x,
+                                [](double value, const TerrainVertex& a) { return value < a.x; });
+  for (auto it = after; it != v.end() && it + 1 != v.end() && it->x <= x + kReach; ++it)
+    if ((it + 1)->x == it->x) {
+      const double rise = std::max(it->h, (it + 1)->h) - ground;
+      if (rise > kRise && rise > (it->x - x) - clearance) return true;
+    }
+  return false;
+}
+
 double edge_clearance(const Terrain& terrain, const BallisticPath& path, double t_end) {
   double nearest = std::numeric_limits<double>::infinity();
   if (path.vx == 0) return nearest;

@@ -45,6 +45,7 @@ DeadbeatPlanner::DeadbeatPlanner(const StepModel& model, const PlannerOptions& o
   }
   if (options_.scan < 4) throw InputError("scan", ">= 4", std::to_string(options_.scan));
   check_tolerance("foothold_margin", options_.foothold_margin, 1.0, "m");
+  check_tolerance("swing_clearance", options_.swing_clearance, 1.0, "m");
   check_tolerance("y_tolerance", options_.y_tolerance, 1.0, "m");
   check_tolerance("vx_tolerance", options_.vx_tolerance, 10.0, "m/s");
   if (!(options_.lookahead >= 0 && options_.lookahead <= 2))
@@ -234,6 +235,7 @@ nlohmann::json to_json(const PlannerOptions& options) {
           {"scan", options.scan},
           {"on_infeasible", options.closest_when_infeasible ? "closest" : "error"},
           {"foothold_margin", options.foothold_margin},
+          {"swing_clearance", options.swing_clearance},
           {"y_tolerance", options.y_tolerance},
           {"vx_tolerance", options.vx_tolerance},
           {"lookahead", options.lookahead},

@@ -28,16 +28,18 @@ std::string apex_text(const Apex& apex) {
 }
 
 // The footholds in [lo, hi] closer than `margin` to a step edge (riser_distance, which knows
-// every edge kind the terrain has), as intervals.
+// every edge kind the terrain has) or than `swing` behind a step up (swing_meets_step), as
+// intervals.
 std::vector<std::pair<double, double>> blocked_footholds(const Terrain& terrain, double lo,
-                                                         double hi, double margin) {
+                                                         double hi, double margin, double swing) {
   std::vector<std::pair<double, double>> out;
-  if (!(margin > 0) || !(hi >= lo)) return out;
+  if (!(margin > 0 || swing > 0) || !(hi >= lo)) return out;
   const int n = static_cast<int>(std::ceil((hi - lo) / kBlockedResolution)) + 1;
   bool inside = false;
   for (int i = 0; i < n; ++i) {
     const double x = std::min(hi, lo + i * kBlockedResolution);
-    const bool blocked = riser_distance(terrain, x, margin) < margin;
+    const bool blocked =
+        riser_distance(terrain, x, margin) < margin || swing_meets_step(terrain, x, swing);
     if (blocked && !inside) out.push_back({x, x});
     if (blocked) out.back().second = x;
     inside = blocked;
@@ -202,19 +204,24 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
     return out;
   }
   out.constraint = "foothold";
-  out.blocked = blocked_footholds(search.terrain(), out.foothold_min, out.foothold_max, margin);
+  const double swing = search.options().swing_clearance;
+  out.blocked =
+      blocked_footholds(search.terrain(), out.foothold_min, out.foothold_max, margin, swing);
   const std::string gaps = gaps_text(search.terrain(), out.foothold_min, out.foothold_max);
   std::string blocked;
   for (const auto& [lo, hi] : out.blocked)
     blocked += (blocked.empty() ? "" : ", ") + interval_text(lo, hi);
-  out.message = "no plan for the hop (foothold): target.y = " + number_m(y) + " is within " +
-                reachable + ", but " + reaching_footholds(search, roots, scanned) +
-                ", none of them at least foothold_margin = " + number_m(margin) +
-                " from every step edge; the footholds reachable are x in " +
-                interval_text(out.foothold_min, out.foothold_max) +
-                (blocked.empty() ? "" : ", of which the step edges block " + blocked) +
-                (gaps.empty() ? "" : " (the gaps " + gaps + " allow no foothold)") +
-                remedies(search, roots, scanned, out);
+  out.message =
+      "no plan for the hop (foothold): target.y = " + number_m(y) + " is within " + reachable +
+      ", but " + reaching_footholds(search, roots, scanned) +
+      ", none of them at least foothold_margin = " + number_m(margin) + " from every step edge" +
+      (swing > 0 ? " and swing_clearance = " + number_m(swing) +
+                       " below the swing rule's line over every step up"
+                 : "") +
+      "; the footholds reachable are x in " + interval_text(out.foothold_min, out.foothold_max) +
+      (blocked.empty() ? "" : ", of which the step edges block " + blocked) +
+      (gaps.empty() ? "" : " (the gaps " + gaps + " allow no foothold)") +
+      remedies(search, roots, scanned, out);
   return out;
 }
 

@@ -63,6 +63,10 @@ double target_speed(const StepModel& model, const PlannerOptions& options, const
     throw InputError("foothold_margin",
                      "0 on a terrain without a profile (a function h(x) has no known step edges)",
                      format_number(options.foothold_margin));
+  if (options.swing_clearance > 0 && !terrain.profile())
+    throw InputError("swing_clearance",
+                     "0 on a terrain without a profile (a function h(x) has no known step edges)",
+                     format_number(options.swing_clearance));
   return vx_target;
 }
 
@@ -123,8 +127,9 @@ Probe PlanSearch::probe(double u, double dE) {
   p.loss = r.loss;
   p.foothold_x = r.touchdown.foot_x;
   const double margin = options_.foothold_margin;
-  p.safe = !(margin > 0) || foothold_clear(terrain_, apex_, r.touchdown, model_.gravity(), margin,
-                                           kPathShare * margin);
+  p.safe = (!(margin > 0) || foothold_clear(terrain_, apex_, r.touchdown, model_.gravity(), margin,
+                                            kPathShare * margin)) &&
+           !swing_meets_step(terrain_, p.foothold_x, options_.swing_clearance);
   return p;
 }
 

@@ -184,6 +184,10 @@ TEST_F(PlannerBindingTest, BadInput) {
       "got -1");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, foothold_margin = -0.01}"),
             "test:1: hop.deadbeat: foothold_margin must be in [0, 1], got -0.01");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, swing_clearance = -0.01}"),
+            "test:1: hop.deadbeat: swing_clearance must be in [0, 1], got -0.01");
+  EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, swing_clearance = 1/0}"),
+            "test:1: hop.deadbeat: swing_clearance must be finite and in [0, 1], got inf");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, vx_tolerance = 0/0}"),
             "test:1: hop.deadbeat: vx_tolerance must be finite and in [0, 10], got nan");
   EXPECT_EQ(error_of("hop.deadbeat{model = hop.slip{}, continuity = 1}"),
@@ -218,7 +222,8 @@ TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
        "itself), got 1"},
       {"terrain_noise = -0.01", "hop.deadbeat: terrain_noise must be in [0, 1], got -0.01"},
       {"terrain_noise = 0/0", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got nan"},
-      {"terrain_noise = math.huge", "hop.deadbeat: terrain_noise must be finite and in [0, 1], got inf"},
+      {"terrain_noise = math.huge",
+       "hop.deadbeat: terrain_noise must be finite and in [0, 1], got inf"},
       {"sensing_horizon = 0", "hop.deadbeat: sensing_horizon must be > 0, got 0"},
   };
   for (const auto& [options, message] : bad) {
@@ -248,6 +253,54 @@ TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
   EXPECT_GT(r.num("hi"), 0.5);
   EXPECT_LE(r.num("blocked_lo"), 0.5 - 0.03 + 1e-3);
   EXPECT_GE(r.num("blocked_hi"), 0.5 + 0.03 - 1e-3);
+}
+
+TEST_F(PlannerBindingTest, TheSwingRuleKeepsTheLiftedFootOffTheNextStep) {
+  // Random steps up to 8 cm where the planned ODE leg (mu = 1) scuffs the next higher step just
+  // after lift-off (found by the terrain benchmark): with swing_clearance = 1 cm no hop scuffs.
+  // Independently of the rule's code, the run's trace (a row every millisecond, the foot moving
+  // about 2 mm between rows) is read: every flight row after lift-off lies above the ground.
+  Results r = results(R"(
+    local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+    local out = {}
+    for _, seed in ipairs{16, 18} do
+      local terrain = hop.terrain.random_steps{seed = seed, length = 10, width = 0.5,
+                                               max_height = 0.08}
+      for _, clearance in ipairs{0, 0.01} do
+        local planner = hop.deadbeat{model = hop.slipic{leg = leg}, horizon = 3,
+                                     foothold_margin = 0.03, y_tolerance = 0.003,
+                                     vx_tolerance = 0.2, swing_clearance = clearance}
+        local run = hop.legsim{leg = leg, terrain = terrain, mu = 1}:run{
+            y = 0.5, vx = 2.2, steps = 8, planner = planner}
+        local scuffs = 0
+        for _, h in ipairs(run.hops) do scuffs = scuffs + h.scuffs end
+        local key = "s" .. seed .. (clearance > 0 and "_rule" or "_none")
+        out[key .. "_scuffs"] = scuffs
+        if clearance > 0 then
+          out[key .. "_hops"] = #run.hops
+          local tr = run.trace
+          local t, fx, fy = tr:column("t"), tr:column("foot_x"), tr:column("foot_y")
+          local below = 0
+          for k = 1, #run.hops - 1 do
+            local lo, td = run.hops[k].liftoff, run.hops[k + 1].touchdown
+            for i = 1, #t do
+              if t[i] > lo.t + 2e-3 and t[i] < td.t - 2e-3 then
+                if fy[i] < terrain:height(fx[i]) then below = below + 1 end
+              end
+            end
+          end
+          out[key .. "_below"] = below
+        end
+      end
+    end
+    return out)");
+  for (const char* seed : {"s16", "s18"}) {
+    const std::string s = seed;
+    EXPECT_GE(r.num(s + "_none_scuffs"), 1) << s;  // the case the rule is for
+    EXPECT_EQ(r.num(s + "_rule_scuffs"), 0) << s;
+    EXPECT_EQ(r.num(s + "_rule_hops"), 8) << s;
+    EXPECT_EQ(r.num(s + "_rule_below"), 0) << s;
+  }
 }
 
 }  // namespace

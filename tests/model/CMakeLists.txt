@@ -1,3 +1,3 @@
 hoplab_gtest(model_test
-  SOURCES trajectory_test.cpp
+  SOURCES trajectory_test.cpp foothold_test.cpp
   DEPS hoplab_model hoplab_slip)

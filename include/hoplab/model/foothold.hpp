@@ -24,6 +24,15 @@ double edge_clearance(const Terrain& terrain, const BallisticPath& path, double 
 // offset from the CoG), for edge_clearance up to touchdown.t.
 BallisticPath foot_descent(const Apex& apex, const EventState& touchdown, double g);
 
+// The planner's swing rule (swing_clearance): whether the foot, lifted off at x, meets a step
+// up. Its path is taken to rise at 45 degrees from the ground at x (the simulated leg's foot
+// rises faster than it moves forward until it is well clear: the CoG rises and the swing
+// retracts the leg), and it meets a riser of the profile (a gap's far edge is one) whose top
+// lies less than `clearance` below that line, i.e. a riser a distance d ahead whose top is more
+// than d - clearance (and 1 mm) above the ground at x. False for clearance 0 and without a
+// profile. Slopes up are not looked at.
+bool swing_meets_step(const Terrain& terrain, double x, double clearance);
+
 // A foothold at least `margin` from every riser, reached by a foot that passes every step edge
 // at least `path_margin` away.
 bool foothold_clear(const Terrain& terrain, const Apex& apex, const EventState& touchdown, double g,

@@ -43,6 +43,10 @@ struct PlannerOptions {
   double foothold_margin = 0.0;             // m, least distance of a foothold from a riser (0: any)
   double y_tolerance = 0.0;                 // m, apex height the planner may give up for a foothold
   double vx_tolerance = 0.0;                // m/s, apex speed it may give up (through the hop's dE)
+  // m, a foothold's lifted-off foot must pass every step up ahead this far above the top of its
+  // riser, its path taken to rise at 45 degrees (swing_meets_step, model/foothold.hpp;
+  // docs/PLANNING.md); 0: no such rule.
+  double swing_clearance = 0.0;
   // In a run, among several plans the one nearest the previous hop's control; false: the
   // smallest control value.
   bool continuity = true;
