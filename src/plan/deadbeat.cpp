@@ -46,6 +46,7 @@ DeadbeatPlanner::DeadbeatPlanner(std::shared_ptr<const StepModel> model,
   }
   if (options_.scan < 4) throw InputError("scan", ">= 4", std::to_string(options_.scan));
   check_tolerance("foothold_margin", options_.foothold_margin, 1.0, "m");
+  check_tolerance("swing_clearance", options_.swing_clearance, 1.0, "m");
   check_tolerance("y_tolerance", options_.y_tolerance, 1.0, "m");
   check_tolerance("vx_tolerance", options_.vx_tolerance, 10.0, "m/s");
   if (!(options_.lookahead >= 0 && options_.lookahead <= 2))
@@ -93,7 +94,7 @@ int DeadbeatPlanner::reach_ahead(const Apex& apex, int ahead, int depth, const T
 Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                            std::optional<double> near, const NextTarget& next_target) {
   if (knowledge_is_partial(options_)) {
-    const PolylineTerrain map = known_map(terrain, options_, apex.x);
+    const GappedTerrain map = known_map(terrain, options_, apex.x);
     return plan_known(apex, target, map, near, next_target);
   }
   return plan_known(apex, target, terrain, near, next_target);
@@ -235,6 +236,7 @@ nlohmann::json to_json(const PlannerOptions& options) {
           {"scan", options.scan},
           {"on_infeasible", options.closest_when_infeasible ? "closest" : "error"},
           {"foothold_margin", options.foothold_margin},
+          {"swing_clearance", options.swing_clearance},
           {"y_tolerance", options.y_tolerance},
           {"vx_tolerance", options.vx_tolerance},
           {"lookahead", options.lookahead},

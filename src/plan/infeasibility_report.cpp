@@ -28,20 +28,32 @@ std::string apex_text(const Apex& apex) {
 }
 
 // The footholds in [lo, hi] closer than `margin` to a step edge (riser_distance, which knows
-// every edge kind the terrain has), as intervals.
+// every edge kind the terrain has) or than `swing` behind a step up (swing_meets_step), as
+// intervals.
 std::vector<std::pair<double, double>> blocked_footholds(const Terrain& terrain, double lo,
-                                                         double hi, double margin) {
+                                                         double hi, double margin, double swing) {
   std::vector<std::pair<double, double>> out;
-  if (!(margin > 0) || !(hi >= lo)) return out;
+  if (!(margin > 0 || swing > 0) || !(hi >= lo)) return out;
   const int n = static_cast<int>(std::ceil((hi - lo) / kBlockedResolution)) + 1;
   bool inside = false;
   for (int i = 0; i < n; ++i) {
     const double x = std::min(hi, lo + i * kBlockedResolution);
-    const bool blocked = riser_distance(terrain, x, margin) < margin;
+    const bool blocked =
+        riser_distance(terrain, x, margin) < margin || swing_meets_step(terrain, x, swing);
     if (blocked && !inside) out.push_back({x, x});
     if (blocked) out.back().second = x;
     inside = blocked;
   }
+  return out;
+}
+
+// The terrain's gaps (Terrain::gaps()) that overlap [lo, hi], as text ("" without any).
+std::string gaps_text(const Terrain& terrain, double lo, double hi) {
+  std::string out;
+  if (const std::vector<GapInterval>* gaps = terrain.gaps())
+    for (const GapInterval& g : *gaps)
+      if (g.end >= lo && g.begin <= hi)
+        out += (out.empty() ? "" : ", ") + interval_text(g.begin, g.end);
   return out;
 }
 
@@ -76,7 +88,34 @@ double speed_needed(PlanSearch& search) {
   return Infeasibility::kUnknown;
 }
 
-void explain_reach(PlanSearch& search, Infeasibility& out) {
+// The gaps of the terrain that the failed controls' feet touched down in or at the edge of
+// (edge_contact at a gap's edge, in_gap), as text ("" when none did).
+std::string gaps_touched(const Terrain& terrain, const std::vector<Probe>& scanned) {
+  const std::vector<GapInterval>* gaps = terrain.gaps();
+  if (!gaps) return "";
+  constexpr double kAtEdge = 1e-6;  // m
+  std::string out;
+  for (const GapInterval& g : *gaps) {
+    const bool touched = std::any_of(scanned.begin(), scanned.end(), [&](const Probe& p) {
+      return (p.failure == Failure::edge_contact || p.failure == Failure::in_gap) &&
+             p.foothold_x >= g.begin - kAtEdge && p.foothold_x <= g.end + kAtEdge;
+    });
+    if (touched) out += (out.empty() ? "" : ", ") + interval_text(g.begin, g.end);
+  }
+  return out;
+}
+
+void explain_reach(PlanSearch& search, const std::vector<Probe>& scanned, Infeasibility& out) {
+  // Every control fails; where their feet come down in a gap, the gap is the constraint.
+  const std::string gaps = gaps_touched(search.terrain(), scanned);
+  if (!gaps.empty()) {
+    out.constraint = "foothold";
+    out.message = "no plan for the hop (foothold): no " + search.range_text() +
+                  " completes the hop from apex " + apex_text(search.apex()) +
+                  ": their feet come down in the gaps " + gaps +
+                  " (the gaps allow no foothold), e.g. " + search.last_failure();
+    return;
+  }
   out.constraint = "reach";
   out.message = "no plan for the hop (reach): no " + search.range_text() +
                 " completes the hop from apex " + apex_text(search.apex()) + ": " +
@@ -147,7 +186,7 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
         std::isnan(out.foothold_max) ? p.foothold_x : std::max(out.foothold_max, p.foothold_x);
   }
   if (std::isnan(out.apex_min)) {
-    explain_reach(search, out);
+    explain_reach(search, scanned, out);
     return out;
   }
   const double y = search.target().y, margin = search.options().foothold_margin;
@@ -165,17 +204,24 @@ Infeasibility explain_infeasible(PlanSearch& search, const std::vector<Probe>& r
     return out;
   }
   out.constraint = "foothold";
-  out.blocked = blocked_footholds(search.terrain(), out.foothold_min, out.foothold_max, margin);
+  const double swing = search.options().swing_clearance;
+  out.blocked =
+      blocked_footholds(search.terrain(), out.foothold_min, out.foothold_max, margin, swing);
+  const std::string gaps = gaps_text(search.terrain(), out.foothold_min, out.foothold_max);
   std::string blocked;
   for (const auto& [lo, hi] : out.blocked)
     blocked += (blocked.empty() ? "" : ", ") + interval_text(lo, hi);
-  out.message = "no plan for the hop (foothold): target.y = " + number_m(y) + " is within " +
-                reachable + ", but " + reaching_footholds(search, roots, scanned) +
-                ", none of them at least foothold_margin = " + number_m(margin) +
-                " from every step edge; the footholds reachable are x in " +
-                interval_text(out.foothold_min, out.foothold_max) +
-                (blocked.empty() ? "" : ", of which the step edges block " + blocked) +
-                remedies(search, roots, scanned, out);
+  out.message =
+      "no plan for the hop (foothold): target.y = " + number_m(y) + " is within " + reachable +
+      ", but " + reaching_footholds(search, roots, scanned) +
+      ", none of them at least foothold_margin = " + number_m(margin) + " from every step edge" +
+      (swing > 0 ? " and swing_clearance = " + number_m(swing) +
+                       " below the swing rule's line over every step up"
+                 : "") +
+      "; the footholds reachable are x in " + interval_text(out.foothold_min, out.foothold_max) +
+      (blocked.empty() ? "" : ", of which the step edges block " + blocked) +
+      (gaps.empty() ? "" : " (the gaps " + gaps + " allow no foothold)") +
+      remedies(search, roots, scanned, out);
   return out;
 }
 
