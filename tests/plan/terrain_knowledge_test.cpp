@@ -109,11 +109,11 @@ TEST(TerrainKnowledge, APlanOnAPartialMapNeverStepsInAGap) {
       PlannerOptions options = aware(0.03, noise, seed);
       options.sensing_horizon = 1.5;
       HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
-      DeadbeatPlanner planner(planning, options);
+      DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), options);
       const CommandSequence commands({{1, 0.5, 2.2, {}}});
       const TrajectoryResult run = run_trajectory(
-          runner, {0, 0.5, 2.2}, planned_command_law(planner, commands, terrain, nullptr, 8), 8,
-          terrain, 1e-2);
+          runner, *runner.make_data(), {0, 0.5, 2.2},
+          planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain, 1e-2);
       EXPECT_NE(run.failure, Failure::in_gap) << seed << " " << noise << ": " << run.detail;
       double last_foot = -INFINITY;
       for (const StepResult& step : run.steps) {
@@ -142,7 +142,8 @@ TEST(TerrainKnowledge, AGapOverTheReachableFootholdsIsNamedOnAPartialMap) {
     options.horizon = 1;
     if (noise > 0) options.sensing_horizon = 2;
     try {
-      DeadbeatPlanner(model, options).plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
+      DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+          .plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
       ADD_FAILURE() << noise;
     } catch (const InfeasibleHop& e) {
       EXPECT_EQ(e.infeasibility().constraint, "foothold") << e.what();
