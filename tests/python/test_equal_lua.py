@@ -118,3 +118,68 @@ def test_to_csv_writes_what_lua_writes(tmp_cwd):
     assert path.endswith("py.csv")
     assert (tmp_cwd / "py.csv").read_bytes() == (tmp_cwd / "lua.csv").read_bytes()
     assert (tmp_cwd / "py.csv.json").exists() or any(tmp_cwd.glob("py*.json"))
+
+
+def test_basin_of_a_stable_slipic_gait():
+    chunk = (PRINT + "for _, b in ipairs(hop.slipic{}:basin{alpha = hop.deg(12), E = 35, n = 60}) "
+             "do p(b.y, b.vx, b.slope, b.lower, b.upper, b.measure) end")
+    basins = hoplab.slipic().basin(alpha=hoplab.deg(12), E=35, n=60)
+    assert basins, "SLIPic has a stable gait at 12 deg, 35 J"
+    values = [v for b in basins for v in (b.y, b.vx, b.slope, b.lower, b.upper, b.measure)]
+    assert exact(values) == lua_numbers(chunk)
+
+
+def test_periodic_scan_rows():
+    chunk = (PRINT + "local tr = hop.periodic_scan{model = hop.slip{}, y = 0.5, vx = hop.range(2, 3, "
+             "3), n = 16, progress = false} for _, c in ipairs({'vx', 'alpha', 'slope'}) do "
+             "for _, v in ipairs(tr:column(c)) do p(v) end end")
+    trace, failed = hoplab.periodic_scan(model=hoplab.slip(), y=0.5, vx=hoplab.range(2, 3, 3),
+                                         n=16, progress=False)
+    assert len(failed) == 0
+    values = np.concatenate([trace["vx"], trace["alpha"], trace["slope"]])
+    assert len(trace) >= 3
+    assert [repr(v) for v in exact(values)] == [repr(v) for v in lua_numbers(chunk)]
+
+
+def test_largest_stable_speed_rows():
+    chunk = (PRINT + "local tr = hop.largest_stable_speed{model = hop.slipic{}, E = {30, 35}, "
+             "alpha_min = hop.deg(5), alpha_max = hop.deg(25), n_alpha = 6, y = hop.range(0.3, "
+             "0.6, 12), refinements = 1} for _, c in ipairs({'vx', 'y', 'alpha'}) do "
+             "for _, v in ipairs(tr:column(c)) do p(v) end end")
+    trace = hoplab.largest_stable_speed(model=hoplab.slipic(), E=[30, 35],
+                                        alpha_min=hoplab.deg(5), alpha_max=hoplab.deg(25),
+                                        n_alpha=6, y=hoplab.range(0.3, 0.6, 12), refinements=1)
+    values = np.concatenate([trace["vx"], trace["y"], trace["alpha"]])
+    assert [repr(v) for v in exact(values)] == [repr(v) for v in lua_numbers(chunk)]
+
+
+def test_a_horizon_plan_over_random_steps():
+    chunk = (PRINT + "local g = hop.terrain.random_steps{seed = 4, length = 6, width = 0.5, "
+             "max_height = 0.04} local d = hop.deadbeat{model = hop.slipic{}, horizon = 2, "
+             "foothold_margin = 0.02, vx_tolerance = 0.2} local plan = d:plan{apex = {y = 0.5, "
+             "vx = 2.2}, target = {y = 0.5, vx = 2.2}, terrain = g} p(plan.alpha, plan.dE, "
+             "plan.foothold_x)")
+    ground = hoplab.terrain.random_steps(seed=4, length=6, width=0.5, max_height=0.04)
+    planner = hoplab.deadbeat(model=hoplab.slipic(), horizon=2, foothold_margin=0.02,
+                              vx_tolerance=0.2)
+    plan = planner.plan(apex={"y": 0.5, "vx": 2.2}, target={"y": 0.5, "vx": 2.2}, terrain=ground)
+    assert exact([plan.alpha, plan.dE, plan.foothold_x]) == lua_numbers(chunk)
+
+
+def test_plot_writes_the_bytes_lua_writes(tmp_cwd):
+    lua("local run = hop.slip{}:trajectory{y = 0.5, vx = 2.5, alpha = " + ALPHA + ", steps = 1} "
+        "hop.plot{trace = run.trace, y = {'y', 'vx'}, out = 'lua.svg', title = 'apex'}",
+        cwd=tmp_cwd)
+    run = hoplab.slip().trajectory(y=0.5, vx=2.5, alpha=hoplab.deg(24.3), steps=1)
+    hoplab.plot(trace=run.trace, y=["y", "vx"], out="python.svg", title="apex")
+    assert (tmp_cwd / "python.svg").read_bytes() == (tmp_cwd / "lua.svg").read_bytes()
+
+
+def test_a_short_leg_fit():
+    chunk = (PRINT + "local r = hop.fit_leg{targets = {'fig2_alpha', 'fig2_l0_plus'}, free = "
+             "{'thigh.mass', 'shank.length'}, max_evaluations = 6, restarts = 0, quiet = true} "
+             "p(r.cost, r.start_cost, r.evaluations)")
+    r = hoplab.fit_leg(targets=["fig2_alpha", "fig2_l0_plus"], free=["thigh.mass", "shank.length"],
+                       max_evaluations=6, restarts=0, quiet=True)
+    assert exact([r.cost, r.start_cost, r.evaluations]) == lua_numbers(chunk)
+    assert isinstance(r.leg, hoplab.Leg)
