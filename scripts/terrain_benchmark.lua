@@ -49,7 +49,8 @@ local families = {
      return {terrain = random_steps(seed, 0.5, 0.05), vx = level}
    end},
   -- The planner's map off by `level` (standard deviation) per step; the oracle and the run on
-  -- the true ground. Plain: the margin of the others; robust: a margin of 6 cm.
+  -- the true ground. Plain: the margin of the others; robust: noise_margin = 3 (a foothold clear
+  -- of the touchdown's shift for a 3-sigma height error, else the plain plan).
   -- A ramp of `level` rad up 6 cm, 1 m level, and down again (odd seeds; even: down first),
   -- from a start that moves with the seed (the apex target is absolute: a long climb would be
   -- infeasible by height alone).
@@ -100,7 +101,7 @@ local families = {
    reduced_seeds = {2}, noisy = true,
    instance = function(level, seed)
      return {terrain = random_steps(seed, 0.5, 0.05), vx = 2.2,
-             planner = {terrain_noise = level, noise_seed = seed, foothold_margin = 0.06}}
+             planner = {terrain_noise = level, noise_seed = seed, noise_margin = 3}}
    end},
 }
 

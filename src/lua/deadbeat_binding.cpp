@@ -60,6 +60,11 @@ const FunctionSpec& deadbeat_spec() {
               "normal deviate (the run steps on the true ground)",
               Rule::closed(0, 1)),
        integer("noise_seed", "1", "seed of the map error's deviates", Rule::whole(0, 9e15)),
+       number("noise_margin", "", "0",
+              "robust plans on a noisy map (standard deviations): footholds clear by "
+              "foothold_margin + noise_margin * terrain_noise * |vx / vy| of the foot at "
+              "touchdown, else the plain margin's plan (0: off)",
+              Rule::closed(0, 10)),
        boolean("continuity", "true",
                "in a run, of several plans the one nearest the previous hop's control; false: "
                "the smallest")},
@@ -105,6 +110,7 @@ int deadbeat_new(lua_State* L) {
   planner.sensing_horizon = options.optional_number("sensing_horizon").value_or(INFINITY);
   planner.terrain_noise = options.number("terrain_noise");
   planner.noise_seed = static_cast<std::uint64_t>(options.integer("noise_seed"));
+  planner.noise_margin = options.number("noise_margin");
   planner.continuity = options.boolean("continuity");
   options.finish();
   push_object(L, std::make_unique<DeadbeatPlanner>(shared, planner), kDeadbeatClass, 1);

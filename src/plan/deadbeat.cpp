@@ -59,6 +59,7 @@ DeadbeatPlanner::DeadbeatPlanner(std::shared_ptr<const StepModel> model,
     throw InputError("sensing_horizon", "> 0 m (none: the whole terrain)",
                      format_number(options_.sensing_horizon));
   check_tolerance("terrain_noise", options_.terrain_noise, 1.0, "m");
+  check_tolerance("noise_margin", options_.noise_margin, 10.0, "(standard deviations)");
   if (options_.horizon > 1 && options_.lookahead > 0)
     throw InputError("lookahead", "0 with horizon > 1 (the horizon plans the hops ahead itself)",
                      std::to_string(options_.lookahead));
@@ -95,9 +96,38 @@ Plan DeadbeatPlanner::plan(const Apex& apex, const HopTarget& target, const Terr
                            std::optional<double> near, const NextTarget& next_target) {
   if (knowledge_is_partial(options_)) {
     const GappedTerrain map = known_map(terrain, options_, apex.x);
+    if (options_.noise_margin > 0 && options_.terrain_noise > 0)
+      return plan_robust(apex, target, map, near, next_target);
     return plan_known(apex, target, map, near, next_target);
   }
   return plan_known(apex, target, terrain, near, next_target);
+}
+
+Plan DeadbeatPlanner::plan_robust(const Apex& apex, const HopTarget& target, const Terrain& map,
+                                  std::optional<double> near, const NextTarget& next_target) {
+  // The footholds clear of the map's error first; without one, the plain margin's plan (a
+  // foothold that may be off is better than none).
+  const PlannerOptions given = options_;
+  auto attempt = [&](const PlannerOptions& options) {
+    options_ = options;
+    try {
+      Plan plan = plan_known(apex, target, map, near, next_target);
+      options_ = given;
+      return plan;
+    } catch (...) {
+      options_ = given;
+      throw;
+    }
+  };
+  PlannerOptions robust = given;
+  robust.closest_when_infeasible = false;
+  try {
+    return attempt(robust);
+  } catch (const InfeasibleHop&) {
+  }
+  PlannerOptions plain = given;
+  plain.noise_margin = 0;
+  return attempt(plain);
 }
 
 Plan DeadbeatPlanner::plan_known(const Apex& apex, const HopTarget& target, const Terrain& terrain,
@@ -118,13 +148,13 @@ std::optional<Plan> DeadbeatPlanner::plan_horizon(const Apex& apex, const HopTar
   const double vx_target = target_speed(*model_, options_, apex, target, terrain);
   const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
   const PlannerOptions cautious = cautious_options(options_);
-  HorizonChoice choice =
-      HorizonSearch(*model_, *data_, options_, cautious, terrain, ahead).first_hop(apex, target, near);
+  HorizonChoice choice = HorizonSearch(*model_, *data_, options_, cautious, terrain, ahead)
+                             .first_hop(apex, target, near);
   if (choice.first && choice.hops < options_.horizon) {
     // Every sequence dead-ends with the hops ahead held to the cautious share: allow them the
     // full tolerances and margin rather than walk into the dead end.
-    const HorizonChoice bolder =
-        HorizonSearch(*model_, *data_, options_, options_, terrain, ahead).first_hop(apex, target, near);
+    const HorizonChoice bolder = HorizonSearch(*model_, *data_, options_, options_, terrain, ahead)
+                                     .first_hop(apex, target, near);
     if (bolder.hops > choice.hops) choice = bolder;
   }
   if (!choice.first) return std::nullopt;
@@ -246,6 +276,7 @@ nlohmann::json to_json(const PlannerOptions& options) {
                                   : nlohmann::json(nullptr)},
           {"terrain_noise", options.terrain_noise},
           {"noise_seed", options.noise_seed},
+          {"noise_margin", options.noise_margin},
           {"continuity", options.continuity}};
 }
 

@@ -128,11 +128,18 @@ Probe PlanSearch::probe(double u, double dE) {
   p.next = r.apex;
   p.loss = r.loss;
   p.foothold_x = r.touchdown.foot_x;
-  const double margin = options_.foothold_margin;
+  const double margin = options_.foothold_margin + height_error_shift(r.touchdown);
   p.safe = (!(margin > 0) || foothold_clear(terrain_, apex_, r.touchdown, model_.gravity(), margin,
                                             kPathShare * margin)) &&
            !swing_meets_step(terrain_, p.foothold_x, options_.swing_clearance);
   return p;
+}
+
+double PlanSearch::height_error_shift(const EventState& touchdown) const {
+  // A ground dh higher meets the descending foot dh / |vy / vx| earlier (SLIPic's foot moves
+  // with the CoG in flight).
+  const double dh = options_.noise_margin * options_.terrain_noise;
+  return dh > 0 ? dh * std::abs(touchdown.vx / touchdown.vy) : 0.0;
 }
 
 double PlanSearch::miss(const Probe& p) const {

@@ -84,6 +84,8 @@ class PlanSearch {
 
  private:
   double miss(const Probe& p) const;
+  // The foothold's horizontal uncertainty from the map's height error (noise_margin).
+  double height_error_shift(const EventState& touchdown) const;
   // The roots between consecutive points (grid order), looking into gaps of failed controls.
   void roots_between(const std::vector<Probe>& points, double dE, int depth,
                      std::vector<Probe>& out);

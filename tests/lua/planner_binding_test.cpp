@@ -225,6 +225,10 @@ TEST_F(PlannerBindingTest, HorizonAndTheExplainedInfeasibleHop) {
       {"terrain_noise = math.huge",
        "hop.deadbeat: terrain_noise must be finite and in [0, 1], got inf"},
       {"sensing_horizon = 0", "hop.deadbeat: sensing_horizon must be > 0, got 0"},
+      {"noise_margin = -1", "hop.deadbeat: noise_margin must be in [0, 10], got -1"},
+      {"noise_margin = 0/0", "hop.deadbeat: noise_margin must be finite and in [0, 10], got nan"},
+      {"noise_margin = math.huge",
+       "hop.deadbeat: noise_margin must be finite and in [0, 10], got inf"},
   };
   for (const auto& [options, message] : bad) {
     const std::string error =

@@ -89,6 +89,54 @@ TEST(TerrainKnowledge, NoiseFailsAMarginFreePlanAndARobustOneCrosses) {
   EXPECT_GE(shown, 1);
 }
 
+// An 8-hop run from x = 0 on random steps (seed), planned on the map with `noise` and the
+// robust noise_margin (standard deviations); crossed when every hop completes.
+bool crosses(std::uint64_t seed, double noise, double noise_margin) {
+  const PolylineTerrain terrain = random_step_terrain(seed, 10, 0.5, 0.05);
+  HybridModel planning = slipic_model(short_leg()), runner = slipic_model(short_leg());
+  PlannerOptions options = aware(0.03, noise, seed);
+  options.noise_margin = noise_margin;
+  options.horizon = 3;  // as the benchmark (and its swing rule)
+  options.swing_clearance = 0.01;
+  DeadbeatPlanner planner(std::make_shared<HybridModel>(planning), options);
+  const CommandSequence commands({{1, 0.5, 2.2, {}}});
+  const TrajectoryResult run =
+      run_trajectory(runner, *runner.make_data(), {0, 0.5, 2.2},
+                     planned_command_law(planner, commands, terrain, nullptr, 8), 8, terrain, 1e-2);
+  return run.ok && run.steps.size() == 8;
+}
+
+TEST(TerrainKnowledge, TheRobustMarginCrossesMoreNoisyMapsThanThePlainOne) {
+  // On each noise level, the robust planner (noise_margin 3) crosses at least as many of the
+  // seeds as the plain one, and more of them in all: a foot planned clear of the touchdown's
+  // shift for a 3-sigma height error stays off the edges on the true ground.
+  int plain_total = 0, robust_total = 0;
+  for (const double noise : {0.01, 0.02}) {
+    int plain = 0, robust = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      plain += crosses(seed, noise, 0);
+      robust += crosses(seed, noise, 3);
+    }
+    EXPECT_GE(robust, plain) << noise;
+    plain_total += plain, robust_total += robust;
+  }
+  EXPECT_GT(robust_total, plain_total);
+}
+
+TEST(TerrainKnowledge, OnANoiseFreeMapTheRobustPlanIsThePlainOne) {
+  HybridModel model = slipic_model(short_leg());
+  const PolylineTerrain terrain = random_step_terrain(3, 10, 0.5, 0.05);
+  PlannerOptions options = aware(0.03, 0, 1);
+  const Plan plain = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                         .plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
+  options.noise_margin = 3;
+  const Plan robust = DeadbeatPlanner(std::make_shared<HybridModel>(model), options)
+                          .plan({0, 0.5, 2.2}, {0.5, 0}, terrain);
+  EXPECT_EQ(robust.command.alpha, plain.command.alpha);
+  EXPECT_EQ(robust.command.dE, plain.command.dE);
+  EXPECT_EQ(robust.foothold_x, plain.foothold_x);
+}
+
 TEST(TerrainKnowledge, APlanOnAPartialMapNeverStepsInAGap) {
   // Level ground with gaps of 10 to 20 cm (a mixed terrain of only those two kinds), planned
   // with 1.5 m of sight and a map off by 1 cm per step: the map carries the truth's gaps, so no
@@ -153,12 +201,21 @@ TEST(TerrainKnowledge, AGapOverTheReachableFootholdsIsNamedOnAPartialMap) {
   }
 }
 
+PlannerOptions with_noise_margin(double k) {
+  PlannerOptions options = aware(0.03, 0.01, 1);
+  options.noise_margin = k;
+  return options;
+}
+
 TEST(TerrainKnowledge, BadInput) {
   HybridModel model = slipic_model();
   const std::pair<const char*, PlannerOptions> bad[] = {
       {"terrain_noise must be >= 0 and finite, got -0.01", aware(0, -0.01, 1)},
       {"terrain_noise must be finite, got nan", aware(0, NAN, 1)},
       {"terrain_noise must be finite, got inf", aware(0, INFINITY, 1)},
+      {"noise_margin must be >= 0 and finite, got -1", with_noise_margin(-1)},
+      {"noise_margin must be finite, got nan", with_noise_margin(NAN)},
+      {"noise_margin must be <= 10 (standard deviations), got 11", with_noise_margin(11)},
   };
   for (const auto& [message, options] : bad) {
     try {

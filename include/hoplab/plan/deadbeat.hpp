@@ -62,11 +62,15 @@ struct PlannerOptions {
   // What the planner knows of the ground (terrain_knowledge.hpp): the profile up to this far
   // ahead of the CoG (m; infinity: all of it), beyond it the last known height, flat; and its
   // map's error, a normal offset of each step of this standard deviation (m) drawn from
-  // noise_seed. The run steps on the true ground. Robust plans: a foothold_margin wider than
-  // the foot's shift that a height error causes.
+  // noise_seed. The run steps on the true ground.
   double sensing_horizon = INFINITY;
   double terrain_noise = 0.0;
   std::uint64_t noise_seed = 1;
+  // Robust plans on a noisy map (standard deviations, 0: off): a foothold counts only if it is
+  // clear by foothold_margin + noise_margin * terrain_noise * |vx / vy| of the foot at touchdown
+  // (the touchdown's horizontal shift for that height error); a hop with no such plan is planned
+  // with the plain margin.
+  double noise_margin = 0.0;
 };
 inline constexpr int kMaxHorizon = 4;
 
@@ -127,6 +131,9 @@ class DeadbeatPlanner {
   // depth: 0 when that hop has none, depth when a chain of plans reaches that far.
   int reach_ahead(const Apex& apex, int ahead, int depth, const Terrain& terrain,
                   const NextTarget& next_target);
+  // plan_known() with noise_margin, else (no robust plan) without it.
+  Plan plan_robust(const Apex& apex, const HopTarget& target, const Terrain& map,
+                   std::optional<double> near, const NextTarget& next_target);
   // plan() on the ground as the planner knows it (`terrain` is its map).
   Plan plan_known(const Apex& apex, const HopTarget& target, const Terrain& terrain,
                   std::optional<double> near, const NextTarget& next_target);
