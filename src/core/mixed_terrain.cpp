@@ -9,30 +9,57 @@
 #include "hoplab/core/units.hpp"
 
 namespace hoplab {
+
+template <>
+const ParameterTable<MixedTerrainShape>& parameter_table<MixedTerrainShape>() {
+  static const ParameterTable<MixedTerrainShape> table = [] {
+    ParameterField<MixedTerrainShape> seed;  // a 64-bit member: the builders take double and int
+    seed.name = "seed";
+    seed.rule = Rule::whole(0, 9007199254740992.0);
+    seed.doc = "random seed (64-bit Mersenne Twister)";
+    seed.get = [](const MixedTerrainShape& s) { return static_cast<double>(s.seed); };
+    seed.is_set = [](const MixedTerrainShape&) { return true; };
+    seed.set = [](MixedTerrainShape& s, double v) { s.seed = static_cast<std::uint64_t>(v); };
+    using S = MixedTerrainShape;
+    return ParameterTable<S>{
+        seed,
+        required(number_field("length", &S::length, "m", Rule::open_closed(0, kMaxPosition),
+                              "length of the mixed part, from x = 0")),
+        number_field("segment", &S::segment, "m", Rule::positive(), "length of each segment"),
+        number_field("max_height", &S::max_height, "m", Rule::closed(0, 10),
+                     "a step's height: uniform in [-max_height, max_height]"),
+        number_field("max_slope", &S::max_slope, "rad", Rule::nonnegative(),
+                     "a slope's angle: uniform in [-max_slope, max_slope], below pi/2"),
+        number_field("max_gap", &S::max_gap, "m", Rule::nonnegative(),
+                     "a gap's width: uniform in [max_gap / 2, max_gap], centred in its segment; "
+                     "at most segment / 2"),
+        number_field("stair_rise", &S::stair_rise, "m", Rule::closed(0, 10),
+                     "each stair's rise (a flight goes up or down)"),
+        number_field("stair_run", &S::stair_run, "m", Rule::positive(),
+                     "each stair's tread, at most segment, at least length / 1e6")};
+  }();
+  return table;
+}
+
 namespace {
 
 enum class Kind { level, step, slope, gap, stairs };
 
+// The rules between fields (the table has each field's own).
 void check_shape(const MixedTerrainShape& s) {
-  require_positive("length", s.length);
-  if (!(s.length <= kMaxPosition)) throw InputError("length", "<= 1e6 m", format_number(s.length));
-  require_positive("segment", s.segment);
+  check_fields(parameter_table<MixedTerrainShape>(), s);
   if (!(s.length / s.segment <= 1e5))
     throw InputError("segment", "at least length / 1e5 = " + format_number(s.length / 1e5) + " m",
                      format_number(s.segment));
-  if (!(s.max_height >= 0 && s.max_height <= 10))
-    throw InputError("max_height", "in [0, 10] m", format_number(s.max_height));
-  if (!(s.max_slope >= 0 && s.max_slope < std::acos(0.0)))
+  if (!(s.max_slope < std::acos(0.0)))
     throw InputError("max_slope", "in [0, pi/2) (a slope no steeper than vertical)",
                      format_number(s.max_slope));
-  if (!(s.max_gap >= 0 && s.max_gap <= s.segment / 2))
+  if (!(s.max_gap <= s.segment / 2))
     throw InputError("max_gap",
                      "in [0, segment / 2 = " + format_number(s.segment / 2) +
                          "] m (a gap narrower than its segment, ground on both sides)",
                      format_number(s.max_gap));
-  if (!(s.stair_rise >= 0 && s.stair_rise <= 10))
-    throw InputError("stair_rise", "in [0, 10] m", format_number(s.stair_rise));
-  if (!(s.stair_run > 0 && s.stair_run <= s.segment))
+  if (!(s.stair_run <= s.segment))
     throw InputError("stair_run", "in (0, segment = " + format_number(s.segment) + "] m",
                      format_number(s.stair_run));
   if (s.stair_rise > 0 && !(s.length / s.stair_run <= 1e6))  // at most 1e6 stairs in all

@@ -30,32 +30,37 @@ PolylineTerrain slope_terrain(double angle, double start, double length, double 
 }
 
 const char* stairs_direction_name(StairsDirection direction) {
-  switch (direction) {
-    case StairsDirection::up:
-      return "up";
-    case StairsDirection::down:
-      return "down";
-    case StairsDirection::up_down:
-      return "up_down";
-  }
-  return "up";
+  const ParameterField<StairsShape>* field =
+      find_field(parameter_table<StairsShape>(), "direction");
+  return field->choices.at(static_cast<std::size_t>(direction)).c_str();
+}
+
+template <>
+const ParameterTable<StairsShape>& parameter_table<StairsShape>() {
+  static const ParameterTable<StairsShape> table = {
+      required(number_field("rise", &StairsShape::rise, "m", Rule::open_closed(0, 10),
+                            "height of each stair")),
+      required(
+          number_field("run", &StairsShape::run, "m", Rule::positive(), "length of each tread")),
+      required(integer_field("count", &StairsShape::count, Rule::whole(1, 1e5),
+                             "stairs of each flight")),
+      number_field("start", &StairsShape::start, "m", Rule::closed(-kMaxPosition, kMaxPosition),
+                   "x of the first riser"),
+      number_field("h", &StairsShape::h, "m", Rule::closed(-kMaxPosition, kMaxPosition),
+                   "ground height before the stairs"),
+      choice_field("direction", &StairsShape::direction, {"up", "down", "up_down"},
+                   "up, down, or up then down back to h"),
+      optional_field("landing", &StairsShape::landing, "m", Rule::positive(), "run",
+                     "length of the top between the flights of up_down")};
+  return table;
 }
 
 namespace {
 
 void check_stairs(const StairsShape& s) {
-  require_positive("rise", s.rise);
-  if (!(s.rise <= 10)) throw InputError("rise", "<= 10 m", format_number(s.rise));
-  require_positive("run", s.run);
-  if (!(s.count >= 1 && s.count <= 100000))
-    throw InputError("count", "a whole number in [1, 1e5]", std::to_string(s.count));
-  require_positive("landing", s.landing);
-  if (!(std::fabs(s.start) <= kMaxPosition))
-    throw InputError("start", "within [-1e6, 1e6] m", format_number(s.start));
-  if (!(std::fabs(s.h) <= kMaxPosition))
-    throw InputError("h", "within [-1e6, 1e6] m", format_number(s.h));
+  check_fields(parameter_table<StairsShape>(), s);
   const int flights = s.direction == StairsDirection::up_down ? 2 : 1;
-  if (!(flights * s.count * s.run + s.landing <= kMaxPosition))
+  if (!(flights * s.count * s.run + s.landing.value_or(s.run) <= kMaxPosition))
     throw InputError("run", "stairs within 1e6 m (count run + landing)", format_number(s.run));
 }
 
@@ -80,7 +85,7 @@ PolylineTerrain stairs_terrain(const StairsShape& s) {
   } else {
     flight(+1);
     if (s.direction == StairsDirection::up_down) {
-      x += s.landing;
+      x += s.landing.value_or(s.run);
       flight(-1);
     }
   }
@@ -92,7 +97,7 @@ PolylineTerrain stairs_terrain(const StairsShape& s) {
                 {"start", s.start},
                 {"h", s.h},
                 {"direction", stairs_direction_name(s.direction)},
-                {"landing", s.landing}});
+                {"landing", s.landing.value_or(s.run)}});
 }
 
 }  // namespace hoplab

@@ -13,6 +13,7 @@
 #include "hoplab/lua/args.hpp"
 #include "hoplab/lua/binding.hpp"
 #include "hoplab/lua/values.hpp"
+#include "parameter_options.hpp"
 #include "terrain_arg.hpp"
 
 namespace hoplab::lua {
@@ -231,20 +232,19 @@ int terrain_slope(lua_State* L) {
   return 1;
 }
 
+// The stairs' own options, then gaps=.
+std::vector<Param> stairs_params() {
+  std::vector<Param> params = option_params(parameter_table<StairsShape>());
+  params.push_back(gaps_param());
+  return params;
+}
+
 const FunctionSpec& stairs_spec() {
   static const FunctionSpec spec{
       "hop.terrain.stairs",
       "a flight of count stairs from start: up, down, or up and then down after a landing; each "
       "riser is a vertical step edge",
-      {number("rise", "m", Param::kRequired, "height of each stair", Rule::open_closed(0, 10)),
-       number("run", "m", Param::kRequired, "length of each tread", Rule::positive()),
-       integer("count", Param::kRequired, "stairs of each flight", Rule::whole(1, 1e5)),
-       number("start", "m", "0", "x of the first riser", Rule::closed(-1e6, 1e6)),
-       number("h", "m", "0", "ground height before the stairs", Rule::closed(-1e6, 1e6)),
-       choice("direction", "up", {"up", "down", "up_down"}, "up, down, or up then down back to h"),
-       number("landing", "m", "run", "length of the top between the flights of up_down",
-              Rule::positive()),
-       gaps_param()},
+      stairs_params(),
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -257,16 +257,7 @@ const FunctionSpec& stairs_spec() {
 int terrain_stairs(lua_State* L) {
   Options options(L, 1, stairs_spec());
   StairsShape shape;
-  shape.rise = options.number("rise");
-  shape.run = options.number("run");
-  shape.count = options.integer("count");
-  shape.start = options.number("start");
-  shape.h = options.number("h");
-  const std::string direction = options.choice("direction");
-  shape.direction = direction == "down"      ? StairsDirection::down
-                    : direction == "up_down" ? StairsDirection::up_down
-                                             : StairsDirection::up;
-  shape.landing = options.optional_number("landing").value_or(shape.run);
+  read_fields(options, parameter_table<StairsShape>(), shape);
   auto terrain = with_gaps(options, std::make_shared<PolylineTerrain>(stairs_terrain(shape)));
   options.finish();
   push_terrain(L, std::move(terrain));
@@ -319,24 +310,7 @@ const FunctionSpec& mixed_spec() {
       "a random terrain of segments, each level, a step, a slope, a gap or a flight of stairs, "
       "after a level run-up segment; a kind of size 0 is left out; the same seed gives the same "
       "terrain",
-      {number("seed", "", "1", "random seed (64-bit Mersenne Twister)",
-              Rule::whole(0, 9007199254740992.0)),
-       number("length", "m", Param::kRequired, "length of the mixed part, from x = 0",
-              Rule::open_closed(0, 1e6)),
-       number("segment", "m", "1", "length of each segment", Rule::positive()),
-       number("max_height", "m", "0.05", "a step's height: uniform in [-max_height, max_height]",
-              Rule::closed(0, 10)),
-       number("max_slope", "rad", "0.15",
-              "a slope's angle: uniform in [-max_slope, max_slope], below pi/2",
-              Rule::nonnegative()),
-       number("max_gap", "m", "0.2",
-              "a gap's width: uniform in [max_gap / 2, max_gap], centred in its segment; at most "
-              "segment / 2",
-              Rule::nonnegative()),
-       number("stair_rise", "m", "0.04", "each stair's rise (a flight goes up or down)",
-              Rule::closed(0, 10)),
-       number("stair_run", "m", "0.25",
-              "each stair's tread, at most segment, at least length / 1e6", Rule::positive())},
+      option_params(parameter_table<MixedTerrainShape>()),
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -348,14 +322,7 @@ const FunctionSpec& mixed_spec() {
 int terrain_mixed(lua_State* L) {
   Options options(L, 1, mixed_spec());
   MixedTerrainShape shape;
-  shape.seed = static_cast<std::uint64_t>(options.number("seed"));  // whole, in [0, 2^53]
-  shape.length = options.number("length");
-  shape.segment = options.number("segment");
-  shape.max_height = options.number("max_height");
-  shape.max_slope = options.number("max_slope");
-  shape.max_gap = options.number("max_gap");
-  shape.stair_rise = options.number("stair_rise");
-  shape.stair_run = options.number("stair_run");
+  read_fields(options, parameter_table<MixedTerrainShape>(), shape);
   options.finish();
   push_terrain(L, std::make_shared<GappedTerrain>(mixed_terrain(shape)));
   return 1;

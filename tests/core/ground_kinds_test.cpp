@@ -84,7 +84,8 @@ TEST(StairsTerrain, RefusesBadShapes) {
     change(s);
     return error_of([&] { stairs_terrain(s); });
   };
-  EXPECT_NE(with([](StairsShape& s) { s.rise = 0; }).find("rise must be > 0"), std::string::npos);
+  EXPECT_NE(with([](StairsShape& s) { s.rise = 0; }).find("rise must be in (0, 10], got 0"),
+            std::string::npos);
   EXPECT_NE(with([](StairsShape& s) { s.run = kNaN; }).find("run"), std::string::npos);
   EXPECT_NE(with([](StairsShape& s) { s.count = 0; }).find("count"), std::string::npos);
   EXPECT_NE(with([](StairsShape& s) { s.landing = -1; }).find("landing"), std::string::npos);

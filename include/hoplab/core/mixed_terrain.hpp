@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "hoplab/core/gapped_terrain.hpp"
+#include "hoplab/core/parameter_table.hpp"
 
 namespace hoplab {
 
@@ -20,10 +21,14 @@ struct MixedTerrainShape {
   double stair_run = 0.25;   // m, each stair's tread
 };
 
-// length in (0, 1e6], segment > 0 with at most 1e5 segments, max_height in [0, 10],
-// max_slope in [0, pi/2), max_gap in [0, segment / 2], stair_rise in [0, 10],
-// stair_run in (0, segment] and at least length / 1e6 (with stairs); throws InputError naming the
-// field. origin() records the shape.
+// seed (a whole number in [0, 2^53]), length (required in Lua), segment, max_height, max_slope,
+// max_gap, stair_rise, stair_run: one rule each
+template <>
+const ParameterTable<MixedTerrainShape>& parameter_table<MixedTerrainShape>();
+
+// The table's rules and, between fields: at most 1e5 segments, max_slope below pi/2, max_gap at
+// most segment / 2, stair_run at most segment and at least length / 1e6 (with stairs); throws
+// InputError naming the field. origin() records the shape.
 GappedTerrain mixed_terrain(const MixedTerrainShape& shape);
 
 }  // namespace hoplab

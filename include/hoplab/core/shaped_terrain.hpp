@@ -3,8 +3,10 @@
 // flights of stairs, up, down, or up and then down. Risers are vertical profile risers, so the
 // edge rules see every stair's nose; an inclined segment is a slope to the contact (its normal
 // is perpendicular to the segment) and to the models' closed-form touchdown.
+#include <optional>
 #include <string>
 
+#include "hoplab/core/parameter_table.hpp"
 #include "hoplab/core/polyline_terrain.hpp"
 
 namespace hoplab {
@@ -24,12 +26,16 @@ struct StairsShape {
   double start = 0.0;  // m, x of the first riser
   double h = 0.0;      // m, the ground before the stairs
   StairsDirection direction = StairsDirection::up;
-  double landing = 0.3;  // m, the top's length between the flights of up_down
+  std::optional<double> landing;  // m, the top's length between the flights of up_down; run
 };
 
+// rise, run, count (required in Lua), start, h, direction, landing: one rule each
+template <>
+const ParameterTable<StairsShape>& parameter_table<StairsShape>();
+
 // `count` risers of `rise` every `run` from `start` (hop.terrain.stairs): up, down, or up and
-// then down after a landing, back to h. rise > 0, run > 0, count in [1, 1e5], landing > 0,
-// start and h finite; throws InputError naming the field.
+// then down after a landing, back to h. The table's rules, and the stairs within 1e6 m; throws
+// InputError naming the field.
 PolylineTerrain stairs_terrain(const StairsShape& shape);
 // "up" | "down" | "up_down"
 const char* stairs_direction_name(StairsDirection direction);
