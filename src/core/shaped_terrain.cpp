@@ -8,25 +8,35 @@
 
 namespace hoplab {
 
-PolylineTerrain slope_terrain(double angle, double start, double length, double h) {
-  const double half_pi = std::acos(0.0);
-  if (!(std::fabs(angle) < half_pi))
-    throw InputError("angle", "in (-pi/2, pi/2) (a slope no steeper than vertical)",
-                     format_number(angle));
-  require_positive("length", length);
-  if (!(std::fabs(start) <= kMaxPosition))
-    throw InputError("start", "within [-1e6, 1e6] m", format_number(start));
-  if (!(length <= kMaxPosition)) throw InputError("length", "<= 1e6 m", format_number(length));
-  if (!(std::fabs(h) <= kMaxPosition))
-    throw InputError("h", "within [-1e6, 1e6] m", format_number(h));
-  const double rise = length * std::tan(angle);
+template <>
+const ParameterTable<SlopeShape>& parameter_table<SlopeShape>() {
+  static const ParameterTable<SlopeShape> table = {
+      required(number_field("angle", &SlopeShape::angle, "rad",
+                            Rule::open(-std::acos(0.0), std::acos(0.0), "-pi/2", "pi/2"),
+                            "inclination, + uphill in +x")),
+      required(number_field("length", &SlopeShape::length, "m", Rule::open_closed(0, kMaxPosition),
+                            "horizontal length of the slope")),
+      number_field("start", &SlopeShape::start, "m", Rule::closed(-kMaxPosition, kMaxPosition),
+                   "where the slope starts"),
+      number_field("h", &SlopeShape::h, "m", Rule::closed(-kMaxPosition, kMaxPosition),
+                   "ground height before the slope")};
+  return table;
+}
+
+PolylineTerrain slope_terrain(const SlopeShape& s) {
+  check_fields(parameter_table<SlopeShape>(), s);
+  const double rise = s.length * std::tan(s.angle);
   if (!(std::fabs(rise) <= kMaxPosition))
     throw InputError(
-        "angle", "a rise length tan(angle) within 1e6 m (length = " + format_number(length) + " m)",
-        format_number(angle));
-  return PolylineTerrain({{start, h}, {start + length, h + rise}})
-      .made_by(
-          {{"kind", "slope"}, {"angle", angle}, {"start", start}, {"length", length}, {"h", h}});
+        "angle",
+        "a rise length tan(angle) within 1e6 m (length = " + format_number(s.length) + " m)",
+        format_number(s.angle));
+  return PolylineTerrain({{s.start, s.h}, {s.start + s.length, s.h + rise}})
+      .made_by({{"kind", "slope"},
+                {"angle", s.angle},
+                {"start", s.start},
+                {"length", s.length},
+                {"h", s.h}});
 }
 
 const char* stairs_direction_name(StairsDirection direction) {

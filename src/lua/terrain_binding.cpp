@@ -201,18 +201,19 @@ int terrain_polyline(lua_State* L) {
   return 1;
 }
 
+// The slope's own options, then gaps=.
+std::vector<Param> slope_params() {
+  std::vector<Param> params = option_params(parameter_table<SlopeShape>());
+  params.push_back(gaps_param());
+  return params;
+}
+
 const FunctionSpec& slope_spec() {
   static const FunctionSpec spec{
       "hop.terrain.slope",
       "level ground at h, then a slope at angle over the horizontal length, then level again at "
       "h + length tan(angle); the contact normal on the slope is perpendicular to it",
-      {number("angle", "rad", Param::kRequired, "inclination, + uphill in +x",
-              Rule::open(-std::acos(0.0), std::acos(0.0), "-pi/2", "pi/2")),
-       number("length", "m", Param::kRequired, "horizontal length of the slope",
-              Rule::open_closed(0, 1e6)),
-       number("start", "m", "0", "where the slope starts", Rule::closed(-1e6, 1e6)),
-       number("h", "m", "0", "ground height before the slope", Rule::closed(-1e6, 1e6)),
-       gaps_param()},
+      slope_params(),
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -223,10 +224,9 @@ const FunctionSpec& slope_spec() {
 
 int terrain_slope(lua_State* L) {
   Options options(L, 1, slope_spec());
-  const double angle = options.number("angle"), length = options.number("length");
-  const double start = options.number("start"), h = options.number("h");
-  auto terrain =
-      with_gaps(options, std::make_shared<PolylineTerrain>(slope_terrain(angle, start, length, h)));
+  SlopeShape shape;
+  read_fields(options, parameter_table<SlopeShape>(), shape);
+  auto terrain = with_gaps(options, std::make_shared<PolylineTerrain>(slope_terrain(shape)));
   options.finish();
   push_terrain(L, std::move(terrain));
   return 1;

@@ -31,7 +31,7 @@ std::string error_of(F make) {
 
 TEST(SlopeTerrain, HeightsRiseAtTheTangentOfTheAngleBetweenTwoLevels) {
   const double angle = 0.2;
-  const PolylineTerrain t = slope_terrain(angle, 1.0, 2.0, 0.1);
+  const PolylineTerrain t = slope_terrain({angle, 1.0, 2.0, 0.1});
   EXPECT_DOUBLE_EQ(t.height(0.5), 0.1);
   EXPECT_NEAR(t.height(1.7), 0.1 + 0.7 * std::tan(angle), 1e-15);
   EXPECT_NEAR(t.height(5.0), 0.1 + 2.0 * std::tan(angle), 1e-15);
@@ -45,14 +45,21 @@ TEST(SlopeTerrain, HeightsRiseAtTheTangentOfTheAngleBetweenTwoLevels) {
 
 TEST(SlopeTerrain, RefusesASlopeSteeperThanVerticalAndNonFiniteInput) {
   for (double angle : {M_PI / 2, -M_PI / 2, 2.0, kNaN, double(INFINITY)})
-    EXPECT_NE(
-        error_of([&] { slope_terrain(angle, 0, 1, 0); }).find("angle must be in (-pi/2, pi/2)"),
-        std::string::npos)
+    EXPECT_NE(error_of([&] {
+                slope_terrain({angle, 0, 1, 0});
+              }).find("in (-pi/2, pi/2), got"),
+              std::string::npos)
         << angle;
-  EXPECT_NE(error_of([] { slope_terrain(1.5707963, 0, 1e6, 0); }).find("angle"), std::string::npos);
-  EXPECT_NE(error_of([] { slope_terrain(0.1, 0, 0, 0); }).find("length"), std::string::npos);
-  EXPECT_NE(error_of([] { slope_terrain(0.1, kNaN, 1, 0); }).find("start"), std::string::npos);
-  EXPECT_NE(error_of([] { slope_terrain(0.1, 0, 1, INFINITY); }).find("h must"), std::string::npos);
+  EXPECT_NE(error_of([] {
+              slope_terrain({1.5707963, 0, 1e6, 0});
+            }).find("angle"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { slope_terrain({0.1, 0, 0, 0}); }).find("length"), std::string::npos);
+  EXPECT_NE(error_of([] { slope_terrain({0.1, kNaN, 1, 0}); }).find("start"), std::string::npos);
+  EXPECT_NE(error_of([] {
+              slope_terrain({0.1, 0, 1, INFINITY});
+            }).find("h must"),
+            std::string::npos);
 }
 
 TEST(StairsTerrain, EachTreadIsOneRiseAboveTheLastAndRisersAreStepEdges) {

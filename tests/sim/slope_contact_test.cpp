@@ -21,7 +21,7 @@ constexpr double kG = 9.81, kRadius = 1e-3, kDt = 1e-5;
 Vec2 slide(double angle, double mu, double time) {
   const LegParams leg;
   // The slope through the origin, 4 m long.
-  const PolylineTerrain slope = slope_terrain(angle, -2.0, 4.0, -2.0 * std::tan(angle));
+  const PolylineTerrain slope = slope_terrain({angle, -2.0, 4.0, -2.0 * std::tan(angle)});
   const TerrainContact ground(slope, kRadius);
   Posture posture = posture_at_cog(leg, 0.0, 0.27, Vec2(0, 0.27));
   LegWorld world(leg, kG);

@@ -38,7 +38,7 @@ StepResult step_on(const Terrain& terrain) {
 TEST(SlipOnSlope, TheFootholdIsTheParabolaMeetingTheInclinedLine) {
   for (double degrees : {-10.0, 5.0, 15.0}) {
     const double angle = degrees * M_PI / 180;
-    const PolylineTerrain slope = slope_terrain(angle, 0.0, 5.0, 0.0);
+    const PolylineTerrain slope = slope_terrain({angle, 0.0, 5.0, 0.0});
     const StepResult r = step_on(slope);
     ASSERT_TRUE(r.ok) << degrees << " deg: " << r.detail;
     const double x = foothold_on_line(0.0, 0.0, angle);
@@ -49,7 +49,7 @@ TEST(SlipOnSlope, TheFootholdIsTheParabolaMeetingTheInclinedLine) {
 
 TEST(SlipOnSlope, AnUphillSlopeMeetsTheFootEarlierThanLevelGround) {
   const StepResult level = step_on(FlatTerrain(0.0));
-  const StepResult up = step_on(slope_terrain(0.2, 0.0, 5.0, 0.0));
+  const StepResult up = step_on(slope_terrain({0.2, 0.0, 5.0, 0.0}));
   ASSERT_TRUE(level.ok && up.ok);
   EXPECT_LT(up.touchdown.t, level.touchdown.t);
   EXPECT_LT(up.touchdown.foot_x, level.touchdown.foot_x);

@@ -12,10 +12,20 @@
 namespace hoplab {
 
 // Flat at h up to `start`, inclined at `angle` (rad, + uphill in +x) over the horizontal
-// `length`, flat at h + length tan(angle) after (hop.terrain.slope). |angle| < pi/2 (a slope no
-// steeper than vertical), length > 0, start and h finite, the rise within 1e6 m; throws
-// InputError("angle" | "length" | "start" | "h").
-PolylineTerrain slope_terrain(double angle, double start, double length, double h);
+// `length`, flat at h + length tan(angle) after (hop.terrain.slope).
+struct SlopeShape {
+  double angle = 0.1;   // rad, |angle| < pi/2: no steeper than vertical
+  double start = 0.0;   // m
+  double length = 1.0;  // m, horizontal
+  double h = 0.0;       // m, the ground before the slope
+};
+
+// angle, length (required in Lua), start, h: one rule each
+template <>
+const ParameterTable<SlopeShape>& parameter_table<SlopeShape>();
+
+// The table's rules and the rise within 1e6 m; throws InputError naming the field.
+PolylineTerrain slope_terrain(const SlopeShape& shape);
 
 enum class StairsDirection { up, down, up_down };
 
