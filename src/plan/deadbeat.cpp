@@ -185,8 +185,13 @@ DeadbeatPlanner::Crossing DeadbeatPlanner::crossing(const Apex& apex, const HopT
                                                     const NextTarget& next_target,
                                                     int max_searches) {
   if (!(hops >= 1)) throw InputError("hops", ">= 1", std::to_string(hops));
-  const NextTarget ahead = targets_ahead(apex, target, terrain, next_target);
-  HorizonSearch search(*model_, *data_, options_, options_, terrain, ahead);
+  // Empty: the targets of a run with no commands (planned_command_law with the start apex held):
+  // every hop after the first at the height `target.y` with no energy change, so that a speed
+  // traded on one hop is the next hop's target speed, as in the run.
+  const double y = target.y;
+  const NextTarget run_targets = [y](int, const Apex&) { return HopTarget{y, 0.0}; };
+  HorizonSearch search(*model_, *data_, options_, options_, terrain,
+                       next_target ? next_target : run_targets);
   const SequenceSearch found = search.any_sequence(apex, target, hops, max_searches);
   return {found.decided, found.exists, found.hops};
 }

@@ -307,5 +307,31 @@ TEST_F(PlannerBindingTest, TheSwingRuleKeepsTheLiftedFootOffTheNextStep) {
   }
 }
 
+// Regression (terrain benchmark, gap 0.3 m, seed 5): the run's targets after hop 1 hold the hop's
+// own start energy (dE = 0), so speed traded on one hop is the next one's target; the oracle held
+// the start apex's energy instead, kept every apex within vx_tolerance of 2.2 m/s and called this
+// instance infeasible (2 hops) while the horizon-3 run crosses it, its speed climbing to 2.6 m/s.
+// The run is the witness: the oracle must find a crossing.
+TEST_F(PlannerBindingTest, TheOracleCrossesWhereTheRunCrosses) {
+  Results r = results(R"(
+    local leg = hop.leg{thigh = {length = 0.25, com = 0.075}, shank = {length = 0.25, com = 0.10}}
+    local function planner(h)
+      return hop.deadbeat{model = hop.slipic{leg = leg}, horizon = h, foothold_margin = 0.03,
+                          y_tolerance = 0.003, vx_tolerance = 0.2, swing_clearance = 0.01}
+    end
+    local gaps = {}
+    for i = 0, 3 do gaps[#gaps + 1] = {1.35 + 1.3 * i, 1.65 + 1.3 * i} end
+    local t = hop.terrain.gaps{gaps = gaps, terrain = 0}
+    local run = hop.slipic{leg = leg}:trajectory{y = 0.5, vx = 2.2, steps = 8, dt = 1e-2,
+                                                 terrain = t, planner = planner(3)}
+    local o = planner(1):crossing{apex = {y = 0.5, vx = 2.2}, hops = 8, terrain = t}
+    return {run = run.ok and #run.hops == 8, vx = run.hops[8].vx, crossable = o.crossable,
+            decided = o.decided, hops = o.hops})");
+  ASSERT_TRUE(r.flag("run"));
+  EXPECT_GT(r.num("vx"), 2.2 + 0.2);  // the run's speed left the start apex's tolerance
+  EXPECT_TRUE(r.flag("decided"));
+  EXPECT_TRUE(r.flag("crossable"));
+  EXPECT_EQ(r.num("hops"), 8);
+}
 }  // namespace
 }  // namespace hoplab::lua

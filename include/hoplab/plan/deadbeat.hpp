@@ -112,9 +112,10 @@ class DeadbeatPlanner {
 
   // The terrain benchmark's oracle: whether some sequence of this planner's hop candidates (exact
   // roots, height and speed trades at its tolerances and margin, on every hop alike) crosses
-  // `hops` hops from `apex` toward the targets (`next_target` as for plan; empty: hold the
-  // target's apex). Depth-first, an apex state met again (to 1e-4) not expanded twice, at most
-  // `max_searches` hops expanded (else undecided).
+  // `hops` hops from `apex` toward the targets (`next_target` as for plan; empty: the targets of
+  // a run with no commands, the height target.y and dE = 0 on every hop after the first).
+  // Depth-first, an apex state met again (to 1e-4) not expanded twice, at most `max_searches`
+  // hops expanded (else undecided: decided false, never a proof of infeasibility).
   struct Crossing {
     bool decided = true;
     bool crossable = false;
