@@ -207,7 +207,8 @@ const FunctionSpec& crossing_spec() {
       "deadbeat:crossing",
       "the terrain benchmark's oracle: could the model cross `hops` hops from apex at all, with "
       "this planner's candidates (exact roots, height and speed trades at its tolerances and "
-      "margin) on every hop, holding the apex? A depth-first search over every sequence",
+      "margin) on every hop, toward a run's targets without commands (the apex height, dE = 0 "
+      "after hop 1)? A depth-first search over every sequence",
       {table("apex", &apex_fields(), Param::kRequired, "the start apex {x=0, y=, vx=}"),
        integer("hops", Param::kRequired, "hops to cross", Rule::whole(1, 1000)),
        terrain_param("the model's (flat at 0)", "the ground"),
