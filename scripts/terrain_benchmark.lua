@@ -257,11 +257,20 @@ hop.plot{out = "terrain_benchmark.png", xlabel = "difficulty level (1 = easiest)
          title = string.format("8 hops, horizon %d, %s seeds a level", horizon,
                                seeds or "1 or 2")}
 
--- Every feasible instance crossed by SLIPic (the planner's own model) where the planner knows
--- the ground; every infeasible one explained by a named constraint.
+-- The targets: every feasible instance crossed by SLIPic (the planner's own model) where the
+-- planner knows the ground; every infeasible one explained by a named constraint. The reduced
+-- run (ctest) fails on a miss; the full study reports each miss and keeps its files.
+local function target(met, message)
+  if met then return end
+  if not full then error(message, 0) end
+  print("target missed: " .. message)
+end
 for f, family in ipairs(families) do
   local t = totals[f]
-  assert(family.noisy or t.slipic == t.feasible,
-         family.name .. ": SLIPic misses a model-feasible instance")
-  assert(t.explained == t.infeasible, family.name .. ": an infeasible instance is not explained")
+  target(family.noisy or t.slipic == t.feasible,
+         string.format("%s: SLIPic crosses %d of %d model-feasible instances", family.name,
+                       t.slipic, t.feasible))
+  target(t.explained == t.infeasible,
+         string.format("%s: %d of %d infeasible instances explained", family.name, t.explained,
+                       t.infeasible))
 end
