@@ -281,6 +281,17 @@ class Identity {
 }  // namespace
 
 nlohmann::json value_identity(lua_State* L, int index) {
+  // A hoplab object's identity (a terrain over a Lua function) may call back here with a fresh
+  // `seen` set, so a cycle through such an object (a function whose upvalue is the terrain made
+  // from it) is bounded by the nesting of these calls, not by `seen`.
+  thread_local int nesting = 0;
+  if (nesting >= kDepth)
+    return unverified("nested deeper than " + std::to_string(kDepth) +
+                      " through hoplab objects (a cycle?)");
+  struct Nesting {
+    Nesting() { ++nesting; }
+    ~Nesting() { --nesting; }
+  } guard;
   return Identity(L).of(index, 0);
 }
 
