@@ -170,12 +170,18 @@ const FunctionSpec& plan_spec() {
   return spec;
 }
 
-int deadbeat_plan(lua_State* L) {
-  DeadbeatPlanner& planner = check_planner(L, 1);
-  Options options(L, 2, plan_spec());
+// The start apex {x=, y=, vx=} of a plan or a crossing.
+Apex read_apex(Options& options) {
   Options apex_options = options.table("apex");
   Apex apex{apex_options.number("x"), apex_options.number("y"), apex_options.number("vx")};
   apex_options.finish();
+  return apex;
+}
+
+int deadbeat_plan(lua_State* L) {
+  DeadbeatPlanner& planner = check_planner(L, 1);
+  Options options(L, 2, plan_spec());
+  const Apex apex = read_apex(options);
   Options target_options = options.table("target");
   CommandEntry entry;
   entry.y = target_options.number("y");
@@ -227,9 +233,7 @@ const FunctionSpec& crossing_spec() {
 int deadbeat_crossing(lua_State* L) {
   DeadbeatPlanner& planner = check_planner(L, 1);
   Options options(L, 2, crossing_spec());
-  Options apex_options = options.table("apex");
-  Apex apex{apex_options.number("x"), apex_options.number("y"), apex_options.number("vx")};
-  apex_options.finish();
+  const Apex apex = read_apex(options);
   const int hops = options.integer("hops");
   lua_getiuservalue(L, 1, 1);
   auto terrain = read_terrain_option(options, lua_gettop(L));

@@ -201,9 +201,10 @@ int terrain_polyline(lua_State* L) {
   return 1;
 }
 
-// The slope's own options, then gaps=.
-std::vector<Param> slope_params() {
-  std::vector<Param> params = option_params(parameter_table<SlopeShape>());
+// A shape's own options (its parameter table), then gaps=.
+template <class Shape>
+std::vector<Param> shape_params() {
+  std::vector<Param> params = option_params(parameter_table<Shape>());
   params.push_back(gaps_param());
   return params;
 }
@@ -213,7 +214,7 @@ const FunctionSpec& slope_spec() {
       "hop.terrain.slope",
       "level ground at h, then a slope at angle over the horizontal length, then level again at "
       "h + length tan(angle); the contact normal on the slope is perpendicular to it",
-      slope_params(),
+      shape_params<SlopeShape>(),
       CallShape::options,
       "a hop.Terrain",
       nullptr,
@@ -232,19 +233,12 @@ int terrain_slope(lua_State* L) {
   return 1;
 }
 
-// The stairs' own options, then gaps=.
-std::vector<Param> stairs_params() {
-  std::vector<Param> params = option_params(parameter_table<StairsShape>());
-  params.push_back(gaps_param());
-  return params;
-}
-
 const FunctionSpec& stairs_spec() {
   static const FunctionSpec spec{
       "hop.terrain.stairs",
       "a flight of count stairs from start: up, down, or up and then down after a landing; each "
       "riser is a vertical step edge",
-      stairs_params(),
+      shape_params<StairsShape>(),
       CallShape::options,
       "a hop.Terrain",
       nullptr,
